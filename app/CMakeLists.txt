@@ -1,0 +1,6 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+add_subdirectory(cli)
+if(SWW_BUILD_VIEWER AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt")
+  add_subdirectory(viewer)
+endif()

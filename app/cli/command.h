@@ -1,0 +1,31 @@
+// The command-line tool's subcommands: each cmd_*.cpp registers itself with SWW_REGISTER_COMMAND.
+//
+// A command's setup function adds a CLI11 subcommand whose callback does the work and returns
+// the process exit code through set_exit_code(). Errors are printed as
+// "swingwrapper: error: FILE: message" and exit non-zero; no partial output file is left.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+
+namespace sww::cli {
+
+using CommandSetup = void (*)(CLI::App& app);
+
+// Adds a command; called from static initializers. Order is the name's order in --help.
+int register_command(const char* name, CommandSetup setup);
+
+void set_exit_code(int code);
+
+// Prints "swingwrapper: error: <message>" to stderr and sets exit code 1.
+void fail(const std::string& message);
+
+// Prints `value` as one JSON object on stdout.
+void print_json(const nlohmann::json& value);
+
+}  // namespace sww::cli
+
+#define SWW_REGISTER_COMMAND(name, setup) \
+  static const int sww_registered_##setup = ::sww::cli::register_command(name, setup)

@@ -1,0 +1,63 @@
+// swingwrapper: the command-line tool (encode, decode, info, measure, retile, compare).
+#include "command.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sww::cli {
+namespace {
+
+std::vector<std::pair<std::string, CommandSetup>>& registry() {
+  static std::vector<std::pair<std::string, CommandSetup>> commands;
+  return commands;
+}
+
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+
+}  // namespace
+
+int register_command(const char* name, CommandSetup setup) {
+  registry().emplace_back(name, setup);
+  return static_cast<int>(registry().size());
+}
+
+void set_exit_code(int code) { exit_code() = code; }
+
+void fail(const std::string& message) {
+  std::fprintf(stderr, "swingwrapper: error: %s\n", message.c_str());
+  set_exit_code(1);
+}
+
+void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << std::endl; }
+
+}  // namespace sww::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"SwingWrapper: retiling triangle meshes for compact Edgebreaker compression"};
+  app.require_subcommand(1);
+  auto& commands = sww::cli::registry();
+  std::sort(commands.begin(), commands.end());
+  for (const auto& [name, setup] : commands) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "swingwrapper: error: %s\n", e.what());
+    std::fprintf(stderr, "Run with --help for usage.\n");
+    return 2;
+  }
+  return sww::cli::exit_code();
+}

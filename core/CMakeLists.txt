@@ -1,0 +1,34 @@
+# The codec library, one static library per module so that dependencies point one way
+# (see the layout in README.md). No GL, GLFW or ImGui here.
+
+set(SWW_CORE_WARNINGS -Wconversion -Wsign-conversion)
+
+# sww_module(NAME DEPS ...): a library from core/NAME/*.cpp; header-only while it has none.
+function(sww_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  if(srcs)
+    add_library(sww_${name} STATIC ${srcs})
+    target_include_directories(sww_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(sww_${name} PUBLIC ${ARG_DEPS})
+    target_compile_options(sww_${name} PRIVATE ${SWW_CORE_WARNINGS})
+  else()
+    add_library(sww_${name} INTERFACE)
+    target_include_directories(sww_${name} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(sww_${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+sww_module(common DEPS glm::glm)
+sww_module(bitstream DEPS sww_common)
+sww_module(entropy DEPS sww_bitstream)
+sww_module(mesh DEPS sww_common OpenMeshCore Threads::Threads)
+sww_module(metrics DEPS sww_mesh Threads::Threads)
+sww_module(geometry DEPS sww_common)
+sww_module(edgebreaker DEPS sww_mesh sww_entropy sww_geometry)
+sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker)
+sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics)
+
+# sww_core: the whole library, what app/ links against.
+add_library(sww_core INTERFACE)
+target_link_libraries(sww_core INTERFACE sww_codec)

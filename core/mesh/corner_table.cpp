@@ -1,0 +1,109 @@
+// Corner table construction by sorting directed edges (no hashing, linear memory).
+#include "mesh/corner_table.h"
+
+#include <algorithm>
+#include <string>
+
+namespace sww {
+namespace {
+
+struct DirectedEdge {
+  uint32_t lo, hi;   // vertex ids, lo < hi
+  uint32_t corner;   // the corner opposite the edge
+  bool forward;      // true when the face runs lo -> hi
+};
+
+std::string edge_name(uint32_t a, uint32_t b) {
+  return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+}
+
+}  // namespace
+
+Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
+                                       uint32_t num_vertices) {
+  if (triangles.size() > (kInvalidIndex - 1) / 3) {
+    return Status(StatusCode::kInvalidMesh, "too many triangles for 32-bit corner ids");
+  }
+  CornerTable table;
+  table.num_vertices_ = num_vertices;
+  const auto num_corners = static_cast<uint32_t>(triangles.size() * 3);
+  table.v_.resize(num_corners);
+  table.o_.assign(num_corners, kInvalidIndex);
+  table.vertex_corner_.assign(num_vertices, kInvalidIndex);
+
+  std::vector<DirectedEdge> edges;
+  edges.reserve(num_corners);
+  for (uint32_t f = 0; f < triangles.size(); ++f) {
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t v = triangles[f][k];
+      if (v >= num_vertices) {
+        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) + " references vertex " +
+                                                    std::to_string(v) + " of " +
+                                                    std::to_string(num_vertices));
+      }
+      table.v_[3 * f + k] = v;
+      if (table.vertex_corner_[v] == kInvalidIndex) table.vertex_corner_[v] = 3 * f + k;
+    }
+  }
+  for (uint32_t c = 0; c < num_corners; ++c) {
+    const uint32_t a = table.v_[next(c)];
+    const uint32_t b = table.v_[prev(c)];
+    if (a == b) {
+      return Status(StatusCode::kInvalidMesh,
+                    "face " + std::to_string(c / 3) + " repeats vertex " + std::to_string(a));
+    }
+    edges.push_back({std::min(a, b), std::max(a, b), c, a < b});
+  }
+  std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
+    if (x.lo != y.lo) return x.lo < y.lo;
+    if (x.hi != y.hi) return x.hi < y.hi;
+    return x.corner < y.corner;
+  });
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i + 1;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    if (j - i > 2) {
+      return Status(StatusCode::kInvalidMesh, "non-manifold " + edge_name(edges[i].lo, edges[i].hi) +
+                                                  " is shared by " + std::to_string(j - i) +
+                                                  " faces");
+    }
+    if (j - i == 2) {
+      if (edges[i].forward == edges[i + 1].forward) {
+        return Status(StatusCode::kInvalidMesh,
+                      "inconsistent orientation at " + edge_name(edges[i].lo, edges[i].hi) +
+                          " (faces " + std::to_string(edges[i].corner / 3) + " and " +
+                          std::to_string(edges[i + 1].corner / 3) + ")");
+      }
+      table.o_[edges[i].corner] = edges[i + 1].corner;
+      table.o_[edges[i + 1].corner] = edges[i].corner;
+    }
+    i = j;
+  }
+  // Start each vertex's fan at a boundary corner when it has one, so that swinging right from
+  // corner_of_vertex() visits the whole fan.
+  for (uint32_t c = 0; c < num_corners; ++c) {
+    if (table.o_[prev(c)] == kInvalidIndex) table.vertex_corner_[table.v_[c]] = c;
+  }
+  return table;
+}
+
+std::vector<uint32_t> CornerTable::non_manifold_vertices() const {
+  std::vector<uint32_t> corners_per_vertex(num_vertices_, 0);
+  for (uint32_t v : v_) ++corners_per_vertex[v];
+  std::vector<uint32_t> result;
+  for (uint32_t v = 0; v < num_vertices_; ++v) {
+    const uint32_t start = vertex_corner_[v];
+    if (start == kInvalidIndex) continue;
+    // corner_of_vertex() starts open fans at their left end, so one swing right covers the fan.
+    uint32_t reached = 0;
+    uint32_t c = start;
+    do {
+      ++reached;
+      c = swing_right(c);
+    } while (c != kInvalidIndex && c != start && reached <= corners_per_vertex[v]);
+    if (reached != corners_per_vertex[v]) result.push_back(v);
+  }
+  return result;
+}
+
+}  // namespace sww

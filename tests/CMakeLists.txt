@@ -1,0 +1,36 @@
+# One GoogleTest executable per folder of tests/ (mirroring core/), so that a module's tests
+# build and run on their own.
+include(GoogleTest)
+
+add_library(sww_test_support INTERFACE)
+target_include_directories(sww_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(sww_test_support INTERFACE
+  SWW_DEFAULT_MODELS_DIR="${SWW_MODELS_DIR}"
+  SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  SWW_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
+# sww_test_suite(DIR DEPS ...): tests/DIR/*_test.cpp -> sww_DIR_tests.
+function(sww_test_suite dir)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp")
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(sww_${dir}_tests ${srcs})
+  target_link_libraries(sww_${dir}_tests PRIVATE ${ARG_DEPS} sww_test_support GTest::gtest_main)
+  gtest_discover_tests(sww_${dir}_tests DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT 600)
+endfunction()
+
+sww_test_suite(bitstream DEPS sww_bitstream)
+sww_test_suite(entropy DEPS sww_entropy)
+sww_test_suite(mesh DEPS sww_mesh)
+sww_test_suite(metrics DEPS sww_metrics)
+sww_test_suite(geometry DEPS sww_geometry)
+sww_test_suite(edgebreaker DEPS sww_edgebreaker)
+sww_test_suite(retile DEPS sww_retile)
+sww_test_suite(codec DEPS sww_codec)
+sww_test_suite(cli DEPS sww_codec)
+if(TARGET sww_viewer_logic)
+  sww_test_suite(viewer DEPS sww_viewer_logic)
+endif()
