@@ -4,9 +4,13 @@
 set(SWW_CORE_WARNINGS -Wconversion -Wsign-conversion)
 
 # sww_module(NAME DEPS ...): a library from core/NAME/*.cpp; header-only while it has none.
+# EXCLUDE names files of the folder that belong to another library.
 function(sww_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;EXCLUDE" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  foreach(ex ${ARG_EXCLUDE})
+    list(REMOVE_ITEM srcs "${CMAKE_CURRENT_SOURCE_DIR}/${name}/${ex}")
+  endforeach()
   if(srcs)
     add_library(sww_${name} STATIC ${srcs})
     target_include_directories(sww_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -22,10 +26,15 @@ endfunction()
 sww_module(common DEPS glm::glm)
 sww_module(bitstream DEPS sww_common)
 sww_module(entropy DEPS sww_bitstream)
-sww_module(mesh DEPS sww_common OpenMeshCore Threads::Threads)
+# The flat corner table is all the coders need; file I/O and validation (OpenMesh) sit above it.
+add_library(sww_mesh_base STATIC mesh/corner_table.cpp)
+target_include_directories(sww_mesh_base PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sww_mesh_base PUBLIC sww_common)
+target_compile_options(sww_mesh_base PRIVATE ${SWW_CORE_WARNINGS})
+sww_module(mesh DEPS sww_mesh_base OpenMeshCore Threads::Threads EXCLUDE corner_table.cpp)
 sww_module(metrics DEPS sww_mesh Threads::Threads)
 sww_module(geometry DEPS sww_common)
-sww_module(edgebreaker DEPS sww_mesh sww_entropy sww_geometry)
+sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
 sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker)
 sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics)
 

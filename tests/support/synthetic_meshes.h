@@ -1,0 +1,81 @@
+// Small meshes built in code for the tests, grouped by topology (genus 0, torus, open, several
+// components). Header-only so that every suite can use them.
+#pragma once
+
+#include "mesh/indexed_mesh.h"
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <utility>
+
+namespace sww::test {
+
+inline IndexedMesh tetrahedron() {
+  IndexedMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  return m;
+}
+
+// A torus of nu x nv quads, each split in two; genus 1, closed.
+inline IndexedMesh torus(uint32_t nu, uint32_t nv, double major = 1.0, double minor = 0.35) {
+  IndexedMesh m;
+  const double pi = 3.14159265358979323846;
+  for (uint32_t i = 0; i < nu; ++i) {
+    for (uint32_t j = 0; j < nv; ++j) {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      m.positions.push_back({(major + minor * std::cos(v)) * std::cos(u),
+                             (major + minor * std::cos(v)) * std::sin(u), minor * std::sin(v)});
+    }
+  }
+  auto id = [&](uint32_t i, uint32_t j) { return (i % nu) * nv + (j % nv); };
+  for (uint32_t i = 0; i < nu; ++i) {
+    for (uint32_t j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
+  return m;
+}
+
+// An octahedron subdivided `levels` times and projected on the unit sphere; genus 0, closed.
+inline IndexedMesh sphere(int levels) {
+  IndexedMesh m;
+  m.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
+    auto midpoint = [&](uint32_t a, uint32_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      const glm::dvec3 p = (m.positions[a] + m.positions[b]) * 0.5;
+      m.positions.push_back(p / std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z));
+      const auto id = static_cast<uint32_t>(m.positions.size() - 1);
+      mid.emplace(key, id);
+      return id;
+    };
+    std::vector<Triangle> next;
+    for (const Triangle& t : m.triangles) {
+      const uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      next.push_back({t[0], ab, ca});
+      next.push_back({ab, t[1], bc});
+      next.push_back({ca, bc, t[2]});
+      next.push_back({ab, bc, ca});
+    }
+    m.triangles = std::move(next);
+  }
+  return m;
+}
+
+// Appends `b` to `a` as a separate component, shifted by `offset`.
+inline IndexedMesh merged(IndexedMesh a, const IndexedMesh& b, const glm::dvec3& offset) {
+  const auto base = static_cast<uint32_t>(a.positions.size());
+  for (const glm::dvec3& p : b.positions) a.positions.push_back(p + offset);
+  for (const Triangle& t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
+}
+
+}  // namespace sww::test
