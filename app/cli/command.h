@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json_fwd.hpp>
-
 #include <string>
 
 namespace sww::cli {

@@ -1,14 +1,13 @@
 // swingwrapper: the command-line tool (encode, decode, info, measure, retile, compare).
-#include "command.h"
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "command.h"
 
 namespace sww::cli {
 namespace {
@@ -30,14 +29,18 @@ int register_command(const char* name, CommandSetup setup) {
   return static_cast<int>(registry().size());
 }
 
-void set_exit_code(int code) { exit_code() = code; }
+void set_exit_code(int code) {
+  exit_code() = code;
+}
 
 void fail(const std::string& message) {
   std::fprintf(stderr, "swingwrapper: error: %s\n", message.c_str());
   set_exit_code(1);
 }
 
-void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << std::endl; }
+void print_json(const nlohmann::json& value) {
+  std::cout << value.dump(2) << std::endl;
+}
 
 }  // namespace sww::cli
 

@@ -6,12 +6,12 @@
 #include <cstdlib>
 
 #if defined(SWW_ENABLE_ASSERTS) && SWW_ENABLE_ASSERTS
-#define SWW_ASSERT(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
+#define SWW_ASSERT(cond)                                                                \
+  do {                                                                                  \
+    if (!(cond)) {                                                                      \
       std::fprintf(stderr, "%s:%d: assertion failed: %s\n", __FILE__, __LINE__, #cond); \
-      std::abort();                                                                      \
-    }                                                                                    \
+      std::abort();                                                                     \
+    }                                                                                   \
   } while (false)
 #else
 #define SWW_ASSERT(cond) ((void)0)

@@ -1,14 +1,14 @@
 // Whole-file reads and atomic (temporary file + rename) writes.
 #include "common/file_io.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 namespace sww {
 namespace {
@@ -65,8 +65,8 @@ Status write_file_atomic(const std::string& path,
   const std::string tmp = temporary_name(path);
   Status status = write_to(tmp);
   if (status.is_ok() && std::rename(tmp.c_str(), path.c_str()) != 0) {
-    status = Status(StatusCode::kIoError,
-                    path + ": cannot replace the file: " + std::strerror(errno));
+    status =
+        Status(StatusCode::kIoError, path + ": cannot replace the file: " + std::strerror(errno));
   }
   if (!status.is_ok()) std::filesystem::remove(tmp, ec);
   return status;

@@ -1,12 +1,12 @@
 // Whole-file reads and atomic writes: a failed run leaves the user's files as they were.
 #pragma once
 
-#include "common/status.h"
-
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "common/status.h"
 
 namespace sww {
 

@@ -37,5 +37,7 @@ constexpr uint32_t kInvalidIndex = std::numeric_limits<uint32_t>::max();
 
 template <typename Tag>
 struct std::hash<sww::StrongId<Tag>> {
-  size_t operator()(sww::StrongId<Tag> id) const noexcept { return std::hash<uint32_t>()(id.value()); }
+  size_t operator()(sww::StrongId<Tag> id) const noexcept {
+    return std::hash<uint32_t>()(id.value());
+  }
 };

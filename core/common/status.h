@@ -53,7 +53,7 @@ class [[nodiscard]] Status {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) {}  // NOLINT: implicit by design
 
   bool is_ok() const { return value_.has_value(); }
@@ -76,8 +76,8 @@ class [[nodiscard]] Result {
 }  // namespace sww
 
 // Returns early from the enclosing function when `expr` (a Status) is not ok.
-#define SWW_RETURN_IF_ERROR(expr)           \
-  do {                                      \
-    ::sww::Status sww_status_ = (expr);     \
+#define SWW_RETURN_IF_ERROR(expr)                 \
+  do {                                            \
+    ::sww::Status sww_status_ = (expr);           \
     if (!sww_status_.is_ok()) return sww_status_; \
   } while (false)

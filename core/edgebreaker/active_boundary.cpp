@@ -6,7 +6,9 @@
 namespace sww {
 namespace {
 
-Status corrupt(const std::string& what) { return Status(StatusCode::kCorruptData, what); }
+Status corrupt(const std::string& what) {
+  return Status(StatusCode::kCorruptData, what);
+}
 
 }  // namespace
 
@@ -133,7 +135,9 @@ uint32_t ActiveBoundary::loop_length_from(uint32_t node) const {
   return length;
 }
 
-uint32_t ActiveBoundary::current_loop_length() const { return loop_length_from(gate_); }
+uint32_t ActiveBoundary::current_loop_length() const {
+  return loop_length_from(gate_);
+}
 
 Result<ActiveBoundary::Location> ActiveBoundary::locate(uint32_t node) const {
   if (node >= nodes_.size() || !nodes_[node].active || gate_ == kNoNode) {

@@ -23,12 +23,12 @@
 // current one differs. Faces are numbered in the order they are created (traversal order).
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "common/ids.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
-
-#include <cstdint>
-#include <vector>
 
 namespace sww {
 

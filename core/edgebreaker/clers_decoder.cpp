@@ -1,13 +1,15 @@
 // Forward Edgebreaker decompression on the shared ActiveBoundary (see clers_decoder.h).
 #include "edgebreaker/clers_decoder.h"
 
-#include "edgebreaker/clers_lengths.h"
-
 #include <string>
+
+#include "edgebreaker/clers_lengths.h"
 
 namespace sww {
 
-ClersDecoder::ClersDecoder() { boundary_.enable_opposites(); }
+ClersDecoder::ClersDecoder() {
+  boundary_.enable_opposites();
+}
 
 void ClersDecoder::start_component() {
   const uint32_t v = num_vertices_;
@@ -16,7 +18,8 @@ void ClersDecoder::start_component() {
 }
 
 Status ClersDecoder::step(Clers symbol, uint32_t s_offset, const MergeInfo& merge) {
-  if (!boundary_.has_gate()) return Status(StatusCode::kCorruptData, "symbol after the component ended");
+  if (!boundary_.has_gate())
+    return Status(StatusCode::kCorruptData, "symbol after the component ended");
   Result<uint32_t> face = 0u;
   switch (symbol) {
     case Clers::kC:
@@ -51,7 +54,8 @@ Result<DecodedConnectivity> decode_clers(const ClersString& clers) {
   Result<std::vector<uint32_t>> offsets = compute_s_offsets(clers);
   if (!offsets.is_ok()) return offsets.status();
   ClersDecoder decoder;
-  decoder.reserve(clers.symbols.size() + clers.component_starts.size(), clers.symbols.size() / 2 + 3);
+  decoder.reserve(clers.symbols.size() + clers.component_starts.size(),
+                  clers.symbols.size() / 2 + 3);
   size_t s = 0, m = 0;
   for (size_t k = 0; k < clers.symbols.size(); ++k) {
     if (decoder.needs_component()) decoder.start_component();

@@ -6,12 +6,12 @@
 // reader can hand out triangles as soon as their symbols arrive.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "common/status.h"
 #include "edgebreaker/active_boundary.h"
 #include "edgebreaker/clers_traversal.h"
-
-#include <cstdint>
-#include <vector>
 
 namespace sww {
 

@@ -6,7 +6,9 @@
 namespace sww {
 namespace {
 
-Status corrupt(const std::string& what) { return Status(StatusCode::kCorruptData, what); }
+Status corrupt(const std::string& what) {
+  return Status(StatusCode::kCorruptData, what);
+}
 
 enum class LoopEnd : uint8_t { kOpen, kE, kS, kM, kMerged };
 
@@ -160,7 +162,8 @@ Result<std::vector<uint32_t>> compute_s_offsets(const ClersString& clers) {
   }
   std::vector<uint32_t> offsets;
   offsets.reserve(s_right_part.size());
-  for (uint32_t right : s_right_part) offsets.push_back(static_cast<uint32_t>(loops[right].start - 1));
+  for (uint32_t right : s_right_part)
+    offsets.push_back(static_cast<uint32_t>(loops[right].start - 1));
   return offsets;
 }
 

@@ -7,11 +7,11 @@
 // loop's starting length, and an S's tip lies (length of its right part - 1) nodes past the gate.
 #pragma once
 
-#include "common/status.h"
-#include "edgebreaker/clers_traversal.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "common/status.h"
+#include "edgebreaker/clers_traversal.h"
 
 namespace sww {
 

@@ -1,9 +1,9 @@
 // Edgebreaker traversal of a closed manifold corner table (see clers_traversal.h).
 #include "edgebreaker/clers_traversal.h"
 
-#include "common/assert.h"
-
 #include <string>
+
+#include "common/assert.h"
 
 namespace sww {
 namespace {
@@ -123,8 +123,8 @@ class Traverser {
       } else {
         const uint32_t node = tip_node(o);
         if (node == ActiveBoundary::kNoNode) {
-          return Status(StatusCode::kInternal, "no boundary node for the tip of face " +
-                                                   std::to_string(face));
+          return Status(StatusCode::kInternal,
+                        "no boundary node for the tip of face " + std::to_string(face));
         }
         Result<ActiveBoundary::Location> where = boundary_.locate(node);
         if (!where.is_ok()) return where.status().with_context("face " + std::to_string(face));
@@ -157,6 +157,8 @@ class Traverser {
 
 }  // namespace
 
-Result<ClersTraversal> traverse_clers(const CornerTable& table) { return Traverser(table).run(); }
+Result<ClersTraversal> traverse_clers(const CornerTable& table) {
+  return Traverser(table).run();
+}
 
 }  // namespace sww

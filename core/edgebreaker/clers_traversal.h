@@ -8,12 +8,12 @@
 // stacked loop's depth, the tip's offset on it and that loop's length.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "common/status.h"
 #include "edgebreaker/active_boundary.h"
 #include "mesh/corner_table.h"
-
-#include <cstdint>
-#include <vector>
 
 namespace sww {
 
@@ -24,16 +24,16 @@ struct MergeInfo {
 };
 
 struct ClersString {
-  std::vector<Clers> symbols;                  // one per face after each component's first
-  std::vector<uint32_t> component_starts;      // index of each component's first symbol
-  std::vector<MergeInfo> merges;               // one per M, in order
-  std::vector<uint32_t> s_offsets;             // one per S, in order (the decoder derives them)
+  std::vector<Clers> symbols;              // one per face after each component's first
+  std::vector<uint32_t> component_starts;  // index of each component's first symbol
+  std::vector<MergeInfo> merges;           // one per M, in order
+  std::vector<uint32_t> s_offsets;         // one per S, in order (the decoder derives them)
 };
 
 struct ClersTraversal {
   ClersString clers;
-  std::vector<Triangle> triangles;    // faces in traversal order, vertices in decode order
-  std::vector<uint32_t> opposites;    // corner table O array of `triangles`
+  std::vector<Triangle> triangles;     // faces in traversal order, vertices in decode order
+  std::vector<uint32_t> opposites;     // corner table O array of `triangles`
   std::vector<uint32_t> vertex_order;  // decode index -> input vertex
   std::vector<uint32_t> face_order;    // traversal index -> input face
 };

@@ -1,12 +1,12 @@
 // Edgebreaker connectivity round trips on closed meshes of several topologies.
+#include <algorithm>
+#include <set>
+
 #include "edgebreaker/clers_decoder.h"
 #include "edgebreaker/clers_lengths.h"
 #include "edgebreaker/clers_traversal.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
-
-#include <algorithm>
-#include <set>
 
 namespace sww {
 namespace {
@@ -55,13 +55,21 @@ void expect_round_trip(const IndexedMesh& mesh, size_t expected_merges) {
   }
 }
 
-TEST(ClersRoundTrip, Tetrahedron) { expect_round_trip(test::tetrahedron(), 0); }
+TEST(ClersRoundTrip, Tetrahedron) {
+  expect_round_trip(test::tetrahedron(), 0);
+}
 
-TEST(ClersRoundTrip, Sphere) { expect_round_trip(test::sphere(4), 0); }
+TEST(ClersRoundTrip, Sphere) {
+  expect_round_trip(test::sphere(4), 0);
+}
 
-TEST(ClersRoundTrip, TorusHasOneMerge) { expect_round_trip(test::torus(24, 12), 1); }
+TEST(ClersRoundTrip, TorusHasOneMerge) {
+  expect_round_trip(test::torus(24, 12), 1);
+}
 
-TEST(ClersRoundTrip, ThinTorus) { expect_round_trip(test::torus(3, 3), 1); }
+TEST(ClersRoundTrip, ThinTorus) {
+  expect_round_trip(test::torus(3, 3), 1);
+}
 
 TEST(ClersRoundTrip, TwoComponents) {
   expect_round_trip(test::merged(test::sphere(2), test::torus(10, 7), {3, 0, 0}), 1);

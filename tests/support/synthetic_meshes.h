@@ -2,12 +2,12 @@
 // components). Header-only so that every suite can use them.
 #pragma once
 
-#include "mesh/indexed_mesh.h"
-
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <utility>
+
+#include "mesh/indexed_mesh.h"
 
 namespace sww::test {
 
@@ -59,7 +59,8 @@ inline IndexedMesh sphere(int levels) {
     };
     std::vector<Triangle> next;
     for (const Triangle& t : m.triangles) {
-      const uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      const uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]),
+                     ca = midpoint(t[2], t[0]);
       next.push_back({t[0], ab, ca});
       next.push_back({ab, t[1], bc});
       next.push_back({ca, bc, t[2]});
@@ -74,7 +75,8 @@ inline IndexedMesh sphere(int levels) {
 inline IndexedMesh merged(IndexedMesh a, const IndexedMesh& b, const glm::dvec3& offset) {
   const auto base = static_cast<uint32_t>(a.positions.size());
   for (const glm::dvec3& p : b.positions) a.positions.push_back(p + offset);
-  for (const Triangle& t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const Triangle& t : b.triangles)
+    a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   return a;
 }
 

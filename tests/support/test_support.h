@@ -19,16 +19,20 @@ inline std::filesystem::path models_dir() {
   return SWW_DEFAULT_MODELS_DIR;
 }
 
-inline std::filesystem::path assets_dir() { return SWW_ASSETS_DIR; }
+inline std::filesystem::path assets_dir() {
+  return SWW_ASSETS_DIR;
+}
 
-inline std::filesystem::path bin_dir() { return SWW_BIN_DIR; }
+inline std::filesystem::path bin_dir() {
+  return SWW_BIN_DIR;
+}
 
 }  // namespace sww::test
 
 // Declares `path` as the shared model `name`, or skips the test when it is missing.
-#define SWW_REQUIRE_MODEL(path, name)                                                       \
-  const std::filesystem::path path = ::sww::test::models_dir() / (name);                    \
-  if (!std::filesystem::exists(path)) {                                                     \
-    GTEST_SKIP() << "shared model " << path                                                 \
+#define SWW_REQUIRE_MODEL(path, name)                                                      \
+  const std::filesystem::path path = ::sww::test::models_dir() / (name);                   \
+  if (!std::filesystem::exists(path)) {                                                    \
+    GTEST_SKIP() << "shared model " << path                                                \
                  << " not found; set SWW_MODELS_DIR to the folder with the shared models"; \
   }

@@ -1,0 +1,737 @@
+// Lossless-connectivity encoder and incremental decoder (see lossless_codec.h).
+#include "codec/lossless_codec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <optional>
+#include <string>
+
+#include "bitstream/byte_io.h"
+#include "bitstream/container.h"
+#include "common/assert.h"
+#include "edgebreaker/clers_decoder.h"
+#include "edgebreaker/clers_lengths.h"
+#include "edgebreaker/clers_traversal.h"
+#include "entropy/models.h"
+#include "entropy/range_coder.h"
+#include "mesh/corner_table.h"
+
+namespace sww {
+namespace {
+
+// A unit (one symbol with its merge data, one gap, or one vertex) never needs more input bytes
+// than this: at most 3 x (6 + 2 + 2) adaptive decisions and 3 x 4 bytes of direct bits.
+constexpr size_t kMaxUnitBytes = 2 * 40 + 16;
+// An adaptive decision costs at least -log2(max p) bits, about 0.0032 for BitModel's clamp, so
+// a payload cannot hold more than about 2,500 symbols per byte; counts above that are corrupt.
+constexpr uint64_t kMaxSymbolsPerPayloadByte = 2600;
+constexpr uint32_t kNoSymbol = kNumClersSymbols;  // context for "no previous symbol"
+
+struct ClersModels {
+  BitTreeModel<3> by_context[kNumClersSymbols + 1][kNumClersSymbols + 1];
+  AdaptiveUIntCoder merge_depth, merge_offset, merge_length;
+};
+
+// Residual contexts: parallelograms used (0-3) x neighbourhood activity (the mean bit length of
+// the decoded neighbours' largest residuals, 0-7) x axis.
+constexpr int kActivityBuckets = 8;
+
+struct GeometryModels {
+  AdaptiveSIntCoder residual[4][kActivityBuckets][3];
+  AdaptiveUIntCoder hole_gap;
+};
+
+int bit_length(uint32_t value) {
+  int n = 0;
+  while (value != 0) {
+    ++n;
+    value >>= 1;
+  }
+  return n;
+}
+
+using QPoint = std::array<int32_t, 3>;
+
+// Rounds sum / count to the nearest integer, halves away from zero (exact integer math).
+int64_t rounded_mean(int64_t sum, int64_t count) {
+  return sum >= 0 ? (sum + count / 2) / count : -((-sum + count / 2) / count);
+}
+
+// What encoder and decoder both know about the decoded mesh while positions arrive.
+//
+// Positions are coded in prediction-degree order (as Draco's high compression levels do): the
+// next vertex is always one with the most parallelograms available among the vertices decoded
+// so far, so that most predictions average two or three parallelograms.
+struct PredictionMesh {
+  static constexpr int kPriorities = 16;
+
+  const std::vector<Triangle>* triangles = nullptr;
+  const std::vector<uint32_t>* opposites = nullptr;
+  std::vector<uint32_t> vertex_corner;  // a corner of each vertex
+  std::vector<uint8_t> is_dummy;
+  std::vector<uint8_t> decoded;
+  std::vector<QPoint> q;               // quantized positions of decoded vertices
+  std::vector<uint8_t> residual_bits;  // bit length of each decoded vertex's largest residual
+  std::vector<uint8_t> priority;
+  std::vector<uint32_t> queue[kPriorities];
+  uint32_t scan = 0;  // no vertex below it is still waiting
+  int32_t max_q = 0;
+  uint32_t last_real = kInvalidIndex;  // the last decoded vertex
+
+  void init(const std::vector<Triangle>& tris, const std::vector<uint32_t>& opp,
+            uint32_t num_vertices) {
+    triangles = &tris;
+    opposites = &opp;
+    vertex_corner.assign(num_vertices, kInvalidIndex);
+    for (uint32_t c = 0; c < tris.size() * 3; ++c) {
+      uint32_t& slot = vertex_corner[tris[c / 3][c % 3]];
+      if (slot == kInvalidIndex) slot = c;
+    }
+    is_dummy.assign(num_vertices, 0);
+    decoded.assign(num_vertices, 0);
+    q.assign(num_vertices, QPoint{0, 0, 0});
+    residual_bits.assign(num_vertices, 0);
+    priority.assign(num_vertices, 0);
+  }
+
+  uint32_t vertex(uint32_t c) const { return (*triangles)[c / 3][c % 3]; }
+  // The next corner of the same vertex (closed mesh: each fan is a cycle).
+  uint32_t swing(uint32_t c) const { return CornerTable::prev((*opposites)[CornerTable::prev(c)]); }
+
+  // Parallelograms available to v, and its decoded neighbours, as a queue priority.
+  uint8_t compute_priority(uint32_t v) const {
+    int parallelograms = 0, neighbours = 0;
+    const uint32_t start = vertex_corner[v];
+    uint32_t c = start;
+    uint32_t guard = 0;
+    do {
+      const uint32_t x = vertex(CornerTable::next(c)), y = vertex(CornerTable::prev(c));
+      if (decoded[x]) {
+        ++neighbours;
+        if (decoded[y] && decoded[vertex((*opposites)[c])]) ++parallelograms;
+      }
+      c = swing(c);
+    } while (c != start && ++guard < 1024);
+    return static_cast<uint8_t>(
+        std::min(kPriorities - 1, 4 * std::min(parallelograms, 3) + std::min(neighbours, 3)));
+  }
+
+  // The vertex to code next, or kInvalidIndex when all are done.
+  uint32_t next_vertex() {
+    for (int p = kPriorities - 1; p >= 0; --p) {
+      std::vector<uint32_t>& bucket = queue[p];
+      while (!bucket.empty()) {
+        const uint32_t v = bucket.back();
+        bucket.pop_back();
+        if (!decoded[v] && priority[v] == p) return v;
+      }
+    }
+    while (scan < decoded.size() && (decoded[scan] || is_dummy[scan])) ++scan;
+    return scan < decoded.size() ? scan : kInvalidIndex;
+  }
+
+  // Records v as decoded and raises its neighbours' priorities.
+  void mark_decoded(uint32_t v) {
+    decoded[v] = 1;
+    last_real = v;
+    const uint32_t start = vertex_corner[v];
+    uint32_t c = start;
+    uint32_t guard = 0;
+    do {
+      const uint32_t w = vertex(CornerTable::next(c));
+      if (!decoded[w] && !is_dummy[w]) {
+        const uint8_t p = compute_priority(w);
+        if (p != priority[w] || p == 0) {
+          priority[w] = p;
+          queue[p].push_back(w);
+        }
+      }
+      c = swing(c);
+    } while (c != start && ++guard < 1024);
+  }
+
+  // Predicts vertex v from the decoded vertices; returns the number of parallelograms used
+  // (capped at 3; 0 when it fell back to a neighbour or the previous vertex) and sets the
+  // neighbourhood's activity bucket.
+  int predict(uint32_t v, QPoint* prediction, int* activity) const {
+    int64_t sum[3] = {0, 0, 0};
+    int64_t count = 0;
+    int activity_sum = 0, activity_count = 0;
+    uint32_t neighbour = kInvalidIndex;
+    const uint32_t start = vertex_corner[v];
+    uint32_t c = start;
+    uint32_t guard = 0;
+    do {
+      const uint32_t x = vertex(CornerTable::next(c)), y = vertex(CornerTable::prev(c));
+      if (decoded[x]) {
+        if (neighbour == kInvalidIndex) neighbour = x;
+        activity_sum += residual_bits[x];
+        ++activity_count;
+        const uint32_t z = vertex((*opposites)[c]);
+        if (decoded[y] && decoded[z]) {
+          for (size_t k = 0; k < 3; ++k) sum[k] += int64_t{q[x][k]} + q[y][k] - q[z][k];
+          ++count;
+        }
+      }
+      c = swing(c);
+    } while (c != start && ++guard < 1024);
+    if (activity_count > 0) {
+      *activity =
+          std::min(kActivityBuckets - 1, (activity_sum + activity_count / 2) / activity_count);
+    } else if (last_real != kInvalidIndex) {
+      *activity = std::min<int>(kActivityBuckets - 1, residual_bits[last_real]);
+    } else {
+      *activity = kActivityBuckets - 1;
+    }
+    if (count > 0) {
+      for (size_t k = 0; k < 3; ++k) {
+        const int64_t p = rounded_mean(sum[k], count);
+        (*prediction)[k] = static_cast<int32_t>(std::clamp<int64_t>(p, 0, max_q));
+      }
+      return static_cast<int>(std::min<int64_t>(count, 3));
+    }
+    if (neighbour != kInvalidIndex) {
+      *prediction = q[neighbour];
+    } else if (last_real != kInvalidIndex) {
+      *prediction = q[last_real];
+    } else {
+      *prediction = {max_q / 2, max_q / 2, max_q / 2};
+    }
+    return 0;
+  }
+};
+
+// Codes one vertex's position against its prediction (encoder side).
+void encode_vertex(RangeEncoder& encoder, GeometryModels& models, PredictionMesh& pm, uint32_t v) {
+  QPoint prediction;
+  int activity = 0;
+  const int count = pm.predict(v, &prediction, &activity);
+  uint32_t largest = 0;
+  for (size_t k = 0; k < 3; ++k) {
+    const int32_t residual = pm.q[v][k] - prediction[k];
+    models.residual[count][activity][k].encode(encoder, residual);
+    largest = std::max(largest, static_cast<uint32_t>(std::abs(residual)));
+  }
+  pm.residual_bits[v] = static_cast<uint8_t>(bit_length(largest));
+  pm.mark_decoded(v);
+}
+
+// Decodes one vertex's position; false when it leaves the quantization grid.
+bool decode_vertex(RangeDecoder& decoder, GeometryModels& models, PredictionMesh& pm, uint32_t v) {
+  QPoint prediction;
+  int activity = 0;
+  const int count = pm.predict(v, &prediction, &activity);
+  uint32_t largest = 0;
+  for (size_t k = 0; k < 3; ++k) {
+    const int32_t residual = models.residual[count][activity][k].decode(decoder);
+    const int64_t value = int64_t{prediction[k]} + residual;
+    if (value < 0 || value > pm.max_q) return false;
+    pm.q[v][k] = static_cast<int32_t>(value);
+    largest = std::max(largest, static_cast<uint32_t>(std::abs(residual)));
+  }
+  pm.residual_bits[v] = static_cast<uint8_t>(bit_length(largest));
+  pm.mark_decoded(v);
+  return true;
+}
+
+struct ClosedMesh {
+  std::vector<Triangle> triangles;
+  uint32_t num_vertices = 0;
+  uint32_t num_dummies = 0;
+};
+
+// Closes every boundary loop with a fan around a new dummy vertex.
+ClosedMesh close_holes(const IndexedMesh& mesh, const CornerTable& table) {
+  ClosedMesh closed;
+  closed.triangles = mesh.triangles;
+  closed.num_vertices = static_cast<uint32_t>(mesh.num_vertices());
+  // The boundary edge leaving each vertex (manifold vertices have at most one).
+  std::vector<uint32_t> out_corner(mesh.num_vertices(), kInvalidIndex);
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (table.is_boundary(c)) out_corner[table.vertex(CornerTable::next(c))] = c;
+  }
+  std::vector<uint8_t> done(table.num_corners(), 0);
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (!table.is_boundary(c) || done[c]) continue;
+    const uint32_t dummy = closed.num_vertices++;
+    ++closed.num_dummies;
+    uint32_t e = c;
+    while (e != kInvalidIndex && !done[e]) {
+      done[e] = 1;
+      const uint32_t u = table.vertex(CornerTable::next(e)), w = table.vertex(CornerTable::prev(e));
+      closed.triangles.push_back({w, u, dummy});
+      e = out_corner[w];
+    }
+  }
+  return closed;
+}
+
+struct Quantizer {
+  glm::dvec3 min{0.0};
+  double step = 1;
+  int32_t max_q = 0;
+
+  static Quantizer fit(const std::vector<glm::dvec3>& points, int bits) {
+    Quantizer qz;
+    glm::dvec3 lo = points[0], hi = points[0];
+    for (const glm::dvec3& p : points) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    qz.min = lo;
+    qz.max_q = static_cast<int32_t>((1u << bits) - 1);
+    qz.step = extent > 0 ? extent / qz.max_q : 1.0;
+    return qz;
+  }
+
+  QPoint quantize(const glm::dvec3& p) const {
+    QPoint r;
+    for (int k = 0; k < 3; ++k) {
+      const double t = std::round((p[k] - min[k]) / step);
+      r[static_cast<size_t>(k)] =
+          static_cast<int32_t>(std::clamp(t, 0.0, static_cast<double>(max_q)));
+    }
+    return r;
+  }
+
+  glm::dvec3 dequantize(const QPoint& q) const {
+    return {min.x + q[0] * step, min.y + q[1] * step, min.z + q[2] * step};
+  }
+};
+
+Status check_input(const IndexedMesh& mesh, const LosslessEncodeOptions& options) {
+  if (options.quantization_bits < 1 || options.quantization_bits > kMaxQuantizationBits) {
+    return Status(StatusCode::kInvalidArgument,
+                  "quantization bits must be in 1.." + std::to_string(kMaxQuantizationBits) +
+                      ", got " + std::to_string(options.quantization_bits));
+  }
+  if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
+  if (mesh.positions.size() >= kInvalidIndex / 2) {
+    return Status(StatusCode::kInvalidMesh, "too many vertices");
+  }
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::dvec3& p = mesh.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      return Status(StatusCode::kInvalidMesh,
+                    "vertex " + std::to_string(v) + " has a non-finite coordinate");
+    }
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
+                                             const LosslessEncodeOptions& options,
+                                             LosslessEncodeStats* stats,
+                                             std::vector<uint32_t>* vertex_order) {
+  SWW_RETURN_IF_ERROR(check_input(mesh, options));
+  const auto num_vertices = static_cast<uint32_t>(mesh.num_vertices());
+  Result<CornerTable> table = CornerTable::build(mesh.triangles, num_vertices);
+  if (!table.is_ok()) return table.status();
+  if (const std::vector<uint32_t> bad = table->non_manifold_vertices(); !bad.empty()) {
+    return Status(StatusCode::kInvalidMesh, std::to_string(bad.size()) +
+                                                " non-manifold vertices, e.g. vertex " +
+                                                std::to_string(bad[0]));
+  }
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    if (table->corner_of_vertex(v) == kInvalidIndex) {
+      return Status(StatusCode::kInvalidMesh,
+                    "vertex " + std::to_string(v) + " is not used by any face");
+    }
+  }
+
+  // Close the holes and traverse.
+  const ClosedMesh closed = close_holes(mesh, *table);
+  Result<CornerTable> closed_table = CornerTable::build(closed.triangles, closed.num_vertices);
+  if (!closed_table.is_ok()) return closed_table.status().with_context("closing holes");
+  Result<ClersTraversal> traversal = traverse_clers(*closed_table);
+  if (!traversal.is_ok()) return traversal.status();
+  const ClersTraversal& t = *traversal;
+
+  // Quantize, in decode order.
+  const Quantizer quantizer = Quantizer::fit(mesh.positions, options.quantization_bits);
+  PredictionMesh pm;
+  pm.init(t.triangles, t.opposites, closed.num_vertices);
+  pm.max_q = quantizer.max_q;
+  std::vector<uint32_t> dummies;
+  for (uint32_t i = 0; i < closed.num_vertices; ++i) {
+    const uint32_t input = t.vertex_order[i];
+    if (input >= num_vertices) {
+      pm.is_dummy[i] = 1;
+      dummies.push_back(i);
+    } else {
+      pm.q[i] = quantizer.quantize(mesh.positions[input]);
+    }
+  }
+
+  // Payload header.
+  ByteWriter header;
+  header.put_varint(closed.num_vertices);
+  header.put_varint(t.triangles.size());
+  header.put_varint(t.clers.component_starts.size());
+  header.put_varint(closed.num_dummies);
+  header.put_u8(static_cast<uint8_t>(options.quantization_bits));
+  header.put_f64(quantizer.min.x);
+  header.put_f64(quantizer.min.y);
+  header.put_f64(quantizer.min.z);
+  header.put_f64(quantizer.step);
+
+  // Connectivity.
+  RangeEncoder encoder;
+  auto clers_models = std::make_unique<ClersModels>();
+  uint32_t prev1 = kNoSymbol, prev2 = kNoSymbol;
+  size_t merge = 0;
+  for (size_t k = 0; k < t.clers.symbols.size(); ++k) {
+    const auto symbol = static_cast<uint32_t>(t.clers.symbols[k]);
+    clers_models->by_context[prev2][prev1].encode(encoder, symbol);
+    if (t.clers.symbols[k] == Clers::kM) {
+      const MergeInfo& info = t.clers.merges[merge++];
+      clers_models->merge_depth.encode(encoder, info.depth);
+      clers_models->merge_offset.encode(encoder, info.offset);
+      clers_models->merge_length.encode(encoder, info.length);
+    }
+    prev2 = prev1;
+    prev1 = symbol;
+  }
+  auto geometry_models = std::make_unique<GeometryModels>();
+  uint32_t previous_dummy = 0;
+  for (uint32_t d : dummies) {
+    geometry_models->hole_gap.encode(encoder, d - previous_dummy);
+    previous_dummy = d;
+  }
+  const size_t connectivity_bytes = encoder.size();
+
+  // Geometry.
+  std::vector<uint32_t> geometry_order;
+  geometry_order.reserve(closed.num_vertices);
+  for (uint32_t v = pm.next_vertex(); v != kInvalidIndex; v = pm.next_vertex()) {
+    encode_vertex(encoder, *geometry_models, pm, v);
+    geometry_order.push_back(v);
+  }
+  std::vector<uint8_t> body = encoder.finish();
+
+  std::vector<uint8_t> payload = header.take();
+  const size_t payload_header_bytes = payload.size();
+  payload.insert(payload.end(), body.begin(), body.end());
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, payload);
+
+  if (stats != nullptr) {
+    *stats = LosslessEncodeStats{};
+    stats->total_bytes = file.size();
+    stats->header_bytes = kContainerHeaderSize + payload_header_bytes;
+    stats->connectivity_bytes = std::min(connectivity_bytes, body.size());
+    stats->geometry_bytes = body.size() - stats->connectivity_bytes;
+    stats->triangles = mesh.num_triangles();
+    stats->vertices = mesh.num_vertices();
+    stats->components = t.clers.component_starts.size();
+    stats->holes = closed.num_dummies;
+    stats->handles = t.clers.merges.size();
+    for (Clers s : t.clers.symbols) ++stats->labels[static_cast<size_t>(s)];
+    stats->quantization_step = quantizer.step;
+  }
+  if (vertex_order != nullptr) {
+    vertex_order->clear();
+    for (uint32_t v : geometry_order) vertex_order->push_back(t.vertex_order[v]);
+  }
+  return file;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Incremental decoder.
+
+struct LosslessPayloadDecoder::State {
+  enum class Phase { kHeader, kSymbols, kHoles, kGeometry, kDone, kFailed };
+
+  size_t payload_size = 0;
+  std::vector<uint8_t> buffer;
+  bool last = false;
+  Phase phase = Phase::kHeader;
+  Status error;
+
+  // Header.
+  uint64_t num_vertices = 0, num_faces = 0, num_components = 0, num_dummies = 0;
+  Quantizer quantizer;
+  size_t body_offset = 0;
+  std::optional<RangeDecoder> rd;
+
+  // Connectivity.
+  std::unique_ptr<ClersModels> clers_models = std::make_unique<ClersModels>();
+  ClersString clers;
+  uint32_t prev1 = kNoSymbol, prev2 = kNoSymbol;
+  ClersDecoder connectivity;
+
+  // Holes and geometry.
+  std::unique_ptr<GeometryModels> geometry_models = std::make_unique<GeometryModels>();
+  uint64_t dummies_read = 0;
+  uint32_t previous_dummy = 0;
+  PredictionMesh pm;
+  std::vector<uint32_t> output_id;
+  std::vector<glm::dvec3> positions;
+  std::vector<Triangle> triangles;
+  size_t real_faces = 0;
+
+  Status fail(Status status) {
+    phase = Phase::kFailed;
+    error = std::move(status);
+    return error;
+  }
+
+  // True when the next unit can be decoded without running past the bytes present.
+  bool unit_available() const {
+    return last || buffer.size() - body_offset >= rd->position() + kMaxUnitBytes;
+  }
+
+  Status read_header();
+  Status read_symbols();
+  Status read_holes();
+  Status read_geometry();
+  Status finish_connectivity();
+  void expose_triangles_of(uint32_t v);
+};
+
+Status LosslessPayloadDecoder::State::read_header() {
+  ByteReader reader(buffer.data(), buffer.size());
+  Result<uint64_t> v = reader.get_varint("vertex count");
+  Result<uint64_t> f = v.is_ok() ? reader.get_varint("face count") : v.status();
+  Result<uint64_t> c = f.is_ok() ? reader.get_varint("component count") : f.status();
+  Result<uint64_t> h = c.is_ok() ? reader.get_varint("hole count") : c.status();
+  Result<uint8_t> bits = h.is_ok() ? reader.get_u8("quantization bits") : h.status();
+  double fields[4] = {0, 0, 0, 0};
+  Status status = bits.status();
+  if (bits.is_ok()) {
+    status = Status::ok();
+    for (double& field : fields) {
+      Result<double> value = reader.get_f64("quantizer");
+      if (!value.is_ok()) {
+        status = value.status();
+        break;
+      }
+      field = *value;
+    }
+  }
+  if (!status.is_ok() && !bits.is_ok() && bits.status().code() != StatusCode::kTruncated) {
+    return fail(bits.status().with_context("lossless header"));
+  }
+  if (!status.is_ok()) {
+    if (last) return fail(Status(StatusCode::kTruncated, "lossless header: " + status.message()));
+    return Status::ok();  // wait for more bytes
+  }
+  num_vertices = *v;
+  num_faces = *f;
+  num_components = *c;
+  num_dummies = *h;
+  const uint64_t max_faces = (payload_size + 16) * kMaxSymbolsPerPayloadByte;
+  if (num_faces == 0 || num_faces > max_faces || num_faces >= kInvalidIndex / 3) {
+    return fail(Status(StatusCode::kCorruptData,
+                       "lossless header: " + std::to_string(num_faces) + " faces cannot fit in " +
+                           std::to_string(payload_size) + " payload bytes"));
+  }
+  if (num_components == 0 || num_components * 4 > num_faces) {
+    return fail(Status(StatusCode::kCorruptData,
+                       "lossless header: " + std::to_string(num_components) + " components for " +
+                           std::to_string(num_faces) + " faces"));
+  }
+  if (num_vertices < 4 || num_vertices > num_faces / 2 + 2 * num_components ||
+      num_dummies >= num_vertices) {
+    return fail(Status(StatusCode::kCorruptData,
+                       "lossless header: " + std::to_string(num_vertices) + " vertices and " +
+                           std::to_string(num_dummies) + " holes do not fit " +
+                           std::to_string(num_faces) + " faces"));
+  }
+  if (*bits < 1 || *bits > kMaxQuantizationBits) {
+    return fail(Status(StatusCode::kCorruptData,
+                       "lossless header: quantization bits " + std::to_string(*bits)));
+  }
+  quantizer.min = {fields[0], fields[1], fields[2]};
+  quantizer.step = fields[3];
+  quantizer.max_q = static_cast<int32_t>((1u << *bits) - 1);
+  if (!std::isfinite(fields[0]) || !std::isfinite(fields[1]) || !std::isfinite(fields[2]) ||
+      !std::isfinite(fields[3]) || fields[3] <= 0) {
+    return fail(Status(StatusCode::kCorruptData, "lossless header: invalid quantizer"));
+  }
+  body_offset = reader.position();
+  clers.symbols.reserve(static_cast<size_t>(num_faces - num_components));
+  phase = Phase::kSymbols;
+  return Status::ok();
+}
+
+Status LosslessPayloadDecoder::State::read_symbols() {
+  // The range decoder loads its first bytes on construction: wait until they are all here.
+  if (!rd) {
+    if (!last && buffer.size() - body_offset < kRangeDecoderInitBytes + kMaxUnitBytes) {
+      return Status::ok();
+    }
+    rd.emplace(buffer.data() + body_offset, buffer.size() - body_offset);
+  }
+  const uint64_t expected = num_faces - num_components;
+  while (clers.symbols.size() < expected && unit_available()) {
+    const uint32_t symbol = clers_models->by_context[prev2][prev1].decode(*rd);
+    if (symbol >= kNumClersSymbols) {
+      return fail(Status(
+          StatusCode::kCorruptData,
+          "lossless connectivity: invalid symbol at face " + std::to_string(clers.symbols.size())));
+    }
+    clers.symbols.push_back(static_cast<Clers>(symbol));
+    if (symbol == static_cast<uint32_t>(Clers::kM)) {
+      MergeInfo info;
+      info.depth = clers_models->merge_depth.decode(*rd);
+      info.offset = clers_models->merge_offset.decode(*rd);
+      info.length = clers_models->merge_length.decode(*rd);
+      clers.merges.push_back(info);
+    }
+    prev2 = prev1;
+    prev1 = symbol;
+  }
+  if (clers.symbols.size() < expected) return Status::ok();
+  return finish_connectivity();
+}
+
+Status LosslessPayloadDecoder::State::finish_connectivity() {
+  if (Status status = rd->check("lossless connectivity"); !status.is_ok()) return fail(status);
+  Result<std::vector<uint32_t>> starts = find_component_starts(clers.symbols, clers.merges);
+  if (!starts.is_ok()) return fail(starts.status().with_context("lossless connectivity"));
+  if (starts->size() != num_components) {
+    return fail(Status(StatusCode::kCorruptData,
+                       "lossless connectivity: " + std::to_string(starts->size()) +
+                           " components, header says " + std::to_string(num_components)));
+  }
+  clers.component_starts = std::move(*starts);
+  Result<std::vector<uint32_t>> offsets = compute_s_offsets(clers);
+  if (!offsets.is_ok()) return fail(offsets.status().with_context("lossless connectivity"));
+  connectivity.reserve(static_cast<size_t>(num_faces), static_cast<size_t>(num_vertices));
+  size_t s = 0, m = 0;
+  for (size_t k = 0; k < clers.symbols.size(); ++k) {
+    if (connectivity.needs_component()) connectivity.start_component();
+    const Clers symbol = clers.symbols[k];
+    const uint32_t s_offset = symbol == Clers::kS ? (*offsets)[s++] : 0;
+    const MergeInfo merge = symbol == Clers::kM ? clers.merges[m++] : MergeInfo{};
+    Status status = connectivity.step(symbol, s_offset, merge);
+    if (!status.is_ok()) {
+      return fail(status.with_context("lossless connectivity, face " + std::to_string(k)));
+    }
+    if (connectivity.num_vertices() > num_vertices) break;
+  }
+  if (connectivity.num_vertices() != num_vertices) {
+    return fail(Status(StatusCode::kCorruptData, "lossless connectivity: the clers string makes " +
+                                                     std::to_string(connectivity.num_vertices()) +
+                                                     " vertices, header says " +
+                                                     std::to_string(num_vertices)));
+  }
+  pm.init(connectivity.triangles(), connectivity.opposites(), static_cast<uint32_t>(num_vertices));
+  pm.max_q = quantizer.max_q;
+  phase = Phase::kHoles;
+  return read_holes();
+}
+
+Status LosslessPayloadDecoder::State::read_holes() {
+  while (dummies_read < num_dummies && unit_available()) {
+    const uint64_t gap = geometry_models->hole_gap.decode(*rd);
+    const uint64_t id = uint64_t{previous_dummy} + gap;
+    if ((dummies_read > 0 && gap == 0) || id >= num_vertices) {
+      return fail(Status(StatusCode::kCorruptData,
+                         "lossless holes: dummy vertex " + std::to_string(id) + " out of order"));
+    }
+    pm.is_dummy[id] = 1;
+    previous_dummy = static_cast<uint32_t>(id);
+    ++dummies_read;
+  }
+  if (dummies_read < num_dummies) return Status::ok();
+  for (const Triangle& f : connectivity.triangles()) {
+    if (!pm.is_dummy[f[0]] && !pm.is_dummy[f[1]] && !pm.is_dummy[f[2]]) ++real_faces;
+  }
+  output_id.assign(static_cast<size_t>(num_vertices), kInvalidIndex);
+  positions.reserve(static_cast<size_t>(num_vertices - num_dummies));
+  phase = Phase::kGeometry;
+  return read_geometry();
+}
+
+Status LosslessPayloadDecoder::State::read_geometry() {
+  const uint64_t real_vertices = num_vertices - num_dummies;
+  while (positions.size() < real_vertices && unit_available()) {
+    const uint32_t v = pm.next_vertex();
+    if (v == kInvalidIndex) break;
+    if (!decode_vertex(*rd, *geometry_models, pm, v)) {
+      return fail(Status(StatusCode::kCorruptData, "lossless geometry: vertex " +
+                                                       std::to_string(positions.size()) +
+                                                       " leaves the quantization grid"));
+    }
+    output_id[v] = static_cast<uint32_t>(positions.size());
+    positions.push_back(quantizer.dequantize(pm.q[v]));
+    expose_triangles_of(v);
+  }
+  if (positions.size() < real_vertices) return Status::ok();
+  Status status = rd->check("lossless geometry");
+  if (!status.is_ok()) return fail(status);
+  phase = Phase::kDone;
+  return Status::ok();
+}
+
+// Hands out the faces around v that v completes.
+void LosslessPayloadDecoder::State::expose_triangles_of(uint32_t v) {
+  const std::vector<Triangle>& all = connectivity.triangles();
+  const uint32_t start = pm.vertex_corner[v];
+  uint32_t c = start;
+  uint32_t guard = 0;
+  do {
+    const Triangle& f = all[c / 3];
+    if (pm.decoded[f[0]] && pm.decoded[f[1]] && pm.decoded[f[2]]) {
+      triangles.push_back({output_id[f[0]], output_id[f[1]], output_id[f[2]]});
+    }
+    c = pm.swing(c);
+  } while (c != start && ++guard < 1024);
+}
+
+LosslessPayloadDecoder::LosslessPayloadDecoder(size_t payload_size)
+    : state_(std::make_unique<State>()) {
+  state_->payload_size = payload_size;
+}
+LosslessPayloadDecoder::~LosslessPayloadDecoder() = default;
+LosslessPayloadDecoder::LosslessPayloadDecoder(LosslessPayloadDecoder&&) noexcept = default;
+LosslessPayloadDecoder& LosslessPayloadDecoder::operator=(LosslessPayloadDecoder&&) noexcept =
+    default;
+
+Status LosslessPayloadDecoder::feed(const uint8_t* data, size_t size) {
+  State& s = *state_;
+  if (s.phase == State::Phase::kFailed) return s.error;
+  if (s.phase == State::Phase::kDone) {
+    if (size > 0)
+      return s.fail(Status(StatusCode::kCorruptData, "bytes after the lossless payload"));
+    return Status::ok();
+  }
+  if (size > s.payload_size - s.buffer.size()) {
+    return s.fail(Status(StatusCode::kCorruptData, "bytes after the lossless payload"));
+  }
+  s.buffer.insert(s.buffer.end(), data, data + size);
+  s.last = s.buffer.size() == s.payload_size;
+  if (s.rd) s.rd->extend(s.buffer.data() + s.body_offset, s.buffer.size() - s.body_offset);
+  using Phase = State::Phase;
+  if (s.phase == Phase::kHeader) SWW_RETURN_IF_ERROR(s.read_header());
+  if (s.phase == Phase::kSymbols) SWW_RETURN_IF_ERROR(s.read_symbols());
+  if (s.phase == Phase::kHoles) SWW_RETURN_IF_ERROR(s.read_holes());
+  if (s.phase == Phase::kGeometry) SWW_RETURN_IF_ERROR(s.read_geometry());
+  if (s.last && s.phase != Phase::kDone && s.phase != Phase::kFailed) {
+    return s.fail(Status(StatusCode::kTruncated, "lossless payload ends early"));
+  }
+  return Status::ok();
+}
+
+bool LosslessPayloadDecoder::done() const {
+  return state_->phase == State::Phase::kDone;
+}
+const std::vector<glm::dvec3>& LosslessPayloadDecoder::positions() const {
+  return state_->positions;
+}
+const std::vector<Triangle>& LosslessPayloadDecoder::triangles() const {
+  return state_->triangles;
+}
+size_t LosslessPayloadDecoder::expected_triangles() const {
+  return state_->real_faces;
+}
+size_t LosslessPayloadDecoder::bytes_consumed() const {
+  return state_->rd ? state_->body_offset + state_->rd->position() : 0;
+}
+
+}  // namespace sww

@@ -1,0 +1,65 @@
+// Decoding .swg files: whole files, or byte by byte as they stream in.
+//
+// StreamDecoder reads the container header from the first 16 bytes, then hands the payload to
+// the decoder of its mode as it arrives. After every feed() the triangles whose three vertices
+// are known are available, in traversal order, and their number never decreases; the CRC is
+// checked once the last byte is in. decode_swg() checks the CRC first, so that a damaged file
+// is reported as such rather than as the first impossible symbol.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "bitstream/container.h"
+#include "common/status.h"
+#include "mesh/indexed_mesh.h"
+
+namespace sww {
+
+class LosslessPayloadDecoder;
+
+class StreamDecoder {
+ public:
+  StreamDecoder();
+  ~StreamDecoder();
+  StreamDecoder(StreamDecoder&&) noexcept;
+  StreamDecoder& operator=(StreamDecoder&&) noexcept;
+
+  // Appends bytes; errors are sticky (every later call returns the same Status).
+  Status feed(const uint8_t* data, size_t size);
+
+  // True once the whole file has been decoded and its CRC checked.
+  bool done() const { return done_; }
+  size_t bytes_received() const { return received_; }
+  // The file size from its header, 0 until the header is in.
+  size_t total_bytes() const;
+  ContainerMode mode() const { return header_.mode; }
+  // The number of triangles of the finished mesh, once known (0 before).
+  size_t expected_triangles() const;
+
+  const std::vector<glm::dvec3>& positions() const;
+  const std::vector<Triangle>& triangles() const;
+  // The mesh decoded so far (a copy).
+  IndexedMesh mesh() const;
+
+ private:
+  Status fail(Status status);
+
+  std::vector<uint8_t> header_bytes_;
+  ContainerHeader header_;
+  bool have_header_ = false;
+  bool done_ = false;
+  size_t received_ = 0;
+  uint32_t crc_ = 0;
+  Status error_;
+  std::unique_ptr<LosslessPayloadDecoder> lossless_;
+};
+
+// Decodes a complete .swg file.
+Result<IndexedMesh> decode_swg(const uint8_t* data, size_t size);
+inline Result<IndexedMesh> decode_swg(const std::vector<uint8_t>& file) {
+  return decode_swg(file.data(), file.size());
+}
+
+}  // namespace sww

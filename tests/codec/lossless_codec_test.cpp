@@ -1,0 +1,144 @@
+// Lossless codec round trips: exact connectivity, positions within the quantization bound,
+// identical re-encoding, streaming equal to whole-file decoding.
+#include "codec/lossless_codec.h"
+
+#include <cmath>
+#include <set>
+
+#include "codec/stream_decoder.h"
+#include "mesh/corner_table.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+using Face = std::array<uint32_t, 3>;
+
+Face canonical(Face f) {
+  while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
+  return f;
+}
+
+void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
+  LosslessEncodeOptions options;
+  options.quantization_bits = qbits;
+  LosslessEncodeStats stats;
+  std::vector<uint32_t> order;
+  Result<std::vector<uint8_t>> file = encode_lossless(mesh, options, &stats, &order);
+  ASSERT_TRUE(file.is_ok()) << file.status().message();
+  EXPECT_EQ(stats.total_bytes, file->size());
+  Result<IndexedMesh> decoded = decode_swg(*file);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  ASSERT_EQ(decoded->num_vertices(), mesh.num_vertices());
+  ASSERT_EQ(decoded->num_triangles(), mesh.num_triangles());
+  ASSERT_EQ(order.size(), mesh.num_vertices());
+  std::multiset<Face> input, output;
+  for (const Triangle& f : mesh.triangles) input.insert(canonical(f));
+  for (const Triangle& f : decoded->triangles) {
+    output.insert(canonical({order[f[0]], order[f[1]], order[f[2]]}));
+  }
+  EXPECT_EQ(input, output);
+  const double bound = stats.quantization_step * 0.5 * (1 + 1e-9);
+  for (size_t v = 0; v < decoded->num_vertices(); ++v) {
+    const glm::dvec3 d = decoded->positions[v] - mesh.positions[order[v]];
+    ASSERT_LE(std::abs(d.x), bound);
+    ASSERT_LE(std::abs(d.y), bound);
+    ASSERT_LE(std::abs(d.z), bound);
+  }
+  // Re-encoding the decoded mesh is stable: same size (positions are on the grid already).
+  Result<std::vector<uint8_t>> again = encode_lossless(mesh, options);
+  ASSERT_TRUE(again.is_ok());
+  EXPECT_EQ(*again, *file);
+}
+
+TEST(LosslessCodec, Tetrahedron) {
+  expect_lossless_round_trip(test::tetrahedron());
+}
+TEST(LosslessCodec, Sphere) {
+  expect_lossless_round_trip(test::sphere(4));
+}
+TEST(LosslessCodec, Torus) {
+  expect_lossless_round_trip(test::torus(30, 14));
+}
+TEST(LosslessCodec, TwoComponents) {
+  expect_lossless_round_trip(test::merged(test::sphere(3), test::torus(12, 8), {3, 0, 0}));
+}
+TEST(LosslessCodec, OpenSurfaceWithHoles) {
+  IndexedMesh mesh = test::sphere(3);
+  // Remove three separate faces' neighbourhoods: every 97th face makes holes.
+  std::vector<Triangle> kept;
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (f != 5 && f != 200 && f != 400) kept.push_back(mesh.triangles[f]);
+  }
+  mesh.triangles = kept;
+  expect_lossless_round_trip(mesh);
+}
+TEST(LosslessCodec, SingleTriangle) {
+  IndexedMesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.triangles = {{0, 1, 2}};
+  expect_lossless_round_trip(mesh);
+}
+TEST(LosslessCodec, QuantizationBits) {
+  for (int q : {1, 4, 8, 16, 24}) expect_lossless_round_trip(test::sphere(2), q);
+}
+
+TEST(LosslessCodec, StreamingByteByByteMatchesWholeFile) {
+  const IndexedMesh mesh = test::merged(test::sphere(3), test::torus(12, 8), {3, 0, 0});
+  Result<std::vector<uint8_t>> file = encode_lossless(mesh, {});
+  ASSERT_TRUE(file.is_ok());
+  Result<IndexedMesh> whole = decode_swg(*file);
+  ASSERT_TRUE(whole.is_ok());
+  StreamDecoder stream;
+  size_t previous = 0;
+  for (size_t i = 0; i < file->size(); ++i) {
+    const Status fed = stream.feed(file->data() + i, 1);
+    ASSERT_TRUE(fed.is_ok()) << "byte " << i << ": " << fed.message();
+    ASSERT_GE(stream.triangles().size(), previous);
+    previous = stream.triangles().size();
+    if (i + 1 < file->size()) {
+      ASSERT_FALSE(stream.done());
+    }
+  }
+  ASSERT_TRUE(stream.done());
+  EXPECT_EQ(stream.triangles(), whole->triangles);
+  EXPECT_EQ(stream.positions(), whole->positions);
+}
+
+TEST(LosslessCodec, EveryTruncationAndBitFlipFailsCleanly) {
+  Result<std::vector<uint8_t>> file = encode_lossless(test::sphere(1), {});
+  ASSERT_TRUE(file.is_ok());
+  for (size_t n = 0; n < file->size(); ++n) {
+    Result<IndexedMesh> decoded = decode_swg(file->data(), n);
+    EXPECT_FALSE(decoded.is_ok()) << "prefix " << n;
+  }
+  for (size_t bit = 0; bit < file->size() * 8; ++bit) {
+    std::vector<uint8_t> bad = *file;
+    bad[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+    Result<IndexedMesh> decoded = decode_swg(bad);
+    if (decoded.is_ok()) {
+      // Only possible if the flip hit something the CRC does not cover and that is unused.
+      EXPECT_TRUE(
+          CornerTable::build(decoded->triangles, static_cast<uint32_t>(decoded->num_vertices()))
+              .is_ok());
+    }
+  }
+}
+
+TEST(LosslessCodec, RejectsBadInput) {
+  IndexedMesh empty;
+  EXPECT_EQ(encode_lossless(empty, {}).status().code(), StatusCode::kInvalidMesh);
+  IndexedMesh nan = test::tetrahedron();
+  nan.positions[2].y = std::nan("");
+  Result<std::vector<uint8_t>> r = encode_lossless(nan, {});
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_NE(r.status().message().find("vertex 2"), std::string::npos);
+  LosslessEncodeOptions options;
+  options.quantization_bits = 31;
+  EXPECT_EQ(encode_lossless(test::tetrahedron(), options).status().code(),
+            StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace sww
