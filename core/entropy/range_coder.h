@@ -1,7 +1,7 @@
 // Adaptive binary range coder: BitModel, RangeEncoder, RangeDecoder.
 //
 // Based on G. N. N. Martin, "Range encoding: an algorithm for removing redundancy from a
-// digitised message" (1979), in the carry-less-output form popularised by LZMA (I. Pavlov):
+// digitised message" (1979), in the cache-byte form popularised by LZMA (I. Pavlov):
 // 32-bit range, 64-bit low whose bit 32 is the carry, one cached output byte plus a count of
 // pending 0xFF bytes that a later carry turns into 0x00. Byte oriented: the range is renormalised
 // by whole bytes whenever it falls below 2^24.

@@ -1,0 +1,147 @@
+// .swg container framing: writing the 16-byte header and validating it field by field, most
+// telling check first (magic, version, mode, flags, size, CRC).
+#include "bitstream/container.h"
+
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "bitstream/byte_io.h"
+#include "bitstream/crc32.h"
+#include "common/assert.h"
+
+namespace sww {
+namespace {
+
+// "0x0000ABCD" for digits == 8.
+std::string hex(uint32_t value, int digits) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%0*X", digits, static_cast<unsigned>(value));
+  return text;
+}
+
+// The first bytes as hex, e.g. "7f 45 4c 46".
+std::string hex_bytes(const uint8_t* data, size_t size) {
+  std::string out;
+  for (size_t i = 0; i < size; ++i) {
+    char text[4];
+    std::snprintf(text, sizeof text, "%02x", static_cast<unsigned>(data[i]));
+    if (i > 0) out += ' ';
+    out += text;
+  }
+  return out;
+}
+
+Status check_magic(const uint8_t* data, size_t size) {
+  const size_t n = size < sizeof kContainerMagic ? size : sizeof kContainerMagic;
+  for (size_t i = 0; i < n; ++i) {
+    if (data[i] != kContainerMagic[i]) {
+      return Status(StatusCode::kUnsupported,
+                    "not a .swg file (magic " + hex_bytes(data, n) + ", expected 53 57 47 1a)");
+    }
+  }
+  return Status::ok();
+}
+
+bool is_known_mode(uint8_t mode) {
+  return mode == static_cast<uint8_t>(ContainerMode::kLossless) ||
+         mode == static_cast<uint8_t>(ContainerMode::kSwingWrapper);
+}
+
+}  // namespace
+
+const char* container_mode_name(ContainerMode mode) {
+  switch (mode) {
+    case ContainerMode::kLossless:
+      return "lossless";
+    case ContainerMode::kSwingWrapper:
+      return "swingwrapper";
+  }
+  return "unknown";
+}
+
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload) {
+  SWW_ASSERT(payload.size() <= std::numeric_limits<uint32_t>::max());
+  ByteWriter writer;
+  writer.reserve(kContainerHeaderSize + payload.size());
+  writer.put_bytes(kContainerMagic, sizeof kContainerMagic);
+  writer.put_u8(kFormatVersion);
+  writer.put_u8(static_cast<uint8_t>(mode));
+  writer.put_u16(0);
+  writer.put_u32(static_cast<uint32_t>(payload.size()));
+  writer.put_u32(crc32(payload.data(), payload.size()));
+  writer.put_bytes(payload);
+  return writer.take();
+}
+
+Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size) {
+  if (data == nullptr) size = 0;
+  SWW_RETURN_IF_ERROR(check_magic(data, size));
+  if (size < kContainerHeaderSize) {
+    return Status(StatusCode::kTruncated, "container header is " +
+                                              std::to_string(kContainerHeaderSize) + " bytes, " +
+                                              std::to_string(size) + " present");
+  }
+  ByteReader reader(data + sizeof kContainerMagic, kContainerHeaderSize - sizeof kContainerMagic);
+  // The reads cannot fail: the 12 bytes are there.
+  ContainerHeader header;
+  header.version = *reader.get_u8("format version");
+  const uint8_t mode = *reader.get_u8("mode");
+  header.flags = *reader.get_u16("flags");
+  header.payload_size = *reader.get_u32("payload size");
+  header.payload_crc = *reader.get_u32("payload CRC");
+
+  if (header.version > kFormatVersion) {
+    return Status(StatusCode::kUnsupported, "format version " + std::to_string(header.version) +
+                                                " is newer than this decoder (" +
+                                                std::to_string(kFormatVersion) + ")");
+  }
+  if (header.version == 0) {
+    return Status(StatusCode::kUnsupported, "format version 0 is not a valid version");
+  }
+  if (!is_known_mode(mode)) {
+    return Status(StatusCode::kUnsupported,
+                  "unknown mode " + std::to_string(mode) + " (0 lossless, 1 swingwrapper)");
+  }
+  header.mode = static_cast<ContainerMode>(mode);
+  if (header.flags != 0) {
+    return Status(StatusCode::kUnsupported, "flags " + hex(header.flags, 4) +
+                                                " are not defined in format version " +
+                                                std::to_string(header.version));
+  }
+  return header;
+}
+
+Status check_container_payload(const ContainerHeader& header, const uint8_t* payload, size_t size) {
+  if (size < header.payload_size) {
+    return Status(StatusCode::kTruncated, "payload is " + std::to_string(header.payload_size) +
+                                              " bytes, " + std::to_string(size) + " present");
+  }
+  if (size > header.payload_size) {
+    return Status(StatusCode::kCorruptData, std::to_string(size - header.payload_size) +
+                                                " trailing bytes after the payload of " +
+                                                std::to_string(header.payload_size) + " bytes");
+  }
+  const uint32_t computed = crc32(payload, size);
+  if (computed != header.payload_crc) {
+    return Status(StatusCode::kCorruptData, "payload CRC mismatch (stored " +
+                                                hex(header.payload_crc, 8) + ", computed " +
+                                                hex(computed, 8) + ")");
+  }
+  return Status::ok();
+}
+
+Result<ContainerView> parse_container(const uint8_t* data, size_t size) {
+  Result<ContainerHeader> header = parse_container_header(data, size);
+  if (!header) return header.status();
+  const uint8_t* payload = data + kContainerHeaderSize;
+  const size_t payload_size = size - kContainerHeaderSize;
+  SWW_RETURN_IF_ERROR(check_container_payload(*header, payload, payload_size));
+  ContainerView view;
+  view.header = *header;
+  view.payload = payload;
+  view.payload_size = payload_size;
+  return view;
+}
+
+}  // namespace sww

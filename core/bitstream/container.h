@@ -1,0 +1,78 @@
+// The .swg container: a 16-byte header that identifies the file and guards the payload.
+//
+//   offset  size  field
+//   0       4     magic "SWG\x1a" (0x53 0x57 0x47 0x1A; the ^Z stops `type` on DOS consoles and
+//                 catches text-mode transfers that mangle bytes, as in PNG)
+//   4       1     format version, kFormatVersion
+//   5       1     mode, ContainerMode
+//   6       2     flags, u16 little-endian, must be 0 in version 1
+//   8       4     payload size in bytes, u32 little-endian
+//   12      4     CRC-32 (IEEE, as zlib) of the payload, u32 little-endian
+//   16      ...   payload
+//
+// The payload's own layout belongs to the mode (see codec/); the container only frames it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/status.h"
+
+namespace sww {
+
+constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
+constexpr uint8_t kFormatVersion = 1;
+constexpr size_t kContainerHeaderSize = 16;
+
+enum class ContainerMode : uint8_t {
+  kLossless = 0,      // the input mesh's connectivity, geometry quantized
+  kSwingWrapper = 1,  // the retiled mesh
+};
+
+// "lossless", "swingwrapper" or "unknown".
+const char* container_mode_name(ContainerMode mode);
+
+struct ContainerHeader {
+  uint8_t version = kFormatVersion;
+  ContainerMode mode = ContainerMode::kLossless;
+  uint16_t flags = 0;
+  uint32_t payload_size = 0;  // bytes following the header
+  uint32_t payload_crc = 0;   // crc32() of those bytes
+};
+
+// A parsed, verified container. `payload` points into the caller's buffer (no copy) and lives
+// as long as that buffer.
+struct ContainerView {
+  ContainerHeader header;
+  const uint8_t* payload = nullptr;
+  size_t payload_size = 0;
+
+  ContainerMode mode() const { return header.mode; }
+  uint8_t version() const { return header.version; }
+};
+
+// Header plus payload. The payload must be smaller than 4 GiB (a u32 size field); that is the
+// caller's invariant (SWW_ASSERT), not a runtime error.
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload);
+
+// Checks the first kContainerHeaderSize bytes only, so that a streaming decoder can learn the
+// mode and payload size before the payload arrives. Fails with:
+//   kUnsupported  "not a .swg file (magic ...)", "format version 7 is newer than this decoder
+//                 (1)", an unknown mode, or nonzero flags;
+//   kTruncated    fewer than 16 bytes (unless the bytes present already contradict the magic).
+// Does not check the payload size against anything: do not allocate payload_size bytes before
+// that many have arrived.
+Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size);
+
+// Checks that `payload` (size bytes) matches header.payload_size and header.payload_crc, for
+// streaming decoders once the last byte has arrived. kTruncated / kCorruptData as below.
+Status check_container_payload(const ContainerHeader& header, const uint8_t* payload, size_t size);
+
+// Parses a complete file: the header as parse_container_header(), then
+//   kTruncated    "payload is 1200 bytes, 800 present";
+//   kCorruptData  bytes after the payload ("... trailing bytes after the payload"), or
+//                 "payload CRC mismatch (stored 0x..., computed 0x...)".
+Result<ContainerView> parse_container(const uint8_t* data, size_t size);
+
+}  // namespace sww
