@@ -1,0 +1,152 @@
+// load_mesh: extension -> pre-check -> OpenMesh reader -> count comparison -> triangulation ->
+// validation. save_mesh: our own OBJ, PLY and OFF writers, written atomically.
+#include "mesh/mesh_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "common/file_io.h"
+#include "mesh/mesh_precheck.h"
+#include "mesh/openmesh_reader.h"
+#include "mesh/triangulate.h"
+
+namespace sww {
+namespace {
+
+std::string str(size_t n) {
+  return std::to_string(n);
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+Result<MeshFormat> load_format(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".obj") return MeshFormat::kObj;
+  if (ext == ".ply") return MeshFormat::kPly;
+  if (ext == ".off") return MeshFormat::kOff;
+  if (ext == ".stl") return MeshFormat::kStl;
+  return Status(StatusCode::kUnsupported,
+                "unknown extension '" + ext + "' (expected .obj, .ply, .off or .stl)");
+}
+
+// OpenMesh must deliver what the pre-check counted; anything else is a silent partial read.
+Status compare_counts(const DeclaredCounts& declared, const PolygonSoup& soup) {
+  if (declared.vertices_known && soup.positions.size() != declared.vertices) {
+    return Status(StatusCode::kParseError, "the file declares " + str(declared.vertices) +
+                                               " vertices, OpenMesh read " +
+                                               str(soup.positions.size()));
+  }
+  if (soup.num_polygons() != declared.faces) {
+    return Status(StatusCode::kParseError, "the file declares " + str(declared.faces) +
+                                               " faces, OpenMesh read " + str(soup.num_polygons()));
+  }
+  return Status::ok();
+}
+
+// Range-checks one polygon and converts it to unsigned indices. Returns false (without error)
+// for an STL facet whose corners were merged into one vertex by OpenMesh: a degenerate facet.
+Result<bool> polygon_indices(const PolygonSoup& soup, size_t p, bool is_stl,
+                             std::vector<uint32_t>& polygon) {
+  const size_t n = soup.positions.size();
+  const size_t begin = soup.polygon_start[p];
+  const size_t end = soup.polygon_start[p + 1];
+  const auto invalid = [p](const std::string& what) {
+    return Status(StatusCode::kInvalidMesh, "face " + str(p) + " " + what);
+  };
+  if (end - begin < 3) return invalid("has " + str(end - begin) + " corners, at least 3 needed");
+  polygon.clear();
+  for (size_t i = begin; i < end; ++i) {
+    const int64_t v = soup.corners[i];
+    if (v < 0 || static_cast<uint64_t>(v) >= n) {
+      return invalid("references vertex " + std::to_string(v) + " of " + str(n));
+    }
+    polygon.push_back(static_cast<uint32_t>(v));
+  }
+  std::vector<uint32_t> sorted = polygon;
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+  if (repeat == sorted.end()) return true;
+  if (is_stl) return false;
+  return invalid("repeats vertex " + str(*repeat));
+}
+
+Result<IndexedMesh> triangulate_soup(PolygonSoup soup, bool is_stl, MeshReport& report) {
+  IndexedMesh mesh;
+  mesh.triangles.reserve(soup.corners.size() / 3);
+  std::vector<uint32_t> polygon;
+  size_t not_simple = 0;
+  size_t merged_facets = 0;
+  for (size_t p = 0; p < soup.num_polygons(); ++p) {
+    Result<bool> usable = polygon_indices(soup, p, is_stl, polygon);
+    if (!usable) return usable.status();
+    if (!*usable) {
+      ++merged_facets;
+      continue;
+    }
+    if (polygon.size() > 3) ++report.polygons_triangulated;
+    if (!triangulate_polygon(soup.positions, polygon, mesh.triangles)) ++not_simple;
+  }
+  if (not_simple > 0) {
+    report.warnings.push_back(str(not_simple) +
+                              " polygons are not simple (self-intersecting or collinear) and "
+                              "were fanned");
+  }
+  if (merged_facets > 0) {
+    report.degenerate_faces_removed += merged_facets;
+    report.warnings.push_back("removed " + str(merged_facets) +
+                              " STL facets with coinciding corners");
+  }
+  mesh.positions = std::move(soup.positions);
+  report.input_triangles = mesh.triangles.size();
+  return mesh;
+}
+
+Result<IndexedMesh> load_mesh_in_context(const std::string& path, const LoadOptions& options,
+                                         MeshReport& report) {
+  Result<MeshFormat> format = load_format(path);
+  if (!format) return format.status();
+  Result<std::vector<uint8_t>> bytes = read_file(path);
+  if (!bytes) return bytes.status();
+  if (bytes->empty()) return Status(StatusCode::kParseError, "the file is empty");
+  Result<DeclaredCounts> declared = precheck_mesh_file(*format, *bytes);
+  if (!declared) return declared.status();
+  Result<PolygonSoup> soup = read_with_openmesh(path);
+  if (!soup) return soup.status();
+  SWW_RETURN_IF_ERROR(compare_counts(*declared, *soup));
+  report.input_vertices = soup->positions.size();
+  report.input_faces = soup->num_polygons();
+  if (report.input_faces == 0) return Status(StatusCode::kInvalidMesh, "the file has no faces");
+  Result<IndexedMesh> mesh =
+      triangulate_soup(std::move(soup).value(), *format == MeshFormat::kStl, report);
+  if (!mesh) return mesh.status();
+  if (mesh->triangles.empty()) {
+    return Status(StatusCode::kInvalidMesh, "all faces are degenerate (zero area)");
+  }
+  ValidateOptions validate_options;
+  validate_options.repair = options.repair;
+  return validate_mesh(std::move(mesh).value(), validate_options, &report);
+}
+
+}  // namespace
+
+Result<IndexedMesh> load_mesh(const std::string& path, const LoadOptions& options,
+                              MeshReport* report) {
+  MeshReport scratch;
+  MeshReport& out = report != nullptr ? *report : scratch;
+  out = MeshReport();
+  Result<IndexedMesh> mesh = load_mesh_in_context(path, options, out);
+  if (!mesh) {
+    // read_file() already names the path.
+    if (mesh.status().code() == StatusCode::kIoError) return mesh.status();
+    return mesh.status().with_context(path);
+  }
+  return mesh;
+}
+
+}  // namespace sww

@@ -1,0 +1,64 @@
+// Loading meshes from OBJ, PLY (ASCII and binary), OFF and STL (ASCII and binary) into a
+// validated IndexedMesh, and saving OBJ, PLY and OFF.
+//
+// Loading: a structural pre-check of the file (ours), OpenMesh's reader into a raw polygon soup
+// (no OpenMesh topology, so that non-manifold input reaches our validation), triangulation of
+// polygons, then validate_mesh() (mesh_validate.h). OpenMesh's readers work in single precision:
+// loaded coordinates are floats widened to double. Saving uses our own writers.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+#include "mesh/indexed_mesh.h"
+#include "mesh/mesh_validate.h"
+
+namespace sww {
+
+struct LoadOptions {
+  // See ValidateOptions::repair: split non-manifold vertices and drop the faces that cannot be
+  // kept instead of refusing the file.
+  bool repair = false;
+};
+
+// Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, any
+// case). Every message starts with `path: `. Fails with
+//   kUnsupported   unknown extension, binary OFF, PLY lists other than the face's vertex indices;
+//   kIoError       missing or unreadable file;
+//   kParseError    empty, malformed or truncated file ("header declares 34835 vertices, file ends
+//                  after 1200"), or OpenMesh reading fewer elements than the file declares;
+//   kInvalidMesh   no faces, NaN or infinite coordinates, bad indices, and what validate_mesh()
+//                  refuses (non-manifold input without `options.repair`, non-orientable parts).
+// Face numbers in the loader's own messages count the file's polygons; those from validation
+// count triangles after triangulation. `report` may be null; it is filled as far as loading got.
+// Not reentrant with other users of OpenMesh's readers in the process (they are serialised
+// among load_mesh() calls).
+Result<IndexedMesh> load_mesh(const std::string& path, const LoadOptions& options,
+                              MeshReport* report);
+
+enum class PlyEncoding { kBinaryLittleEndian, kAscii };
+enum class PlyPrecision { kDouble, kFloat };
+
+struct SaveOptions {
+  PlyEncoding ply_encoding = PlyEncoding::kBinaryLittleEndian;
+  // Coordinates in binary PLY. kDouble round-trips every double exactly; kFloat halves the
+  // size and rounds to the nearest float. Text formats always write the shortest decimal that
+  // reads back as the same double.
+  PlyPrecision ply_precision = PlyPrecision::kDouble;
+  // Optional, one entry per triangle, PLY only: written as the int32 face property
+  // "triangloid" and as the uchar face properties red, green and blue.
+  std::vector<int32_t> face_ids;
+  std::vector<std::array<uint8_t, 3>> face_colors;
+};
+
+// Writes `mesh` to `path` as OBJ, PLY or OFF by extension, through write_file_atomic(), so a
+// failed save leaves an existing file untouched. Fails with kUnsupported for another extension,
+// kInvalidArgument for a bad mesh (index out of range, non-finite coordinate) or options (face
+// ids or colours of the wrong length, or given for a format other than PLY), kIoError when
+// writing fails.
+Status save_mesh(const std::string& path, const IndexedMesh& mesh, const SaveOptions& options = {});
+
+}  // namespace sww

@@ -1,0 +1,33 @@
+// Structural checks of mesh files before OpenMesh reads them. OpenMesh's readers trust header
+// counts, loop up to them on a failed stream, read single precision, drop unparsable OBJ vertex
+// lines (shifting every later index) and merge repeated face indices, all without an error; so
+// we walk the file ourselves first and refuse what OpenMesh would misread, naming the line.
+// Internal to mesh/: callers use load_mesh() in mesh_io.h.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/status.h"
+
+namespace sww {
+
+enum class MeshFormat { kObj, kPly, kOff, kStl };
+
+// What the file promises, to compare with what OpenMesh delivers.
+struct DeclaredCounts {
+  size_t vertices = 0;
+  size_t faces = 0;
+  bool vertices_known = true;  // false for STL, whose reader merges corners by position
+};
+
+// Checks `bytes` (the whole file) as `format`. Errors, naming the line or record:
+// kParseError for malformed or truncated files ("header declares 34835 vertices, file ends
+// after 1200"), kInvalidMesh for NaN or infinite coordinates and bad OBJ/OFF/PLY-ASCII face
+// indices, kUnsupported for variants OpenMesh would misread (binary OFF, PLY list properties
+// other than the face's vertex indices, coordinates outside single-precision range).
+// Bounded by the file size whatever the header claims; allocates nothing proportional to it.
+Result<DeclaredCounts> precheck_mesh_file(MeshFormat format, const std::vector<uint8_t>& bytes);
+
+}  // namespace sww
