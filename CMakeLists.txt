@@ -48,6 +48,8 @@ find_package(glm REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(assets)
+add_subdirectory(third_party)
 add_subdirectory(app)
 
 if(SWW_BUILD_TESTS)
