@@ -49,7 +49,9 @@ find_package(OpenMesh CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(assets)
-add_subdirectory(third_party)
+if(EXISTS "${CMAKE_SOURCE_DIR}/third_party/CMakeLists.txt")
+  add_subdirectory(third_party)
+endif()
 add_subdirectory(app)
 
 if(SWW_BUILD_TESTS)
