@@ -33,9 +33,9 @@ target_link_libraries(sww_mesh_base PUBLIC sww_common)
 target_compile_options(sww_mesh_base PRIVATE ${SWW_CORE_WARNINGS})
 sww_module(mesh DEPS sww_mesh_base OpenMeshCore Threads::Threads EXCLUDE corner_table.cpp)
 sww_module(metrics DEPS sww_mesh_base Threads::Threads)
-sww_module(geometry DEPS sww_common)
+sww_module(geometry DEPS sww_common glm::glm)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
-sww_module(retile DEPS sww_mesh_base sww_geometry sww_edgebreaker)
+sww_module(retile DEPS sww_mesh_base sww_geometry sww_edgebreaker OpenMeshCore)
 sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics)
 
 # sww_core: the whole library, what app/ links against.

@@ -1,0 +1,35 @@
+// Shared subcommand helpers (see cli_common.h).
+#include "cli_common.h"
+
+#include <cstdio>
+#include <glm/geometric.hpp>
+
+#include "mesh/mesh_io.h"
+
+namespace sww::cli {
+
+Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
+                               MeshReport* report) {
+  LoadOptions options;
+  options.repair = repair;
+  MeshReport local;
+  MeshReport* r = report != nullptr ? report : &local;
+  Result<IndexedMesh> mesh = load_mesh(path, options, r);
+  if (mesh.is_ok() && !quiet) {
+    for (const std::string& warning : r->warnings) {
+      std::fprintf(stderr, "swingwrapper: warning: %s: %s\n", path.c_str(), warning.c_str());
+    }
+  }
+  return mesh;
+}
+
+double surface_area(const IndexedMesh& mesh) {
+  double area = 0;
+  for (const Triangle& t : mesh.triangles) {
+    const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    area += 0.5 * glm::length(glm::cross(b - a, c - a));
+  }
+  return area;
+}
+
+}  // namespace sww::cli

@@ -1,0 +1,194 @@
+// swingwrapper retile IN -o OUT: the SwingWrapper retiling M' of a mesh, its clers labels and,
+// with --partition, the triangloid partition of the input (core/retile/retiler.h).
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_common.h"
+#include "command.h"
+#include "mesh/mesh_io.h"
+#include "retile/retiler.h"
+
+namespace sww::cli {
+namespace {
+
+struct RetileArgs {
+  std::string input, output, partition;
+  double length = 0;
+  size_t triangles = 0;
+  double snap = 0.5;
+  int angle_bits = 8;
+  int64_t seed_vertex = -1;
+  int path_iterations = 10;
+  bool json = false;
+  bool repair = false;
+};
+
+// A distinct color per triangloid (golden-ratio hue steps).
+std::array<uint8_t, 3> triangloid_color(int32_t id) {
+  if (id < 0) return {40, 40, 40};
+  const double h = std::fmod(static_cast<double>(id) * 0.618033988749895, 1.0) * 6;
+  const double s = 0.55, v = 0.95;
+  const int i = static_cast<int>(h);
+  const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  double r = v, g = t, b = p;
+  switch (i % 6) {
+    case 1:
+      r = q;
+      g = v;
+      b = p;
+      break;
+    case 2:
+      r = p;
+      g = v;
+      b = t;
+      break;
+    case 3:
+      r = p;
+      g = q;
+      b = v;
+      break;
+    case 4:
+      r = t;
+      g = p;
+      b = v;
+      break;
+    case 5:
+      r = v;
+      g = p;
+      b = q;
+      break;
+    default:
+      break;
+  }
+  return {static_cast<uint8_t>(r * 255), static_cast<uint8_t>(g * 255),
+          static_cast<uint8_t>(b * 255)};
+}
+
+nlohmann::json failure_json(const RetileFailure& f) {
+  return {{"stage", f.stage},
+          {"reason", f.reason},
+          {"step", f.step},
+          {"point", {f.point.x, f.point.y, f.point.z}},
+          {"original_face",
+           f.original_face == kInvalidIndex ? -1 : static_cast<int64_t>(f.original_face)},
+          {"gate",
+           {f.gate_a == kInvalidIndex ? -1 : static_cast<int64_t>(f.gate_a),
+            f.gate_b == kInvalidIndex ? -1 : static_cast<int64_t>(f.gate_b)}},
+          {"triangloid", f.triangloid},
+          {"message", f.message()}};
+}
+
+void run_retile(const RetileArgs& args) {
+  const Stopwatch total;
+  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
+  if (!mesh) return fail(mesh.status().message());
+  const double load_seconds = total.seconds();
+
+  RetileOptions options;
+  options.edge_length = args.length;
+  if (args.triangles > 0) {
+    // Equilateral triangles of edge L tile area A with A / (L^2 sqrt(3) / 4) of them.
+    options.edge_length =
+        std::sqrt(4 * surface_area(*mesh) / (std::sqrt(3.0) * static_cast<double>(args.triangles)));
+  }
+  options.snap_threshold_rel = args.snap;
+  options.angle_bits = args.angle_bits;
+  options.path_iterations = args.path_iterations;
+  if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
+
+  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(*mesh, options);
+  if (!retiler) return fail(args.input + ": " + retiler.status().message());
+  Status status = (*retiler)->run();
+  if (!status.is_ok()) {
+    const RetileFailure* f = (*retiler)->failure();
+    if (args.json && f != nullptr) {
+      print_json({{"input", args.input},
+                  {"length", options.edge_length},
+                  {"failure", failure_json(*f)},
+                  {"triangles_so_far", (*retiler)->triangles().size()}});
+    }
+    return fail(args.input + ": " + status.message());
+  }
+  Result<RetileResult> result = (*retiler)->result();
+  if (!result) return fail(result.status().message());
+
+  // Write M' and the partition.
+  Status saved = save_mesh(args.output, result->mesh);
+  if (!saved.is_ok()) return fail(saved.message());
+  if (!args.partition.empty()) {
+    SaveOptions part;
+    part.face_ids = result->partition_ids;
+    for (int32_t id : result->partition_ids) part.face_colors.push_back(triangloid_color(id));
+    Status written = save_mesh(args.partition, result->partition, part);
+    if (!written.is_ok()) return fail(written.message());
+  }
+
+  const RetileStats& s = result->stats;
+  if (args.json) {
+    print_json({{"input", args.input},
+                {"output", args.output},
+                {"length", result->edge_length},
+                {"requested_length", options.edge_length},
+                {"triangles", result->mesh.num_triangles()},
+                {"vertices", result->mesh.num_vertices()},
+                {"input_triangles", mesh->num_triangles()},
+                {"labels",
+                 {{"C", s.labels[0]},
+                  {"L", s.labels[1]},
+                  {"E", s.labels[2]},
+                  {"R", s.labels[3]},
+                  {"S", s.labels[4]},
+                  {"M", s.labels[5]}}},
+                {"valence6_fraction", s.valence6_fraction},
+                {"paths", {{"plane", s.plane_paths}, {"fallback", s.fallback_paths}}},
+                {"timings",
+                 {{"load_seconds", load_seconds},
+                  {"retile_seconds", s.seconds},
+                  {"total_seconds", total.seconds()}}}});
+    return;
+  }
+  std::printf("%s: %zu triangles -> %zu triangles, %zu vertices (L = %.6g)\n", args.input.c_str(),
+              mesh->num_triangles(), result->mesh.num_triangles(), result->mesh.num_vertices(),
+              result->edge_length);
+  std::printf("labels: C %zu  L %zu  E %zu  R %zu  S %zu  M %zu; valence 6: %.1f%%\n", s.labels[0],
+              s.labels[1], s.labels[2], s.labels[3], s.labels[4], s.labels[5],
+              100 * s.valence6_fraction);
+  std::printf("paths: %zu plane walks, %zu graph fallbacks; retiling took %.3f s\n", s.plane_paths,
+              s.fallback_paths, s.seconds);
+}
+
+void setup_retile(CLI::App& app) {
+  auto args = std::make_shared<RetileArgs>();
+  CLI::App* cmd = app.add_subcommand("retile", "Retile a mesh with SwingWrapper (writes M')");
+  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL)")->required();
+  cmd->add_option("-o,--output", args->output, "Retiled mesh (OBJ, PLY or OFF)")->required();
+  auto* length = cmd->add_option("--length", args->length, "Edge length L in model units")
+                     ->check(CLI::PositiveNumber);
+  auto* triangles =
+      cmd->add_option("--triangles", args->triangles, "Aim at about N triangles (sets L)")
+          ->check(CLI::PositiveNumber);
+  length->excludes(triangles);
+  cmd->add_option("--snap", args->snap, "Snap threshold as a fraction of L")->capture_default_str();
+  cmd->add_option("--angle-bits", args->angle_bits, "Bits per dihedral angle")
+      ->capture_default_str();
+  cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
+  cmd->add_option("--path-iterations", args->path_iterations, "Path shortening passes")
+      ->capture_default_str();
+  cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
+  cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
+  cmd->callback([args, cmd]() {
+    if (args->length <= 0 && args->triangles == 0) {
+      return fail("retile: give --length L or --triangles N");
+    }
+    (void)cmd;
+    run_retile(*args);
+  });
+}
+
+SWW_REGISTER_COMMAND("retile", setup_retile);
+
+}  // namespace
+}  // namespace sww::cli

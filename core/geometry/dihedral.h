@@ -1,0 +1,51 @@
+// The dihedral-angle construction of C vertices, shared bit for bit by encoder and decoder.
+//
+// Based on section 3 of the SwingWrapper paper (Attene et al. 2003): a C triangle is isosceles
+// over its gate a -> b with height h = L·√3/2, so its tip lies on the circle of radius h around
+// the gate's midpoint in the gate's bisecting plane, and one angle fixes it. The angle is
+// measured in that plane from the flat continuation of the triangle behind the gate (angle 0 is
+// a dihedral angle of 180 degrees), positive towards the side opposite that triangle's normal.
+//
+// Encoder and decoder must call these functions on the same (decoded) inputs: they use only
+// +, -, *, /, sqrt and a cosine/sine table filled the same way on both sides, with FP
+// contraction off (see CMakeLists.txt), so the results agree to the last bit.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+namespace sww {
+
+constexpr int kMinAngleBits = 2;
+constexpr int kMaxAngleBits = 16;
+
+// An orthonormal frame at a gate: `u` points along the flat continuation of the triangle behind,
+// `w` = e x u completes the bisecting plane, `e` runs along the gate.
+struct GateFrame {
+  glm::dvec3 mid{0.0}, e{0.0}, u{0.0}, w{0.0};
+};
+
+GateFrame gate_frame(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& behind);
+
+// The angle of `point` around the gate, in (-pi, pi].
+double tip_angle(const GateFrame& frame, const glm::dvec3& point);
+
+// Quantizes angles to `bits` bits: code k stands for the angle 2*pi*k / 2^bits.
+class AngleQuantizer {
+ public:
+  explicit AngleQuantizer(int bits);
+
+  int bits() const { return bits_; }
+  uint32_t num_codes() const { return static_cast<uint32_t>(cos_.size()); }
+  uint32_t quantize(double angle) const;
+  double angle(uint32_t code) const;
+  // The decoded tip for `code`: mid + height * (cos * u + sin * w).
+  glm::dvec3 place_tip(const GateFrame& frame, double height, uint32_t code) const;
+
+ private:
+  int bits_;
+  std::vector<double> cos_, sin_;
+};
+
+}  // namespace sww

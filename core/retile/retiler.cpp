@@ -1,0 +1,1225 @@
+// The SwingWrapper retiler (see retiler.h). Sections of the paper are cited where they apply.
+#include "retile/retiler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <glm/geometric.hpp>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+
+#include "geometry/dihedral.h"
+#include "retile/surface.h"
+
+namespace sww {
+
+using namespace retiling;
+
+namespace {
+
+constexpr double kSqrt3 = 1.7320508075688772935274463415059;
+
+glm::dvec3 unit(const glm::dvec3& v) {
+  const double n = std::sqrt(glm::dot(v, v));
+  return n > 0 ? v / n : glm::dvec3(0.0);
+}
+
+double length(const glm::dvec3& v) {
+  return std::sqrt(glm::dot(v, v));
+}
+
+// The decoder receives the first vertices of each component as 32-bit floats.
+glm::dvec3 as_float(const glm::dvec3& p) {
+  return {static_cast<double>(static_cast<float>(p.x)),
+          static_cast<double>(static_cast<float>(p.y)),
+          static_cast<double>(static_cast<float>(p.z))};
+}
+
+uint64_t edge_key(uint32_t a, uint32_t b) {
+  return a < b ? (uint64_t{a} << 32) | b : (uint64_t{b} << 32) | a;
+}
+
+// A point where the sampling circle meets M.
+struct Candidate {
+  glm::dvec3 point{0.0};
+  EH edge;  // the edge it lies on, or invalid when it is inside `face`
+  FH face;
+};
+
+// A node of a path before it is committed: a vertex of M, or a point on an edge.
+struct PathNode {
+  VH vertex;
+  EH edge;
+  double t = 0;  // from the edge's halfedge 0 start
+};
+
+// Why a try failed, for the report.
+struct Rejection {
+  std::string stage, reason;
+  int32_t triangloid = -1;
+};
+
+}  // namespace
+
+std::string RetileFailure::message() const {
+  std::string text =
+      "retiling stopped at step " + std::to_string(step) + " (" + stage + "): " + reason;
+  if (gate_a != kInvalidIndex) {
+    text += "; gate (" + std::to_string(gate_a) + ", " + std::to_string(gate_b) + ")";
+  }
+  if (original_face != kInvalidIndex) text += "; near face " + std::to_string(original_face);
+  char where[96];
+  std::snprintf(where, sizeof(where), " at (%.6g, %.6g, %.6g)", point.x, point.y, point.z);
+  text += where;
+  if (triangloid >= 0) text += "; against triangloid " + std::to_string(triangloid);
+  return text;
+}
+
+struct Retiler::Impl {
+  explicit Impl(const IndexedMesh& input, const RetileOptions& opts)
+      : options(opts), surface(input), quantizer(opts.angle_bits), boundary(true) {}
+
+  RetileOptions options;
+  Surface surface;
+  AngleQuantizer quantizer;
+  ActiveBoundary boundary;
+  double target_length = 0;  // L as asked for
+  double edge_length = 0;    // L as the decoder derives it (set by the first component)
+  double height = 0;         // L·√3/2
+  double snap_radius = 0;
+
+  std::vector<glm::dvec3> positions;  // decoded positions of M' vertices
+  std::vector<VH> samples;            // their samples on M
+  std::vector<Clers> labels;
+  std::vector<uint8_t> starts;
+  std::unordered_map<uint64_t, std::vector<VH>> paths;  // from the lower vertex id to the higher
+  ClersString clers;
+  std::vector<uint32_t> angle_codes;
+  std::vector<std::array<glm::dvec3, 3>> first_vertices;
+
+  std::vector<std::vector<uint32_t>> components;  // input faces of each component
+  std::vector<VH> seeds;
+  size_t next_component = 0;
+
+  size_t steps = 0;
+  bool finished = false;
+  std::optional<RetileFailure> failure;
+  RetileStats stats;
+  std::chrono::steady_clock::duration busy{};
+
+  // Scratch stamps for searches.
+  std::vector<uint32_t> vertex_stamp, face_stamp, edge_stamp;
+  uint32_t stamp = 0;
+
+  void init_components(const IndexedMesh& input);
+  Status step(RetileStep* info);
+  Status start_component(RetileStep* info);
+  Status grow(RetileStep* info);
+  Status fail(RetileFailure f);
+
+  uint32_t next_stamp() {
+    if (vertex_stamp.size() < surface.mesh().n_vertices())
+      vertex_stamp.resize(surface.mesh().n_vertices() * 2, 0);
+    if (face_stamp.size() < surface.mesh().n_faces())
+      face_stamp.resize(surface.mesh().n_faces() * 2, 0);
+    if (edge_stamp.size() < surface.mesh().n_edges())
+      edge_stamp.resize(surface.mesh().n_edges() * 2, 0);
+    return ++stamp;
+  }
+
+  // Paths.
+  std::vector<VH> path_between(uint32_t from, uint32_t to) const;
+  bool has_edge(uint32_t a, uint32_t b) const { return paths.count(edge_key(a, b)) != 0; }
+  bool compute_path(VH a, VH b, std::vector<VH>* out, Rejection* why);
+  bool plane_path(VH a, VH b, std::vector<PathNode>* nodes);
+  void shorten(VH a, VH b, std::vector<PathNode>* nodes) const;
+  bool graph_path(VH a, VH b, std::vector<PathNode>* nodes);
+  bool commit_path(VH a, VH b, const std::vector<PathNode>& nodes, std::vector<VH>* out);
+  // A vertex a path may pass through: no sample, on no triangloid or path, not on M's boundary.
+  bool vertex_free(VH v) const {
+    const SurfaceMesh& m = surface.mesh();
+    if (surface.sample_of(v) >= 0 || m.is_boundary(v)) return false;
+    for (HH h : m.voh_range(v)) {
+      const FH f = m.face_handle(h);
+      if ((f.is_valid() && surface.triangloid(f) >= 0) || surface.is_path(m.edge_handle(h)))
+        return false;
+    }
+    return true;
+  }
+  void flag(const std::vector<VH>& path, int delta);
+
+  // Sampling.
+  std::vector<Candidate> circle_candidates(const glm::dvec3& mid, const glm::dvec3& axis,
+                                           const std::vector<VH>& gate_path);
+  std::vector<std::pair<double, uint32_t>> border_vertices_near(const Candidate& c, double radius,
+                                                                uint32_t a, uint32_t b);
+  bool candidate_in_triangloid(const Candidate& c, int32_t* which) const;
+
+  // Triangloids.
+  bool mark_triangloid(const std::vector<VH>& loop, int32_t id, Rejection* why);
+  Status try_triangle(uint32_t a, uint32_t b, uint32_t tip, uint32_t tip_node, bool tip_is_new,
+                      Rejection* why, Clers* label);
+};
+
+void Retiler::Impl::init_components(const IndexedMesh& input) {
+  // Faces connected through shared edges, in order of their lowest face.
+  const SurfaceMesh& m = surface.mesh();
+  std::vector<int32_t> component(m.n_faces(), -1);
+  for (FH f : m.faces()) {
+    if (component[static_cast<size_t>(f.idx())] >= 0) continue;
+    const auto id = static_cast<int32_t>(components.size());
+    components.emplace_back();
+    std::vector<FH> stack{f};
+    component[static_cast<size_t>(f.idx())] = id;
+    while (!stack.empty()) {
+      const FH g = stack.back();
+      stack.pop_back();
+      components.back().push_back(static_cast<uint32_t>(g.idx()));
+      for (FH n : m.ff_range(g)) {
+        if (component[static_cast<size_t>(n.idx())] < 0) {
+          component[static_cast<size_t>(n.idx())] = id;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  for (const std::vector<uint32_t>& faces : components) {
+    // The seed: the user's vertex when it lies in this component, else the lowest vertex.
+    VH best;
+    for (uint32_t f : faces) {
+      for (VH v : m.fv_range(FH(static_cast<int>(f)))) {
+        if (options.seed_vertex != kInvalidIndex &&
+            static_cast<uint32_t>(v.idx()) == options.seed_vertex) {
+          best = v;
+          break;
+        }
+        if (!best.is_valid() ||
+            (v.idx() < best.idx() && !(options.seed_vertex != kInvalidIndex &&
+                                       static_cast<uint32_t>(best.idx()) == options.seed_vertex))) {
+          best = v;
+        }
+      }
+    }
+    seeds.push_back(best);
+  }
+  (void)input;
+}
+
+Status Retiler::Impl::fail(RetileFailure f) {
+  f.step = steps;
+  failure = f;
+  return Status(StatusCode::kRetileFailure, f.message());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Paths (section 3.2).
+
+std::vector<VH> Retiler::Impl::path_between(uint32_t from, uint32_t to) const {
+  std::vector<VH> path = paths.at(edge_key(from, to));
+  if (from > to) std::reverse(path.begin(), path.end());
+  return path;
+}
+
+void Retiler::Impl::flag(const std::vector<VH>& path, int delta) {
+  SurfaceMesh& m = surface.mesh();
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const HH h = m.find_halfedge(path[i], path[i + 1]);
+    if (!h.is_valid()) continue;
+    if (delta > 0) {
+      surface.add_path_edge(m.edge_handle(h));
+    } else {
+      surface.remove_path_edge(m.edge_handle(h));
+    }
+  }
+}
+
+// Walks the plane through a and b parallel to n_a + n_b from a to b over unmarked faces.
+bool Retiler::Impl::plane_path(VH a, VH b, std::vector<PathNode>* crossings) {
+  const SurfaceMesh& m = surface.mesh();
+  const glm::dvec3 pa = surface.point(a), pb = surface.point(b);
+  const glm::dvec3 dir = pb - pa;
+  const glm::dvec3 n = surface.vertex_normal(a) + surface.vertex_normal(b);
+  const glm::dvec3 plane_normal = unit(glm::cross(dir, n));
+  if (glm::dot(plane_normal, plane_normal) == 0) return false;
+  if (m.find_halfedge(a, b).is_valid()) {  // neighbours: the edge is the path
+    crossings->clear();
+    return true;
+  }
+  auto signed_distance = [&](VH v) { return glm::dot(surface.point(v) - pa, plane_normal); };
+  // Leave a through the face of its fan that the plane crosses heading most towards b.
+  double best_score = 0;
+  CurvePoint start;
+  for (HH h : m.voh_range(a)) {
+    const FH f = m.face_handle(h);
+    if (!f.is_valid() || surface.triangloid(f) >= 0) continue;
+    const HH opposite_edge = m.next_halfedge_handle(h);
+    const VH u = m.from_vertex_handle(opposite_edge), w = m.to_vertex_handle(opposite_edge);
+    const double du = signed_distance(u), dw = signed_distance(w);
+    if ((du >= 0) == (dw >= 0)) continue;
+    const double s = std::clamp(du / (du - dw), 0.0, 1.0);
+    const glm::dvec3 x = surface.point(u) + s * (surface.point(w) - surface.point(u));
+    const double score = glm::dot(unit(x - pa), unit(dir));
+    if (score > best_score) {
+      best_score = score;
+      const EH e = m.edge_handle(opposite_edge);
+      start.point = x;
+      start.edge = e;
+      start.t = m.halfedge_handle(e, 0) == opposite_edge ? s : 1 - s;
+      start.face = m.opposite_face_handle(opposite_edge);
+    }
+  }
+  if (!start.edge.is_valid() || surface.is_path(start.edge)) return false;
+  crossings->clear();
+  crossings->push_back({VH(), start.edge, start.t});
+  const double max_length = 3 * length(dir) + 2 * edge_length;
+  double walked = length(start.point - pa);
+  bool reached = false;
+  auto contains = [&](FH f, VH v) {
+    for (VH x : m.fv_range(f)) {
+      if (x == v) return true;
+    }
+    return false;
+  };
+  surface.walk_plane(pa, plane_normal, start, 20000,
+                     [&](const CurvePoint& entry, const CurvePoint& exit) {
+                       if (surface.triangloid(entry.face) >= 0 || contains(entry.face, a))
+                         return false;
+                       if (contains(entry.face, b)) {
+                         reached = true;
+                         return false;
+                       }
+                       if (surface.is_path(exit.edge)) return false;
+                       walked += length(exit.point - entry.point);
+                       if (walked > max_length) return false;
+                       crossings->push_back({VH(), exit.edge, exit.t});
+                       return true;
+                     });
+  return reached;
+}
+
+// Slides each crossing along its edge to shorten the path (the paper's local snaps); vertex
+// nodes stay where they are.
+void Retiler::Impl::shorten(VH a, VH b, std::vector<PathNode>* nodes) const {
+  const SurfaceMesh& m = surface.mesh();
+  const size_t n = nodes->size();
+  std::vector<glm::dvec3> p0(n), p1(n), point(n);
+  for (size_t i = 0; i < n; ++i) {
+    const PathNode& node = (*nodes)[i];
+    if (node.vertex.is_valid()) {
+      point[i] = p0[i] = p1[i] = surface.point(node.vertex);
+      continue;
+    }
+    const HH h = m.halfedge_handle(node.edge, 0);
+    p0[i] = surface.point(m.from_vertex_handle(h));
+    p1[i] = surface.point(m.to_vertex_handle(h));
+    point[i] = p0[i] + node.t * (p1[i] - p0[i]);
+  }
+  const glm::dvec3 pa = surface.point(a), pb = surface.point(b);
+  for (int pass = 0; pass < options.path_iterations; ++pass) {
+    for (size_t i = 0; i < n; ++i) {
+      if ((*nodes)[i].vertex.is_valid()) continue;
+      const glm::dvec3 prev = i == 0 ? pa : point[i - 1];
+      const glm::dvec3 next = i + 1 == n ? pb : point[i + 1];
+      auto cost = [&](double t) {
+        const glm::dvec3 x = p0[i] + t * (p1[i] - p0[i]);
+        return length(x - prev) + length(x - next);
+      };
+      // Golden-section search: the cost is convex in t. A crossing may slide onto an end of
+      // its edge only when that vertex is free (inside the unmarked region), so that a path
+      // never runs along the border of a triangloid.
+      const HH h0 = m.halfedge_handle((*nodes)[i].edge, 0);
+      const double t_min = vertex_free(m.from_vertex_handle(h0)) ? 0.0 : 0.02;
+      const double t_max = vertex_free(m.to_vertex_handle(h0)) ? 1.0 : 0.98;
+      double lo = t_min, hi = t_max;
+      const double g = 0.6180339887498949;
+      double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+      double f1 = cost(x1), f2 = cost(x2);
+      for (int it = 0; it < 40; ++it) {
+        if (f1 < f2) {
+          hi = x2;
+          x2 = x1;
+          f2 = f1;
+          x1 = hi - g * (hi - lo);
+          f1 = cost(x1);
+        } else {
+          lo = x1;
+          x1 = x2;
+          f1 = f2;
+          x2 = lo + g * (hi - lo);
+          f2 = cost(x2);
+        }
+      }
+      double t = 0.5 * (lo + hi);
+      if (cost(t_min) <= cost(t)) t = t_min;
+      if (cost(t_max) <= cost(t)) t = t_max;
+      (*nodes)[i].t = t;
+      point[i] = p0[i] + t * (p1[i] - p0[i]);
+    }
+  }
+}
+
+// The fallback: a shortest path through the unmarked part of M over a graph of the vertices
+// and edge midpoints of its faces (moves stay inside one face), so that it can leave a vertex
+// through a wedge of a single face and approximates geodesics far better than mesh edges.
+bool Retiler::Impl::graph_path(VH a, VH b, std::vector<PathNode>* out) {
+  const SurfaceMesh& m = surface.mesh();
+  const uint32_t s = next_stamp();
+  const int nv = static_cast<int>(m.n_vertices());
+  std::unordered_map<int, std::pair<double, int>> best;  // node -> (distance, parent)
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  const double limit = 4 * length(surface.point(b) - surface.point(a)) + 2 * edge_length;
+  auto node_point = [&](int id) {
+    if (id < nv) return surface.point(VH(id));
+    const HH h = m.halfedge_handle(EH(id - nv), 0);
+    return 0.5 * (surface.point(m.from_vertex_handle(h)) + surface.point(m.to_vertex_handle(h)));
+  };
+  auto vertex_ok = [&](VH v) { return v == b || vertex_free(v); };
+  auto edge_ok = [&](EH e) {
+    if (surface.is_path(e) || m.is_boundary(e)) return false;
+    const FH f = m.face_handle(m.halfedge_handle(e, 0));
+    return surface.triangloid(f) < 0;
+  };
+  std::vector<int> around;
+  auto relax = [&](int from, double d, int to) {
+    const double nd = d + length(node_point(to) - node_point(from));
+    auto it = best.find(to);
+    if (it == best.end() || nd < it->second.first) {
+      best[to] = {nd, from};
+      queue.emplace(nd, to);
+    }
+  };
+  // Every node reachable inside one unmarked face.
+  auto face_moves = [&](FH f, int from, double d) {
+    if (!f.is_valid() || surface.triangloid(f) >= 0) return;
+    for (HH h : m.fh_range(f)) {
+      const VH v = m.to_vertex_handle(h);
+      if (v.idx() != from && vertex_ok(v)) relax(from, d, v.idx());
+      const EH e = m.edge_handle(h);
+      if (nv + e.idx() != from && edge_ok(e)) relax(from, d, nv + e.idx());
+    }
+  };
+  best[a.idx()] = {0.0, -1};
+  queue.emplace(0.0, a.idx());
+  bool reached = false;
+  while (!queue.empty()) {
+    const auto [d, id] = queue.top();
+    queue.pop();
+    if (best[id].first < d) continue;
+    if (id == b.idx()) {
+      reached = true;
+      break;
+    }
+    if (d > limit) break;
+    if (id < nv) {
+      if (vertex_stamp[static_cast<size_t>(id)] == s) continue;
+      vertex_stamp[static_cast<size_t>(id)] = s;
+      for (FH f : m.vf_range(VH(id))) face_moves(f, id, d);
+    } else {
+      const EH e(id - nv);
+      if (edge_stamp[static_cast<size_t>(e.idx())] == s) continue;
+      edge_stamp[static_cast<size_t>(e.idx())] = s;
+      for (int k = 0; k < 2; ++k)
+        face_moves(m.face_handle(m.halfedge_handle(e, static_cast<unsigned>(k))), id, d);
+    }
+  }
+  if (!reached) return false;
+  out->clear();
+  for (int id = best[b.idx()].second; id != a.idx(); id = best[id].second) {
+    PathNode node;
+    if (id < nv) {
+      node.vertex = VH(id);
+    } else {
+      node.edge = EH(id - nv);
+      node.t = 0.5;
+    }
+    out->push_back(node);
+  }
+  std::reverse(out->begin(), out->end());
+  return true;
+}
+
+// Splits the crossed edges in order; every path becomes a chain of mesh edges. False when the
+// result does not join up or visits a vertex twice (it would pinch the triangloid).
+bool Retiler::Impl::commit_path(VH a, VH b, const std::vector<PathNode>& nodes,
+                                std::vector<VH>* out) {
+  SurfaceMesh& m = surface.mesh();
+  out->assign(1, a);
+  for (const PathNode& node : nodes) {
+    const VH v = node.vertex.is_valid() ? node.vertex : surface.split_edge_at(node.edge, node.t);
+    if (v != out->back()) out->push_back(v);
+  }
+  if (b != out->back()) out->push_back(b);
+  for (size_t i = 0; i + 1 < out->size(); ++i) {
+    if (!m.find_halfedge((*out)[i], (*out)[i + 1]).is_valid()) return false;
+  }
+  std::vector<VH> sorted = *out;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+bool Retiler::Impl::compute_path(VH a, VH b, std::vector<VH>* out, Rejection* why) {
+  std::vector<PathNode> nodes;
+  if (plane_path(a, b, &nodes)) {
+    shorten(a, b, &nodes);
+    if (commit_path(a, b, nodes, out)) {
+      ++stats.plane_paths;
+      return true;
+    }
+  }
+  if (graph_path(a, b, &nodes)) {
+    shorten(a, b, &nodes);
+    if (commit_path(a, b, nodes, out)) {
+      ++stats.fallback_paths;
+      return true;
+    }
+  }
+  why->stage = "path";
+  why->reason = "no path between the two vertices through the unmarked part of M";
+  return false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sampling (section 3.1).
+
+std::vector<Candidate> Retiler::Impl::circle_candidates(const glm::dvec3& mid,
+                                                        const glm::dvec3& axis,
+                                                        const std::vector<VH>& gate_path) {
+  const SurfaceMesh& m = surface.mesh();
+  std::vector<Candidate> result;
+  // Where the gate's path crosses the bisecting plane.
+  auto side = [&](VH v) { return glm::dot(surface.point(v) - mid, axis) >= 0; };
+  HH crossing;
+  for (size_t i = 0; i + 1 < gate_path.size(); ++i) {
+    if (side(gate_path[i]) != side(gate_path[i + 1])) {
+      crossing = m.find_halfedge(gate_path[i], gate_path[i + 1]);
+      break;
+    }
+  }
+  if (!crossing.is_valid()) return result;
+  const VH u = m.from_vertex_handle(crossing), w = m.to_vertex_handle(crossing);
+  const double du = glm::dot(surface.point(u) - mid, axis),
+               dw = glm::dot(surface.point(w) - mid, axis);
+  const double s = std::clamp(du / (du - dw), 0.0, 1.0);
+  const glm::dvec3 p0 = surface.point(u) + s * (surface.point(w) - surface.point(u));
+  const EH e = m.edge_handle(crossing);
+  for (int k = 0; k < 2; ++k) {
+    const HH side_h = k == 0 ? crossing : m.opposite_halfedge_handle(crossing);
+    CurvePoint start;
+    start.point = p0;
+    start.edge = e;
+    start.face = m.face_handle(side_h);
+    if (!start.face.is_valid()) continue;
+    double walked = 0;
+    bool found = false;
+    Candidate c;
+    surface.walk_plane(
+        mid, axis, start, 50000, [&](const CurvePoint& entry, const CurvePoint& exit) {
+          const glm::dvec3 d = exit.point - entry.point;
+          const double r_exit = length(exit.point - mid);
+          walked += length(d);
+          if (r_exit >= height) {
+            // Solve |entry + s d - mid| = height for s in (0, 1].
+            const glm::dvec3 q = entry.point - mid;
+            const double qa = glm::dot(d, d), qb = 2 * glm::dot(d, q),
+                         qc = glm::dot(q, q) - height * height;
+            const double disc = std::max(0.0, qb * qb - 4 * qa * qc);
+            const double s_hit =
+                qa > 0 ? std::clamp((-qb + std::sqrt(disc)) / (2 * qa), 0.0, 1.0) : 1.0;
+            c.point = entry.point + s_hit * d;
+            c.face = entry.face;
+            c.edge = s_hit >= 1.0 - 1e-9 ? exit.edge : EH();
+            found = true;
+            return false;
+          }
+          return walked < 8 * height;
+        });
+    if (found) result.push_back(c);
+  }
+  return result;
+}
+
+bool Retiler::Impl::candidate_in_triangloid(const Candidate& c, int32_t* which) const {
+  const SurfaceMesh& m = surface.mesh();
+  if (c.edge.is_valid()) {
+    for (int k = 0; k < 2; ++k) {
+      const FH f = m.face_handle(m.halfedge_handle(c.edge, static_cast<unsigned>(k)));
+      if (f.is_valid() && surface.triangloid(f) >= 0) {
+        *which = surface.triangloid(f);
+        return true;
+      }
+    }
+    return false;
+  }
+  *which = surface.triangloid(c.face);
+  return *which >= 0;
+}
+
+// Border vertices of M' whose samples lie within `radius` of c on M, nearest first (the paper's
+// spiral search by adjacency, as Dijkstra over mesh edges).
+std::vector<std::pair<double, uint32_t>> Retiler::Impl::border_vertices_near(const Candidate& c,
+                                                                             double radius,
+                                                                             uint32_t a,
+                                                                             uint32_t b) {
+  const SurfaceMesh& m = surface.mesh();
+  const uint32_t s = next_stamp();
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  if (c.edge.is_valid()) {
+    for (int k = 0; k < 2; ++k) {
+      const VH v = m.to_vertex_handle(m.halfedge_handle(c.edge, static_cast<unsigned>(k)));
+      queue.emplace(length(surface.point(v) - c.point), v.idx());
+    }
+  } else {
+    for (VH v : m.fv_range(c.face)) queue.emplace(length(surface.point(v) - c.point), v.idx());
+  }
+  std::vector<std::pair<double, uint32_t>> found;
+  while (!queue.empty()) {
+    const auto [d, vi] = queue.top();
+    queue.pop();
+    if (d > radius) break;
+    if (vertex_stamp[static_cast<size_t>(vi)] == s) continue;
+    vertex_stamp[static_cast<size_t>(vi)] = s;
+    const VH v(vi);
+    const int32_t r = surface.sample_of(v);
+    if (r >= 0 && static_cast<uint32_t>(r) != a && static_cast<uint32_t>(r) != b &&
+        boundary.vertex_on_boundary(static_cast<uint32_t>(r))) {
+      found.emplace_back(d, static_cast<uint32_t>(r));
+    }
+    for (HH h : m.voh_range(v)) {
+      const VH w = m.to_vertex_handle(h);
+      if (vertex_stamp[static_cast<size_t>(w.idx())] == s) continue;
+      queue.emplace(d + length(surface.point(w) - surface.point(v)), w.idx());
+    }
+  }
+  return found;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Triangloids (section 3.3).
+
+static void debug_dump(const Surface& surface, const std::vector<VH>& loop, double radius,
+                       const std::vector<FH>& region) {
+  const char* dir = std::getenv("SWW_RETILE_DUMP");
+  if (dir == nullptr) return;
+  static int counter = 0;
+  const std::string path = std::string(dir) + "/dump" + std::to_string(counter++) + ".txt";
+  FILE* out = std::fopen(path.c_str(), "w");
+  if (out == nullptr) return;
+  const SurfaceMesh& m = surface.mesh();
+  const glm::dvec3 c = surface.point(loop[0]);
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const VH v = loop[i];
+    const glm::dvec3 p = surface.point(v);
+    const HH h = m.find_halfedge(v, loop[(i + 1) % loop.size()]);
+    std::fprintf(out, "L %.9g %.9g %.9g %d %d\n", p.x, p.y, p.z, surface.sample_of(v),
+                 h.is_valid() ? static_cast<int>(surface.is_path(m.edge_handle(h))) : -1);
+  }
+  for (FH f : m.faces()) {
+    std::vector<glm::dvec3> pts;
+    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
+    if (length(pts[0] - c) > radius) continue;
+    std::fprintf(out, "F %d", surface.triangloid(f));
+    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
+    std::fprintf(out, "\n");
+  }
+  for (EH e : m.edges()) {
+    if (!surface.is_path(e)) continue;
+    const HH h = m.halfedge_handle(e, 0);
+    const glm::dvec3 p = surface.point(m.from_vertex_handle(h)),
+                     q = surface.point(m.to_vertex_handle(h));
+    if (length(p - c) > radius) continue;
+    std::fprintf(out, "P %.9g %.9g %.9g %.9g %.9g %.9g\n", p.x, p.y, p.z, q.x, q.y, q.z);
+  }
+  for (FH f : region) {
+    std::vector<glm::dvec3> pts;
+    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
+    if (length(pts[0] - c) > radius) continue;
+    std::fprintf(out, "R");
+    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
+    std::fprintf(out, "\n");
+  }
+  std::fclose(out);
+}
+
+bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rejection* why) {
+  const SurfaceMesh& m = surface.mesh();
+  why->stage = "triangloid";
+  const uint32_t s = next_stamp();
+  std::vector<HH> border;
+  border.reserve(loop.size());
+  std::vector<FH> region;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const HH h = m.find_halfedge(loop[i], loop[(i + 1) % loop.size()]);
+    if (!h.is_valid()) {
+      why->reason = "its bounding paths do not join";
+      return false;
+    }
+    border.push_back(h);
+    const FH f = m.face_handle(h);
+    if (!f.is_valid()) {
+      why->reason = "it reaches the boundary of M";
+      return false;
+    }
+    if (surface.triangloid(f) >= 0) {
+      why->reason = "it overlaps another triangloid";
+      if (std::getenv("SWW_RETILE_DEBUG") != nullptr)
+        std::fprintf(stderr, "  overlap at loop edge %zu of %zu\n", i, loop.size());
+      why->triangloid = surface.triangloid(f);
+      return false;
+    }
+    if (face_stamp[static_cast<size_t>(f.idx())] != s) {
+      face_stamp[static_cast<size_t>(f.idx())] = s;
+      region.push_back(f);
+    }
+  }
+  // Flood inwards without crossing any path.
+  const double area_limit = 8 * edge_length * edge_length;
+  double area = 0;
+  for (size_t i = 0; i < region.size(); ++i) {
+    const FH f = region[i];
+    area += surface.face_area(f);
+    if (area > area_limit) {
+      debug_dump(surface, loop, 3 * edge_length, region);
+      why->reason = "its region is far larger than the triangle (it wraps around the surface)";
+      return false;
+    }
+    for (HH h : m.fh_range(f)) {
+      if (surface.is_path(m.edge_handle(h))) continue;
+      const FH g = m.opposite_face_handle(h);
+      if (!g.is_valid()) {
+        why->reason = "it reaches the boundary of M";
+        return false;
+      }
+      if (surface.triangloid(g) >= 0) {
+        why->reason = "it touches another triangloid";
+        why->triangloid = surface.triangloid(g);
+        return false;
+      }
+      if (face_stamp[static_cast<size_t>(g.idx())] != s) {
+        face_stamp[static_cast<size_t>(g.idx())] = s;
+        region.push_back(g);
+      }
+    }
+  }
+  // Reaching its own boundary from outside: the region holds the end of a handle (figure 5).
+  for (HH h : border) {
+    const FH g = m.opposite_face_handle(h);
+    if (g.is_valid() && face_stamp[static_cast<size_t>(g.idx())] == s) {
+      why->reason = "it holds the end of a handle (the marking reaches its own boundary again)";
+      return false;
+    }
+  }
+  // A disk has Euler characteristic 1.
+  int64_t vertices = 0, edges = 0;
+  for (FH f : region) {
+    for (HH h : m.fh_range(f)) {
+      const EH e = m.edge_handle(h);
+      if (edge_stamp[static_cast<size_t>(e.idx())] != s) {
+        edge_stamp[static_cast<size_t>(e.idx())] = s;
+        ++edges;
+      }
+      const VH v = m.to_vertex_handle(h);
+      if (vertex_stamp[static_cast<size_t>(v.idx())] != s) {
+        vertex_stamp[static_cast<size_t>(v.idx())] = s;
+        ++vertices;
+      }
+    }
+  }
+  const int64_t chi = vertices - edges + static_cast<int64_t>(region.size());
+  if (chi != 1) {
+    why->reason = "it is not simply connected (Euler characteristic " + std::to_string(chi) + ")";
+    return false;
+  }
+  for (FH f : region) surface.set_triangloid(f, id);
+  return true;
+}
+
+// Builds the triangle (b, a, tip) across the gate: its missing paths and its triangloid.
+Status Retiler::Impl::try_triangle(uint32_t a, uint32_t b, uint32_t tip, uint32_t tip_node,
+                                   bool tip_is_new, Rejection* why, Clers* label) {
+  const bool left_glued = !tip_is_new && tip_node == boundary.left_tip_node();
+  const bool right_glued = !tip_is_new && tip_node == boundary.right_tip_node();
+  if ((!left_glued && has_edge(a, tip)) || (!right_glued && has_edge(tip, b))) {
+    why->stage = "snap";
+    why->reason = "the snap would repeat an edge of M' (non-manifold)";
+    return Status(StatusCode::kRetileFailure, why->reason);
+  }
+  std::vector<VH> left, right;
+  std::vector<std::vector<VH>*> added;
+  if (left_glued) {
+    left = path_between(a, tip);
+  } else {
+    if (!compute_path(samples[a], samples[tip], &left, why))
+      return Status(StatusCode::kRetileFailure, why->reason);
+    flag(left, +1);
+    added.push_back(&left);
+  }
+  if (right_glued) {
+    right = path_between(tip, b);
+  } else {
+    if (!compute_path(samples[tip], samples[b], &right, why)) {
+      for (auto* p : added) flag(*p, -1);
+      return Status(StatusCode::kRetileFailure, why->reason);
+    }
+    flag(right, +1);
+    added.push_back(&right);
+  }
+  // The loop b -> a -> tip -> b, counter-clockwise around the triangloid.
+  std::vector<VH> loop = path_between(b, a);
+  loop.pop_back();
+  loop.insert(loop.end(), left.begin(), left.end() - 1);
+  loop.insert(loop.end(), right.begin(), right.end() - 1);
+  const auto id = static_cast<int32_t>(boundary.triangles().size());
+  if (std::getenv("SWW_RETILE_DEBUG") != nullptr) {
+    std::fprintf(stderr, "  loop: gate %zu, left %zu%s, right %zu%s\n", path_between(b, a).size(),
+                 left.size(), left_glued ? " (glued)" : "", right.size(),
+                 right_glued ? " (glued)" : "");
+  }
+  if (!mark_triangloid(loop, id, why)) {
+    for (auto* p : added) flag(*p, -1);
+    return Status(StatusCode::kRetileFailure, why->reason);
+  }
+  if (!left_glued)
+    paths[edge_key(a, tip)] = a < tip ? left : std::vector<VH>(left.rbegin(), left.rend());
+  if (!right_glued)
+    paths[edge_key(tip, b)] = tip < b ? right : std::vector<VH>(right.rbegin(), right.rend());
+  // Record the step in the clers stream and the active boundary.
+  if (tip_is_new) {
+    boundary.apply_c(tip);
+    *label = Clers::kC;
+  } else {
+    Result<ActiveBoundary::Location> where = boundary.locate(tip_node);
+    const bool merge = where.is_ok() && !where->on_current_loop && !left_glued && !right_glued;
+    MergeInfo info;
+    if (merge) {
+      info.depth = where->depth;
+      info.offset = where->offset;
+      info.length = boundary.loop_length_from(boundary.stacked_gate_node(where->depth));
+    }
+    Result<uint32_t> applied = boundary.apply_tip_node(tip_node, label);
+    if (!applied.is_ok()) return Status(StatusCode::kInternal, applied.status().message());
+    if (*label == Clers::kS) clers.s_offsets.push_back(where->offset);
+    if (*label == Clers::kM) clers.merges.push_back(info);
+  }
+  clers.symbols.push_back(*label);
+  return Status::ok();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Steps.
+
+Status Retiler::Impl::start_component(RetileStep* info) {
+  SurfaceMesh& m = surface.mesh();
+  const size_t c = next_component++;
+  const VH p1 = seeds[c];
+  const glm::dvec3 x1 = surface.point(p1);
+  RetileFailure f;
+  f.stage = "start";
+  f.point = x1;
+  const double length_for_sphere = edge_length > 0 ? edge_length : target_length;
+  // p2: where the sphere of radius L around p1 first meets M, seen from p1 (breadth first over
+  // the vertices inside the sphere, so only the curve bounding p1's part counts).
+  EH sphere_edge;
+  double sphere_t = 0;
+  {
+    const uint32_t s = next_stamp();
+    std::vector<VH> queue{p1};
+    vertex_stamp[static_cast<size_t>(p1.idx())] = s;
+    for (size_t i = 0; i < queue.size() && !sphere_edge.is_valid(); ++i) {
+      const VH v = queue[i];
+      for (HH h : m.voh_range(v)) {
+        const VH w = m.to_vertex_handle(h);
+        const double dw = length(surface.point(w) - x1);
+        if (dw >= length_for_sphere) {
+          // Solve |v + s (w - v) - p1| = L on the edge.
+          const glm::dvec3 d = surface.point(w) - surface.point(v), q = surface.point(v) - x1;
+          const double qa = glm::dot(d, d), qb = 2 * glm::dot(d, q),
+                       qc = glm::dot(q, q) - length_for_sphere * length_for_sphere;
+          const double s_hit = std::clamp(
+              (-qb + std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc))) / (2 * qa), 0.0, 1.0);
+          const EH e = m.edge_handle(h);
+          sphere_edge = e;
+          sphere_t = m.halfedge_handle(e, 0) == h ? s_hit : 1 - s_hit;
+          break;
+        }
+        if (vertex_stamp[static_cast<size_t>(w.idx())] != s) {
+          vertex_stamp[static_cast<size_t>(w.idx())] = s;
+          queue.push_back(w);
+        }
+      }
+    }
+  }
+  if (!sphere_edge.is_valid()) {
+    f.reason = "the sphere of radius L around the seed does not meet the component: L is too large";
+    return fail(f);
+  }
+  const VH p2 = surface.split_edge_at(sphere_edge, sphere_t);
+  const glm::dvec3 d1 = as_float(x1), d2 = as_float(surface.point(p2));
+  if (edge_length == 0) {
+    edge_length = length(d2 - d1);
+    height = edge_length * kSqrt3 / 2;
+    snap_radius = options.snap_threshold_rel * edge_length;
+  }
+  Rejection why;
+  std::vector<VH> path12;
+  if (!compute_path(p1, p2, &path12, &why)) {
+    f.reason = "no path from the seed to the second vertex";
+    return fail(f);
+  }
+  flag(path12, +1);
+  // p3: on the circle around the midpoint, on the side that makes (p1, p2, p3) counter-clockwise.
+  const glm::dvec3 mid = (d1 + d2) * 0.5, axis = unit(d2 - d1);
+  const std::vector<Candidate> candidates = circle_candidates(mid, axis, path12);
+  const Candidate* chosen = nullptr;
+  for (const Candidate& cand : candidates) {
+    const glm::dvec3 n = surface.face_normal(cand.face);
+    if (glm::dot(glm::cross(d2 - d1, cand.point - d1), n) > 0) chosen = &cand;
+  }
+  if (chosen == nullptr) {
+    f.reason = "the circle around the first edge does not meet M on its left: L is too large";
+    return fail(f);
+  }
+  const Candidate third = *chosen;
+  const VH p3 = surface.insert_point(third.point, third.edge, third.face);
+  const glm::dvec3 d3 = as_float(third.point);
+  const auto r1 = static_cast<uint32_t>(positions.size());
+  for (const auto& [vh, pos] : {std::pair{p1, d1}, std::pair{p2, d2}, std::pair{p3, d3}}) {
+    surface.set_sample(vh, static_cast<int32_t>(positions.size()));
+    samples.push_back(vh);
+    positions.push_back(pos);
+  }
+  paths[edge_key(r1, r1 + 1)] = path12;
+  std::vector<VH> path23, path31;
+  if (!compute_path(p2, p3, &path23, &why) ||
+      (flag(path23, +1), !compute_path(p3, p1, &path31, &why))) {
+    f.reason = why.reason;
+    return fail(f);
+  }
+  flag(path31, +1);
+  paths[edge_key(r1 + 1, r1 + 2)] = path23;
+  paths[edge_key(r1 + 2, r1)] = std::vector<VH>(path31.rbegin(), path31.rend());
+  std::vector<VH> loop = path12;
+  loop.pop_back();
+  loop.insert(loop.end(), path23.begin(), path23.end() - 1);
+  loop.insert(loop.end(), path31.begin(), path31.end() - 1);
+  const auto id = static_cast<int32_t>(boundary.triangles().size());
+  if (!mark_triangloid(loop, id, &why)) {
+    f.stage = "triangloid";
+    f.reason = "the first triangle's " + why.reason;
+    f.triangloid = why.triangloid;
+    return fail(f);
+  }
+  clers.component_starts.push_back(static_cast<uint32_t>(clers.symbols.size()));
+  boundary.start_component(r1, r1 + 1, r1 + 2);
+  first_vertices.push_back({d1, d2, d3});
+  labels.push_back(Clers::kC);
+  starts.push_back(1);
+  if (info != nullptr) {
+    info->starts_component = true;
+    info->label = Clers::kC;
+    info->face = static_cast<uint32_t>(id);
+    info->gate_a = r1;
+    info->gate_b = r1 + 1;
+    info->behind = r1 + 2;
+    info->circle_center = mid;
+    info->circle_axis = axis;
+    info->circle_radius = height;
+    for (const Candidate& cand : candidates) info->candidates.push_back(cand.point);
+    info->has_sample = true;
+    info->sample = third.point;
+    info->tip = r1 + 2;
+    info->triangloid = id;
+  }
+  return Status::ok();
+}
+
+Status Retiler::Impl::grow(RetileStep* info) {
+  const ActiveBoundary::Gate gate = boundary.gate();
+  const uint32_t a = gate.a, b = gate.b, behind = gate.behind;
+  const GateFrame frame = gate_frame(positions[a], positions[b], positions[behind]);
+  RetileFailure f;
+  f.gate_a = a;
+  f.gate_b = b;
+  f.point = surface.point(samples[a]) * 0.5 + surface.point(samples[b]) * 0.5;
+  const std::vector<Candidate> candidates =
+      circle_candidates(frame.mid, frame.e, path_between(a, b));
+  if (info != nullptr) {
+    info->gate_a = a;
+    info->gate_b = b;
+    info->behind = behind;
+    info->circle_center = frame.mid;
+    info->circle_axis = frame.e;
+    info->circle_radius = height;
+    for (const Candidate& c : candidates) info->candidates.push_back(c.point);
+    info->snap_radius = snap_radius;
+  }
+  // Of the intersections, the one farther from the tip behind the gate.
+  const Candidate* chosen = nullptr;
+  double best = -1;
+  for (const Candidate& c : candidates) {
+    const double d = length(c.point - positions[behind]);
+    if (d > best) {
+      best = d;
+      chosen = &c;
+    }
+  }
+  // Snap targets: border vertices near the sample, or, with no sample, near the gate.
+  int32_t inside = -1;
+  const bool in_triangloid = chosen != nullptr && candidate_in_triangloid(*chosen, &inside);
+  std::vector<std::pair<double, uint32_t>> near;
+  if (chosen != nullptr) {
+    f.point = chosen->point;
+    f.original_face = surface.original_face(chosen->face);
+    near = border_vertices_near(*chosen, in_triangloid ? 3 * edge_length : snap_radius, a, b);
+    if (info != nullptr) {
+      info->has_sample = true;
+      info->sample = chosen->point;
+    }
+  } else {
+    // The circle misses M (the gate bridges a gap or L is too large here): only a snap onto
+    // the border can still close this gate.
+    Candidate at_gate;
+    const SurfaceMesh& m = surface.mesh();
+    at_gate.point = surface.point(samples[a]);
+    at_gate.face = *m.vf_range(samples[a]).begin();
+    near = border_vertices_near(at_gate, 1.5 * edge_length, a, b);
+  }
+  Rejection why;
+  why.stage = "circle";
+  why.reason = "the circle misses M on both sides of the gate";
+  Clers label = Clers::kC;
+  uint32_t tip = kInvalidIndex;
+  bool done = false;
+  for (size_t k = 0; k < near.size() && k < 4 && !done; ++k) {
+    const uint32_t w = near[k].second;
+    const std::vector<uint32_t> nodes = boundary.nodes_of_vertex(w);
+    uint32_t node = nodes.front();
+    for (uint32_t n : nodes) {
+      if (n == boundary.left_tip_node() || n == boundary.right_tip_node()) node = n;
+    }
+    const bool ok = try_triangle(a, b, w, node, false, &why, &label).is_ok();
+    if (std::getenv("SWW_RETILE_DEBUG") != nullptr) {
+      std::fprintf(stderr,
+                   "step %zu gate (%u,%u) snap to %u (d=%.4g, node %u, L-tip %u R-tip %u): %s\n",
+                   steps, a, b, w, near[k].first / edge_length, node, boundary.left_tip_node(),
+                   boundary.right_tip_node(), ok ? "ok" : why.reason.c_str());
+    }
+    if (ok) {
+      done = true;
+      tip = w;
+      if (info != nullptr) info->snapped_to = w;
+    }
+  }
+  if (!done && chosen != nullptr && !in_triangloid) {
+    // A new vertex: the sample's angle, quantized; every later step uses the decoded position.
+    const uint32_t code = quantizer.quantize(tip_angle(frame, chosen->point));
+    const glm::dvec3 decoded = quantizer.place_tip(frame, height, code);
+    const VH vh = surface.insert_point(chosen->point, chosen->edge, chosen->face);
+    if (surface.sample_of(vh) < 0) {
+      const auto t = static_cast<uint32_t>(positions.size());
+      surface.set_sample(vh, static_cast<int32_t>(t));
+      samples.push_back(vh);
+      positions.push_back(decoded);
+      const bool ok = try_triangle(a, b, t, 0, true, &why, &label).is_ok();
+      if (std::getenv("SWW_RETILE_DEBUG") != nullptr) {
+        std::fprintf(stderr, "step %zu gate (%u,%u) C: %s\n", steps, a, b,
+                     ok ? "ok" : why.reason.c_str());
+      }
+      if (ok) {
+        done = true;
+        tip = t;
+        angle_codes.push_back(code);
+      } else {
+        surface.set_sample(vh, -1);
+        samples.pop_back();
+        positions.pop_back();
+      }
+    }
+  }
+  if (!done) {
+    f.stage = why.stage;
+    f.reason = why.reason;
+    f.triangloid = why.triangloid >= 0 ? why.triangloid : inside;
+    return fail(f);
+  }
+  labels.push_back(label);
+  starts.push_back(0);
+  if (info != nullptr) {
+    info->label = label;
+    info->face = static_cast<uint32_t>(labels.size() - 1);
+    info->tip = tip;
+    info->triangloid = static_cast<int32_t>(labels.size() - 1);
+  }
+  return Status::ok();
+}
+
+Status Retiler::Impl::step(RetileStep* info) {
+  if (failure) return Status(StatusCode::kRetileFailure, failure->message());
+  if (finished) return Status::ok();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (info != nullptr) {
+    *info = RetileStep{};
+    info->index = steps;
+  }
+  Status status;
+  if (!boundary.has_gate()) {
+    if (next_component >= components.size()) {
+      finished = true;
+      busy += std::chrono::steady_clock::now() - t0;
+      return Status::ok();
+    }
+    status = start_component(info);
+  } else {
+    status = grow(info);
+  }
+  if (status.is_ok()) {
+    ++steps;
+    ++stats.labels[static_cast<size_t>(labels.back())];
+    if (!boundary.has_gate() && next_component >= components.size()) finished = true;
+  }
+  busy += std::chrono::steady_clock::now() - t0;
+  return status;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Public interface.
+
+Retiler::Retiler() = default;
+Retiler::~Retiler() = default;
+
+Result<std::unique_ptr<Retiler>> Retiler::create(const IndexedMesh& mesh,
+                                                 const RetileOptions& options) {
+  if (!(options.edge_length > 0) || !std::isfinite(options.edge_length)) {
+    return Status(StatusCode::kInvalidArgument, "the edge length L must be positive");
+  }
+  if (!(options.snap_threshold_rel >= 0) || options.snap_threshold_rel > 2) {
+    return Status(StatusCode::kInvalidArgument,
+                  "the snap threshold must be in [0, 2] (a fraction of L)");
+  }
+  if (options.angle_bits < kMinAngleBits || options.angle_bits > kMaxAngleBits) {
+    return Status(StatusCode::kInvalidArgument, "angle bits must be in " +
+                                                    std::to_string(kMinAngleBits) + ".." +
+                                                    std::to_string(kMaxAngleBits));
+  }
+  if (options.path_iterations < 0 || options.path_iterations > 1000) {
+    return Status(StatusCode::kInvalidArgument, "path iterations must be in 0..1000");
+  }
+  if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
+  if (options.seed_vertex != kInvalidIndex && options.seed_vertex >= mesh.num_vertices()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "seed vertex " + std::to_string(options.seed_vertex) + " is out of range (" +
+                      std::to_string(mesh.num_vertices()) + " vertices)");
+  }
+  std::unique_ptr<Retiler> retiler(new Retiler());
+  retiler->impl_ = std::make_unique<Impl>(mesh, options);
+  Impl& impl = *retiler->impl_;
+  impl.target_length = options.edge_length;
+  impl.init_components(mesh);
+  return retiler;
+}
+
+Status Retiler::step(RetileStep* info) {
+  return impl_->step(info);
+}
+
+Status Retiler::run() {
+  while (!impl_->finished) SWW_RETURN_IF_ERROR(impl_->step(nullptr));
+  return Status::ok();
+}
+
+bool Retiler::finished() const {
+  return impl_->finished;
+}
+const RetileFailure* Retiler::failure() const {
+  return impl_->failure ? &*impl_->failure : nullptr;
+}
+size_t Retiler::steps_taken() const {
+  return impl_->steps;
+}
+const std::vector<glm::dvec3>& Retiler::positions() const {
+  return impl_->positions;
+}
+const std::vector<Triangle>& Retiler::triangles() const {
+  return impl_->boundary.triangles();
+}
+const std::vector<Clers>& Retiler::face_labels() const {
+  return impl_->labels;
+}
+
+IndexedMesh Retiler::partition_mesh() const {
+  const SurfaceMesh& m = impl_->surface.mesh();
+  IndexedMesh out;
+  out.positions.reserve(m.n_vertices());
+  for (VH v : m.vertices()) out.positions.push_back(impl_->surface.point(v));
+  out.triangles.reserve(m.n_faces());
+  for (FH f : m.faces()) {
+    Triangle t{};
+    size_t k = 0;
+    for (VH v : m.fv_range(f)) t[k++] = static_cast<uint32_t>(v.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+std::vector<int32_t> Retiler::partition_ids() const {
+  const SurfaceMesh& m = impl_->surface.mesh();
+  std::vector<int32_t> ids;
+  ids.reserve(m.n_faces());
+  for (FH f : m.faces()) ids.push_back(impl_->surface.triangloid(f));
+  return ids;
+}
+
+std::vector<std::vector<glm::dvec3>> Retiler::paths() const {
+  std::vector<std::pair<uint64_t, const std::vector<VH>*>> sorted;
+  for (const auto& [key, path] : impl_->paths) sorted.emplace_back(key, &path);
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::vector<glm::dvec3>> out;
+  for (const auto& [key, path] : sorted) {
+    std::vector<glm::dvec3> line;
+    for (VH v : *path) line.push_back(impl_->surface.point(v));
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+Result<RetileResult> Retiler::result() const {
+  const Impl& impl = *impl_;
+  if (!impl.finished) return Status(StatusCode::kInvalidArgument, "the retiling is not finished");
+  RetileResult r;
+  r.mesh.positions = impl.positions;
+  r.mesh.triangles = impl.boundary.triangles();
+  r.face_labels = impl.labels;
+  r.starts_component = impl.starts;
+  r.clers = impl.clers;
+  r.angle_codes = impl.angle_codes;
+  r.first_vertices = impl.first_vertices;
+  r.edge_length = impl.edge_length;
+  r.partition = partition_mesh();
+  r.partition_ids = partition_ids();
+  r.stats = impl.stats;
+  r.stats.steps = impl.steps;
+  r.stats.seconds = std::chrono::duration<double>(impl.busy).count();
+  // Valence-6 fraction over the vertices of M'.
+  std::vector<uint32_t> valence(r.mesh.num_vertices(), 0);
+  for (const Triangle& t : r.mesh.triangles) {
+    for (uint32_t v : t) ++valence[v];
+  }
+  size_t six = 0;
+  for (uint32_t v : valence) six += v == 6 ? 1 : 0;
+  r.stats.valence6_fraction =
+      valence.empty() ? 0 : static_cast<double>(six) / static_cast<double>(valence.size());
+  return r;
+}
+
+Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options) {
+  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, options);
+  if (!retiler.is_ok()) return retiler.status();
+  SWW_RETURN_IF_ERROR((*retiler)->run());
+  return (*retiler)->result();
+}
+
+}  // namespace sww

@@ -1,0 +1,133 @@
+// The SwingWrapper retiler: triangloid partition of M, clers labels and dihedral angles.
+//
+// Based on M. Attene, B. Falcidieno, M. Spagnuolo and J. Rossignac, "SwingWrapper: retiling
+// triangle meshes for better Edgebreaker compression" (ACM TOG 2003), sections 3.1 to 3.4.
+//
+// The retiler grows the new mesh M' in exactly the order in which the Edgebreaker decoder
+// rebuilds it (edgebreaker/active_boundary.h). At each gate AB it intersects the original
+// surface M with the circle of radius L·√3/2 around AB's midpoint in AB's bisecting plane, takes
+// the intersection farther from the tip behind the gate, and either snaps it to a nearby vertex
+// of the active border (labels L, R, E, S, or M where a handle closes) or makes it a new vertex
+// (C) whose position is fixed by one quantized dihedral angle. Every C vertex is placed from
+// the decoded (quantized) positions, never the exact ones, so that the decoder rebuilds M' bit
+// for bit. The region of M that a new triangle stands for (its triangloid) is bounded by
+// approximate geodesics on M, committed to M by edge splits, and must be a disk that touches
+// no other triangloid.
+//
+// The retiler is a state machine: step() adds one triangle and says what happened, for the
+// viewer's step-through; retile() runs it to the end.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+#include "edgebreaker/active_boundary.h"
+#include "edgebreaker/clers_traversal.h"
+#include "mesh/indexed_mesh.h"
+
+namespace sww {
+
+struct RetileOptions {
+  double edge_length = 0;                // L, in model units (> 0)
+  double snap_threshold_rel = 0.5;       // snap radius as a fraction of L (the paper's 0.5)
+  int angle_bits = 8;                    // k: dihedral angles are quantized to 2^k steps
+  uint32_t seed_vertex = kInvalidIndex;  // p1 of the first component; default: vertex 0
+  int path_iterations = 10;              // shortening passes over each bounding path
+};
+
+// Why and where retiling stopped.
+struct RetileFailure {
+  std::string stage;                       // "start", "circle", "snap", "path", "triangloid"
+  std::string reason;                      // e.g. "the circle misses M on both sides of the gate"
+  size_t step = 0;                         // the step (triangle) being built
+  glm::dvec3 point{0.0};                   // a point on M near the problem
+  uint32_t original_face = kInvalidIndex;  // the input face holding `point`
+  uint32_t gate_a = kInvalidIndex, gate_b = kInvalidIndex;  // retiled vertices of the gate
+  int32_t triangloid = -1;  // the triangloid it ran into, when there is one
+  std::string message() const;
+};
+
+// What one step did, for the viewer and the tests.
+struct RetileStep {
+  size_t index = 0;
+  Clers label = Clers::kC;
+  bool starts_component = false;  // the first triangle of a component (three new vertices)
+  uint32_t face = 0;              // the new triangle of M'
+  uint32_t gate_a = 0, gate_b = 0, behind = 0;  // retiled vertices
+  glm::dvec3 circle_center{0.0}, circle_axis{0.0};
+  double circle_radius = 0;
+  std::vector<glm::dvec3> candidates;  // where the circle meets M
+  bool has_sample = false;
+  glm::dvec3 sample{0.0};  // the chosen candidate (on M)
+  double snap_radius = 0;
+  int64_t snapped_to = -1;  // the border vertex the sample snapped to, or -1
+  uint32_t tip = 0;         // the tip's retiled vertex
+  int32_t triangloid = -1;  // the triangloid marked (= face)
+};
+
+struct RetileStats {
+  size_t steps = 0;
+  std::array<size_t, kNumClersSymbols> labels{};
+  size_t plane_paths = 0, fallback_paths = 0;
+  double valence6_fraction = 0;  // interior vertices of M' with six neighbours
+  double seconds = 0;
+};
+
+// Everything the SwingWrapper stream needs, and the partition for display.
+struct RetileResult {
+  IndexedMesh mesh;                       // M' with decoded positions, faces in traversal order
+  std::vector<Clers> face_labels;         // per face of M' (a component's first face: kC)
+  std::vector<uint8_t> starts_component;  // per face of M': 1 for a component's first face
+  ClersString clers;                      // the stream's string, merges and S offsets
+  std::vector<uint32_t> angle_codes;      // per C vertex in order, the k-bit dihedral angle
+  std::vector<std::array<glm::dvec3, 3>> first_vertices;  // per component, as decoded
+  double edge_length = 0;                                 // L as the decoder derives it
+  IndexedMesh partition;                                  // M split along the triangloid boundaries
+  std::vector<int32_t> partition_ids;  // per face of `partition`: its triangloid (face of M')
+  RetileStats stats;
+};
+
+class Retiler {
+ public:
+  // Prepares to retile a manifold mesh (see load_mesh). kInvalidArgument for bad options.
+  static Result<std::unique_ptr<Retiler>> create(const IndexedMesh& mesh,
+                                                 const RetileOptions& options);
+  ~Retiler();
+
+  // Adds one triangle. kRetileFailure when retiling cannot go on (failure() says why); kOk with
+  // finished() once every component is retiled.
+  Status step(RetileStep* info = nullptr);
+  // Runs until finished or failed.
+  Status run();
+  bool finished() const;
+  const RetileFailure* failure() const;
+  size_t steps_taken() const;
+
+  // M' so far, with decoded positions, and the label of each of its faces.
+  const std::vector<glm::dvec3>& positions() const;
+  const std::vector<Triangle>& triangles() const;
+  const std::vector<Clers>& face_labels() const;
+  // The partition so far: M split along the committed paths, triangloid per face (-1: none yet).
+  IndexedMesh partition_mesh() const;
+  std::vector<int32_t> partition_ids() const;
+  // The bounding paths on M, one polyline per edge of M'.
+  std::vector<std::vector<glm::dvec3>> paths() const;
+
+  // The finished result (only after finished()).
+  Result<RetileResult> result() const;
+
+ private:
+  Retiler();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Runs the retiler to the end.
+Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options);
+
+}  // namespace sww
