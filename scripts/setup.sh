@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs what SwingWrapper needs on Debian 12 (as root or with sudo), then configures and
+# builds it. Usage: scripts/setup.sh [BUILD_DIR] [extra cmake arguments]
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libopenmesh-dev libglm-dev libeigen3-dev
+  libglfw3-dev libimgui-dev libstb-dev python3-glad libgl-dev libgl1-mesa-dri
+  libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev
+  libdraco-dev draco
+  glmark2-data gnuplot-nox
+  xvfb xauth clang-14 libclang-rt-14-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$here/build}"
+shift || true
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
+cmake --build "$build"
