@@ -78,6 +78,11 @@ std::string RetileFailure::message() const {
   return text;
 }
 
+bool debug_enabled() {
+  static const bool enabled = std::getenv("SWW_RETILE_DEBUG") != nullptr;
+  return enabled;
+}
+
 struct Retiler::Impl {
   explicit Impl(const IndexedMesh& input, const RetileOptions& opts)
       : options(opts), surface(input), quantizer(opts.angle_bits), boundary(true) {}
@@ -986,7 +991,7 @@ Status Retiler::Impl::grow(RetileStep* info) {
     const SurfaceMesh& m = surface.mesh();
     at_gate.point = surface.point(samples[a]);
     at_gate.face = *m.vf_range(samples[a]).begin();
-    near = border_vertices_near(at_gate, 1.5 * edge_length, a, b);
+    near = border_vertices_near(at_gate, snap_radius, a, b);
   }
   Rejection why;
   why.stage = "circle";
@@ -994,28 +999,32 @@ Status Retiler::Impl::grow(RetileStep* info) {
   Clers label = Clers::kC;
   uint32_t tip = kInvalidIndex;
   bool done = false;
-  for (size_t k = 0; k < near.size() && k < 4 && !done; ++k) {
-    const uint32_t w = near[k].second;
+  std::vector<uint32_t> tried;
+  auto try_snap = [&](uint32_t w, double d) {
+    if (std::find(tried.begin(), tried.end(), w) != tried.end()) return;
+    tried.push_back(w);
     const std::vector<uint32_t> nodes = boundary.nodes_of_vertex(w);
     uint32_t node = nodes.front();
     for (uint32_t n : nodes) {
       if (n == boundary.left_tip_node() || n == boundary.right_tip_node()) node = n;
     }
     const bool ok = try_triangle(a, b, w, node, false, &why, &label).is_ok();
-    if (std::getenv("SWW_RETILE_DEBUG") != nullptr) {
-      std::fprintf(stderr,
-                   "step %zu gate (%u,%u) snap to %u (d=%.4g, node %u, L-tip %u R-tip %u): %s\n",
-                   steps, a, b, w, near[k].first / edge_length, node, boundary.left_tip_node(),
-                   boundary.right_tip_node(), ok ? "ok" : why.reason.c_str());
+    if (debug_enabled()) {
+      std::fprintf(stderr, "step %zu gate (%u,%u) snap to %u (d=%.3gL): %s\n", steps, a, b, w,
+                   d / edge_length, ok ? "ok" : why.reason.c_str());
     }
     if (ok) {
       done = true;
       tip = w;
       if (info != nullptr) info->snapped_to = w;
     }
-  }
+  };
+  // 1. The paper's snap: the nearest border vertices within the snap radius (any distance when
+  //    the sample fell inside a triangloid), nearest first.
+  for (size_t k = 0; k < near.size() && k < 6 && !done; ++k)
+    try_snap(near[k].second, near[k].first);
+  // 2. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
   if (!done && chosen != nullptr && !in_triangloid) {
-    // A new vertex: the sample's angle, quantized; every later step uses the decoded position.
     const uint32_t code = quantizer.quantize(tip_angle(frame, chosen->point));
     const glm::dvec3 decoded = quantizer.place_tip(frame, height, code);
     const VH vh = surface.insert_point(chosen->point, chosen->edge, chosen->face);
@@ -1025,7 +1034,7 @@ Status Retiler::Impl::grow(RetileStep* info) {
       samples.push_back(vh);
       positions.push_back(decoded);
       const bool ok = try_triangle(a, b, t, 0, true, &why, &label).is_ok();
-      if (std::getenv("SWW_RETILE_DEBUG") != nullptr) {
+      if (debug_enabled()) {
         std::fprintf(stderr, "step %zu gate (%u,%u) C: %s\n", steps, a, b,
                      ok ? "ok" : why.reason.c_str());
       }
@@ -1039,6 +1048,26 @@ Status Retiler::Impl::grow(RetileStep* info) {
         positions.pop_back();
       }
     }
+  }
+  // 3. Last resort where the front closes in a narrow channel: the neighbours on the border
+  //    (L, R or E triangles) and other border vertices a little farther away.
+  if (!done) {
+    Candidate around;
+    if (chosen != nullptr) {
+      around = *chosen;
+    } else {
+      around.point = f.point;
+      around.face = *surface.mesh().vf_range(samples[a]).begin();
+    }
+    const std::vector<std::pair<double, uint32_t>> wider =
+        border_vertices_near(around, 2 * edge_length, a, b);
+    const uint32_t left = boundary.node_vertex(boundary.left_tip_node());
+    const uint32_t right = boundary.node_vertex(boundary.right_tip_node());
+    for (const auto& [d, w] : wider) {
+      if (!done && (w == left || w == right)) try_snap(w, d);
+    }
+    for (size_t k = 0; k < wider.size() && k < 8 && !done; ++k)
+      try_snap(wider[k].second, wider[k].first);
   }
   if (!done) {
     f.stage = why.stage;

@@ -1,0 +1,215 @@
+// The retiler on real and generated meshes: topology of M', coverage of the partition, the
+// clers string replaying to M', regularity and accuracy (the properties the issue judges).
+#include "retile/retiler.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "edgebreaker/clers_decoder.h"
+#include "mesh/corner_table.h"
+#include "mesh/mesh_io.h"
+#include "mesh/topology.h"
+#include "metrics/surface_distance.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+double area(const IndexedMesh& mesh) {
+  double sum = 0;
+  for (const Triangle& t : mesh.triangles) {
+    const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    sum += 0.5 * glm::length(glm::cross(b - a, c - a));
+  }
+  return sum;
+}
+
+// L for about `triangles` equilateral triangles over the mesh's area.
+double length_for(const IndexedMesh& mesh, double triangles) {
+  return std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * triangles));
+}
+
+IndexedMesh load(const std::filesystem::path& path) {
+  MeshReport report;
+  Result<IndexedMesh> mesh = load_mesh(path.string(), {}, &report);
+  EXPECT_TRUE(mesh.is_ok()) << mesh.status().message();
+  return mesh.is_ok() ? *mesh : IndexedMesh{};
+}
+
+TopologyInfo topology_of(const IndexedMesh& mesh) {
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  EXPECT_TRUE(table.is_ok()) << table.status().message();
+  if (!table.is_ok()) return {};
+  EXPECT_TRUE(table->non_manifold_vertices().empty());
+  return compute_topology(*table);
+}
+
+// Checks every structural property of a finished retiling of a closed mesh.
+RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles) {
+  RetileOptions options;
+  options.edge_length = length_for(mesh, triangles);
+  Result<RetileResult> result = retile(mesh, options);
+  EXPECT_TRUE(result.is_ok()) << result.status().message();
+  if (!result.is_ok()) return {};
+  const RetileResult& r = *result;
+
+  // M' is a closed oriented manifold with the input's genus and components.
+  const TopologyInfo in = topology_of(mesh);
+  const TopologyInfo out = topology_of(r.mesh);
+  EXPECT_EQ(out.num_boundary_loops, 0u);
+  EXPECT_EQ(out.num_components, in.num_components);
+  EXPECT_EQ(out.genus, in.genus);
+
+  // The partition covers M exactly once: every piece belongs to one triangloid, areas add up.
+  EXPECT_EQ(r.partition_ids.size(), r.partition.num_triangles());
+  if (r.partition_ids.size() != r.partition.num_triangles()) return r;
+  std::vector<double> triangloid_area(r.mesh.num_triangles(), 0.0);
+  for (size_t f = 0; f < r.partition_ids.size(); ++f) {
+    const int32_t id = r.partition_ids[f];
+    EXPECT_GE(id, 0) << "piece " << f << " belongs to no triangloid";
+    EXPECT_LT(id, static_cast<int32_t>(r.mesh.num_triangles()));
+    if (id < 0 || id >= static_cast<int32_t>(r.mesh.num_triangles())) return r;
+    const Triangle& t = r.partition.triangles[f];
+    triangloid_area[static_cast<size_t>(id)] +=
+        0.5 * glm::length(glm::cross(r.partition.positions[t[1]] - r.partition.positions[t[0]],
+                                     r.partition.positions[t[2]] - r.partition.positions[t[0]]));
+  }
+  EXPECT_NEAR(area(r.partition), area(mesh), 1e-9 * area(mesh));
+  for (size_t id = 0; id < triangloid_area.size(); ++id) {
+    EXPECT_GT(triangloid_area[id], 0) << "triangloid " << id << " is empty";
+  }
+
+  // The clers string replays to exactly M' (growth order = traversal order).
+  Result<DecodedConnectivity> replay = decode_clers(r.clers);
+  EXPECT_TRUE(replay.is_ok()) << replay.status().message();
+  if (replay.is_ok()) {
+    EXPECT_EQ(replay->triangles, r.mesh.triangles);
+  }
+  // One angle per C vertex; the counting identities of Edgebreaker.
+  size_t c = 0, s = 0, e = 0, m = 0;
+  for (Clers label : r.clers.symbols) {
+    c += label == Clers::kC;
+    s += label == Clers::kS;
+    e += label == Clers::kE;
+    m += label == Clers::kM;
+  }
+  EXPECT_EQ(r.angle_codes.size(), c);
+  EXPECT_EQ(r.mesh.num_vertices(), c + 3 * r.first_vertices.size());
+  EXPECT_EQ(e, s + r.first_vertices.size() - m);  // each S opens a branch an E closes
+  return r;
+}
+
+double valence6_fraction(const IndexedMesh& mesh) {
+  std::vector<int> valence(mesh.num_vertices(), 0);
+  for (const Triangle& t : mesh.triangles) {
+    for (uint32_t v : t) ++valence[v];
+  }
+  size_t six = 0;
+  for (int v : valence) six += v == 6;
+  return static_cast<double>(six) / static_cast<double>(valence.size());
+}
+
+double cr_fraction(const RetileResult& r) {
+  size_t cr = 0;
+  for (Clers label : r.face_labels) cr += label == Clers::kC || label == Clers::kR;
+  return static_cast<double>(cr) / static_cast<double>(r.face_labels.size());
+}
+
+TEST(Retiler, SphereGenus0) {
+  expect_valid_retiling(test::sphere(4), 600);
+}
+
+TEST(Retiler, TorusGenus1) {
+  expect_valid_retiling(test::torus(64, 24), 800);
+}
+
+TEST(Retiler, TwoComponents) {
+  expect_valid_retiling(test::merged(test::sphere(4), test::torus(48, 18), {3, 0, 0}), 900);
+}
+
+TEST(Retiler, GeneratedGenus3) {
+  const std::filesystem::path path = test::assets_dir() / "torus_g3.obj";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  expect_valid_retiling(load(path), 3000);
+}
+
+TEST(Retiler, RockerArmGenus1) {
+  SWW_REQUIRE_MODEL(path, "rocker-arm.obj");
+  expect_valid_retiling(load(path), 4000);
+}
+
+TEST(Retiler, BunnyRegularityAndAccuracy) {
+  SWW_REQUIRE_MODEL(path, "glmark2-bunny.obj");
+  const IndexedMesh bunny = load(path);
+  // About one tenth of the input's triangles.
+  const RetileResult r =
+      expect_valid_retiling(bunny, static_cast<double>(bunny.num_triangles()) / 10 / 1.12);
+  ASSERT_GT(r.mesh.num_triangles(), 0u);
+  EXPECT_NEAR(static_cast<double>(r.mesh.num_triangles()), bunny.num_triangles() / 10.0,
+              0.15 * bunny.num_triangles() / 10.0);
+  EXPECT_GE(cr_fraction(r), 0.90);
+  Result<SurfaceDistance> d = measure_surface_distance(bunny, r.mesh);
+  ASSERT_TRUE(d.is_ok());
+  std::printf("bunny: %zu triangles, C+R %.1f%%, valence 6 %.1f%%, L2 %.4f%%, Hausdorff %.4f%%\n",
+              r.mesh.num_triangles(), 100 * cr_fraction(r), 100 * valence6_fraction(r.mesh),
+              d->symmetric.rms_pct, d->symmetric.max_pct);
+  EXPECT_LE(d->symmetric.rms_pct, 0.11);
+}
+
+TEST(Retiler, SpotRegularity) {
+  SWW_REQUIRE_MODEL(path, "spot.obj");
+  const RetileResult r = expect_valid_retiling(load(path), 5000 / 1.12);
+  ASSERT_GT(r.mesh.num_triangles(), 0u);
+  EXPECT_GE(cr_fraction(r), 0.90);
+  std::printf("spot: %zu triangles, C+R %.1f%%, valence 6 %.1f%%\n", r.mesh.num_triangles(),
+              100 * cr_fraction(r), 100 * valence6_fraction(r.mesh));
+}
+
+TEST(Retiler, StepByStepMatchesRun) {
+  const IndexedMesh mesh = test::torus(48, 18);
+  RetileOptions options;
+  options.edge_length = length_for(mesh, 400);
+  Result<std::unique_ptr<Retiler>> stepped = Retiler::create(mesh, options);
+  ASSERT_TRUE(stepped.is_ok());
+  RetileStep step;
+  size_t count = 0;
+  while (!(*stepped)->finished()) {
+    ASSERT_TRUE((*stepped)->step(&step).is_ok());
+    if ((*stepped)->finished() && step.index + 1 < count) break;
+    ++count;
+  }
+  Result<RetileResult> whole = retile(mesh, options);
+  ASSERT_TRUE(whole.is_ok());
+  EXPECT_EQ((*stepped)->triangles(), whole->mesh.triangles);
+  EXPECT_EQ((*stepped)->positions(), whole->mesh.positions);
+}
+
+TEST(Retiler, RejectsBadOptions) {
+  const IndexedMesh mesh = test::sphere(2);
+  RetileOptions options;
+  EXPECT_EQ(Retiler::create(mesh, options).status().code(), StatusCode::kInvalidArgument);
+  options.edge_length = 0.1;
+  options.angle_bits = 40;
+  EXPECT_EQ(Retiler::create(mesh, options).status().code(), StatusCode::kInvalidArgument);
+  options.angle_bits = 8;
+  options.seed_vertex = 100000;
+  EXPECT_EQ(Retiler::create(mesh, options).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(Retiler, TooLargeLengthIsReported) {
+  const IndexedMesh mesh = test::sphere(3);
+  RetileOptions options;
+  options.edge_length = 5.0;  // the unit sphere fits inside the first sphere
+  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, options);
+  ASSERT_TRUE(retiler.is_ok());
+  const Status status = (*retiler)->run();
+  EXPECT_EQ(status.code(), StatusCode::kRetileFailure);
+  ASSERT_NE((*retiler)->failure(), nullptr);
+  EXPECT_EQ((*retiler)->failure()->stage, "start");
+  EXPECT_NE(status.message().find("L is too large"), std::string::npos) << status.message();
+}
+
+}  // namespace
+}  // namespace sww
