@@ -21,6 +21,7 @@ struct RetileArgs {
   int angle_bits = 8;
   int64_t seed_vertex = -1;
   int path_iterations = 10;
+  int attempts = 4;
   bool json = false;
   bool repair = false;
 };
@@ -96,23 +97,19 @@ void run_retile(const RetileArgs& args) {
   options.snap_threshold_rel = args.snap;
   options.angle_bits = args.angle_bits;
   options.path_iterations = args.path_iterations;
+  options.attempts = args.attempts;
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
 
-  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(*mesh, options);
-  if (!retiler) return fail(args.input + ": " + retiler.status().message());
-  Status status = (*retiler)->run();
-  if (!status.is_ok()) {
-    const RetileFailure* f = (*retiler)->failure();
-    if (args.json && f != nullptr) {
+  RetileFailure failure;
+  Result<RetileResult> result = retile(*mesh, options, &failure);
+  if (!result) {
+    if (args.json && result.status().code() == StatusCode::kRetileFailure) {
       print_json({{"input", args.input},
                   {"length", options.edge_length},
-                  {"failure", failure_json(*f)},
-                  {"triangles_so_far", (*retiler)->triangles().size()}});
+                  {"failure", failure_json(failure)}});
     }
-    return fail(args.input + ": " + status.message());
+    return fail(args.input + ": " + result.status().message());
   }
-  Result<RetileResult> result = (*retiler)->result();
-  if (!result) return fail(result.status().message());
 
   // Write M' and the partition.
   Status saved = save_mesh(args.output, result->mesh);
@@ -175,6 +172,8 @@ void setup_retile(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
   cmd->add_option("--path-iterations", args->path_iterations, "Path shortening passes")
+      ->capture_default_str();
+  cmd->add_option("--attempts", args->attempts, "Runs from other seeds when one fails")
       ->capture_default_str();
   cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
   cmd->add_flag("--json", args->json, "Print one JSON object");

@@ -78,6 +78,75 @@ std::string RetileFailure::message() const {
   return text;
 }
 
+static void debug_dump(const Surface& surface, const std::vector<VH>& loop, double radius,
+                       const std::vector<FH>& region) {
+  const char* dir = std::getenv("SWW_RETILE_DUMP");
+  if (dir == nullptr) return;
+  static int counter = 0;
+  const std::string path = std::string(dir) + "/dump" + std::to_string(counter++) + ".txt";
+  FILE* out = std::fopen(path.c_str(), "w");
+  if (out == nullptr) return;
+  const SurfaceMesh& m = surface.mesh();
+  const glm::dvec3 c = surface.point(loop[0]);
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const VH v = loop[i];
+    const glm::dvec3 p = surface.point(v);
+    const HH h = m.find_halfedge(v, loop[(i + 1) % loop.size()]);
+    std::fprintf(out, "L %.9g %.9g %.9g %d %d\n", p.x, p.y, p.z, surface.sample_of(v),
+                 h.is_valid() ? static_cast<int>(surface.is_path(m.edge_handle(h))) : -1);
+  }
+  // Faces reachable from the first loop vertex without leaving the radius.
+  std::vector<FH> near;
+  std::vector<uint8_t> seen(m.n_faces(), 0);
+  for (FH f : m.vf_range(loop[0])) {
+    seen[static_cast<size_t>(f.idx())] = 1;
+    near.push_back(f);
+  }
+  for (size_t i = 0; i < near.size(); ++i) {
+    for (FH g : m.ff_range(near[i])) {
+      if (seen[static_cast<size_t>(g.idx())]) continue;
+      seen[static_cast<size_t>(g.idx())] = 1;
+      if (length(surface.point(*m.cfv_iter(g)) - c) <= radius) near.push_back(g);
+    }
+  }
+  for (FH f : near) {
+    std::vector<glm::dvec3> pts;
+    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
+    std::fprintf(out, "F %d", surface.triangloid(f));
+    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
+    std::fprintf(out, "\n");
+  }
+  for (FH f : near) {
+    for (VH v : m.fv_range(f)) {
+      if (surface.sample_of(v) >= 0) {
+        const glm::dvec3 p = surface.point(v);
+        std::fprintf(out, "S %.9g %.9g %.9g %d\n", p.x, p.y, p.z, surface.sample_of(v));
+      }
+    }
+  }
+  for (EH e : m.edges()) {
+    if (!surface.is_path(e)) continue;
+    const HH h = m.halfedge_handle(e, 0);
+    if (!seen[static_cast<size_t>(m.face_handle(h).idx())] &&
+        !(m.opposite_face_handle(h).is_valid() &&
+          seen[static_cast<size_t>(m.opposite_face_handle(h).idx())]))
+      continue;
+    const glm::dvec3 p = surface.point(m.from_vertex_handle(h)),
+                     q = surface.point(m.to_vertex_handle(h));
+    if (length(p - c) > radius) continue;
+    std::fprintf(out, "P %.9g %.9g %.9g %.9g %.9g %.9g\n", p.x, p.y, p.z, q.x, q.y, q.z);
+  }
+  for (FH f : region) {
+    std::vector<glm::dvec3> pts;
+    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
+    if (length(pts[0] - c) > radius) continue;
+    std::fprintf(out, "R");
+    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
+    std::fprintf(out, "\n");
+  }
+  std::fclose(out);
+}
+
 bool debug_enabled() {
   static const bool enabled = std::getenv("SWW_RETILE_DEBUG") != nullptr;
   return enabled;
@@ -215,6 +284,10 @@ void Retiler::Impl::init_components(const IndexedMesh& input) {
 
 Status Retiler::Impl::fail(RetileFailure f) {
   f.step = steps;
+  if (std::getenv("SWW_RETILE_DUMP") != nullptr && f.gate_a != kInvalidIndex) {
+    std::vector<VH> loop{samples[f.gate_a], samples[f.gate_b]};
+    debug_dump(surface, loop, 3 * edge_length, {});
+  }
   failure = f;
   return Status(StatusCode::kRetileFailure, f.message());
 }
@@ -606,50 +679,6 @@ std::vector<std::pair<double, uint32_t>> Retiler::Impl::border_vertices_near(con
 // ---------------------------------------------------------------------------------------------
 // Triangloids (section 3.3).
 
-static void debug_dump(const Surface& surface, const std::vector<VH>& loop, double radius,
-                       const std::vector<FH>& region) {
-  const char* dir = std::getenv("SWW_RETILE_DUMP");
-  if (dir == nullptr) return;
-  static int counter = 0;
-  const std::string path = std::string(dir) + "/dump" + std::to_string(counter++) + ".txt";
-  FILE* out = std::fopen(path.c_str(), "w");
-  if (out == nullptr) return;
-  const SurfaceMesh& m = surface.mesh();
-  const glm::dvec3 c = surface.point(loop[0]);
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const VH v = loop[i];
-    const glm::dvec3 p = surface.point(v);
-    const HH h = m.find_halfedge(v, loop[(i + 1) % loop.size()]);
-    std::fprintf(out, "L %.9g %.9g %.9g %d %d\n", p.x, p.y, p.z, surface.sample_of(v),
-                 h.is_valid() ? static_cast<int>(surface.is_path(m.edge_handle(h))) : -1);
-  }
-  for (FH f : m.faces()) {
-    std::vector<glm::dvec3> pts;
-    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
-    if (length(pts[0] - c) > radius) continue;
-    std::fprintf(out, "F %d", surface.triangloid(f));
-    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
-    std::fprintf(out, "\n");
-  }
-  for (EH e : m.edges()) {
-    if (!surface.is_path(e)) continue;
-    const HH h = m.halfedge_handle(e, 0);
-    const glm::dvec3 p = surface.point(m.from_vertex_handle(h)),
-                     q = surface.point(m.to_vertex_handle(h));
-    if (length(p - c) > radius) continue;
-    std::fprintf(out, "P %.9g %.9g %.9g %.9g %.9g %.9g\n", p.x, p.y, p.z, q.x, q.y, q.z);
-  }
-  for (FH f : region) {
-    std::vector<glm::dvec3> pts;
-    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
-    if (length(pts[0] - c) > radius) continue;
-    std::fprintf(out, "R");
-    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
-    std::fprintf(out, "\n");
-  }
-  std::fclose(out);
-}
-
 bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rejection* why) {
   const SurfaceMesh& m = surface.mesh();
   why->stage = "triangloid";
@@ -979,7 +1008,18 @@ Status Retiler::Impl::grow(RetileStep* info) {
   if (chosen != nullptr) {
     f.point = chosen->point;
     f.original_face = surface.original_face(chosen->face);
-    near = border_vertices_near(*chosen, in_triangloid ? 3 * edge_length : snap_radius, a, b);
+    // Graph distances along mesh edges overestimate geodesics: search a little farther and
+    // judge by the straight distance, so that the effective snap radius is the one asked for.
+    near = border_vertices_near(*chosen, in_triangloid ? 3 * edge_length : 1.5 * snap_radius, a, b);
+    if (!in_triangloid) {
+      std::vector<std::pair<double, uint32_t>> within;
+      for (const auto& [d, w] : near) {
+        const double straight = length(surface.point(samples[w]) - chosen->point);
+        if (straight <= snap_radius) within.emplace_back(straight, w);
+      }
+      std::sort(within.begin(), within.end());
+      near = std::move(within);
+    }
     if (info != nullptr) {
       info->has_sample = true;
       info->sample = chosen->point;
@@ -1244,11 +1284,34 @@ Result<RetileResult> Retiler::result() const {
   return r;
 }
 
-Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options) {
-  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, options);
-  if (!retiler.is_ok()) return retiler.status();
-  SWW_RETURN_IF_ERROR((*retiler)->run());
-  return (*retiler)->result();
+uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int attempt) {
+  const uint32_t first = options.seed_vertex != kInvalidIndex ? options.seed_vertex : 0;
+  if (attempt == 0 || mesh.num_vertices() == 0) return first;
+  // Golden-ratio steps through the vertex numbering.
+  const auto n = static_cast<uint64_t>(mesh.num_vertices());
+  const auto step = static_cast<uint64_t>(0.6180339887498949 * static_cast<double>(n)) | 1u;
+  return static_cast<uint32_t>((first + static_cast<uint64_t>(attempt) * step) % n);
+}
+
+Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
+                            RetileFailure* failure) {
+  Status first_error;
+  const int attempts = std::max(1, options.attempts);
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    RetileOptions run = options;
+    run.seed_vertex = attempt_seed(mesh, options, attempt);
+    Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
+    if (!retiler.is_ok()) return retiler.status();
+    const Status status = (*retiler)->run();
+    if (status.is_ok()) return (*retiler)->result();
+    if (attempt == 0) {
+      first_error = status;
+      if (failure != nullptr && (*retiler)->failure() != nullptr) *failure = *(*retiler)->failure();
+    }
+    // Failures of the start itself (L too large for a component) do not depend on the seed
+    // much; still try the others, they are cheap when they fail early.
+  }
+  return first_error;
 }
 
 }  // namespace sww

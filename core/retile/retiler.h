@@ -38,6 +38,9 @@ struct RetileOptions {
   int angle_bits = 8;                    // k: dihedral angles are quantized to 2^k steps
   uint32_t seed_vertex = kInvalidIndex;  // p1 of the first component; default: vertex 0
   int path_iterations = 10;              // shortening passes over each bounding path
+  // retile() only: when a run fails, start again from other seed vertices, up to this many
+  // runs in all (the same L; the decoder never needs to know the seed).
+  int attempts = 4;
 };
 
 // Why and where retiling stopped.
@@ -127,7 +130,13 @@ class Retiler {
   std::unique_ptr<Impl> impl_;
 };
 
-// Runs the retiler to the end.
-Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options);
+// Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails;
+// the failure reported is the first run's. `failure`, when given, receives it.
+Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
+                            RetileFailure* failure = nullptr);
+
+// The seed vertex of attempt `attempt` (0 = options.seed_vertex or vertex 0), spread over the
+// vertex numbering so that retries start far from each other.
+uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int attempt);
 
 }  // namespace sww
