@@ -1,0 +1,46 @@
+// Colours of the views: one per clers label, one per triangloid, and the error-map scale.
+//
+// Label colours have clearly different hues and none is grey, so that a screenshot can be
+// classified by chromaticity (r, g, b) / (r + g + b), which diffuse shading leaves unchanged:
+// the shader multiplies each colour by a scalar light factor.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "edgebreaker/active_boundary.h"
+
+namespace sww::viewer {
+
+struct Rgba8 {
+  uint8_t r = 0, g = 0, b = 0, a = 255;
+  friend bool operator==(const Rgba8& x, const Rgba8& y) {
+    return x.r == y.r && x.g == y.g && x.b == y.b && x.a == y.a;
+  }
+};
+
+// C, L, E, R, S and M (handle merge), in Clers order.
+const std::array<Rgba8, kNumClersSymbols>& clers_palette();
+Rgba8 clers_color(Clers label);
+// "C", "L", ... and a short description for the legend ("C: new vertex").
+const char* clers_legend(Clers label);
+
+// Per-face colours of M' from its labels.
+std::vector<Rgba8> clers_face_colors(const std::vector<Clers>& labels);
+// The number of faces with each label.
+std::array<size_t, kNumClersSymbols> clers_histogram(const std::vector<Clers>& labels);
+
+// A well-spread colour for triangloid `id` (golden-angle hue steps, alternating lightness, so
+// that neighbours differ); id < 0 (not yet covered) is light grey.
+Rgba8 triangloid_color(int32_t id);
+std::vector<Rgba8> triangloid_face_colors(const std::vector<int32_t>& ids);
+
+// The error-map scale: t in [0, 1] from dark blue through cyan, green and yellow to red; NaN or
+// negative values map to magenta (no distance). Perceptually ordered, no grey.
+Rgba8 error_color(double t);
+// Per-vertex colours for `distances` scaled to [0, max_distance].
+std::vector<Rgba8> error_vertex_colors(const std::vector<double>& distances, double max_distance);
+
+}  // namespace sww::viewer

@@ -1,0 +1,37 @@
+// RetilerStepSource: the real retiler behind StepController (see step_controller.h). Restarting
+// creates a fresh Retiler on the same mesh and options, since the retiler only goes forward.
+// Only built with the retiler (SWW_HAVE_RETILER).
+#pragma once
+
+#include <memory>
+
+#include "mesh/indexed_mesh.h"
+#include "retile/retiler.h"
+#include "step_controller.h"
+
+namespace sww::viewer {
+
+class RetilerStepSource : public StepSource {
+ public:
+  // `mesh` is shared with the caller and must outlive nothing: the source keeps it alive.
+  static Result<std::unique_ptr<RetilerStepSource>> create(std::shared_ptr<const IndexedMesh> mesh,
+                                                           const RetileOptions& options);
+
+  Status restart() override;
+  Status step(RetileStep* info) override;
+  bool finished() const override;
+  size_t steps_taken() const override;
+
+  const Retiler& retiler() const { return *retiler_; }
+  const RetileOptions& options() const { return options_; }
+
+ private:
+  RetilerStepSource(std::shared_ptr<const IndexedMesh> mesh, const RetileOptions& options)
+      : mesh_(std::move(mesh)), options_(options) {}
+
+  std::shared_ptr<const IndexedMesh> mesh_;
+  RetileOptions options_;
+  std::unique_ptr<Retiler> retiler_;
+};
+
+}  // namespace sww::viewer

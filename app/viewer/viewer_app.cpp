@@ -1,0 +1,578 @@
+// The viewer's state, jobs, buffers, input and 3D drawing (see viewer_app.h; panels are in
+// viewer_panels.cpp).
+#include "viewer_app.h"
+
+#include <imgui.h>
+// After GLAD (viewer_app.h includes it): GLFW must not pull in a GL header of its own.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "palette.h"
+
+#ifdef SWW_HAVE_RETILER
+#include "retiler_step_source.h"
+#endif
+
+namespace sww::viewer {
+namespace {
+
+// Overlay colours: gate, circle, candidates, sample, snap radius, tip, failure.
+constexpr Rgba8 kGateColor{255, 230, 0, 255};
+constexpr Rgba8 kCircleColor{255, 255, 255, 255};
+constexpr Rgba8 kCandidateColor{255, 140, 0, 255};
+constexpr Rgba8 kSampleColor{0, 255, 120, 255};
+constexpr Rgba8 kSnapColor{0, 200, 255, 255};
+constexpr Rgba8 kTipColor{255, 0, 200, 255};
+constexpr Rgba8 kFailureColor{255, 30, 30, 255};
+constexpr Rgba8 kPathColor{20, 20, 20, 255};
+constexpr Rgba8 kHighlightColor{255, 255, 255, 255};
+constexpr Rgba8 kOriginalColor{190, 175, 150, 255};
+
+// The per-frame time the UI thread may spend stepping the retiler or decoding the stream.
+constexpr double kFrameBudgetSeconds = 0.012;
+
+glm::dvec3 position_or_zero(const std::vector<glm::dvec3>& positions, uint32_t v) {
+  return v < positions.size() ? positions[v] : glm::dvec3(0.0);
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
+  view_ = options.view;
+  target_bytes_ = static_cast<int>(std::min<uint64_t>(options.target_size_bytes, 1u << 30));
+  snap_threshold_ = static_cast<float>(options.snap_threshold_rel);
+  angle_bits_ = options.angle_bits;
+  std::error_code ec;
+  browser_dir_ = std::filesystem::current_path(ec).string();
+  std::snprintf(save_dir_.data(), save_dir_.size(), "%s", browser_dir_.c_str());
+}
+
+ViewerApp::~ViewerApp() = default;
+
+Status ViewerApp::init_gl() {
+  return renderer_.init();
+}
+
+void ViewerApp::add_message(bool error, const std::string& text) {
+  messages_.push_back({error, text});
+  if (messages_.size() > 200) messages_.erase(messages_.begin());
+}
+
+RetileSettings ViewerApp::current_settings() const {
+  RetileSettings s;
+  s.target_bytes = static_cast<uint64_t>(std::max(target_bytes_, 1));
+  s.snap_threshold_rel = snap_threshold_;
+  s.angle_bits = angle_bits_;
+  return s;
+}
+
+bool ViewerApp::busy() const {
+  return load_job_.active() || retile_job_.active() || step_create_job_.active();
+}
+
+// ---- Jobs ----------------------------------------------------------------------------------
+
+void ViewerApp::open_model(const std::string& path) {
+  loading_path_ = path;
+  add_message(false, "opening " + path);
+  load_job_.start([path](JobProgress& progress) { return load_model(path, progress); });
+}
+
+Status ViewerApp::prepare_synchronously(bool retile) {
+  const std::string path = options_.model_path;
+  Result<LoadedModel> model = BackgroundJob<LoadedModel>::run_here(
+      [&path](JobProgress& progress) { return load_model(path, progress); });
+  if (!model) return model.status();
+  on_model_loaded(std::move(*model));
+  retile_job_.stop();  // on_model_loaded started one; retile here instead
+  if (retile && have_retiler()) {
+    const RetileSettings settings = current_settings();
+    Result<RetiledModel> retiled =
+        BackgroundJob<RetiledModel>::run_here([this, &settings](JobProgress& progress) {
+          return retile_model(*model_, settings, progress);
+        });
+    if (retiled) {
+      on_retiled(std::move(*retiled));
+    } else {
+      add_message(true, "retile: " + retiled.status().message());
+    }
+  }
+  if (options_.steps > 0) prepare_step_through_synchronously(options_.steps);
+  stream_.seek_fraction(options_.stream_fraction);
+  advance_stream(0.0f);
+  return Status::ok();
+}
+
+void ViewerApp::prepare_step_through_synchronously(size_t steps) {
+#ifdef SWW_HAVE_RETILER
+  RetileOptions options;
+  options.edge_length = edge_length_for_size(model_->area, current_settings().target_bytes);
+  options.snap_threshold_rel = snap_threshold_;
+  options.angle_bits = angle_bits_;
+  Result<std::unique_ptr<RetilerStepSource>> source =
+      RetilerStepSource::create(model_mesh_, options);
+  if (!source) {
+    add_message(true, "step-through: " + source.status().message());
+    return;
+  }
+  stepper_ = std::make_unique<StepController>(std::move(*source));
+  stepper_->step_n(steps);
+  while (stepper_->busy()) stepper_->update(0.0, 1.0);
+  refresh_step_display();
+  // Frame the current gate: a step is a few L across, far smaller than the model.
+  if (const auto& step = stepper_->last_step(); step && !shown_failure_) {
+    camera_.fly_to(glm::vec3(step->circle_center), static_cast<float>(options.edge_length * 12.0),
+                   1e-3f);
+    camera_.update(1.0f);
+  }
+#else
+  (void)steps;
+  add_message(true, "step-through: retiler not built");
+#endif
+}
+
+void ViewerApp::poll_jobs() {
+  if (load_job_.done()) {
+    Result<LoadedModel> model = load_job_.take();
+    if (model) {
+      on_model_loaded(std::move(*model));
+    } else {
+      add_message(true, model.status().message());
+    }
+  }
+  if (retile_job_.done()) {
+    Result<RetiledModel> retiled = retile_job_.take();
+    if (retiled) {
+      on_retiled(std::move(*retiled));
+    } else if (retiled.status().code() == StatusCode::kCancelled) {
+      add_message(false, "retile cancelled");
+    } else {
+      add_message(true, "retile: " + retiled.status().message());
+    }
+  }
+  if (step_create_job_.done()) {
+    Result<std::unique_ptr<StepSource>> source = step_create_job_.take();
+    if (source) {
+      stepper_ = std::make_unique<StepController>(std::move(*source));
+      step_displayed_ = static_cast<size_t>(-1);
+      shown_failure_.reset();
+      add_message(false, "step-through ready");
+    } else {
+      add_message(true, "step-through: " + source.status().message());
+    }
+  }
+}
+
+void ViewerApp::on_model_loaded(LoadedModel model) {
+  stop_step_through();
+  model_ = std::make_shared<const LoadedModel>(std::move(model));
+  model_mesh_ = std::shared_ptr<const IndexedMesh>(model_, &model_->mesh);
+  retiled_.reset();
+  display_ = RetileDisplay();
+  shown_failure_.reset();
+  rd_curve_.clear();
+  const MeshBounds& b = model_->bounds;
+  camera_.reset(glm::vec3(b.center()), static_cast<float>(b.diagonal() * 0.5));
+  upload_original();
+  upload_error();
+  upload_retile_display();
+  failure_lines_buf_.clear();
+  step_lines_buf_.clear();
+  stream_.reset(model_->swg);
+  stream_.set_bandwidth(stream_bandwidth_);
+  stream_buf_.clear();
+  stream_drawn_ = 0;
+  const std::string name = std::filesystem::path(model_->path).filename().string();
+  std::ostringstream text;
+  text << name << ": " << model_->mesh.num_vertices() << " vertices, "
+       << model_->mesh.num_triangles() << " triangles, genus " << model_->report.topology.genus;
+  add_message(false, text.str());
+  for (const std::string& warning : model_->report.warnings) add_message(false, warning);
+  if (have_retiler()) start_retile();
+}
+
+void ViewerApp::start_retile() {
+  if (!model_ || !have_retiler()) return;
+  std::shared_ptr<const LoadedModel> model = model_;
+  const RetileSettings settings = current_settings();
+  retile_job_.start([model, settings](JobProgress& progress) {
+    return retile_model(*model, settings, progress);
+  });
+}
+
+void ViewerApp::on_retiled(RetiledModel retiled) {
+  retiled_ = std::move(retiled);
+  if (retiled_->measured) {
+    rd_curve_.add({retiled_->settings.target_bytes,
+                   retiled_->clers_bytes_estimate + retiled_->angle_bytes,
+                   retiled_->distance.symmetric.rms_pct, retiled_->distance.symmetric.max_pct});
+  }
+  if (retiled_->failure) {
+    add_message(true, "retile failed: " + retiled_->failure_message);
+    shown_failure_ = retiled_->failure;
+    // Scripted captures keep the whole model in frame (the marker and the reason still show);
+    // interactive sessions fly to the failure.
+    if (options_.screenshot_path.empty() && options_.benchmark_frames == 0) {
+      fly_to_failure(*retiled_->failure);
+    }
+  } else {
+    shown_failure_.reset();
+    std::ostringstream text;
+    text << "retiled: " << retiled_->mesh.num_triangles()
+         << " triangles at L = " << retiled_->edge_length;
+    add_message(false, text.str());
+  }
+  if (!stepper_) {
+    display_ = RetileDisplay();
+    display_.mesh = retiled_->mesh;
+    display_.labels = retiled_->labels;
+    display_.partition = retiled_->partition;
+    display_.partition_ids = retiled_->partition_ids;
+    display_.paths = retiled_->paths;
+    display_.histogram = retiled_->histogram;
+    if (shown_failure_) {
+      display_.highlight_triangloid = shown_failure_->triangloid;
+      display_.highlight_is_failure = true;
+    }
+    upload_retile_display();
+    if (shown_failure_) upload_failure_overlay(*shown_failure_, display_.mesh.positions);
+  }
+  upload_error();
+}
+
+// ---- Step-through --------------------------------------------------------------------------
+
+void ViewerApp::start_step_through() {
+  if (!model_) return;
+#ifdef SWW_HAVE_RETILER
+  RetileOptions options;
+  options.edge_length = edge_length_for_size(model_->area, current_settings().target_bytes);
+  options.snap_threshold_rel = snap_threshold_;
+  options.angle_bits = angle_bits_;
+  std::shared_ptr<const IndexedMesh> mesh = model_mesh_;
+  stepper_.reset();
+  step_create_job_.start([mesh,
+                          options](JobProgress& progress) -> Result<std::unique_ptr<StepSource>> {
+    progress.set(0.5f, "preparing the retiler");
+    Result<std::unique_ptr<RetilerStepSource>> source = RetilerStepSource::create(mesh, options);
+    if (!source) return source.status();
+    return std::unique_ptr<StepSource>(std::move(*source));
+  });
+#endif
+}
+
+void ViewerApp::stop_step_through() {
+  step_create_job_.stop();
+  stepper_.reset();
+  step_lines_buf_.clear();
+  step_displayed_ = static_cast<size_t>(-1);
+}
+
+void ViewerApp::refresh_step_display() {
+#ifdef SWW_HAVE_RETILER
+  if (!stepper_) return;
+  if (stepper_->steps_taken() == step_displayed_ && stepper_->status().is_ok()) return;
+  step_displayed_ = stepper_->steps_taken();
+  const Retiler& retiler = static_cast<RetilerStepSource&>(stepper_->source()).retiler();
+  display_ = RetileDisplay();
+  display_.mesh.positions = retiler.positions();
+  display_.mesh.triangles = retiler.triangles();
+  display_.labels = retiler.face_labels();
+  display_.partition = retiler.partition_mesh();
+  display_.partition_ids = retiler.partition_ids();
+  display_.paths = retiler.paths();
+  display_.histogram = clers_histogram(display_.labels);
+  if (const auto& step = stepper_->last_step()) display_.highlight_triangloid = step->triangloid;
+  const RetileFailure* failure = retiler.failure();
+  if (failure != nullptr && (!shown_failure_ || shown_failure_->step != failure->step)) {
+    shown_failure_ = *failure;
+    add_message(true, "step-through: " + failure->message());
+    fly_to_failure(*failure);
+  } else if (failure == nullptr) {
+    shown_failure_.reset();
+    failure_lines_buf_.clear();
+  }
+  if (shown_failure_) {
+    display_.highlight_triangloid = shown_failure_->triangloid;
+    display_.highlight_is_failure = true;
+    upload_failure_overlay(*shown_failure_, display_.mesh.positions);
+  }
+  upload_retile_display();
+  upload_step_overlay();
+#endif
+}
+
+void ViewerApp::fly_to_failure(const RetileFailure& failure) {
+  const float distance = std::max(camera_.scene_radius() * 0.6f, camera_.distance() * 0.35f);
+  camera_.fly_to(glm::vec3(failure.point), distance, 0.8f);
+}
+
+// ---- Buffers -------------------------------------------------------------------------------
+
+void ViewerApp::upload_original() {
+  const std::vector<glm::vec3> normals =
+      vertex_normals(model_->mesh.positions, model_->mesh.triangles);
+  SoupColors colors;
+  colors.uniform = kOriginalColor;
+  const IndexedDrawData data =
+      build_indexed(model_->mesh.positions, model_->mesh.triangles, normals, colors);
+  original_buf_.upload_indexed(data.vertices, data.indices);
+}
+
+void ViewerApp::upload_error() {
+  if (!model_) return;
+  const bool retiled = retiled_ && retiled_->measured;
+  const IndexedMesh& mesh = retiled ? retiled_->mesh : model_->decoded;
+  const std::vector<double>& distances =
+      retiled ? retiled_->vertex_distances : model_->decoded_distances;
+  error_source_ = retiled ? "retiled M' to M" : "lossless-decoded M (12-bit) to M";
+  error_max_ = 0.0;
+  for (double d : distances) {
+    if (std::isfinite(d)) error_max_ = std::max(error_max_, d);
+  }
+  const std::vector<Rgba8> vertex_colors = error_vertex_colors(distances, error_max_);
+  const std::vector<glm::vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
+  SoupColors colors;
+  colors.per_vertex = &vertex_colors;
+  const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
+  error_buf_.upload_indexed(data.vertices, data.indices);
+}
+
+void ViewerApp::upload_retile_display() {
+  // Partition of M, one colour per triangloid, the marked or offending one highlighted.
+  std::vector<Rgba8> part_colors = triangloid_face_colors(display_.partition_ids);
+  if (display_.highlight_triangloid >= 0) {
+    for (size_t f = 0; f < part_colors.size(); ++f) {
+      if (display_.partition_ids[f] == display_.highlight_triangloid) {
+        part_colors[f] = display_.highlight_is_failure ? kFailureColor : kHighlightColor;
+      }
+    }
+  }
+  SoupColors colors;
+  colors.per_face = &part_colors;
+  const IndexedMesh& part = display_.partition;
+  const std::vector<glm::vec3> part_normals = vertex_normals(part.positions, part.triangles);
+  partition_buf_.upload(
+      build_soup(part.positions, part.triangles, 0, part.num_triangles(), &part_normals, colors));
+  std::vector<LineVertex> lines;
+  for (const auto& path : display_.paths) append_polyline(path, false, kPathColor, &lines);
+  paths_buf_.upload(lines);
+
+  // M' coloured by label; flat normals (nullptr): its triangles are large.
+  const std::vector<Rgba8> label_colors = clers_face_colors(display_.labels);
+  SoupColors clers;
+  clers.per_face = &label_colors;
+  clers_buf_.upload(build_soup(display_.mesh.positions, display_.mesh.triangles, 0,
+                               display_.mesh.num_triangles(), nullptr, clers));
+}
+
+void ViewerApp::upload_step_overlay() {
+  std::vector<LineVertex> lines;
+  if (stepper_ && stepper_->last_step()) {
+    const RetileStep& s = *stepper_->last_step();
+    const std::vector<glm::dvec3>& pos = display_.mesh.positions;
+    const glm::dvec3 a = position_or_zero(pos, s.gate_a), b = position_or_zero(pos, s.gate_b);
+    const double mark = std::max(s.circle_radius * 0.12, 1e-9);
+    // The gate, the sampling circle in the gate's bisecting plane, where it meets M.
+    append_polyline({a, b}, false, kGateColor, &lines);
+    append_circle(s.circle_center, s.circle_axis, s.circle_radius, 48, kCircleColor, &lines);
+    for (const glm::dvec3& c : s.candidates) append_cross(c, mark, kCandidateColor, &lines);
+    if (s.has_sample) {
+      // The chosen sample and the snap radius around it (drawn in the circle's plane).
+      append_cross(s.sample, mark * 1.6, kSampleColor, &lines);
+      append_circle(s.sample, s.circle_axis, s.snap_radius, 32, kSnapColor, &lines);
+    }
+    // The tip: the new triangle's third vertex, joined to both gate ends.
+    const glm::dvec3 tip = position_or_zero(pos, s.tip);
+    append_polyline({a, tip, b}, false, kTipColor, &lines);
+  }
+  step_lines_buf_.upload(lines);
+}
+
+void ViewerApp::upload_failure_overlay(const RetileFailure& failure,
+                                       const std::vector<glm::dvec3>& pos) {
+  std::vector<LineVertex> lines;
+  const double mark = camera_.scene_radius() * 0.04;
+  append_cross(failure.point, mark, kFailureColor, &lines);
+  if (failure.gate_a < pos.size() && failure.gate_b < pos.size()) {
+    append_polyline({pos[failure.gate_a], pos[failure.gate_b]}, false, kFailureColor, &lines);
+  }
+  failure_lines_buf_.upload(lines);
+}
+
+void ViewerApp::advance_stream(float dt_seconds) {
+  stream_.advance(dt_seconds);
+  const StreamDecoder& decoder = stream_.decoder();
+  const size_t have = decoder.triangles().size();
+  if (have < stream_drawn_) {  // rewound
+    stream_buf_.clear();
+    stream_drawn_ = 0;
+  }
+  if (have == stream_drawn_ || !model_) return;
+  // Colour by arrival order, so that the traversal's growth shows.
+  const size_t expected = std::max<size_t>(model_->lossless.triangles, 1);
+  std::vector<Rgba8> face_colors(have);
+  for (size_t f = stream_drawn_; f < have; ++f) {
+    face_colors[f] = error_color(static_cast<double>(f) / static_cast<double>(expected));
+  }
+  SoupColors colors;
+  colors.per_face = &face_colors;
+  stream_buf_.append(
+      build_soup(decoder.positions(), decoder.triangles(), stream_drawn_, have, nullptr, colors));
+  stream_drawn_ = have;
+}
+
+// ---- Frame ---------------------------------------------------------------------------------
+
+void ViewerApp::begin_frame(float dt_seconds, int fb_width, int fb_height) {
+  poll_jobs();
+  camera_.update(dt_seconds);
+  if (stepper_) {
+    if (stepper_->update(dt_seconds, kFrameBudgetSeconds) > 0 || !stepper_->status()) {
+      refresh_step_display();
+    }
+  }
+  advance_stream(dt_seconds);
+  handle_input(fb_width, fb_height);
+}
+
+void ViewerApp::handle_input(int fb_width, int fb_height) {
+  ImGuiIO& io = ImGui::GetIO();
+  viewport_width_ = std::max(static_cast<float>(fb_width) - kPanelWidth, 1.0f);
+  viewport_height_ = static_cast<float>(std::max(fb_height, 1));
+  const int views = static_cast<int>(shown_views().size());
+  const float view_width = viewport_width_ / static_cast<float>(views);
+  if (!io.WantCaptureMouse && io.MousePos.x >= kPanelWidth) {
+    const ImVec2 d = io.MouseDelta;
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+      camera_.orbit(d.x, d.y, view_width);
+    } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
+               ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) {
+      camera_.pan(d.x, d.y, viewport_height_);
+    }
+    if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+  }
+  // Dear ImGui 1.86 with the GLFW backend indexes io.KeysDown by GLFW key codes.
+  if (!io.WantCaptureKeyboard) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_R, false) && model_) {
+      camera_.reset(glm::vec3(model_->bounds.center()),
+                    static_cast<float>(model_->bounds.diagonal() * 0.5));
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_F12, false) && pending_screenshot_.empty()) {
+      const std::string stem =
+          model_ ? std::filesystem::path(model_->path).stem().string() : "empty";
+      pending_screenshot_ = "swingwrapper-" + stem + "-" + view_name(view_) + "-" +
+                            std::to_string(++screenshot_counter_) + ".png";
+    }
+  }
+}
+
+std::vector<ViewKind> ViewerApp::shown_views() const {
+  if (side_by_side_ && second_view_ != view_) return {view_, second_view_};
+  return {view_};
+}
+
+void ViewerApp::render(int fb_width, int fb_height) {
+  glViewport(0, 0, fb_width, fb_height);
+  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const std::vector<ViewKind> views = shown_views();
+  const int x0 = static_cast<int>(kPanelWidth);
+  const int width = std::max(fb_width - x0, 1) / static_cast<int>(views.size());
+  for (size_t i = 0; i < views.size(); ++i) {
+    render_view(views[i], {x0 + static_cast<int>(i) * width, 0, width, std::max(fb_height, 1)});
+  }
+}
+
+void ViewerApp::render_view(ViewKind view, const ViewportRect& rect) {
+  renderer_.begin_viewport(rect);
+  if (!model_) return;
+  const glm::mat4 v = camera_.view();
+  const glm::mat4 p =
+      camera_.projection(static_cast<float>(rect.width) / static_cast<float>(rect.height));
+  switch (view) {
+    case ViewKind::kOriginal:
+      renderer_.draw_mesh(original_buf_, v, p, style_);
+      break;
+    case ViewKind::kPartition:
+      renderer_.draw_mesh(partition_buf_, v, p, {style_.flat, false, style_.ambient});
+      if (show_paths_) renderer_.draw_lines(paths_buf_, v, p, 2e-4f, false);
+      break;
+    case ViewKind::kClers:
+      renderer_.draw_mesh(clers_buf_, v, p, {true, style_.wireframe, style_.ambient});
+      break;
+    case ViewKind::kError:
+      renderer_.draw_mesh(error_buf_, v, p, style_);
+      break;
+    case ViewKind::kStream:
+      renderer_.draw_mesh(stream_buf_, v, p, {true, style_.wireframe, style_.ambient});
+      break;
+  }
+  if (view == ViewKind::kPartition || view == ViewKind::kClers) {
+    if (stepper_ && show_step_overlay_) renderer_.draw_lines(step_lines_buf_, v, p, 0.0f, true);
+    if (shown_failure_) renderer_.draw_lines(failure_lines_buf_, v, p, 0.0f, true);
+  }
+}
+
+void ViewerApp::on_drop(const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  if (paths.size() > 1) add_message(false, "several files dropped; opening the first");
+  open_model(paths.front());
+}
+
+void ViewerApp::screenshot_done(const Status& status) {
+  if (status) {
+    add_message(false, "screenshot written: " + pending_screenshot_);
+  } else {
+    add_message(true, status.message());
+  }
+  pending_screenshot_.clear();
+}
+
+size_t ViewerApp::displayed_triangles() const {
+  switch (view_) {
+    case ViewKind::kOriginal:
+      return original_buf_.count() / 3;
+    case ViewKind::kPartition:
+      return partition_buf_.count() / 3;
+    case ViewKind::kClers:
+      return clers_buf_.count() / 3;
+    case ViewKind::kError:
+      return error_buf_.count() / 3;
+    case ViewKind::kStream:
+      return stream_buf_.count() / 3;
+  }
+  return 0;
+}
+
+std::string ViewerApp::summary() const {
+  std::ostringstream out;
+  if (!model_) return "no model";
+  out << "model " << model_->mesh.num_triangles() << " triangles";
+  if (!have_retiler()) {
+    out << "; retiler: not built";
+    return out.str();
+  }
+  if (stepper_) {
+    out << "; step-through at step " << stepper_->steps_taken()
+        << (stepper_->status() ? "" : " (failed)");
+  } else if (retiled_) {
+    out << "; retiled " << retiled_->mesh.num_triangles() << " triangles, L "
+        << retiled_->edge_length << (retiled_->finished ? "" : " (failed)");
+  }
+  if (stepper_ || retiled_) {
+    out << "; labels";
+    for (int i = 0; i < kNumClersSymbols; ++i) {
+      out << " " << clers_char(static_cast<Clers>(i)) << "=" << display_.histogram[i];
+    }
+  }
+  return out.str();
+}
+
+}  // namespace sww::viewer

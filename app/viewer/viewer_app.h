@@ -1,0 +1,185 @@
+// ViewerApp: the viewer's state and frame logic. It owns the GL buffers (one per view), the
+// worker jobs (load + lossless coding + measuring; retiling + measuring), the step-through and
+// the stream demo, and draws the ImGui panels (viewer_panels.cpp) and the 3D views.
+//
+// Frame order (main.cpp): begin_frame(dt) polls the jobs and advances the step-through and the
+// stream within a time budget; build_ui() runs inside the ImGui frame; render() draws the views
+// into their viewports before ImGui draws on top.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "background_job.h"
+#include "file_browser.h"
+#include "gl_resources.h"
+#include "model_pipeline.h"
+#include "orbit_camera.h"
+#include "rate_distortion.h"
+#include "renderer.h"
+#include "step_controller.h"
+#include "stream_demo.h"
+#include "viewer_options.h"
+
+namespace sww::viewer {
+
+struct Message {
+  bool error = false;
+  std::string text;
+};
+
+// What the partition and clers views show: the finished retile or the step-through's state.
+struct RetileDisplay {
+  IndexedMesh mesh;
+  std::vector<Clers> labels;
+  IndexedMesh partition;
+  std::vector<int32_t> partition_ids;
+  std::vector<std::vector<glm::dvec3>> paths;
+  std::array<size_t, kNumClersSymbols> histogram{};
+  int32_t highlight_triangloid = -1;  // drawn in kHighlight colour (marked or offending)
+  bool highlight_is_failure = false;
+};
+
+class ViewerApp {
+ public:
+  static constexpr float kPanelWidth = 380.0f;
+
+  explicit ViewerApp(const ViewerOptions& options);
+  ~ViewerApp();
+
+  // Builds the GL programs; needs the context current.
+  Status init_gl();
+
+  // Starts loading `path` on the worker (the previous model stays until it is ready).
+  void open_model(const std::string& path);
+  // Scripted capture: loads, codes and retiles on this thread, then sets up the requested view.
+  // Retiles only when `retile` (the partition, clers and error views need it). Returns the load
+  // error; a retile failure is only reported (the views show it).
+  Status prepare_synchronously(bool retile);
+
+  void begin_frame(float dt_seconds, int fb_width, int fb_height);
+  void build_ui();
+  void render(int fb_width, int fb_height);
+
+  void on_drop(const std::vector<std::string>& paths);
+  // Set by F12 or the menu; main.cpp writes the PNG after the frame and calls screenshot_done().
+  const std::string& pending_screenshot() const { return pending_screenshot_; }
+  void screenshot_done(const Status& status);
+
+  void add_message(bool error, const std::string& text);
+  const std::vector<Message>& messages() const { return messages_; }
+  // One line for scripted runs: triangle counts and the label histogram of the clers view.
+  std::string summary() const;
+  bool busy() const;
+  size_t displayed_triangles() const;
+
+ private:
+  // Jobs and their results.
+  void poll_jobs();
+  void on_model_loaded(LoadedModel model);
+  void on_retiled(RetiledModel retiled);
+  void start_retile();
+  RetileSettings current_settings() const;
+
+  // Step-through.
+  void start_step_through();
+  void prepare_step_through_synchronously(size_t steps);
+  void stop_step_through();
+  void refresh_step_display();
+
+  // GPU buffers, rebuilt only when their data changes.
+  void upload_original();
+  void upload_error();
+  void upload_retile_display();
+  void upload_step_overlay();
+  void upload_failure_overlay(const RetileFailure& failure, const std::vector<glm::dvec3>& pos);
+  void advance_stream(float dt_seconds);
+
+  // Input and layout.
+  void handle_input(int fb_width, int fb_height);
+  std::vector<ViewKind> shown_views() const;
+  void render_view(ViewKind view, const ViewportRect& rect);
+  void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
+  void fly_to_failure(const RetileFailure& failure);
+
+  // Panels (viewer_panels.cpp).
+  void panel_file();
+  void panel_view();
+  void panel_retile();
+  void panel_step();
+  void panel_stream();
+  void panel_stats();
+  void panel_messages();
+  void window_file_browser();
+  void save_outputs(int what);
+
+  ViewerOptions options_;
+  Renderer renderer_;
+  OrbitCamera camera_;
+  std::vector<Message> messages_;
+
+  // The model and the retile result.
+  std::shared_ptr<const LoadedModel> model_;
+  std::shared_ptr<const IndexedMesh> model_mesh_;  // shared with the step source
+  std::optional<RetiledModel> retiled_;
+  RdCurve rd_curve_;
+  BackgroundJob<LoadedModel> load_job_;
+  BackgroundJob<RetiledModel> retile_job_;
+  std::string loading_path_;
+
+  // Settings (sliders).
+  int target_bytes_ = 4000;
+  float snap_threshold_ = 0.5f;
+  int angle_bits_ = 8;
+
+  // View state.
+  ViewKind view_ = ViewKind::kOriginal;
+  bool side_by_side_ = false;
+  ViewKind second_view_ = ViewKind::kClers;
+  MeshStyle style_;
+  bool show_paths_ = true;
+  bool show_step_overlay_ = true;
+
+  // Step-through.
+  std::unique_ptr<StepController> stepper_;
+  BackgroundJob<std::unique_ptr<StepSource>> step_create_job_;
+  int step_count_ = 10;
+  float step_speed_ = 20.0f;
+  size_t step_displayed_ = static_cast<size_t>(-1);
+
+  // Display of the retile (final or stepping) and its buffers.
+  RetileDisplay display_;
+  std::optional<RetileFailure> shown_failure_;
+  GlBuffer original_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer partition_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer paths_buf_{GlBuffer::Kind::kLines};
+  GlBuffer clers_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer error_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer stream_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer step_lines_buf_{GlBuffer::Kind::kLines};
+  GlBuffer failure_lines_buf_{GlBuffer::Kind::kLines};
+  double error_max_ = 0;  // scale of the error map, mesh units
+  std::string error_source_;
+
+  // Stream demo.
+  StreamDemo stream_;
+  size_t stream_drawn_ = 0;  // triangles already in stream_buf_
+  float stream_bandwidth_ = 20000.0f;
+
+  // File browser and saving.
+  bool browser_open_ = false;
+  std::string browser_dir_;
+  bool browser_show_all_ = false;
+  std::vector<BrowserEntry> browser_entries_;
+  std::string browser_error_;
+  std::array<char, 512> save_dir_{};
+
+  std::string pending_screenshot_;
+  int screenshot_counter_ = 0;
+  float viewport_width_ = 1, viewport_height_ = 1;
+};
+
+}  // namespace sww::viewer

@@ -1,0 +1,134 @@
+// Command-line parsing for swingwrapper-viewer (see viewer_options.h).
+#include "viewer_options.h"
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace sww::viewer {
+namespace {
+
+constexpr std::array<const char*, kNumViewKinds> kViewNames = {"original", "partition", "clers",
+                                                               "error", "stream"};
+
+Status bad_value(const std::string& flag, const char* expected, const std::string& value) {
+  return Status(StatusCode::kInvalidArgument,
+                flag + ": expected " + expected + ", got '" + value + "'");
+}
+
+std::optional<uint64_t> parse_uint(const std::string& text) {
+  if (text.empty() || text[0] == '-' || text[0] == '+') return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (errno != 0 || end != text.c_str() + text.size()) return std::nullopt;
+  return static_cast<uint64_t>(value);
+}
+
+std::optional<double> parse_double(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (errno != 0 || end != text.c_str() + text.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// Applies one "--flag value" pair to `options`.
+Status apply_flag(const std::string& flag, const std::string& value, ViewerOptions* options) {
+  if (flag == "--screenshot") {
+    options->screenshot_path = value;
+  } else if (flag == "--view") {
+    const auto view = parse_view_name(value);
+    if (!view) return bad_value(flag, "original, partition, clers, error or stream", value);
+    options->view = *view;
+  } else if (flag == "--size") {
+    const auto size = parse_uint(value);
+    if (!size || *size == 0) return bad_value(flag, "a positive number of bytes", value);
+    options->target_size_bytes = *size;
+  } else if (flag == "--snap") {
+    const auto snap = parse_double(value);
+    if (!snap || *snap < 0.0 || *snap > 1.0) return bad_value(flag, "a number in [0, 1]", value);
+    options->snap_threshold_rel = *snap;
+  } else if (flag == "--angle-bits") {
+    const auto bits = parse_uint(value);
+    if (!bits || *bits < 1 || *bits > 16) return bad_value(flag, "an integer in [1, 16]", value);
+    options->angle_bits = static_cast<int>(*bits);
+  } else if (flag == "--stream-fraction") {
+    const auto fraction = parse_double(value);
+    if (!fraction || *fraction < 0.0 || *fraction > 1.0) {
+      return bad_value(flag, "a number in [0, 1]", value);
+    }
+    options->stream_fraction = *fraction;
+  } else if (flag == "--steps") {
+    const auto steps = parse_uint(value);
+    if (!steps || *steps == 0) return bad_value(flag, "a positive number of steps", value);
+    options->steps = static_cast<size_t>(*steps);
+  } else if (flag == "--benchmark-frames") {
+    const auto frames = parse_uint(value);
+    if (!frames || *frames == 0 || *frames > 100000) {
+      return bad_value(flag, "an integer in [1, 100000]", value);
+    }
+    options->benchmark_frames = static_cast<int>(*frames);
+  } else {
+    return Status(StatusCode::kInvalidArgument, "unknown option '" + flag + "'");
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+const char* view_name(ViewKind view) {
+  return kViewNames[static_cast<size_t>(view)];
+}
+
+std::optional<ViewKind> parse_view_name(const std::string& name) {
+  for (size_t i = 0; i < kViewNames.size(); ++i) {
+    if (name == kViewNames[i]) return static_cast<ViewKind>(i);
+  }
+  return std::nullopt;
+}
+
+Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args) {
+  ViewerOptions options;
+  bool have_model = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "-h" || arg == "--help") {
+      options.show_help = true;
+    } else if (arg.size() > 2 && arg.compare(0, 2, "--") == 0) {
+      if (i + 1 >= args.size()) {
+        return Status(StatusCode::kInvalidArgument, arg + ": missing value");
+      }
+      SWW_RETURN_IF_ERROR(apply_flag(arg, args[i + 1], &options));
+      ++i;
+    } else if (!have_model) {
+      options.model_path = arg;
+      have_model = true;
+    } else {
+      return Status(StatusCode::kInvalidArgument, "more than one model given: '" + arg + "'");
+    }
+  }
+  return options;
+}
+
+std::string viewer_usage() {
+  return "usage: swingwrapper-viewer [MODEL] [options]\n"
+         "  MODEL                   .obj, .ply, .off or .stl (default: " +
+         std::string(kDefaultModelPath) +
+         ")\n"
+         "  --screenshot PATH       render one 1280x800 frame after the work is done, write a PNG, "
+         "exit\n"
+         "  --view NAME             original, partition, clers, error or stream\n"
+         "  --size BYTES            SwingWrapper target file size (sets L)\n"
+         "  --snap F                snap threshold as a fraction of L\n"
+         "  --angle-bits K          bits per dihedral angle\n"
+         "  --stream-fraction F     share of the file received in a stream capture\n"
+         "  --steps N               capture the step-through after N retiling steps\n"
+         "  --benchmark-frames N    render N frames, print the mean frame time, exit\n";
+}
+
+}  // namespace sww::viewer

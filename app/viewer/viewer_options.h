@@ -1,0 +1,47 @@
+// Command line of swingwrapper-viewer: the model to open and the scripted-capture flags.
+//
+//   swingwrapper-viewer [MODEL] [--screenshot PATH] [--view original|partition|clers|error|stream]
+//                       [--size BYTES] [--snap F] [--angle-bits K] [--stream-fraction F]
+//                       [--steps N] [--benchmark-frames N]
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+
+namespace sww::viewer {
+
+// The views of the main window; the order is the order of the view switcher.
+enum class ViewKind { kOriginal = 0, kPartition, kClers, kError, kStream };
+constexpr int kNumViewKinds = 5;
+
+const char* view_name(ViewKind view);  // "original", "partition", ...
+std::optional<ViewKind> parse_view_name(const std::string& name);
+
+// The model opened when none is given: Debian glmark2-data's bunny.
+constexpr const char* kDefaultModelPath = "/usr/share/glmark2/models/bunny.obj";
+
+struct ViewerOptions {
+  std::string model_path = kDefaultModelPath;
+  std::string screenshot_path;  // empty: interactive
+  ViewKind view = ViewKind::kOriginal;
+  uint64_t target_size_bytes = 4000;  // the SwingWrapper target file size
+  double snap_threshold_rel = 0.5;    // snap radius as a fraction of L
+  int angle_bits = 8;
+  double stream_fraction = 0.5;  // --view stream captures: the share of the file received
+  int benchmark_frames = 0;      // > 0: render that many frames, print the mean time, exit
+  size_t steps = 0;              // > 0: capture the step-through after that many steps
+  bool show_help = false;
+};
+
+// Parses argv. kInvalidArgument names the offending flag or value ("--size: expected a positive
+// integer, got 'abc'").
+Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args);
+
+// The text printed for --help.
+std::string viewer_usage();
+
+}  // namespace sww::viewer

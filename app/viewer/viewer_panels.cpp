@@ -1,0 +1,436 @@
+// The viewer's ImGui panels: file, views, retile settings, step-through, stream demo, stats,
+// messages, the file browser and the per-view legends (see viewer_app.h).
+#include <imgui.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "codec/stream_decoder.h"
+#include "common/file_io.h"
+#include "mesh/mesh_io.h"
+#include "palette.h"
+#include "viewer_app.h"
+
+namespace sww::viewer {
+namespace {
+
+ImU32 to_imgui(Rgba8 c) {
+  return IM_COL32(c.r, c.g, c.b, c.a);
+}
+
+void color_swatch(Rgba8 c) {
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight();
+  ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h * 1.6f, p.y + h), to_imgui(c));
+  ImGui::Dummy(ImVec2(h * 1.6f, h));
+  ImGui::SameLine();
+}
+
+// A progress bar with its stage and a cancel button, for one job.
+template <typename T>
+void job_row(const char* id, BackgroundJob<T>& job) {
+  if (!job.active()) return;
+  ImGui::PushID(id);
+  const std::string stage = job.cancelling() ? "cancelling..." : job.stage();
+  ImGui::ProgressBar(job.fraction(), ImVec2(-70.0f, 0.0f), stage.c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) job.cancel();
+  ImGui::PopID();
+}
+
+void stat_row(const char* name, const char* format, double original, double retiled,
+              bool have_retiled) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(name);
+  ImGui::TableNextColumn();
+  if (std::isfinite(original)) ImGui::Text(format, original);
+  ImGui::TableNextColumn();
+  if (have_retiled && std::isfinite(retiled)) ImGui::Text(format, retiled);
+}
+
+constexpr double kNone = NAN;
+
+}  // namespace
+
+void ViewerApp::build_ui() {
+  ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y));
+  ImGui::Begin("SwingWrapper", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  panel_file();
+  panel_view();
+  panel_retile();
+  panel_step();
+  panel_stream();
+  panel_stats();
+  panel_messages();
+  ImGui::End();
+  if (browser_open_) window_file_browser();
+  const std::vector<ViewKind> views = shown_views();
+  const float width = viewport_width_ / static_cast<float>(views.size());
+  for (size_t i = 0; i < views.size(); ++i) {
+    draw_view_overlay(views[i], kPanelWidth + width * static_cast<float>(i), 0.0f, width,
+                      viewport_height_);
+  }
+}
+
+void ViewerApp::panel_file() {
+  if (!ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextWrapped("%s", model_ ? model_->path.c_str() : "(no model)");
+  if (ImGui::Button("Open...")) {
+    browser_open_ = true;
+    browser_entries_.clear();
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("or drop a file on the window");
+  job_row("load", load_job_);
+  ImGui::InputText("save to", save_dir_.data(), save_dir_.size());
+  if (ImGui::Button("Save .swg")) save_outputs(0);
+  ImGui::SameLine();
+  if (ImGui::Button("Save decoded")) save_outputs(1);
+  ImGui::SameLine();
+  if (ImGui::Button("Save M'")) save_outputs(2);
+}
+
+void ViewerApp::save_outputs(int what) {
+  if (!model_) return;
+  const std::filesystem::path dir(save_dir_.data());
+  const std::string stem = std::filesystem::path(model_->path).stem().string();
+  Status status;
+  std::string path;
+  if (what == 0) {
+    path = (dir / (stem + ".swg")).string();
+    status = write_file_atomic(path, *model_->swg);
+  } else if (what == 1) {
+    path = (dir / (stem + "-decoded.ply")).string();
+    status = save_mesh(path, model_->decoded);
+  } else {
+    if (!retiled_ || retiled_->mesh.triangles.empty()) {
+      add_message(true, "save: no retiled mesh yet");
+      return;
+    }
+    path = (dir / (stem + "-retiled.ply")).string();
+    SaveOptions save_options;
+    save_options.face_colors.reserve(retiled_->labels.size());
+    for (Clers label : retiled_->labels) {
+      const Rgba8 c = clers_color(label);
+      save_options.face_colors.push_back({c.r, c.g, c.b});
+    }
+    status = save_mesh(path, retiled_->mesh, save_options);
+  }
+  if (status) {
+    add_message(false, "saved " + path);
+  } else {
+    add_message(true, "save: " + status.message());
+  }
+}
+
+void ViewerApp::panel_view() {
+  if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int view = static_cast<int>(view_);
+  for (int i = 0; i < kNumViewKinds; ++i) {
+    if (i % 3 != 0) ImGui::SameLine();
+    ImGui::RadioButton(view_name(static_cast<ViewKind>(i)), &view, i);
+  }
+  view_ = static_cast<ViewKind>(view);
+  ImGui::Checkbox("side by side with", &side_by_side_);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110.0f);
+  int second = static_cast<int>(second_view_);
+  const char* names[kNumViewKinds];
+  for (int i = 0; i < kNumViewKinds; ++i) names[i] = view_name(static_cast<ViewKind>(i));
+  ImGui::Combo("##second", &second, names, kNumViewKinds);
+  second_view_ = static_cast<ViewKind>(second);
+  ImGui::Checkbox("flat shading", &style_.flat);
+  ImGui::SameLine();
+  ImGui::Checkbox("wireframe", &style_.wireframe);
+  ImGui::SameLine();
+  ImGui::Checkbox("paths", &show_paths_);
+  if (ImGui::Button("Reset view (R)") && model_) {
+    camera_.reset(glm::vec3(model_->bounds.center()),
+                  static_cast<float>(model_->bounds.diagonal() * 0.5));
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("F12: screenshot");
+}
+
+void ViewerApp::panel_retile() {
+  if (!ImGui::CollapsingHeader("Retile", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  bool changed = false;
+  ImGui::SliderInt("target bytes", &target_bytes_, 200, 200000, "%d",
+                   ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::SliderFloat("snap (x L)", &snap_threshold_, 0.0f, 1.0f, "%.2f",
+                     ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::SliderInt("angle bits", &angle_bits_, 2, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  if (model_) {
+    const double L = edge_length_for_size(model_->area, current_settings().target_bytes);
+    ImGui::Text("L = %.5g  (%.3g %% of the diagonal)", L,
+                100.0 * L / std::max(model_->bounds.diagonal(), 1e-300));
+    ImGui::TextDisabled("L = 4 sqrt(A / (S sqrt 3)), A = %.4g, S = %d bits", model_->area,
+                        8 * target_bytes_);
+  }
+  if (!have_retiler()) {
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
+    return;
+  }
+  if (changed) start_retile();
+  if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
+  job_row("retile", retile_job_);
+}
+
+void ViewerApp::panel_step() {
+  if (!ImGui::CollapsingHeader("Step-through")) return;
+  if (!have_retiler()) {
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
+    return;
+  }
+  if (!stepper_) {
+    if (!step_create_job_.active() && ImGui::Button("Start step-through")) start_step_through();
+    job_row("stepcreate", step_create_job_);
+    return;
+  }
+  ImGui::Text("step %zu%s", stepper_->steps_taken(),
+              stepper_->finished() ? " (finished)" : (stepper_->busy() ? " (working...)" : ""));
+  if (ImGui::Button("Step")) stepper_->step_one();
+  ImGui::SameLine();
+  if (ImGui::Button("Step N")) stepper_->step_n(static_cast<size_t>(std::max(step_count_, 1)));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70.0f);
+  ImGui::InputInt("##n", &step_count_, 0);
+  ImGui::SameLine();
+  if (ImGui::Button("Back")) stepper_->step_back();
+  if (ImGui::Button("Run to end / failure")) stepper_->run_to_end();
+  ImGui::SameLine();
+  if (stepper_->playing()) {
+    if (ImGui::Button("Pause")) stepper_->pause();
+  } else if (ImGui::Button("Play")) {
+    stepper_->play(step_speed_);
+  }
+  if (ImGui::SliderFloat("steps/s", &step_speed_, 1.0f, 2000.0f, "%.0f",
+                         ImGuiSliderFlags_Logarithmic)) {
+    stepper_->set_speed(step_speed_);
+  }
+  ImGui::Checkbox("show gate, circle, candidates", &show_step_overlay_);
+  if (ImGui::Button("End step-through")) {
+    stop_step_through();
+    if (retiled_) on_retiled(std::move(*retiled_));
+    return;
+  }
+  if (const auto& s = stepper_->last_step()) {
+    ImGui::Text("last: %c  face %u  gate %u-%u  tip %u", clers_char(s->label), s->face, s->gate_a,
+                s->gate_b, s->tip);
+    ImGui::Text("circle r %.4g, %zu candidates, snap r %.4g%s", s->circle_radius,
+                s->candidates.size(), s->snap_radius,
+                s->snapped_to >= 0 ? ", snapped" : (s->has_sample ? ", new vertex" : ""));
+  }
+  if (!stepper_->status()) {
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "failed:");
+    ImGui::TextWrapped("%s", shown_failure_ ? shown_failure_->message().c_str()
+                                            : stepper_->status().message().c_str());
+    if (shown_failure_ && ImGui::Button("Fly to failure")) fly_to_failure(*shown_failure_);
+  }
+}
+
+void ViewerApp::panel_stream() {
+  if (!ImGui::CollapsingHeader("Streaming demo")) return;
+  ImGui::TextDisabled("plays the lossless .swg of this model");
+  if (ImGui::SliderFloat("bytes/s", &stream_bandwidth_, 100.0f, 2e6f, "%.0f",
+                         ImGuiSliderFlags_Logarithmic)) {
+    stream_.set_bandwidth(stream_bandwidth_);
+  }
+  if (stream_.playing()) {
+    if (ImGui::Button("Pause##stream")) stream_.pause();
+  } else if (ImGui::Button("Play##stream")) {
+    if (stream_.finished()) stream_.rewind();
+    view_ = ViewKind::kStream;
+    stream_.play();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Rewind")) stream_.rewind();
+  const double total = static_cast<double>(std::max<size_t>(stream_.total_bytes(), 1));
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "%zu / %zu bytes", stream_.bytes_received(),
+                stream_.total_bytes());
+  ImGui::ProgressBar(static_cast<float>(stream_.bytes_received() / total), ImVec2(-1, 0), overlay);
+  ImGui::Text("t = %.2f s of %.2f s, %zu triangles", stream_.elapsed_seconds(),
+              stream_.duration_seconds(), stream_.decoder().triangles().size());
+  if (!stream_.status()) {
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", stream_.status().message().c_str());
+  }
+}
+
+void ViewerApp::panel_stats() {
+  if (!ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen) || !model_) return;
+  const bool have = retiled_.has_value();
+  const RetiledModel* r = have ? &*retiled_ : nullptr;
+  if (ImGui::BeginTable("stats", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("");
+    ImGui::TableSetupColumn("original");
+    ImGui::TableSetupColumn("retiled");
+    ImGui::TableHeadersRow();
+    const LosslessEncodeStats& l = model_->lossless;
+    stat_row("vertices", "%.0f", static_cast<double>(model_->mesh.num_vertices()),
+             have ? static_cast<double>(r->mesh.num_vertices()) : kNone, have);
+    stat_row("triangles", "%.0f", static_cast<double>(model_->mesh.num_triangles()),
+             have ? static_cast<double>(r->mesh.num_triangles()) : kNone, have);
+    stat_row("connectivity B", "%.0f", static_cast<double>(l.connectivity_bytes),
+             have ? r->clers_bytes_estimate : kNone, have);
+    stat_row("geometry B", "%.0f", static_cast<double>(l.geometry_bytes),
+             have ? r->angle_bytes : kNone, have);
+    const double tri = static_cast<double>(std::max<size_t>(l.triangles, 1));
+    const double rtri =
+        have ? static_cast<double>(std::max<size_t>(r->mesh.num_triangles(), 1)) : 1;
+    stat_row("bits / triangle", "%.2f", 8.0 * static_cast<double>(l.total_bytes) / tri,
+             have ? 8.0 * (r->clers_bytes_estimate + r->angle_bytes) / rtri : kNone, have);
+    stat_row("L2 % diag", "%.4f", model_->decoded_distance.symmetric.rms_pct,
+             have && r->measured ? r->distance.symmetric.rms_pct : kNone, have);
+    stat_row("Hausdorff % diag", "%.4f", model_->decoded_distance.symmetric.max_pct,
+             have && r->measured ? r->distance.symmetric.max_pct : kNone, have);
+    stat_row("encode ms", "%.1f", model_->encode_ms, have ? r->retile_ms : kNone, have);
+    stat_row("decode ms", "%.1f", model_->decode_ms, kNone, false);
+    stat_row("valence-6 share", "%.3f", kNone, have ? r->stats.valence6_fraction : kNone,
+             have && r->finished);
+    ImGui::EndTable();
+  }
+  ImGui::TextDisabled("original: lossless .swg, %zu bytes, 12-bit positions", model_->swg->size());
+  if (have) {
+    ImGui::TextDisabled("retiled bytes: clers order-0 entropy + k bits per C (estimate,");
+    ImGui::TextDisabled("SwingWrapper codec not built yet); encode ms = retiling");
+  }
+  if (!have_retiler()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
+  const std::vector<float> l2 = rd_curve_.l2_series();
+  if (!l2.empty()) {
+    char label[96];
+    std::snprintf(label, sizeof label, "%zu sizes, %" PRIu64 "..%" PRIu64 " B", l2.size(),
+                  rd_curve_.points().front().target_bytes, rd_curve_.points().back().target_bytes);
+    ImGui::PlotLines("L2 % vs size", l2.data(), static_cast<int>(l2.size()), 0, label, 0.0f,
+                     FLT_MAX, ImVec2(0, 70));
+  }
+}
+
+void ViewerApp::panel_messages() {
+  if (!ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::BeginChild("messages", ImVec2(0, 0), true);
+  for (const Message& m : messages_) {
+    if (m.error) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
+      ImGui::TextWrapped("%s", m.text.c_str());
+      ImGui::PopStyleColor();
+    } else {
+      ImGui::TextWrapped("%s", m.text.c_str());
+    }
+  }
+  if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
+  ImGui::EndChild();
+}
+
+void ViewerApp::window_file_browser() {
+  if (browser_entries_.empty() && browser_error_.empty()) {
+    Result<std::vector<BrowserEntry>> entries = list_directory(browser_dir_, browser_show_all_);
+    if (entries) {
+      browser_entries_ = std::move(*entries);
+    } else {
+      browser_error_ = entries.status().message();
+    }
+  }
+  ImGui::SetNextWindowSize(ImVec2(520, 480), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(kPanelWidth + 40, 40), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Open mesh", &browser_open_)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::TextWrapped("%s", browser_dir_.c_str());
+  if (ImGui::Checkbox("show all files", &browser_show_all_)) browser_entries_.clear();
+  if (!browser_error_.empty())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", browser_error_.c_str());
+  ImGui::BeginChild("entries");
+  std::string go_to, open;
+  for (const BrowserEntry& e : browser_entries_) {
+    char label[600];
+    if (e.is_directory) {
+      std::snprintf(label, sizeof label, "[%s]", e.name.c_str());
+    } else {
+      std::snprintf(label, sizeof label, "%s  (%ju KB)", e.name.c_str(), e.size_bytes / 1024);
+    }
+    if (ImGui::Selectable(label)) (e.is_directory ? go_to : open) = e.name;
+  }
+  ImGui::EndChild();
+  ImGui::End();
+  namespace fs = std::filesystem;
+  if (!go_to.empty()) {
+    fs::path next =
+        go_to == ".." ? fs::path(browser_dir_).parent_path() : fs::path(browser_dir_) / go_to;
+    browser_dir_ = next.empty() ? "/" : next.string();
+    browser_entries_.clear();
+    browser_error_.clear();
+  }
+  if (!open.empty()) {
+    browser_open_ = false;
+    open_model((fs::path(browser_dir_) / open).string());
+  }
+}
+
+void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, float height) {
+  (void)height;
+  char id[32];
+  std::snprintf(id, sizeof id, "##legend%d%d", static_cast<int>(view), static_cast<int>(x));
+  ImGui::SetNextWindowPos(ImVec2(x + width - 10.0f, y + 10.0f), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  ImGui::Begin(id, nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
+  ImGui::Text("%s", view_name(view));
+  const bool needs_retiler = view == ViewKind::kPartition || view == ViewKind::kClers;
+  if (needs_retiler && !have_retiler()) {
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
+  } else if (view == ViewKind::kClers) {
+    size_t total = 0;
+    for (size_t c : display_.histogram) total += c;
+    for (int i = 0; i < kNumClersSymbols; ++i) {
+      const size_t count = display_.histogram[static_cast<size_t>(i)];
+      color_swatch(clers_color(static_cast<Clers>(i)));
+      ImGui::Text(
+          "%-22s %7zu  %5.1f %%", clers_legend(static_cast<Clers>(i)), count,
+          total > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(total) : 0.0);
+    }
+  } else if (view == ViewKind::kPartition) {
+    ImGui::Text("%zu triangloids, %zu paths", display_.mesh.num_triangles(), display_.paths.size());
+  } else if (view == ViewKind::kError && model_) {
+    ImGui::TextDisabled("%s", error_source_.c_str());
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float w = 220.0f, h = 14.0f;
+    constexpr int kSteps = 32;
+    for (int i = 0; i < kSteps; ++i) {
+      const float x0 = p.x + w * static_cast<float>(i) / kSteps;
+      const float x1 = p.x + w * static_cast<float>(i + 1) / kSteps;
+      ImGui::GetWindowDrawList()->AddRectFilled(
+          ImVec2(x0, p.y), ImVec2(x1, p.y + h),
+          to_imgui(error_color((static_cast<double>(i) + 0.5) / kSteps)));
+    }
+    ImGui::Dummy(ImVec2(w, h));
+    const double diag = std::max(model_->bounds.diagonal(), 1e-300);
+    ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max_ / diag);
+  } else if (view == ViewKind::kStream) {
+    ImGui::Text("%zu / %zu bytes, %zu triangles", stream_.bytes_received(), stream_.total_bytes(),
+                stream_.decoder().triangles().size());
+  }
+  if (needs_retiler && shown_failure_) {
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "sampling failed at step %zu",
+                       shown_failure_->step);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 320.0f);
+    ImGui::TextWrapped("%s", shown_failure_->message().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::End();
+}
+
+}  // namespace sww::viewer

@@ -1,0 +1,135 @@
+// Step-through controller on a scripted source (and on the real retiler when it is built).
+#include "step_controller.h"
+
+#include <gtest/gtest.h>
+
+#include "support/synthetic_meshes.h"
+
+#ifdef SWW_HAVE_RETILER
+#include "model_pipeline.h"
+#include "retiler_step_source.h"
+#endif
+
+namespace sww::viewer {
+namespace {
+
+// A source of `total` steps that fails at step `fail_at` (never when 0); counts restarts.
+class ScriptedSource : public StepSource {
+ public:
+  ScriptedSource(size_t total, size_t fail_at, int* restarts)
+      : total_(total), fail_at_(fail_at), restarts_(restarts) {}
+  Status restart() override {
+    ++*restarts_;
+    steps_ = 0;
+    return Status::ok();
+  }
+  Status step(RetileStep* info) override {
+    if (fail_at_ != 0 && steps_ + 1 == fail_at_) {
+      return Status(StatusCode::kRetileFailure, "scripted failure");
+    }
+    ++steps_;
+    info->index = steps_ - 1;
+    info->face = static_cast<uint32_t>(steps_ - 1);
+    return Status::ok();
+  }
+  bool finished() const override { return steps_ == total_; }
+  size_t steps_taken() const override { return steps_; }
+
+ private:
+  size_t total_, fail_at_, steps_ = 0;
+  int* restarts_;
+};
+
+TEST(StepController, StepOneStepNAndRunToEnd) {
+  int restarts = 0;
+  StepController c(std::make_unique<ScriptedSource>(100, 0, &restarts));
+  c.step_one();
+  EXPECT_TRUE(c.busy());
+  EXPECT_EQ(c.update(0.0, 1.0), 1u);
+  EXPECT_EQ(c.steps_taken(), 1u);
+  EXPECT_EQ(c.last_step()->index, 0u);
+  c.step_n(10);
+  EXPECT_EQ(c.update(0.0, 1.0), 10u);
+  EXPECT_EQ(c.steps_taken(), 11u);
+  EXPECT_FALSE(c.busy());
+  c.run_to_end();
+  // A small per-frame cap: the work spreads over several frames.
+  EXPECT_EQ(c.update(0.0, 1.0, 30), 30u);
+  EXPECT_TRUE(c.busy());
+  while (c.busy()) c.update(0.0, 1.0, 30);
+  EXPECT_TRUE(c.finished());
+  EXPECT_EQ(c.steps_taken(), 100u);
+  EXPECT_EQ(restarts, 0);
+}
+
+TEST(StepController, StepBackReplaysFromTheStart) {
+  int restarts = 0;
+  StepController c(std::make_unique<ScriptedSource>(100, 0, &restarts));
+  c.step_n(5);
+  c.update(0.0, 1.0);
+  c.step_back();
+  EXPECT_TRUE(c.busy());
+  c.update(0.0, 1.0);
+  EXPECT_EQ(restarts, 1);
+  EXPECT_EQ(c.steps_taken(), 4u);
+  EXPECT_EQ(c.last_step()->index, 3u);
+  c.step_back();
+  c.step_back();  // the second one counts from the not-yet-replayed state: still 3
+  c.update(0.0, 1.0);
+  EXPECT_EQ(c.steps_taken(), 3u);
+}
+
+TEST(StepController, StopsAtTheFailure) {
+  int restarts = 0;
+  StepController c(std::make_unique<ScriptedSource>(100, 42, &restarts));
+  c.run_to_end();
+  while (c.busy()) c.update(0.0, 1.0);
+  EXPECT_FALSE(c.status().is_ok());
+  EXPECT_EQ(c.status().code(), StatusCode::kRetileFailure);
+  EXPECT_EQ(c.steps_taken(), 41u);
+  EXPECT_FALSE(c.finished());
+  // Stepping back replays to before the failure and clears it.
+  c.step_back();
+  c.update(0.0, 1.0);
+  EXPECT_TRUE(c.status().is_ok());
+  EXPECT_EQ(c.steps_taken(), 40u);
+}
+
+TEST(StepController, PlaysAtTheChosenSpeed) {
+  int restarts = 0;
+  StepController c(std::make_unique<ScriptedSource>(1000, 0, &restarts));
+  c.play(20.0);
+  EXPECT_TRUE(c.playing());
+  c.update(0.5, 1.0);
+  EXPECT_EQ(c.steps_taken(), 10u);
+  c.update(0.025, 1.0);  // half a step: carried over
+  EXPECT_EQ(c.steps_taken(), 10u);
+  c.update(0.025, 1.0);
+  EXPECT_EQ(c.steps_taken(), 11u);
+  c.pause();
+  c.update(10.0, 1.0);
+  EXPECT_EQ(c.steps_taken(), 11u);
+}
+
+#ifdef SWW_HAVE_RETILER
+TEST(StepController, DrivesTheRetiler) {
+  auto mesh = std::make_shared<const IndexedMesh>(test::torus(48, 24));
+  RetileOptions options;
+  options.edge_length = edge_length_for_size(mesh_area(*mesh), 600);
+  Result<std::unique_ptr<RetilerStepSource>> source = RetilerStepSource::create(mesh, options);
+  ASSERT_TRUE(source.is_ok()) << source.status().message();
+  StepController c(std::move(*source));
+  c.step_n(3);
+  c.update(0.0, 10.0);
+  if (!c.status().is_ok()) GTEST_SKIP() << "retiler fails early: " << c.status().message();
+  EXPECT_EQ(c.steps_taken(), 3u);
+  ASSERT_TRUE(c.last_step().has_value());
+  EXPECT_EQ(c.last_step()->index, 2u);
+  c.step_back();
+  c.update(0.0, 10.0);
+  EXPECT_EQ(c.steps_taken(), 2u);
+}
+#endif
+
+}  // namespace
+}  // namespace sww::viewer

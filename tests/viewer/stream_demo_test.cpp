@@ -1,0 +1,79 @@
+// Stream demo: bytes fed follow bandwidth x time, triangles grow, seeking and rewinding.
+#include "stream_demo.h"
+
+#include <gtest/gtest.h>
+
+#include "codec/lossless_codec.h"
+#include "support/synthetic_meshes.h"
+
+namespace sww::viewer {
+namespace {
+
+std::shared_ptr<const std::vector<uint8_t>> encoded_torus(size_t* triangles) {
+  const IndexedMesh mesh = test::torus(24, 12);
+  *triangles = mesh.num_triangles();
+  Result<std::vector<uint8_t>> swg = encode_lossless(mesh, {});
+  EXPECT_TRUE(swg.is_ok()) << swg.status().message();
+  return std::make_shared<const std::vector<uint8_t>>(std::move(*swg));
+}
+
+TEST(StreamDemo, FeedsBandwidthTimesTimeAndGrows) {
+  size_t triangles = 0;
+  auto file = encoded_torus(&triangles);
+  StreamDemo demo;
+  demo.reset(file);
+  demo.set_bandwidth(100.0);
+  EXPECT_EQ(demo.advance(1.0), 0u) << "paused: nothing is fed";
+  demo.play();
+  EXPECT_EQ(demo.advance(0.25), 25u);
+  EXPECT_EQ(demo.advance(0.005), 0u);  // half a byte is carried over
+  EXPECT_EQ(demo.advance(0.005), 1u);
+  EXPECT_EQ(demo.bytes_received(), 26u);
+  size_t last = 0;
+  while (!demo.finished()) {
+    demo.advance(0.1);
+    ASSERT_TRUE(demo.status().is_ok()) << demo.status().message();
+    EXPECT_GE(demo.decoder().triangles().size(), last);
+    last = demo.decoder().triangles().size();
+  }
+  EXPECT_FALSE(demo.playing());
+  EXPECT_TRUE(demo.decoder().done());
+  EXPECT_EQ(demo.decoder().triangles().size(), triangles);
+  EXPECT_NEAR(demo.elapsed_seconds(), demo.duration_seconds(), 0.11);
+}
+
+TEST(StreamDemo, SeekAndRewind) {
+  size_t triangles = 0;
+  auto file = encoded_torus(&triangles);
+  StreamDemo demo;
+  demo.reset(file);
+  demo.set_bandwidth(1000.0);
+  demo.seek_fraction(0.5);
+  EXPECT_EQ(demo.bytes_received(), file->size() / 2);
+  EXPECT_GT(demo.decoder().triangles().size(), 0u);
+  EXPECT_LT(demo.decoder().triangles().size(), triangles);
+  EXPECT_NEAR(demo.elapsed_seconds(), static_cast<double>(file->size() / 2) / 1000.0, 1e-9);
+  demo.seek_fraction(1.0);
+  EXPECT_TRUE(demo.finished());
+  EXPECT_EQ(demo.decoder().triangles().size(), triangles);
+  demo.rewind();
+  EXPECT_EQ(demo.bytes_received(), 0u);
+  EXPECT_TRUE(demo.decoder().triangles().empty());
+}
+
+TEST(StreamDemo, CorruptFileStopsWithAnError) {
+  size_t triangles = 0;
+  auto good = encoded_torus(&triangles);
+  std::vector<uint8_t> bad = *good;
+  bad[0] ^= 0xff;  // the magic
+  StreamDemo demo;
+  demo.reset(std::make_shared<const std::vector<uint8_t>>(bad));
+  demo.set_bandwidth(1e6);
+  demo.play();
+  demo.advance(1.0);
+  EXPECT_FALSE(demo.status().is_ok());
+  EXPECT_FALSE(demo.playing());
+}
+
+}  // namespace
+}  // namespace sww::viewer

@@ -1,0 +1,208 @@
+// GUI smoke tests: the real swingwrapper-viewer under X (ctest runs under xvfb-run), with
+// --screenshot for each view on the glmark2 bunny at a fixed size. Skipped without DISPLAY.
+//
+// Checks: exit status, a PNG of 1280x800 that is not blank (non-background pixels and distinct
+// colours in the 3D area), and for the clers view that the label colours' pixel shares rank
+// like the retiler's label counts printed by the viewer.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "image_stats.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kBunny = "/usr/share/glmark2/models/bunny.obj";
+constexpr int kPanelWidth = 380;                  // ViewerApp::kPanelWidth
+constexpr uint8_t kBackground[3] = {41, 41, 43};  // Renderer's clear colour (0.16, 0.16, 0.17)
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+fs::path viewer_binary() {
+  return test::bin_dir() / "swingwrapper-viewer";
+}
+
+// Runs the viewer with `args` (already quoted) and an optional DISPLAY override.
+RunResult run_viewer(const std::string& args, bool unset_display = false) {
+  static int counter = 0;
+  const fs::path log = fs::temp_directory_path() / ("sww_viewer_test_" + std::to_string(getpid()) +
+                                                    "_" + std::to_string(++counter) + ".log");
+  const std::string command = std::string(unset_display ? "env -u DISPLAY " : "") +
+                              "MESA_SHADER_CACHE_DISABLE=true '" + viewer_binary().string() + "' " +
+                              args + " > '" + log.string() + "' 2>&1";
+  RunResult result;
+  const int status = std::system(command.c_str());
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  result.output = text.str();
+  fs::remove(log);
+  return result;
+}
+
+#define SWW_REQUIRE_DISPLAY()                                                         \
+  if (std::getenv("DISPLAY") == nullptr || *std::getenv("DISPLAY") == '\0') {         \
+    GTEST_SKIP() << "no DISPLAY: run under xvfb-run -a -s \"-screen 0 1280x800x24\""; \
+  }                                                                                   \
+  if (!fs::exists(viewer_binary())) GTEST_SKIP() << viewer_binary() << " not built"
+
+// The 3D area, minus the legend in its top-right corner.
+ImageStats view_stats(const RgbImage& image) {
+  const PixelRect area{kPanelWidth, 0, image.width, image.height};
+  const std::vector<PixelRect> legend = {{image.width - 400, 0, image.width, 260}};
+  return measure_image(image, area, legend, kBackground);
+}
+
+class ViewerScreenshot : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
+  SWW_REQUIRE_DISPLAY();
+  if (!fs::exists(kBunny)) GTEST_SKIP() << kBunny << " missing (Debian glmark2-data)";
+  const std::string view = GetParam();
+  const fs::path png = fs::temp_directory_path() / ("sww_view_" + view + ".png");
+  fs::remove(png);
+  const RunResult run = run_viewer(std::string(kBunny) + " --screenshot '" + png.string() +
+                                   "' --view " + view + " --size 4000");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  Result<RgbImage> image = read_image(png.string());
+  ASSERT_TRUE(image.is_ok()) << image.status().message();
+  EXPECT_EQ(image->width, 1280);
+  EXPECT_EQ(image->height, 800);
+  const ImageStats stats = view_stats(*image);
+  const bool retile_view = view == "partition" || view == "clers";
+  if (retile_view && run.output.find("retiler: not built") != std::string::npos) {
+    GTEST_SKIP() << "retiler not built; the view says so";
+  }
+  EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
+  EXPECT_GT(stats.distinct_colors, 50u);
+  fs::remove(png);
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, ViewerScreenshot,
+                         ::testing::Values("original", "partition", "clers", "error", "stream"));
+
+TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
+  SWW_REQUIRE_DISPLAY();
+  if (!fs::exists(kBunny)) GTEST_SKIP() << kBunny << " missing (Debian glmark2-data)";
+  const fs::path png = fs::temp_directory_path() / "sww_view_clers_ratio.png";
+  const RunResult run = run_viewer(std::string(kBunny) + " --screenshot '" + png.string() +
+                                   "' --view clers --size 4000");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  if (run.output.find("retiler: not built") != std::string::npos) {
+    GTEST_SKIP() << "retiler not built";
+  }
+  // "labels C=138 L=0 E=4 R=96 S=4 M=0"
+  std::smatch m;
+  const std::regex pattern("labels C=(\\d+) L=(\\d+) E=(\\d+) R=(\\d+) S=(\\d+) M=(\\d+)");
+  ASSERT_TRUE(std::regex_search(run.output, m, pattern)) << run.output;
+  std::array<double, kNumClersSymbols> counts{};
+  double total_count = 0;
+  for (int i = 0; i < kNumClersSymbols; ++i) {
+    counts[static_cast<size_t>(i)] = std::stod(m[i + 1].str());
+    total_count += counts[static_cast<size_t>(i)];
+  }
+  ASSERT_GT(total_count, 0.0);
+  Result<RgbImage> image = read_image(png.string());
+  ASSERT_TRUE(image.is_ok());
+  const ImageStats stats = view_stats(*image);
+  double total_pixels = 0;
+  for (size_t p : stats.label_pixels) total_pixels += static_cast<double>(p);
+  ASSERT_GT(total_pixels, 1000.0);
+  for (int i = 0; i < kNumClersSymbols; ++i) {
+    const double count_share = counts[static_cast<size_t>(i)] / total_count;
+    const double pixel_share =
+        static_cast<double>(stats.label_pixels[static_cast<size_t>(i)]) / total_pixels;
+    SCOPED_TRACE(std::string("label ") + "CLERSM"[i]);
+    if (count_share == 0.0) {
+      EXPECT_LT(pixel_share, 0.01);  // absent labels do not show (legend excluded)
+    } else if (count_share > 0.1) {
+      // Projected areas differ and half the model faces away: a loose ratio.
+      EXPECT_GT(pixel_share, count_share * 0.4);
+      EXPECT_LT(pixel_share, count_share * 2.5);
+    }
+  }
+  // The most frequent label has the most pixels.
+  size_t top_count = 0, top_pixels = 0;
+  for (size_t i = 1; i < counts.size(); ++i) {
+    if (counts[i] > counts[top_count]) top_count = i;
+    if (stats.label_pixels[i] > stats.label_pixels[top_pixels]) top_pixels = i;
+  }
+  EXPECT_EQ(top_count, top_pixels);
+  fs::remove(png);
+}
+
+TEST(ViewerGui, UnreadableModelFailsWithAMessage) {
+  SWW_REQUIRE_DISPLAY();
+  const fs::path png = fs::temp_directory_path() / "sww_view_broken.png";
+  const RunResult run =
+      run_viewer("'" + (test::assets_dir() / "broken" / "nonmanifold_edge.obj").string() +
+                 "' --screenshot '" + png.string() + "'");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("swingwrapper-viewer: error:"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("nonmanifold_edge.obj"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(png));
+}
+
+TEST(ViewerGui, BadOptionFailsWithUsage) {
+  if (!fs::exists(viewer_binary())) GTEST_SKIP() << viewer_binary() << " not built";
+  const RunResult run = run_viewer("--view sideways");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("--view"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("usage:"), std::string::npos) << run.output;
+}
+
+TEST(ViewerGui, WithoutDisplayGlfwInitFailsCleanly) {
+  if (!fs::exists(viewer_binary())) GTEST_SKIP() << viewer_binary() << " not built";
+  const RunResult run = run_viewer("--screenshot /tmp/sww_never.png", /*unset_display=*/true);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("cannot start GLFW"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("DISPLAY"), std::string::npos) << run.output;
+}
+
+// Writes a torus of about 100k triangles as OBJ.
+fs::path write_big_torus() {
+  const fs::path path = fs::temp_directory_path() / "sww_viewer_bench_torus.obj";
+  const IndexedMesh mesh = test::torus(320, 157);  // 100,480 triangles
+  std::ofstream out(path);
+  for (const glm::dvec3& p : mesh.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  for (const Triangle& t : mesh.triangles) {
+    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  }
+  return path;
+}
+
+// Prints the mean frame time at 1280x800 with a 100k-triangle model (the goal is 30 fps on
+// llvmpipe); it does not fail on the number, only on the run.
+TEST(ViewerGui, BenchmarkFrameTime100kTriangles) {
+  SWW_REQUIRE_DISPLAY();
+  const fs::path model = write_big_torus();
+  for (const char* view : {"original", "error"}) {
+    const RunResult run =
+        run_viewer("'" + model.string() + "' --benchmark-frames 60 --view " + view);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const size_t at = run.output.find("benchmark:");
+    ASSERT_NE(at, std::string::npos) << run.output;
+    std::printf("%s", run.output.substr(at).c_str());
+  }
+  fs::remove(model);
+}
+
+}  // namespace
+}  // namespace sww::viewer

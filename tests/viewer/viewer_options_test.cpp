@@ -1,0 +1,56 @@
+// Command-line parsing of swingwrapper-viewer.
+#include "viewer_options.h"
+
+#include <gtest/gtest.h>
+
+namespace sww::viewer {
+namespace {
+
+TEST(ViewerOptions, DefaultsToTheGlmarkBunny) {
+  Result<ViewerOptions> options = parse_viewer_options({});
+  ASSERT_TRUE(options.is_ok());
+  EXPECT_EQ(options->model_path, kDefaultModelPath);
+  EXPECT_TRUE(options->screenshot_path.empty());
+  EXPECT_EQ(options->view, ViewKind::kOriginal);
+}
+
+TEST(ViewerOptions, ParsesScriptedCapture) {
+  Result<ViewerOptions> options =
+      parse_viewer_options({"assets/torus_g1.obj", "--screenshot", "out.png", "--view", "clers",
+                            "--size", "3000", "--snap", "0.25", "--angle-bits", "6"});
+  ASSERT_TRUE(options.is_ok()) << options.status().message();
+  EXPECT_EQ(options->model_path, "assets/torus_g1.obj");
+  EXPECT_EQ(options->screenshot_path, "out.png");
+  EXPECT_EQ(options->view, ViewKind::kClers);
+  EXPECT_EQ(options->target_size_bytes, 3000u);
+  EXPECT_DOUBLE_EQ(options->snap_threshold_rel, 0.25);
+  EXPECT_EQ(options->angle_bits, 6);
+}
+
+TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
+  const std::vector<std::vector<std::string>> bad = {
+      {"--size", "abc"},  {"--size", "0"},
+      {"--size", "-5"},   {"--view", "top"},
+      {"--snap", "2"},    {"--angle-bits", "0"},
+      {"--size"},         {"--frobnicate", "1"},
+      {"a.obj", "b.obj"}, {"--benchmark-frames", "0"}};
+  for (const auto& args : bad) {
+    Result<ViewerOptions> options = parse_viewer_options(args);
+    ASSERT_FALSE(options.is_ok()) << args.front();
+    EXPECT_EQ(options.status().code(), StatusCode::kInvalidArgument);
+    EXPECT_FALSE(options.status().message().empty());
+  }
+  EXPECT_NE(parse_viewer_options({"--size", "x"}).status().message().find("--size"),
+            std::string::npos);
+}
+
+TEST(ViewerOptions, ViewNamesRoundTrip) {
+  for (int i = 0; i < kNumViewKinds; ++i) {
+    const auto view = static_cast<ViewKind>(i);
+    EXPECT_EQ(parse_view_name(view_name(view)), view);
+  }
+  EXPECT_FALSE(parse_view_name("Original").has_value());
+}
+
+}  // namespace
+}  // namespace sww::viewer
