@@ -35,8 +35,11 @@ sww_module(mesh DEPS sww_mesh_base OpenMeshCore Threads::Threads EXCLUDE corner_
 sww_module(metrics DEPS sww_mesh_base Threads::Threads)
 sww_module(geometry DEPS sww_common glm::glm)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
-sww_module(retile DEPS sww_mesh_base sww_geometry sww_edgebreaker OpenMeshCore)
-sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics)
+sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker OpenMeshCore)
+sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics sww_mesh)
+# The comparison baseline (codec/compare.cpp): OpenMesh's decimater and Draco, kept private.
+find_package(draco CONFIG REQUIRED)
+target_link_libraries(sww_codec PRIVATE draco::draco OpenMeshTools)
 
 # sww_core: the whole library, what app/ links against.
 add_library(sww_core INTERFACE)

@@ -112,7 +112,10 @@ void run_retile(const RetileArgs& args) {
   }
 
   // Write M' and the partition.
-  Status saved = save_mesh(args.output, result->mesh);
+  const IndexedMesh retiled = without_holes(*result);
+  size_t hole_faces = 0;
+  for (uint8_t h : result->hole_faces) hole_faces += h;
+  Status saved = save_mesh(args.output, retiled);
   if (!saved.is_ok()) return fail(saved.message());
   if (!args.partition.empty()) {
     SaveOptions part;
@@ -128,8 +131,9 @@ void run_retile(const RetileArgs& args) {
                 {"output", args.output},
                 {"length", result->edge_length},
                 {"requested_length", options.edge_length},
-                {"triangles", result->mesh.num_triangles()},
-                {"vertices", result->mesh.num_vertices()},
+                {"triangles", retiled.num_triangles()},
+                {"vertices", retiled.num_vertices()},
+                {"hole_faces", hole_faces},
                 {"input_triangles", mesh->num_triangles()},
                 {"labels",
                  {{"C", s.labels[0]},
@@ -147,7 +151,7 @@ void run_retile(const RetileArgs& args) {
     return;
   }
   std::printf("%s: %zu triangles -> %zu triangles, %zu vertices (L = %.6g)\n", args.input.c_str(),
-              mesh->num_triangles(), result->mesh.num_triangles(), result->mesh.num_vertices(),
+              mesh->num_triangles(), retiled.num_triangles(), retiled.num_vertices(),
               result->edge_length);
   std::printf("labels: C %zu  L %zu  E %zu  R %zu  S %zu  M %zu; valence 6: %.1f%%\n", s.labels[0],
               s.labels[1], s.labels[2], s.labels[3], s.labels[4], s.labels[5],

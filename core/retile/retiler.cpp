@@ -7,11 +7,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <map>
 #include <queue>
+#include <set>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
 #include "geometry/dihedral.h"
+#include "mesh/corner_table.h"
+#include "mesh/triangulate.h"
 #include "retile/surface.h"
 
 namespace sww {
@@ -62,6 +68,187 @@ struct Rejection {
   int32_t triangloid = -1;
 };
 
+// Splits the patch's interior edges longer than `target` at their midpoints, longest first
+// (Rivara's longest-edge bisection), so that the patch's faces become as small as M's own.
+// Edges on the hole's loop are shared with M and never split.
+bool refine_patch(IndexedMesh* mesh, size_t first_face, double target, const CornerTable& table) {
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> face_of;  // directed edge -> patch face
+  using Item = std::tuple<double, uint32_t, uint32_t>;
+  std::priority_queue<Item> queue;
+  auto edge_length = [&](uint32_t a, uint32_t b) {
+    return length(mesh->positions[a] - mesh->positions[b]);
+  };
+  // A diagonal of the patch between two loop vertices that M already joins by an edge would
+  // give that edge four faces: such diagonals are split first, whatever their length.
+  std::set<std::pair<uint32_t, uint32_t>> edges_of_m;
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    const uint32_t a = table.vertex(CornerTable::next(c)), b = table.vertex(CornerTable::prev(c));
+    edges_of_m.emplace(std::min(a, b), std::max(a, b));
+  }
+  const double forced = std::numeric_limits<double>::infinity();
+  auto add_face = [&](size_t f) {
+    const Triangle& t = mesh->triangles[f];
+    for (size_t k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      face_of[{a, b}] = static_cast<uint32_t>(f);
+      if (face_of.count({b, a}) == 0) continue;
+      if (edges_of_m.count({std::min(a, b), std::max(a, b)}) != 0) {
+        queue.emplace(forced, a, b);
+      } else if (edge_length(a, b) > target) {
+        queue.emplace(edge_length(a, b), a, b);
+      }
+    }
+  };
+  for (size_t f = first_face; f < mesh->triangles.size(); ++f) add_face(f);
+  // The third vertex of face t, which must hold the directed edge a -> b.
+  auto third = [&](const Triangle& t, uint32_t a, uint32_t b, uint32_t* c) {
+    for (size_t k = 0; k < 3; ++k) {
+      if (t[k] == a && t[(k + 1) % 3] == b) {
+        *c = t[(k + 2) % 3];
+        return true;
+      }
+    }
+    return false;
+  };
+  const size_t max_faces = mesh->triangles.size() + 200000;
+  while (!queue.empty()) {
+    if (mesh->triangles.size() >= max_faces) return false;
+    const auto [len, a, b] = queue.top();
+    queue.pop();
+    auto ab = face_of.find({a, b});
+    auto ba = face_of.find({b, a});
+    if (ab == face_of.end() || ba == face_of.end()) continue;  // split already
+    const uint32_t f1 = ab->second, f2 = ba->second;
+    uint32_t c = 0, d = 0;
+    if (!third(mesh->triangles[f1], a, b, &c) || !third(mesh->triangles[f2], b, a, &d))
+      return false;
+    const auto m = static_cast<uint32_t>(mesh->positions.size());
+    mesh->positions.push_back(0.5 * (mesh->positions[a] + mesh->positions[b]));
+    face_of.erase(ab);
+    face_of.erase(ba);
+    // (a, b, c) -> (a, m, c) + (m, b, c); (b, a, d) -> (b, m, d) + (m, a, d).
+    mesh->triangles[f1] = {a, m, c};
+    mesh->triangles[f2] = {b, m, d};
+    mesh->triangles.push_back({m, b, c});
+    mesh->triangles.push_back({m, a, d});
+    for (size_t f :
+         {size_t{f1}, size_t{f2}, mesh->triangles.size() - 2, mesh->triangles.size() - 1})
+      add_face(f);
+  }
+  // A valid patch uses each directed edge once and shares no interior edge with M.
+  std::set<std::pair<uint32_t, uint32_t>> directed;
+  for (size_t f = first_face; f < mesh->triangles.size(); ++f) {
+    const Triangle& t = mesh->triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) return false;
+    for (size_t k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (!directed.emplace(a, b).second) return false;
+    }
+  }
+  for (const auto& [a, b] : directed) {
+    if (directed.count({b, a}) != 0 && edges_of_m.count({std::min(a, b), std::max(a, b)}) != 0)
+      return false;
+  }
+  return true;
+}
+
+// Bulges the patch's own vertices out along its normal, by half their distance to the loop, so
+// that the patch meets M at a crease rather than folding back flat onto it (an open sheet such
+// as a relief would otherwise be closed by a coplanar copy of itself).
+void inflate_patch(IndexedMesh* closed, const std::vector<uint32_t>& loop, size_t first_face,
+                   size_t first_vertex) {
+  glm::dvec3 normal(0.0);
+  for (size_t f = first_face; f < closed->triangles.size(); ++f) {
+    const Triangle& t = closed->triangles[f];
+    normal += glm::cross(closed->positions[t[1]] - closed->positions[t[0]],
+                         closed->positions[t[2]] - closed->positions[t[0]]);
+  }
+  normal = unit(normal);
+  for (size_t v = first_vertex; v < closed->positions.size(); ++v) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (uint32_t u : loop)
+      nearest = std::min(nearest, length(closed->positions[v] - closed->positions[u]));
+    closed->positions[v] += 0.5 * nearest * normal;
+  }
+}
+
+// The fallback patch: a web of rings shrinking towards the loop's centroid, about one edge
+// apart. Always valid (no diagonals), if less even than the refined triangulation.
+void web_patch(IndexedMesh* closed, const std::vector<uint32_t>& loop, double edge) {
+  const size_t n = loop.size();
+  glm::dvec3 centroid(0.0);
+  for (uint32_t v : loop) centroid += closed->positions[v];
+  centroid /= static_cast<double>(n);
+  double radius = 0;
+  for (uint32_t v : loop) radius = std::max(radius, length(closed->positions[v] - centroid));
+  const int rings =
+      static_cast<int>(std::clamp(std::ceil(radius / std::max(edge, 1e-300)), 1.0, 64.0));
+  std::vector<std::vector<uint32_t>> ring(static_cast<size_t>(rings));
+  ring[0] = loop;
+  for (int k = 1; k < rings; ++k) {
+    const double t = static_cast<double>(k) / rings;
+    for (uint32_t v : loop) {
+      ring[static_cast<size_t>(k)].push_back(static_cast<uint32_t>(closed->positions.size()));
+      closed->positions.push_back(closed->positions[v] + t * (centroid - closed->positions[v]));
+    }
+  }
+  const auto apex = static_cast<uint32_t>(closed->positions.size());
+  closed->positions.push_back(centroid);
+  // `loop` runs like the patch's faces (against M's).
+  for (size_t k = 0; k + 1 < ring.size(); ++k) {
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t u0 = ring[k][i], w0 = ring[k][(i + 1) % n];
+      const uint32_t u1 = ring[k + 1][i], w1 = ring[k + 1][(i + 1) % n];
+      closed->triangles.push_back({u0, w0, w1});
+      closed->triangles.push_back({u0, w1, u1});
+    }
+  }
+  const std::vector<uint32_t>& inner = ring.back();
+  for (size_t i = 0; i < n; ++i) closed->triangles.push_back({inner[i], inner[(i + 1) % n], apex});
+}
+
+// Closes each boundary loop of M with a patch of virtual faces (they come after the input's),
+// so that the retiler walks a closed surface; retiled triangles that stand mostly for virtual
+// faces become M''s holes again (Edgebreaker's dummy-vertex extension for holes). The patch is
+// the loop's ear-clipping triangulation, refined until its faces are as small as the loop's
+// edges, so that the walks work on it as anywhere else on M.
+IndexedMesh close_holes_with_fans(const IndexedMesh& mesh, const CornerTable& table,
+                                  std::vector<uint32_t>* patch_of_face) {
+  IndexedMesh closed = mesh;
+  std::vector<uint32_t> out_corner(mesh.num_vertices(), kInvalidIndex);
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (table.is_boundary(c)) out_corner[table.vertex(CornerTable::next(c))] = c;
+  }
+  std::vector<uint8_t> done(table.num_corners(), 0);
+  uint32_t patch_count = 0;
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (!table.is_boundary(c) || done[c]) continue;
+    // The loop, in the direction of its faces' edges; the patch runs the other way.
+    std::vector<uint32_t> loop;
+    double perimeter = 0;
+    for (uint32_t e = c; e != kInvalidIndex && !done[e];
+         e = out_corner[table.vertex(CornerTable::prev(e))]) {
+      done[e] = 1;
+      loop.push_back(table.vertex(CornerTable::next(e)));
+      perimeter +=
+          length(mesh.positions[table.vertex(CornerTable::prev(e))] - mesh.positions[loop.back()]);
+    }
+    std::reverse(loop.begin(), loop.end());
+    const size_t first = closed.triangles.size(), first_vertex = closed.positions.size();
+    const double edge = perimeter / static_cast<double>(loop.size());
+    const bool clipped = triangulate_polygon(closed.positions, loop, closed.triangles);
+    if (!clipped || !refine_patch(&closed, first, 1.5 * edge, table)) {
+      closed.triangles.resize(first);
+      closed.positions.resize(first_vertex);
+      web_patch(&closed, loop, edge);
+    }
+    inflate_patch(&closed, loop, first, first_vertex);
+    patch_of_face->resize(closed.triangles.size() - mesh.num_triangles(), patch_count);
+    ++patch_count;
+  }
+  return closed;
+}
+
 }  // namespace
 
 std::string RetileFailure::message() const {
@@ -78,91 +265,26 @@ std::string RetileFailure::message() const {
   return text;
 }
 
-static void debug_dump(const Surface& surface, const std::vector<VH>& loop, double radius,
-                       const std::vector<FH>& region) {
-  const char* dir = std::getenv("SWW_RETILE_DUMP");
-  if (dir == nullptr) return;
-  static int counter = 0;
-  const std::string path = std::string(dir) + "/dump" + std::to_string(counter++) + ".txt";
-  FILE* out = std::fopen(path.c_str(), "w");
-  if (out == nullptr) return;
-  const SurfaceMesh& m = surface.mesh();
-  const glm::dvec3 c = surface.point(loop[0]);
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const VH v = loop[i];
-    const glm::dvec3 p = surface.point(v);
-    const HH h = m.find_halfedge(v, loop[(i + 1) % loop.size()]);
-    std::fprintf(out, "L %.9g %.9g %.9g %d %d\n", p.x, p.y, p.z, surface.sample_of(v),
-                 h.is_valid() ? static_cast<int>(surface.is_path(m.edge_handle(h))) : -1);
-  }
-  // Faces reachable from the first loop vertex without leaving the radius.
-  std::vector<FH> near;
-  std::vector<uint8_t> seen(m.n_faces(), 0);
-  for (FH f : m.vf_range(loop[0])) {
-    seen[static_cast<size_t>(f.idx())] = 1;
-    near.push_back(f);
-  }
-  for (size_t i = 0; i < near.size(); ++i) {
-    for (FH g : m.ff_range(near[i])) {
-      if (seen[static_cast<size_t>(g.idx())]) continue;
-      seen[static_cast<size_t>(g.idx())] = 1;
-      if (length(surface.point(*m.cfv_iter(g)) - c) <= radius) near.push_back(g);
-    }
-  }
-  for (FH f : near) {
-    std::vector<glm::dvec3> pts;
-    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
-    std::fprintf(out, "F %d", surface.triangloid(f));
-    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
-    std::fprintf(out, "\n");
-  }
-  for (FH f : near) {
-    for (VH v : m.fv_range(f)) {
-      if (surface.sample_of(v) >= 0) {
-        const glm::dvec3 p = surface.point(v);
-        std::fprintf(out, "S %.9g %.9g %.9g %d\n", p.x, p.y, p.z, surface.sample_of(v));
-      }
-    }
-  }
-  for (EH e : m.edges()) {
-    if (!surface.is_path(e)) continue;
-    const HH h = m.halfedge_handle(e, 0);
-    if (!seen[static_cast<size_t>(m.face_handle(h).idx())] &&
-        !(m.opposite_face_handle(h).is_valid() &&
-          seen[static_cast<size_t>(m.opposite_face_handle(h).idx())]))
-      continue;
-    const glm::dvec3 p = surface.point(m.from_vertex_handle(h)),
-                     q = surface.point(m.to_vertex_handle(h));
-    if (length(p - c) > radius) continue;
-    std::fprintf(out, "P %.9g %.9g %.9g %.9g %.9g %.9g\n", p.x, p.y, p.z, q.x, q.y, q.z);
-  }
-  for (FH f : region) {
-    std::vector<glm::dvec3> pts;
-    for (VH v : m.fv_range(f)) pts.push_back(surface.point(v));
-    if (length(pts[0] - c) > radius) continue;
-    std::fprintf(out, "R");
-    for (const glm::dvec3& p : pts) std::fprintf(out, " %.9g %.9g %.9g", p.x, p.y, p.z);
-    std::fprintf(out, "\n");
-  }
-  std::fclose(out);
-}
-
-bool debug_enabled() {
-  static const bool enabled = std::getenv("SWW_RETILE_DEBUG") != nullptr;
-  return enabled;
-}
-
 struct Retiler::Impl {
-  explicit Impl(const IndexedMesh& input, const RetileOptions& opts)
-      : options(opts), surface(input), quantizer(opts.angle_bits), boundary(true) {}
+  Impl(const IndexedMesh& closed, size_t input_faces, size_t input_vertices,
+       const RetileOptions& opts)
+      : options(opts),
+        surface(closed),
+        quantizer(opts.angle_bits),
+        boundary(true),
+        real_faces(input_faces),
+        real_vertices(input_vertices) {}
 
   RetileOptions options;
   Surface surface;
   AngleQuantizer quantizer;
   ActiveBoundary boundary;
-  double target_length = 0;  // L as asked for
-  double edge_length = 0;    // L as the decoder derives it (set by the first component)
-  double height = 0;         // L·√3/2
+  size_t real_faces;                    // faces of M; the others close its holes
+  size_t real_vertices;                 // vertices of M; the others are the holes' centres
+  std::vector<uint32_t> patch_of_face;  // per virtual face (index - real_faces): its hole
+  double target_length = 0;             // L as asked for
+  double edge_length = 0;               // L as the decoder derives it (set by the first component)
+  double height = 0;                    // L·√3/2
   double snap_radius = 0;
 
   std::vector<glm::dvec3> positions;  // decoded positions of M' vertices
@@ -189,6 +311,7 @@ struct Retiler::Impl {
   uint32_t stamp = 0;
 
   void init_components(const IndexedMesh& input);
+  std::vector<uint8_t> hole_faces() const;
   Status step(RetileStep* info);
   Status start_component(RetileStep* info);
   Status grow(RetileStep* info);
@@ -277,17 +400,158 @@ void Retiler::Impl::init_components(const IndexedMesh& input) {
         }
       }
     }
+    // Start away from M's boundary: the patches meet M there at a fold.
+    const SurfaceMesh& sm = surface.mesh();
+    auto near_hole = [&](VH v) {
+      for (FH g : sm.vf_range(v)) {
+        if (surface.original_face(g) >= real_faces) return true;
+      }
+      return false;
+    };
+    if (near_hole(best)) {
+      std::vector<VH> queue{best};
+      std::set<int> seen{best.idx()};
+      for (size_t i = 0; i < queue.size() && i < 100000; ++i) {
+        if (!near_hole(queue[i]) && static_cast<size_t>(queue[i].idx()) < real_vertices) {
+          best = queue[i];
+          break;
+        }
+        for (VH w : sm.vv_range(queue[i])) {
+          if (seen.insert(w.idx()).second) queue.push_back(w);
+        }
+      }
+    }
     seeds.push_back(best);
   }
   (void)input;
 }
 
+// Retiled triangles whose triangloids are mostly virtual (hole-closing) faces are M''s holes.
+// Dropping them must leave every vertex manifold: where it would not, the vertex keeps them.
+std::vector<uint8_t> Retiler::Impl::hole_faces() const {
+  const size_t n = boundary.triangles().size();
+  std::vector<uint8_t> holes(n, 0);
+  if (real_faces == surface.mesh().n_faces() && real_vertices == surface.mesh().n_vertices()) {
+    bool any_virtual = false;
+    for (FH f : surface.mesh().faces())
+      any_virtual = any_virtual || surface.original_face(f) >= real_faces;
+    if (!any_virtual) return holes;
+  }
+  std::vector<double> real(n, 0.0), all(n, 0.0);
+  for (FH f : surface.mesh().faces()) {
+    const int32_t id = surface.triangloid(f);
+    if (id < 0) continue;
+    const double a = surface.face_area(f);
+    all[static_cast<size_t>(id)] += a;
+    if (surface.original_face(f) < real_faces) real[static_cast<size_t>(id)] += a;
+  }
+  // Each triangle's dominant hole (by virtual area).
+  const size_t num_patches =
+      patch_of_face.empty() ? 0 : *std::max_element(patch_of_face.begin(), patch_of_face.end()) + 1;
+  std::vector<std::map<uint32_t, double>> patch_area(n);
+  for (FH f : surface.mesh().faces()) {
+    const int32_t id = surface.triangloid(f);
+    const uint32_t original = surface.original_face(f);
+    if (id < 0 || original < real_faces) continue;
+    patch_area[static_cast<size_t>(id)][patch_of_face[original - real_faces]] +=
+        surface.face_area(f);
+  }
+  std::vector<int64_t> patch(n, -1);
+  for (size_t f = 0; f < n; ++f) {
+    double best = 0;
+    for (const auto& [p, a] : patch_area[f]) {
+      if (a > best) {
+        best = a;
+        patch[f] = p;
+      }
+    }
+  }
+  for (size_t f = 0; f < n; ++f) holes[f] = real[f] < 0.5 * all[f] ? 1 : 0;
+  const std::vector<Triangle>& tris = boundary.triangles();
+  // One hole of M' per hole of M: of each hole's dropped faces keep only the largest
+  // edge-connected group, and drop at least the most virtual triangle of every hole.
+  {
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> face_of_edge;
+    for (size_t f = 0; f < n; ++f) {
+      for (size_t k = 0; k < 3; ++k)
+        face_of_edge[{tris[f][k], tris[f][(k + 1) % 3]}] = static_cast<uint32_t>(f);
+    }
+    std::vector<int64_t> group(n, -1);
+    std::vector<size_t> group_size;
+    std::vector<int64_t> group_patch;
+    for (size_t f = 0; f < n; ++f) {
+      if (!holes[f] || group[f] >= 0) continue;
+      const auto g = static_cast<int64_t>(group_size.size());
+      group_size.push_back(0);
+      group_patch.push_back(patch[f]);
+      std::vector<size_t> stack{f};
+      group[f] = g;
+      while (!stack.empty()) {
+        const size_t x = stack.back();
+        stack.pop_back();
+        ++group_size[static_cast<size_t>(g)];
+        for (size_t k = 0; k < 3; ++k) {
+          auto it = face_of_edge.find({tris[x][(k + 1) % 3], tris[x][k]});
+          if (it == face_of_edge.end()) continue;
+          const size_t y = it->second;
+          if (holes[y] && group[y] < 0 && patch[y] == patch[f]) {
+            group[y] = g;
+            stack.push_back(y);
+          }
+        }
+      }
+    }
+    std::vector<int64_t> largest(num_patches, -1);
+    for (size_t g = 0; g < group_size.size(); ++g) {
+      const int64_t p = group_patch[g];
+      if (p < 0) continue;
+      int64_t& best = largest[static_cast<size_t>(p)];
+      if (best < 0 || group_size[g] > group_size[static_cast<size_t>(best)])
+        best = static_cast<int64_t>(g);
+    }
+    for (size_t f = 0; f < n; ++f) {
+      if (holes[f] && (patch[f] < 0 || group[f] != largest[static_cast<size_t>(patch[f])]))
+        holes[f] = 0;
+    }
+    for (size_t p = 0; p < num_patches; ++p) {
+      if (largest[p] >= 0) continue;
+      size_t best = n;
+      double best_share = 0;
+      for (size_t f = 0; f < n; ++f) {
+        const auto it = patch_area[f].find(static_cast<uint32_t>(p));
+        if (it != patch_area[f].end() && all[f] > 0 && it->second / all[f] > best_share) {
+          best_share = it->second / all[f];
+          best = f;
+        }
+      }
+      if (best < n) holes[best] = 1;
+    }
+  }
+  for (int round = 0; round < 8; ++round) {
+    std::vector<Triangle> kept;
+    std::vector<uint32_t> kept_index;
+    for (size_t f = 0; f < n; ++f) {
+      if (!holes[f]) {
+        kept.push_back(tris[f]);
+        kept_index.push_back(static_cast<uint32_t>(f));
+      }
+    }
+    Result<CornerTable> table = CornerTable::build(kept, static_cast<uint32_t>(positions.size()));
+    if (!table.is_ok()) break;
+    const std::vector<uint32_t> bad = table->non_manifold_vertices();
+    if (bad.empty()) break;
+    std::vector<uint8_t> is_bad(positions.size(), 0);
+    for (uint32_t v : bad) is_bad[v] = 1;
+    for (size_t f = 0; f < n; ++f) {
+      if (holes[f] && (is_bad[tris[f][0]] || is_bad[tris[f][1]] || is_bad[tris[f][2]]))
+        holes[f] = 0;
+    }
+  }
+  return holes;
+}
+
 Status Retiler::Impl::fail(RetileFailure f) {
   f.step = steps;
-  if (std::getenv("SWW_RETILE_DUMP") != nullptr && f.gate_a != kInvalidIndex) {
-    std::vector<VH> loop{samples[f.gate_a], samples[f.gate_b]};
-    debug_dump(surface, loop, 3 * edge_length, {});
-  }
   failure = f;
   return Status(StatusCode::kRetileFailure, f.message());
 }
@@ -700,8 +964,6 @@ bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rej
     }
     if (surface.triangloid(f) >= 0) {
       why->reason = "it overlaps another triangloid";
-      if (std::getenv("SWW_RETILE_DEBUG") != nullptr)
-        std::fprintf(stderr, "  overlap at loop edge %zu of %zu\n", i, loop.size());
       why->triangloid = surface.triangloid(f);
       return false;
     }
@@ -717,7 +979,6 @@ bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rej
     const FH f = region[i];
     area += surface.face_area(f);
     if (area > area_limit) {
-      debug_dump(surface, loop, 3 * edge_length, region);
       why->reason = "its region is far larger than the triangle (it wraps around the surface)";
       return false;
     }
@@ -808,11 +1069,6 @@ Status Retiler::Impl::try_triangle(uint32_t a, uint32_t b, uint32_t tip, uint32_
   loop.insert(loop.end(), left.begin(), left.end() - 1);
   loop.insert(loop.end(), right.begin(), right.end() - 1);
   const auto id = static_cast<int32_t>(boundary.triangles().size());
-  if (std::getenv("SWW_RETILE_DEBUG") != nullptr) {
-    std::fprintf(stderr, "  loop: gate %zu, left %zu%s, right %zu%s\n", path_between(b, a).size(),
-                 left.size(), left_glued ? " (glued)" : "", right.size(),
-                 right_glued ? " (glued)" : "");
-  }
   if (!mark_triangloid(loop, id, why)) {
     for (auto* p : added) flag(*p, -1);
     return Status(StatusCode::kRetileFailure, why->reason);
@@ -1040,7 +1296,7 @@ Status Retiler::Impl::grow(RetileStep* info) {
   uint32_t tip = kInvalidIndex;
   bool done = false;
   std::vector<uint32_t> tried;
-  auto try_snap = [&](uint32_t w, double d) {
+  auto try_snap = [&](uint32_t w) {
     if (std::find(tried.begin(), tried.end(), w) != tried.end()) return;
     tried.push_back(w);
     const std::vector<uint32_t> nodes = boundary.nodes_of_vertex(w);
@@ -1049,10 +1305,6 @@ Status Retiler::Impl::grow(RetileStep* info) {
       if (n == boundary.left_tip_node() || n == boundary.right_tip_node()) node = n;
     }
     const bool ok = try_triangle(a, b, w, node, false, &why, &label).is_ok();
-    if (debug_enabled()) {
-      std::fprintf(stderr, "step %zu gate (%u,%u) snap to %u (d=%.3gL): %s\n", steps, a, b, w,
-                   d / edge_length, ok ? "ok" : why.reason.c_str());
-    }
     if (ok) {
       done = true;
       tip = w;
@@ -1061,8 +1313,7 @@ Status Retiler::Impl::grow(RetileStep* info) {
   };
   // 1. The paper's snap: the nearest border vertices within the snap radius (any distance when
   //    the sample fell inside a triangloid), nearest first.
-  for (size_t k = 0; k < near.size() && k < 6 && !done; ++k)
-    try_snap(near[k].second, near[k].first);
+  for (size_t k = 0; k < near.size() && k < 6 && !done; ++k) try_snap(near[k].second);
   // 2. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
   if (!done && chosen != nullptr && !in_triangloid) {
     const uint32_t code = quantizer.quantize(tip_angle(frame, chosen->point));
@@ -1074,10 +1325,6 @@ Status Retiler::Impl::grow(RetileStep* info) {
       samples.push_back(vh);
       positions.push_back(decoded);
       const bool ok = try_triangle(a, b, t, 0, true, &why, &label).is_ok();
-      if (debug_enabled()) {
-        std::fprintf(stderr, "step %zu gate (%u,%u) C: %s\n", steps, a, b,
-                     ok ? "ok" : why.reason.c_str());
-      }
       if (ok) {
         done = true;
         tip = t;
@@ -1104,10 +1351,9 @@ Status Retiler::Impl::grow(RetileStep* info) {
     const uint32_t left = boundary.node_vertex(boundary.left_tip_node());
     const uint32_t right = boundary.node_vertex(boundary.right_tip_node());
     for (const auto& [d, w] : wider) {
-      if (!done && (w == left || w == right)) try_snap(w, d);
+      if (!done && (w == left || w == right)) try_snap(w);
     }
-    for (size_t k = 0; k < wider.size() && k < 8 && !done; ++k)
-      try_snap(wider[k].second, wider[k].first);
+    for (size_t k = 0; k < wider.size() && k < 8 && !done; ++k) try_snap(wider[k].second);
   }
   if (!done) {
     f.stage = why.stage;
@@ -1183,11 +1429,30 @@ Result<std::unique_ptr<Retiler>> Retiler::create(const IndexedMesh& mesh,
                   "seed vertex " + std::to_string(options.seed_vertex) + " is out of range (" +
                       std::to_string(mesh.num_vertices()) + " vertices)");
   }
+  for (size_t v = 0; v < mesh.num_vertices(); ++v) {
+    const glm::dvec3& p = mesh.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      return Status(StatusCode::kInvalidMesh,
+                    "vertex " + std::to_string(v) + " has a non-finite coordinate");
+    }
+  }
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  if (!table.is_ok()) return table.status();
+  if (const std::vector<uint32_t> bad = table->non_manifold_vertices(); !bad.empty()) {
+    return Status(StatusCode::kInvalidMesh, std::to_string(bad.size()) +
+                                                " non-manifold vertices, e.g. vertex " +
+                                                std::to_string(bad[0]) + "; repair the mesh first");
+  }
   std::unique_ptr<Retiler> retiler(new Retiler());
-  retiler->impl_ = std::make_unique<Impl>(mesh, options);
+  std::vector<uint32_t> patch_of_face;
+  const IndexedMesh closed = close_holes_with_fans(mesh, *table, &patch_of_face);
+  retiler->impl_ =
+      std::make_unique<Impl>(closed, mesh.num_triangles(), mesh.num_vertices(), options);
   Impl& impl = *retiler->impl_;
+  impl.patch_of_face = std::move(patch_of_face);
   impl.target_length = options.edge_length;
-  impl.init_components(mesh);
+  impl.init_components(closed);
   return retiler;
 }
 
@@ -1222,13 +1487,19 @@ const std::vector<Clers>& Retiler::face_labels() const {
 IndexedMesh Retiler::partition_mesh() const {
   const SurfaceMesh& m = impl_->surface.mesh();
   IndexedMesh out;
-  out.positions.reserve(m.n_vertices());
-  for (VH v : m.vertices()) out.positions.push_back(impl_->surface.point(v));
-  out.triangles.reserve(m.n_faces());
+  std::vector<uint32_t> index(m.n_vertices(), kInvalidIndex);
   for (FH f : m.faces()) {
+    if (impl_->surface.original_face(f) >= impl_->real_faces) continue;  // closes a hole
     Triangle t{};
     size_t k = 0;
-    for (VH v : m.fv_range(f)) t[k++] = static_cast<uint32_t>(v.idx());
+    for (VH v : m.fv_range(f)) {
+      uint32_t& slot = index[static_cast<size_t>(v.idx())];
+      if (slot == kInvalidIndex) {
+        slot = static_cast<uint32_t>(out.positions.size());
+        out.positions.push_back(impl_->surface.point(v));
+      }
+      t[k++] = slot;
+    }
     out.triangles.push_back(t);
   }
   return out;
@@ -1238,7 +1509,10 @@ std::vector<int32_t> Retiler::partition_ids() const {
   const SurfaceMesh& m = impl_->surface.mesh();
   std::vector<int32_t> ids;
   ids.reserve(m.n_faces());
-  for (FH f : m.faces()) ids.push_back(impl_->surface.triangloid(f));
+  for (FH f : m.faces()) {
+    if (impl_->surface.original_face(f) < impl_->real_faces)
+      ids.push_back(impl_->surface.triangloid(f));
+  }
   return ids;
 }
 
@@ -1269,6 +1543,7 @@ Result<RetileResult> Retiler::result() const {
   r.edge_length = impl.edge_length;
   r.partition = partition_mesh();
   r.partition_ids = partition_ids();
+  r.hole_faces = impl.hole_faces();
   r.stats = impl.stats;
   r.stats.steps = impl.steps;
   r.stats.seconds = std::chrono::duration<double>(impl.busy).count();
@@ -1282,6 +1557,24 @@ Result<RetileResult> Retiler::result() const {
   r.stats.valence6_fraction =
       valence.empty() ? 0 : static_cast<double>(six) / static_cast<double>(valence.size());
   return r;
+}
+
+IndexedMesh without_holes(const RetileResult& result) {
+  IndexedMesh out;
+  std::vector<uint32_t> index(result.mesh.num_vertices(), kInvalidIndex);
+  for (size_t f = 0; f < result.mesh.num_triangles(); ++f) {
+    if (f < result.hole_faces.size() && result.hole_faces[f]) continue;
+    Triangle t = result.mesh.triangles[f];
+    for (uint32_t& v : t) {
+      if (index[v] == kInvalidIndex) {
+        index[v] = static_cast<uint32_t>(out.positions.size());
+        out.positions.push_back(result.mesh.positions[v]);
+      }
+      v = index[v];
+    }
+    out.triangles.push_back(t);
+  }
+  return out;
 }
 
 uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int attempt) {

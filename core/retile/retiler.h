@@ -90,14 +90,20 @@ struct RetileResult {
   std::vector<uint32_t> angle_codes;      // per C vertex in order, the k-bit dihedral angle
   std::vector<std::array<glm::dvec3, 3>> first_vertices;  // per component, as decoded
   double edge_length = 0;                                 // L as the decoder derives it
-  IndexedMesh partition;                                  // M split along the triangloid boundaries
+  // Per face of `mesh`: 1 where the triangle closes a hole of M (its triangloid lies mostly on
+  // the virtual faces that close M's boundary loops). Empty or all 0 for a closed M. The
+  // stream keeps these faces so that the traversal stays closed; without_holes() drops them.
+  std::vector<uint8_t> hole_faces;
+  IndexedMesh partition;               // M split along the triangloid boundaries
   std::vector<int32_t> partition_ids;  // per face of `partition`: its triangloid (face of M')
   RetileStats stats;
 };
 
 class Retiler {
  public:
-  // Prepares to retile a manifold mesh (see load_mesh). kInvalidArgument for bad options.
+  // Prepares to retile a manifold, oriented mesh (see load_mesh); boundary loops are closed with
+  // virtual fans and become holes of M' again. kInvalidArgument for bad options, kInvalidMesh
+  // for a non-manifold or non-finite mesh.
   static Result<std::unique_ptr<Retiler>> create(const IndexedMesh& mesh,
                                                  const RetileOptions& options);
   ~Retiler();
@@ -129,6 +135,9 @@ class Retiler {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// M' as delivered: `result.mesh` without its hole faces and the vertices only they used.
+IndexedMesh without_holes(const RetileResult& result);
 
 // Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails;
 // the failure reported is the first run's. `failure`, when given, receives it.

@@ -46,19 +46,27 @@ TopologyInfo topology_of(const IndexedMesh& mesh) {
   return compute_topology(*table);
 }
 
-// Checks every structural property of a finished retiling of a closed mesh.
+// Checks every structural property of a finished retiling of a mesh with about `triangles`
+// triangles (L from the area, then corrected once by the count it gave).
 RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles) {
   RetileOptions options;
   options.edge_length = length_for(mesh, triangles);
+  Result<RetileResult> first = retile(mesh, options);
+  if (first.is_ok()) {
+    options.edge_length *=
+        std::sqrt(static_cast<double>(without_holes(*first).num_triangles()) / triangles);
+  }
   Result<RetileResult> result = retile(mesh, options);
   EXPECT_TRUE(result.is_ok()) << result.status().message();
   if (!result.is_ok()) return {};
   const RetileResult& r = *result;
 
-  // M' is a closed oriented manifold with the input's genus and components.
+  // M' is an oriented manifold with the input's genus, components and holes; the traversal's
+  // mesh (hole faces included) is closed.
   const TopologyInfo in = topology_of(mesh);
-  const TopologyInfo out = topology_of(r.mesh);
-  EXPECT_EQ(out.num_boundary_loops, 0u);
+  const TopologyInfo out = topology_of(without_holes(r));
+  EXPECT_EQ(topology_of(r.mesh).num_boundary_loops, 0u);
+  EXPECT_EQ(out.num_boundary_loops, in.num_boundary_loops);
   EXPECT_EQ(out.num_components, in.num_components);
   EXPECT_EQ(out.genus, in.genus);
 
@@ -77,8 +85,12 @@ RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles) {
                                      r.partition.positions[t[2]] - r.partition.positions[t[0]]));
   }
   EXPECT_NEAR(area(r.partition), area(mesh), 1e-9 * area(mesh));
+  // Only triangles that close a hole of M may stand for no part of it.
   for (size_t id = 0; id < triangloid_area.size(); ++id) {
-    EXPECT_GT(triangloid_area[id], 0) << "triangloid " << id << " is empty";
+    const bool hole = id < r.hole_faces.size() && r.hole_faces[id] != 0;
+    if (!hole) {
+      EXPECT_GT(triangloid_area[id], 0) << "triangloid " << id << " is empty";
+    }
   }
 
   // The clers string replays to exactly M' (growth order = traversal order).
@@ -160,11 +172,35 @@ TEST(Retiler, BunnyRegularityAndAccuracy) {
 
 TEST(Retiler, SpotRegularity) {
   SWW_REQUIRE_MODEL(path, "spot.obj");
-  const RetileResult r = expect_valid_retiling(load(path), 5000 / 1.12);
+  const RetileResult r = expect_valid_retiling(load(path), 5000);
   ASSERT_GT(r.mesh.num_triangles(), 0u);
   EXPECT_GE(cr_fraction(r), 0.90);
   std::printf("spot: %zu triangles, C+R %.1f%%, valence 6 %.1f%%\n", r.mesh.num_triangles(),
               100 * cr_fraction(r), 100 * valence6_fraction(r.mesh));
+}
+
+TEST(Retiler, SphereWithThreeHoles) {
+  const std::filesystem::path path = test::assets_dir() / "sphere_3holes.obj";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  const IndexedMesh mesh = load(path);
+  const RetileResult r = expect_valid_retiling(mesh, 2000);
+  Result<SurfaceDistance> d = measure_surface_distance(mesh, without_holes(r));
+  ASSERT_TRUE(d.is_ok());
+  // Boundaries are distorted more than the rest (the paper's section 3.5): report it.
+  std::printf("sphere with 3 holes: %zu triangles, L2 %.4f%%, Hausdorff %.4f%%\n",
+              without_holes(r).num_triangles(), d->symmetric.rms_pct, d->symmetric.max_pct);
+  EXPECT_LT(d->symmetric.rms_pct, 0.5);
+}
+
+TEST(Retiler, StanfordBunnyWithFiveHoles) {
+  SWW_REQUIRE_MODEL(path, "stanford-bunny.obj");
+  const IndexedMesh mesh = load(path);
+  const RetileResult r = expect_valid_retiling(mesh, 6000);
+  Result<SurfaceDistance> d = measure_surface_distance(mesh, without_holes(r));
+  ASSERT_TRUE(d.is_ok());
+  std::printf("stanford bunny: %zu triangles, L2 %.4f%%, Hausdorff %.4f%%\n",
+              without_holes(r).num_triangles(), d->symmetric.rms_pct, d->symmetric.max_pct);
+  EXPECT_LT(d->symmetric.rms_pct, 0.5);
 }
 
 TEST(Retiler, StepByStepMatchesRun) {
