@@ -309,6 +309,9 @@ struct Retiler::Impl {
   // Scratch stamps for searches.
   std::vector<uint32_t> vertex_stamp, face_stamp, edge_stamp;
   uint32_t stamp = 0;
+  std::vector<uint32_t> tentative_stamp;  // Dijkstra: tentative distances valid for a stamp
+  std::vector<double> tentative;
+  std::vector<std::pair<double, int>> heap_buffer;
 
   void init_components(const IndexedMesh& input);
   std::vector<uint8_t> hole_faces() const;
@@ -659,46 +662,36 @@ void Retiler::Impl::shorten(VH a, VH b, std::vector<PathNode>* nodes) const {
     p1[i] = surface.point(m.to_vertex_handle(h));
     point[i] = p0[i] + node.t * (p1[i] - p0[i]);
   }
+  // A crossing may slide onto an end of its edge only when that vertex is free (inside the
+  // unmarked region), so that a path never runs along the border of a triangloid.
+  std::vector<double> t_min(n, 0.0), t_max(n, 1.0);
+  for (size_t i = 0; i < n; ++i) {
+    if ((*nodes)[i].vertex.is_valid()) continue;
+    const HH h0 = m.halfedge_handle((*nodes)[i].edge, 0);
+    if (!vertex_free(m.from_vertex_handle(h0))) t_min[i] = 0.02;
+    if (!vertex_free(m.to_vertex_handle(h0))) t_max[i] = 0.98;
+  }
   const glm::dvec3 pa = surface.point(a), pb = surface.point(b);
   for (int pass = 0; pass < options.path_iterations; ++pass) {
     for (size_t i = 0; i < n; ++i) {
       if ((*nodes)[i].vertex.is_valid()) continue;
       const glm::dvec3 prev = i == 0 ? pa : point[i - 1];
       const glm::dvec3 next = i + 1 == n ? pb : point[i + 1];
-      auto cost = [&](double t) {
-        const glm::dvec3 x = p0[i] + t * (p1[i] - p0[i]);
-        return length(x - prev) + length(x - next);
-      };
-      // Golden-section search: the cost is convex in t. A crossing may slide onto an end of
-      // its edge only when that vertex is free (inside the unmarked region), so that a path
-      // never runs along the border of a triangloid.
-      const HH h0 = m.halfedge_handle((*nodes)[i].edge, 0);
-      const double t_min = vertex_free(m.from_vertex_handle(h0)) ? 0.0 : 0.02;
-      const double t_max = vertex_free(m.to_vertex_handle(h0)) ? 1.0 : 0.98;
-      double lo = t_min, hi = t_max;
-      const double g = 0.6180339887498949;
-      double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-      double f1 = cost(x1), f2 = cost(x2);
-      for (int it = 0; it < 40; ++it) {
-        if (f1 < f2) {
-          hi = x2;
-          x2 = x1;
-          f2 = f1;
-          x1 = hi - g * (hi - lo);
-          f1 = cost(x1);
-        } else {
-          lo = x1;
-          x1 = x2;
-          f1 = f2;
-          x2 = lo + g * (hi - lo);
-          f2 = cost(x2);
-        }
+      // The point of the edge's line nearest to both neighbours: unfold the two neighbours
+      // into one plane on opposite sides of the line; the straight segment between them
+      // crosses the line at the minimum of |x - prev| + |x - next| (convex, so clamping to
+      // the allowed part of the edge keeps it optimal there).
+      const glm::dvec3 d = p1[i] - p0[i];
+      const double len2 = glm::dot(d, d);
+      double t = (*nodes)[i].t;
+      if (len2 > 0) {
+        const double ta = glm::dot(prev - p0[i], d) / len2, tb = glm::dot(next - p0[i], d) / len2;
+        const double ra = length(prev - (p0[i] + ta * d)), rb = length(next - (p0[i] + tb * d));
+        t = ra + rb > 0 ? ta + (tb - ta) * ra / (ra + rb) : 0.5 * (ta + tb);
       }
-      double t = 0.5 * (lo + hi);
-      if (cost(t_min) <= cost(t)) t = t_min;
-      if (cost(t_max) <= cost(t)) t = t_max;
+      t = std::clamp(t, t_min[i], t_max[i]);
       (*nodes)[i].t = t;
-      point[i] = p0[i] + t * (p1[i] - p0[i]);
+      point[i] = p0[i] + t * d;
     }
   }
 }
@@ -907,22 +900,37 @@ std::vector<std::pair<double, uint32_t>> Retiler::Impl::border_vertices_near(con
                                                                              uint32_t a,
                                                                              uint32_t b) {
   const SurfaceMesh& m = surface.mesh();
-  const uint32_t s = next_stamp();
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  const uint32_t s = next_stamp();  // vertex_stamp: settled; edge_stamp is not used here
+  if (tentative_stamp.size() < vertex_stamp.size()) {
+    tentative_stamp.resize(vertex_stamp.size(), 0);
+    tentative.resize(vertex_stamp.size(), 0.0);
+  }
+  // A binary heap on a reused buffer; a vertex is pushed again only when its distance drops.
+  std::vector<std::pair<double, int>>& heap = heap_buffer;
+  heap.clear();
+  auto greater = std::greater<std::pair<double, int>>();
+  auto push = [&](double d, int vi) {
+    if (d > radius) return;
+    const auto i = static_cast<size_t>(vi);
+    if (tentative_stamp[i] == s && tentative[i] <= d) return;
+    tentative_stamp[i] = s;
+    tentative[i] = d;
+    heap.emplace_back(d, vi);
+    std::push_heap(heap.begin(), heap.end(), greater);
+  };
   if (c.edge.is_valid()) {
     for (int k = 0; k < 2; ++k) {
       const VH v = m.to_vertex_handle(m.halfedge_handle(c.edge, static_cast<unsigned>(k)));
-      queue.emplace(length(surface.point(v) - c.point), v.idx());
+      push(length(surface.point(v) - c.point), v.idx());
     }
   } else {
-    for (VH v : m.fv_range(c.face)) queue.emplace(length(surface.point(v) - c.point), v.idx());
+    for (VH v : m.fv_range(c.face)) push(length(surface.point(v) - c.point), v.idx());
   }
   std::vector<std::pair<double, uint32_t>> found;
-  while (!queue.empty()) {
-    const auto [d, vi] = queue.top();
-    queue.pop();
-    if (d > radius) break;
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), greater);
+    const auto [d, vi] = heap.back();
+    heap.pop_back();
     if (vertex_stamp[static_cast<size_t>(vi)] == s) continue;
     vertex_stamp[static_cast<size_t>(vi)] = s;
     const VH v(vi);
@@ -931,10 +939,11 @@ std::vector<std::pair<double, uint32_t>> Retiler::Impl::border_vertices_near(con
         boundary.vertex_on_boundary(static_cast<uint32_t>(r))) {
       found.emplace_back(d, static_cast<uint32_t>(r));
     }
+    const glm::dvec3 pv = surface.point(v);
     for (HH h : m.voh_range(v)) {
       const VH w = m.to_vertex_handle(h);
       if (vertex_stamp[static_cast<size_t>(w.idx())] == s) continue;
-      queue.emplace(d + length(surface.point(w) - surface.point(v)), w.idx());
+      push(d + length(surface.point(w) - pv), w.idx());
     }
   }
   return found;

@@ -18,7 +18,7 @@ Surface::Surface(const IndexedMesh& mesh) {
   mesh_.reserve(mesh.num_vertices() * 2, mesh.num_triangles() * 4, mesh.num_triangles() * 4);
   std::vector<VH> handles;
   handles.reserve(mesh.num_vertices());
-  for (const glm::dvec3& p : mesh.positions) handles.push_back(mesh_.add_vertex(to_om(p)));
+  for (const glm::dvec3& p : mesh.positions) handles.push_back(add_vertex(p));
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
     mesh_.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
@@ -27,6 +27,11 @@ Surface::Surface(const IndexedMesh& mesh) {
     original_face_.push_back(static_cast<uint32_t>(f));
   }
   grow_properties();
+}
+
+VH Surface::add_vertex(const glm::dvec3& p) {
+  points_.push_back(p);
+  return mesh_.add_vertex(to_om(p));
 }
 
 void Surface::grow_properties() {
@@ -66,7 +71,7 @@ VH Surface::split_edge_at(EH e, double t, double snap_t) {
     const FH f = mesh_.face_handle(mesh_.halfedge_handle(e, static_cast<unsigned>(k)));
     if (f.is_valid()) sides.emplace_back(f, static_cast<size_t>(f.idx()));
   }
-  const VH v = mesh_.add_vertex(to_om(p));
+  const VH v = add_vertex(p);
   mesh_.split_edge(e, v);
   grow_properties();
   // New faces appear after old_faces; each is adjacent to v and came from one of the sides.
@@ -123,7 +128,7 @@ VH Surface::insert_point(const glm::dvec3& p, EH edge, FH face) {
   const glm::dvec3 n = normal_[fi];
   const uint32_t original = original_face_[fi];
   const int32_t tri = triangloid_[fi];
-  const VH v = mesh_.add_vertex(to_om(p));
+  const VH v = add_vertex(p);
   mesh_.split(face, v);
   grow_properties();
   for (FH f : mesh_.vf_range(v)) {

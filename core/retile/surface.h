@@ -65,7 +65,8 @@ class Surface {
   SurfaceMesh& mesh() { return mesh_; }
   const SurfaceMesh& mesh() const { return mesh_; }
 
-  glm::dvec3 point(VH v) const { return to_glm(mesh_.point(v)); }
+  // Positions are cached beside OpenMesh's: its property lookup is far slower than an array.
+  const glm::dvec3& point(VH v) const { return points_[static_cast<size_t>(v.idx())]; }
   glm::dvec3 face_normal(FH f) const { return normal_[static_cast<size_t>(f.idx())]; }
   glm::dvec3 vertex_normal(VH v) const;
   uint32_t original_face(FH f) const { return original_face_[static_cast<size_t>(f.idx())]; }
@@ -101,7 +102,10 @@ class Surface {
  private:
   void grow_properties();
 
+  VH add_vertex(const glm::dvec3& p);
+
   SurfaceMesh mesh_;
+  std::vector<glm::dvec3> points_;
   std::vector<glm::dvec3> normal_;
   std::vector<uint32_t> original_face_;
   std::vector<int32_t> triangloid_;
