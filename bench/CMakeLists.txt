@@ -3,6 +3,6 @@ file(GLOB bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp"
 foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(sww_${name} ${src})
-  target_link_libraries(sww_${name} PRIVATE sww_core benchmark::benchmark)
+  target_link_libraries(sww_${name} PRIVATE sww_core benchmark::benchmark OpenMeshTools)
   target_compile_definitions(sww_${name} PRIVATE SWW_DEFAULT_MODELS_DIR="${SWW_MODELS_DIR}")
 endforeach()

@@ -1,0 +1,114 @@
+// Retiling speed and memory: the Debian bunny to about 7,000 triangles, and a one-million
+// triangle input (the bunny after two Loop subdivisions) to the same density of output.
+// Prints seconds, input triangles per second and peak memory per input triangle.
+#include "mesh/mesh_io.h"
+#include "retile/retiler.h"
+
+// OpenMesh's subdivider trips g++ 12's -Wmaybe-uninitialized at -O3 inside std::vector (a
+// false positive the viewer notes describe); only this file instantiates it.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <glm/geometric.hpp>
+#include <string>
+
+namespace {
+
+std::string model_path(const char* name) {
+  const char* env = std::getenv("SWW_MODELS_DIR");
+  return std::string(env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR) + "/" + name;
+}
+
+double area(const sww::IndexedMesh& mesh) {
+  double sum = 0;
+  for (const sww::Triangle& t : mesh.triangles) {
+    sum += 0.5 * glm::length(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                        mesh.positions[t[2]] - mesh.positions[t[0]]));
+  }
+  return sum;
+}
+
+sww::IndexedMesh subdivided(const sww::IndexedMesh& mesh, int levels) {
+  using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
+  Mesh om;
+  std::vector<Mesh::VertexHandle> handles;
+  for (const glm::dvec3& p : mesh.positions) {
+    handles.push_back(om.add_vertex(
+        Mesh::Point(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z))));
+  }
+  for (const sww::Triangle& t : mesh.triangles)
+    om.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
+  OpenMesh::Subdivider::Uniform::LoopT<Mesh> loop;
+  loop.attach(om);
+  loop(static_cast<size_t>(levels));
+  loop.detach();
+  sww::IndexedMesh out;
+  for (auto v : om.vertices()) {
+    const auto p = om.point(v);
+    out.positions.push_back({p[0], p[1], p[2]});
+  }
+  for (auto f : om.faces()) {
+    sww::Triangle t{};
+    size_t k = 0;
+    for (auto v : om.fv_range(f)) t[k++] = static_cast<uint32_t>(v.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+long peak_rss_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+void retile_to(benchmark::State& state, const sww::IndexedMesh& mesh, double triangles) {
+  sww::RetileOptions options;
+  options.edge_length = std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * triangles));
+  size_t out = 0;
+  for (auto _ : state) {
+    sww::Result<sww::RetileResult> r = sww::retile(mesh, options);
+    if (!r.is_ok()) {
+      state.SkipWithError(r.status().message().c_str());
+      return;
+    }
+    out = r->mesh.num_triangles();
+  }
+  state.counters["input_triangles"] = static_cast<double>(mesh.num_triangles());
+  state.counters["output_triangles"] = static_cast<double>(out);
+  state.counters["input_tri_per_s"] = benchmark::Counter(
+      static_cast<double>(mesh.num_triangles()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_bytes_per_input_tri"] =
+      static_cast<double>(peak_rss_kib()) * 1024.0 / static_cast<double>(mesh.num_triangles());
+}
+
+void BM_RetileBunny7000(benchmark::State& state) {
+  sww::Result<sww::IndexedMesh> mesh = sww::load_mesh(model_path("glmark2-bunny.obj"), {}, nullptr);
+  if (!mesh.is_ok()) {
+    state.SkipWithError(mesh.status().message().c_str());
+    return;
+  }
+  retile_to(state, *mesh, 7000);
+}
+BENCHMARK(BM_RetileBunny7000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_RetileMillionTriangles(benchmark::State& state) {
+  sww::Result<sww::IndexedMesh> mesh = sww::load_mesh(model_path("glmark2-bunny.obj"), {}, nullptr);
+  if (!mesh.is_ok()) {
+    state.SkipWithError(mesh.status().message().c_str());
+    return;
+  }
+  const sww::IndexedMesh big = subdivided(*mesh, 2);
+  retile_to(state, big, 7000);
+}
+BENCHMARK(BM_RetileMillionTriangles)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
