@@ -30,6 +30,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
 # Floating point must be reproducible: the decoder rebuilds the encoder's mesh bit for bit.
 add_compile_options(-ffp-contract=off -fno-fast-math)
+# g++ 12's SLP vectorizer drops a (double)(float) round trip the retiler relies on for the
+# decoded first vertices; keep it off so that encoder and decoder agree bit for bit.
+add_compile_options(-fno-tree-slp-vectorize)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 if(SWW_WERROR)
   add_compile_options(-Werror)
