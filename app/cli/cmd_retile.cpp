@@ -24,6 +24,7 @@ struct RetileArgs {
   int attempts = 4;
   bool json = false;
   bool repair = false;
+  bool largest = false;
 };
 
 // A distinct color per triangloid (golden-ratio hue steps).
@@ -101,7 +102,21 @@ void run_retile(const RetileArgs& args) {
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
 
   RetileFailure failure;
-  Result<RetileResult> result = retile(*mesh, options, &failure);
+  Result<RetileResult> result = Status(StatusCode::kInternal, "not run");
+  double failed_length = 0;
+  if (args.largest) {
+    // The automatic mode: the largest L that works, starting from the given one.
+    Result<LargestLength> largest = find_largest_length(*mesh, options);
+    if (largest.is_ok()) {
+      options.edge_length = largest->edge_length;
+      failed_length = largest->failed_length;
+      result = std::move(largest->result);
+    } else {
+      result = largest.status();
+    }
+  } else {
+    result = retile(*mesh, options, &failure);
+  }
   if (!result) {
     if (args.json && result.status().code() == StatusCode::kRetileFailure) {
       print_json({{"input", args.input},
@@ -131,6 +146,7 @@ void run_retile(const RetileArgs& args) {
                 {"output", args.output},
                 {"length", result->edge_length},
                 {"requested_length", options.edge_length},
+                {"smallest_failed_length", failed_length},
                 {"triangles", retiled.num_triangles()},
                 {"vertices", retiled.num_vertices()},
                 {"hole_faces", hole_faces},
@@ -180,6 +196,9 @@ void setup_retile(CLI::App& app) {
   cmd->add_option("--attempts", args->attempts, "Runs from other seeds when one fails")
       ->capture_default_str();
   cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
+  cmd->add_flag(
+      "--largest", args->largest,
+      "Search the largest L that retiles (bisection), starting from --length/--triangles");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
   cmd->callback([args, cmd]() {

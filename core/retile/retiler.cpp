@@ -1586,6 +1586,56 @@ IndexedMesh without_holes(const RetileResult& result) {
   return out;
 }
 
+Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileOptions& options,
+                                          int runs) {
+  if (!(options.edge_length > 0))
+    return Status(StatusCode::kInvalidArgument, "the starting L must be positive");
+  LargestLength best;
+  double ok_length = 0, bad_length = 0;
+  auto trial = [&](double length_to_try) -> Result<bool> {
+    RetileOptions o = options;
+    o.edge_length = length_to_try;
+    RetileFailure failure;
+    Result<RetileResult> r = retile(mesh, o, &failure);
+    ++best.runs;
+    if (r.is_ok()) {
+      ok_length = length_to_try;
+      best.edge_length = length_to_try;
+      best.result = std::move(*r);
+      return true;
+    }
+    if (r.status().code() != StatusCode::kRetileFailure) return r.status();
+    bad_length = length_to_try;
+    best.failed_length = length_to_try;
+    best.failure = failure;
+    return false;
+  };
+  // Bracket: grow from a success, or shrink from a failure.
+  Result<bool> first = trial(options.edge_length);
+  if (!first.is_ok()) return first.status();
+  const double floor_length = options.edge_length / 1024;
+  while (best.runs < runs) {
+    if (ok_length > 0 && bad_length > 0) break;
+    const double next = ok_length > 0 ? ok_length * 2 : bad_length / 2;
+    if (next < floor_length) break;
+    Result<bool> t = trial(next);
+    if (!t.is_ok()) return t.status();
+  }
+  if (ok_length == 0) {
+    return Status(StatusCode::kRetileFailure, "no edge length down to " +
+                                                  std::to_string(floor_length) +
+                                                  " retiles the mesh: " + best.failure.message());
+  }
+  // Bisect (geometrically) between the largest success and the smallest failure.
+  while (best.runs < runs && bad_length > 0 && bad_length / ok_length > 1.02) {
+    const double mid = std::sqrt(ok_length * bad_length);
+    Result<bool> t = trial(mid);
+    if (!t.is_ok()) return t.status();
+  }
+  best.failed_length = bad_length;
+  return best;
+}
+
 uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int attempt) {
   const uint32_t first = options.seed_vertex != kInvalidIndex ? options.seed_vertex : 0;
   if (attempt == 0 || mesh.num_vertices() == 0) return first;

@@ -144,6 +144,20 @@ IndexedMesh without_holes(const RetileResult& result);
 Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
                             RetileFailure* failure = nullptr);
 
+// The automatic mode: the largest L (within a few percent) at which `mesh` retiles, by
+// doubling options.edge_length while retiling succeeds and bisecting between the last success
+// and the first failure, `runs` retilings in all. kRetileFailure when no L down to
+// options.edge_length / 1024 works.
+struct LargestLength {
+  double edge_length = 0;    // the largest L that worked
+  double failed_length = 0;  // the smallest L found to fail (0 when none did)
+  RetileResult result;       // the retiling at edge_length
+  RetileFailure failure;     // why failed_length failed
+  int runs = 0;
+};
+Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileOptions& options,
+                                          int runs = 12);
+
 // The seed vertex of attempt `attempt` (0 = options.seed_vertex or vertex 0), spread over the
 // vertex numbering so that retries start far from each other.
 uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int attempt);

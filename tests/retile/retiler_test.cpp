@@ -222,6 +222,60 @@ TEST(Retiler, StepByStepMatchesRun) {
   EXPECT_EQ((*stepped)->positions(), whole->mesh.positions);
 }
 
+TEST(Retiler, LargestLengthOnAThinHandle) {
+  // A torus whose tube (radius 0.08) is far thinner than the start L: the search must come
+  // down to an L the handle can take and report the smallest failing one above it.
+  const IndexedMesh mesh = test::torus(96, 16, 1.0, 0.08);
+  RetileOptions options;
+  options.edge_length = 1.0;
+  Result<LargestLength> largest = find_largest_length(mesh, options, 14);
+  ASSERT_TRUE(largest.is_ok()) << largest.status().message();
+  EXPECT_GT(largest->edge_length, 0.0);
+  EXPECT_LT(largest->edge_length, 1.0);
+  EXPECT_GT(largest->failed_length, largest->edge_length);
+  EXPECT_FALSE(largest->failure.reason.empty());
+  EXPECT_EQ(topology_of(largest->result.mesh).genus, 1);
+  std::printf("thin torus: largest L %.4f, smallest failing L %.4f (%s: %s)\n",
+              largest->edge_length, largest->failed_length, largest->failure.stage.c_str(),
+              largest->failure.reason.c_str());
+}
+
+// Retiling at an L the shape cannot take stops with a report that names a stage, a reason and
+// a place on M near the problem.
+void expect_failure_report(const IndexedMesh& mesh, double edge_length) {
+  RetileOptions options;
+  options.edge_length = edge_length;
+  options.attempts = 1;
+  RetileFailure failure;
+  Result<RetileResult> r = retile(mesh, options, &failure);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kRetileFailure);
+  EXPECT_FALSE(failure.stage.empty());
+  EXPECT_FALSE(failure.reason.empty());
+  EXPECT_NE(r.status().message().find(failure.reason), std::string::npos);
+  // The reported point lies on (or next to) M.
+  double nearest = 1e300;
+  for (const glm::dvec3& p : mesh.positions) nearest = std::min(nearest, glm::length(p - failure.point));
+  EXPECT_LT(nearest, 2 * edge_length) << failure.message();
+  std::printf("report: %s\n", failure.message().c_str());
+}
+
+TEST(Retiler, ReportsAHandleThinnerThanL) {
+  expect_failure_report(test::torus(96, 16, 1.0, 0.08), 0.45);
+}
+
+TEST(Retiler, ReportsAThinPlate) {
+  IndexedMesh plate = test::sphere(4);
+  for (glm::dvec3& p : plate.positions) p.z *= 0.01;
+  expect_failure_report(plate, 0.6);
+}
+
+TEST(Retiler, ReportsAHoleWiderThanTheMesh) {
+  const std::filesystem::path path = test::assets_dir() / "sphere_3holes.obj";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  expect_failure_report(load(path), 1.8);
+}
+
 TEST(Retiler, RejectsBadOptions) {
   const IndexedMesh mesh = test::sphere(2);
   RetileOptions options;
