@@ -7,6 +7,7 @@
 
 #include "bitstream/crc32.h"
 #include "codec/lossless_codec.h"
+#include "codec/swingwrapper_codec.h"
 
 namespace sww {
 namespace {
@@ -53,17 +54,20 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
     }
     header_ = *header;
     have_header_ = true;
-    if (header_.mode != ContainerMode::kLossless) {
+    if (header_.mode == ContainerMode::kLossless) {
+      lossless_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
+    } else if (header_.mode == ContainerMode::kSwingWrapper) {
+      swingwrapper_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size);
+    } else {
       return fail(Status(StatusCode::kUnsupported, std::string("mode ") +
                                                        container_mode_name(header_.mode) +
-                                                       " is not supported by this decoder yet"));
+                                                       " is not supported by this decoder"));
     }
-    lossless_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
   }
   // Payload.
   if (size > 0) {
     crc_ = crc32_update(crc_, data, size);
-    Status status = lossless_->feed(data, size);
+    Status status = lossless_ ? lossless_->feed(data, size) : swingwrapper_->feed(data, size);
     if (!status.is_ok()) return fail(status);
   }
   if (received_ == kContainerHeaderSize + header_.payload_size) {
@@ -72,7 +76,8 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
                                                        hex32(header_.payload_crc) + ", computed " +
                                                        hex32(crc_) + ")"));
     }
-    if (!lossless_->done()) return fail(Status(StatusCode::kInternal, "payload not finished"));
+    const bool finished = lossless_ ? lossless_->done() : swingwrapper_->done();
+    if (!finished) return fail(Status(StatusCode::kInternal, "payload not finished"));
     done_ = true;
   }
   return Status::ok();
@@ -83,15 +88,18 @@ size_t StreamDecoder::total_bytes() const {
 }
 
 size_t StreamDecoder::expected_triangles() const {
-  return lossless_ ? lossless_->expected_triangles() : 0;
+  if (lossless_) return lossless_->expected_triangles();
+  return swingwrapper_ ? swingwrapper_->expected_triangles() : 0;
 }
 
 const std::vector<glm::dvec3>& StreamDecoder::positions() const {
-  return lossless_ ? lossless_->positions() : kNoPositions;
+  if (lossless_) return lossless_->positions();
+  return swingwrapper_ ? swingwrapper_->positions() : kNoPositions;
 }
 
 const std::vector<Triangle>& StreamDecoder::triangles() const {
-  return lossless_ ? lossless_->triangles() : kNoTriangles;
+  if (lossless_) return lossless_->triangles();
+  return swingwrapper_ ? swingwrapper_->triangles() : kNoTriangles;
 }
 
 IndexedMesh StreamDecoder::mesh() const {

@@ -1,10 +1,10 @@
 // Decoding .swg files: whole files, or byte by byte as they stream in.
 //
 // StreamDecoder reads the container header from the first 16 bytes, then hands the payload to
-// the decoder of its mode as it arrives. After every feed() the triangles whose three vertices
-// are known are available, in traversal order, and their number never decreases; the CRC is
-// checked once the last byte is in. decode_swg() checks the CRC first, so that a damaged file
-// is reported as such rather than as the first impossible symbol.
+// the decoder of its mode (lossless or SwingWrapper) as it arrives. After every feed() the
+// triangles whose three vertices are known are available, in traversal order, and their number
+// never decreases; the CRC is checked once the last byte is in. decode_swg() checks the CRC first,
+// so that a damaged file is reported as such rather than as the first impossible symbol.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +18,7 @@
 namespace sww {
 
 class LosslessPayloadDecoder;
+class SwingWrapperPayloadDecoder;
 
 class StreamDecoder {
  public:
@@ -54,6 +55,7 @@ class StreamDecoder {
   uint32_t crc_ = 0;
   Status error_;
   std::unique_ptr<LosslessPayloadDecoder> lossless_;
+  std::unique_ptr<SwingWrapperPayloadDecoder> swingwrapper_;
 };
 
 // Decodes a complete .swg file.

@@ -1,0 +1,251 @@
+// swingwrapper encode IN -o OUT.swg: the SwingWrapper coder (retiling at L, or at the L that
+// meets --size BYTES, core/codec/rate_control.h) or, with --lossless, the input's own
+// connectivity with quantized geometry (core/codec/lossless_codec.h).
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_common.h"
+#include "codec/lossless_codec.h"
+#include "codec/rate_control.h"
+#include "command.h"
+#include "common/file_io.h"
+#include "geometry/dihedral.h"
+
+namespace sww::cli {
+namespace {
+
+struct EncodeArgs {
+  std::string input, output;
+  bool lossless = false;
+  int qbits = kDefaultQuantizationBits;
+  size_t size = 0;
+  double length = 0;
+  double snap = 0.5;
+  int angle_bits = 0;  // 0: matched to L
+  int64_t seed_vertex = -1;
+  bool paper = false;
+  bool json = false;
+  bool repair = false;
+};
+
+nlohmann::json bits_json(size_t connectivity_bytes, size_t geometry_bytes, size_t total_bytes,
+                         size_t triangles) {
+  const double t = triangles > 0 ? static_cast<double>(triangles) : 1;
+  return {{"connectivity", 8.0 * static_cast<double>(connectivity_bytes) / t},
+          {"geometry", 8.0 * static_cast<double>(geometry_bytes) / t},
+          {"total", 8.0 * static_cast<double>(total_bytes) / t}};
+}
+
+void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
+                  double load_seconds) {
+  const Stopwatch watch;
+  LosslessEncodeOptions options;
+  options.quantization_bits = args.qbits;
+  LosslessEncodeStats stats;
+  Result<std::vector<uint8_t>> file = encode_lossless(mesh, options, &stats);
+  if (!file) return fail(args.input + ": " + file.status().message());
+  const double encode_seconds = watch.seconds();
+  Status written = write_file_atomic(args.output, *file);
+  if (!written.is_ok()) return fail(written.message());
+  if (args.json) {
+    print_json({{"input", args.input},
+                {"output", args.output},
+                {"mode", "lossless"},
+                {"bytes", stats.total_bytes},
+                {"header_bytes", stats.header_bytes},
+                {"connectivity_bytes", stats.connectivity_bytes},
+                {"geometry_bytes", stats.geometry_bytes},
+                {"triangles", stats.triangles},
+                {"vertices", stats.vertices},
+                {"components", stats.components},
+                {"holes", stats.holes},
+                {"handles", stats.handles},
+                {"quantization_bits", args.qbits},
+                {"quantization_step", stats.quantization_step},
+                {"bits_per_triangle", bits_json(stats.connectivity_bytes, stats.geometry_bytes,
+                                                stats.total_bytes, stats.triangles)},
+                {"timings",
+                 {{"load_seconds", load_seconds},
+                  {"encode_seconds", encode_seconds},
+                  {"total_seconds", total.seconds()}}}});
+    return;
+  }
+  std::printf("%s: %zu triangles, %zu vertices -> %s: %zu bytes (lossless, %d bits)\n",
+              args.input.c_str(), stats.triangles, stats.vertices, args.output.c_str(),
+              stats.total_bytes, args.qbits);
+  const double t = static_cast<double>(stats.triangles);
+  std::printf("bits per triangle: connectivity %.3f, geometry %.3f, total %.3f; %.3f s\n",
+              8.0 * static_cast<double>(stats.connectivity_bytes) / t,
+              8.0 * static_cast<double>(stats.geometry_bytes) / t,
+              8.0 * static_cast<double>(stats.total_bytes) / t, encode_seconds);
+}
+
+nlohmann::json trials_json(const std::vector<SwingWrapperTrial>& trials) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const SwingWrapperTrial& t : trials) {
+    nlohmann::json j = {{"length", t.requested_length}, {"ok", t.ok}, {"seconds", t.seconds}};
+    if (t.ok) {
+      j["bytes"] = t.bytes;
+      j["angle_bits"] = t.angle_bits;
+    } else {
+      j["failure"] = t.failure;
+    }
+    out.push_back(j);
+  }
+  return out;
+}
+
+void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
+                      double load_seconds) {
+  SwingWrapperEncodeSettings settings;
+  settings.retile.edge_length = args.length;
+  settings.retile.snap_threshold_rel = args.snap;
+  if (args.seed_vertex >= 0) settings.retile.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
+  settings.auto_angle_bits = args.angle_bits == 0;
+  settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
+  if (args.paper) {
+    settings.codec.clers_context = SwClersContext::kOrder2;
+    settings.codec.angle_prediction = SwAnglePrediction::kZero;
+  }
+  const Stopwatch watch;
+  SwingWrapperEncoding encoding;
+  TargetSizeResult target;
+  if (args.size > 0) {
+    TargetSizeOptions options;
+    options.target_bytes = args.size;
+    Result<TargetSizeResult> r = encode_to_size(mesh, settings, options, [&](const auto& t) {
+      if (args.json) return;
+      if (t.ok) {
+        std::fprintf(stderr, "  trial L = %.6g (k = %d): %zu bytes, %.2f s\n", t.requested_length,
+                     t.angle_bits, t.bytes, t.seconds);
+      } else {
+        std::fprintf(stderr, "  trial L = %.6g: retiling failed, %.2f s\n", t.requested_length,
+                     t.seconds);
+      }
+    });
+    if (!r) return fail(args.input + ": " + r.status().message());
+    target = std::move(*r);
+    encoding = std::move(target.best);
+  } else {
+    Result<SwingWrapperEncoding> r = encode_mesh_swingwrapper(mesh, settings);
+    if (!r) return fail(args.input + ": " + r.status().message());
+    encoding = std::move(*r);
+  }
+  const double encode_seconds = watch.seconds();
+  Status written = write_file_atomic(args.output, encoding.file);
+  if (!written.is_ok()) return fail(written.message());
+  const SwingWrapperEncodeStats& s = encoding.stats;
+  const RetileStats& rs = encoding.retiled.stats;
+  if (args.size > 0 && !target.within_tolerance && !args.json) {
+    std::fprintf(stderr, "swingwrapper: warning: %s: %zu bytes requested, %zu obtained: %s\n",
+                 args.input.c_str(), args.size, s.total_bytes, target.note.c_str());
+  }
+  if (args.json) {
+    nlohmann::json j = {{"input", args.input},
+                        {"output", args.output},
+                        {"mode", "swingwrapper"},
+                        {"bytes", s.total_bytes},
+                        {"header_bytes", s.header_bytes},
+                        {"first_vertex_bytes", s.first_vertex_bytes},
+                        {"connectivity_bytes", s.connectivity_bytes},
+                        {"geometry_bytes", s.geometry_bytes},
+                        {"length", s.edge_length},
+                        {"requested_length", encoding.requested_length},
+                        {"angle_bits", s.angle_bits},
+                        {"triangles", s.triangles},
+                        {"vertices", s.vertices},
+                        {"components", s.components},
+                        {"handles", s.handles},
+                        {"input_triangles", mesh.num_triangles()},
+                        {"labels",
+                         {{"C", s.labels[0]},
+                          {"L", s.labels[1]},
+                          {"E", s.labels[2]},
+                          {"R", s.labels[3]},
+                          {"S", s.labels[4]},
+                          {"M", s.labels[5]}}},
+                        {"valence6_fraction", rs.valence6_fraction},
+                        {"bits_per_triangle", bits_json(s.connectivity_bytes, s.geometry_bytes,
+                                                        s.total_bytes, s.triangles)},
+                        {"timings",
+                         {{"load_seconds", load_seconds},
+                          {"retile_seconds", rs.seconds},
+                          {"encode_seconds", encode_seconds},
+                          {"total_seconds", total.seconds()}}}};
+    if (args.size > 0) {
+      j["requested_bytes"] = args.size;
+      j["within_tolerance"] = target.within_tolerance;
+      j["first_length"] = target.first_length;
+      j["largest_workable_length"] = target.largest_workable_length;
+      j["note"] = target.note;
+      j["trials"] = trials_json(target.trials);
+    }
+    print_json(j);
+    return;
+  }
+  std::printf("%s: %zu triangles -> %s: %zu triangles, %zu vertices, %zu bytes", args.input.c_str(),
+              mesh.num_triangles(), args.output.c_str(), s.triangles, s.vertices, s.total_bytes);
+  if (args.size > 0) std::printf(" (%zu requested)", args.size);
+  std::printf(
+      "\nL = %.6g, %d angle bits; labels C %zu L %zu E %zu R %zu S %zu M %zu; "
+      "valence 6: %.1f%%\n",
+      s.edge_length, s.angle_bits, s.labels[0], s.labels[1], s.labels[2], s.labels[3], s.labels[4],
+      s.labels[5], 100 * rs.valence6_fraction);
+  const double t = static_cast<double>(s.triangles);
+  std::printf("bits per triangle: connectivity %.3f, geometry %.3f, total %.3f; %.2f s\n",
+              8.0 * static_cast<double>(s.connectivity_bytes) / t,
+              8.0 * static_cast<double>(s.geometry_bytes) / t,
+              8.0 * static_cast<double>(s.total_bytes) / t, encode_seconds);
+}
+
+void run_encode(const EncodeArgs& args) {
+  const Stopwatch total;
+  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
+  if (!mesh) return fail(mesh.status().message());
+  const double load_seconds = total.seconds();
+  if (args.lossless) return run_lossless(args, *mesh, total, load_seconds);
+  run_swingwrapper(args, *mesh, total, load_seconds);
+}
+
+void setup_encode(CLI::App& app) {
+  auto args = std::make_shared<EncodeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "encode", "Encode a mesh as .swg: SwingWrapper (--size or --length) or --lossless");
+  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL)")->required();
+  cmd->add_option("-o,--output", args->output, "Output .swg file")->required();
+  auto* lossless = cmd->add_flag("--lossless", args->lossless,
+                                 "Keep the input's connectivity, quantize its geometry");
+  cmd->add_option("--qbits", args->qbits, "Quantization bits per coordinate (--lossless)")
+      ->check(CLI::Range(1, kMaxQuantizationBits))
+      ->capture_default_str();
+  auto* size = cmd->add_option("--size", args->size, "Target file size in bytes (sets L)")
+                   ->check(CLI::PositiveNumber);
+  auto* length = cmd->add_option("--length", args->length, "Edge length L in model units")
+                     ->check(CLI::PositiveNumber);
+  size->excludes(length);
+  size->excludes(lossless);
+  length->excludes(lossless);
+  cmd->add_option("--snap", args->snap, "Snap threshold as a fraction of L")->capture_default_str();
+  cmd->add_option("--angle-bits", args->angle_bits,
+                  "Bits per dihedral angle (default: matched to L)")
+      ->check(CLI::Range(kMinAngleBits, kMaxAngleBits));
+  cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
+  cmd->add_flag("--paper", args->paper,
+                "The paper's coder: 180-degree prediction, clers contexts by previous symbols");
+  cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
+  cmd->callback([args]() {
+    if (!args->lossless && args->size == 0 && args->length <= 0) {
+      return fail(args->input + ": give --size BYTES, --length L or --lossless");
+    }
+    run_encode(*args);
+  });
+}
+
+}  // namespace
+
+SWW_REGISTER_COMMAND("encode", setup_encode);
+
+}  // namespace sww::cli

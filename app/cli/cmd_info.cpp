@@ -1,0 +1,148 @@
+// swingwrapper info IN.swg: what a .swg file holds, from its container and payload headers
+// (mode, version, counts, sizes) without decoding; --decode also decodes it and times that.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bitstream/byte_io.h"
+#include "bitstream/container.h"
+#include "cli_common.h"
+#include "codec/stream_decoder.h"
+#include "codec/swingwrapper_codec.h"
+#include "command.h"
+#include "common/file_io.h"
+
+namespace sww::cli {
+namespace {
+
+struct InfoArgs {
+  std::string input;
+  bool decode = false;
+  bool json = false;
+  bool repair = false;
+};
+
+const char* clers_context_name(SwClersContext c) {
+  return c == SwClersContext::kOrder2 ? "order2" : "geometric";
+}
+
+const char* prediction_name(SwAnglePrediction p) {
+  switch (p) {
+    case SwAnglePrediction::kZero:
+      return "zero";
+    case SwAnglePrediction::kPrevious:
+      return "previous";
+    case SwAnglePrediction::kNeighbours:
+      return "neighbours";
+  }
+  return "unknown";
+}
+
+// The lossless payload header as lossless_codec.h documents it.
+Result<nlohmann::json> lossless_header(const uint8_t* data, size_t size) {
+  ByteReader reader(data, size);
+  const char* names[4] = {"vertices", "faces", "components", "holes"};
+  nlohmann::json j;
+  for (const char* name : names) {
+    Result<uint64_t> v = reader.get_varint(name);
+    if (!v) return v.status();
+    j[name] = *v;
+  }
+  Result<uint8_t> bits = reader.get_u8("quantization bits");
+  if (!bits) return bits.status();
+  j["quantization_bits"] = *bits;
+  double fields[4];
+  for (double& f : fields) {
+    Result<double> v = reader.get_f64("quantizer");
+    if (!v) return v.status();
+    f = *v;
+  }
+  j["quantization_step"] = fields[3];
+  j["header_bytes"] = reader.position();
+  return j;
+}
+
+void run_info(const InfoArgs& args) {
+  const Stopwatch total;
+  Result<std::vector<uint8_t>> file = read_file(args.input);
+  if (!file) return fail(file.status().message());
+  Result<ContainerView> view = parse_container(file->data(), file->size());
+  if (!view) return fail(args.input + ": " + view.status().message());
+  nlohmann::json j = {{"input", args.input},
+                      {"bytes", file->size()},
+                      {"mode", container_mode_name(view->mode())},
+                      {"version", view->version()},
+                      {"payload_bytes", view->payload_size}};
+  uint64_t faces = 0;
+  if (view->mode() == ContainerMode::kSwingWrapper) {
+    Result<SwingWrapperHeader> h =
+        parse_swingwrapper_header(view->payload, view->payload_size, view->payload_size);
+    if (!h) return fail(args.input + ": " + h.status().message());
+    faces = h->faces;
+    j["triangles"] = h->faces;
+    j["vertices"] = h->vertices;
+    j["components"] = h->components;
+    j["angle_bits"] = h->angle_bits;
+    j["clers_context"] = clers_context_name(h->clers_context);
+    j["angle_prediction"] = prediction_name(h->angle_prediction);
+    j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
+  } else {
+    Result<nlohmann::json> h = lossless_header(view->payload, view->payload_size);
+    if (!h) return fail(args.input + ": lossless header: " + h.status().message());
+    faces = (*h)["faces"].get<uint64_t>();
+    j["triangles"] = faces;  // with the hole fans' faces
+    j["vertices"] = (*h)["vertices"];
+    j["components"] = (*h)["components"];
+    j["holes"] = (*h)["holes"];
+    j["quantization_bits"] = (*h)["quantization_bits"];
+    j["quantization_step"] = (*h)["quantization_step"];
+    j["header_bytes"] = kContainerHeaderSize + (*h)["header_bytes"].get<size_t>();
+  }
+  j["bits_per_triangle"] = {
+      {"total",
+       faces > 0 ? 8.0 * static_cast<double>(file->size()) / static_cast<double>(faces) : 0.0}};
+  if (args.decode) {
+    const Stopwatch watch;
+    Result<IndexedMesh> mesh = decode_swg(*file);
+    if (!mesh) return fail(args.input + ": " + mesh.status().message());
+    const double seconds = watch.seconds();
+    j["decoded"] = {{"triangles", mesh->num_triangles()},
+                    {"vertices", mesh->num_vertices()},
+                    {"decode_seconds", seconds},
+                    {"triangles_per_second",
+                     seconds > 0 ? static_cast<double>(mesh->num_triangles()) / seconds : 0}};
+  }
+  j["timings"] = {{"total_seconds", total.seconds()}};
+  if (args.json) return print_json(j);
+  std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), file->size(),
+              container_mode_name(view->mode()), static_cast<int>(view->version()));
+  for (const char* key : {"triangles", "vertices", "components", "holes", "angle_bits",
+                          "clers_context", "angle_prediction", "quantization_bits",
+                          "quantization_step", "header_bytes", "payload_bytes"}) {
+    if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
+  }
+  std::printf("  %-18s %.3f\n", "bits/triangle", j["bits_per_triangle"]["total"].get<double>());
+  if (args.decode) {
+    std::printf("  decoded            %s triangles in %.4f s\n",
+                j["decoded"]["triangles"].dump().c_str(),
+                j["decoded"]["decode_seconds"].get<double>());
+  }
+}
+
+void setup_info(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* cmd = app.add_subcommand("info", "Show what a .swg file holds (mode, counts, sizes)");
+  cmd->add_option("input", args->input, "Input .swg file")->required();
+  cmd->add_flag("--decode", args->decode, "Also decode the file and time it");
+  cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_flag("--repair", args->repair, "Accepted for symmetry; .swg files need none");
+  cmd->callback([args]() { run_info(*args); });
+}
+
+}  // namespace
+
+SWW_REGISTER_COMMAND("info", setup_info);
+
+}  // namespace sww::cli

@@ -1,0 +1,219 @@
+// Choosing L for a byte budget (see rate_control.h).
+#include "codec/rate_control.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace sww {
+namespace {
+
+constexpr double kSqrt3 = 1.7320508075688772935274463415059;
+
+double diagonal_of(const IndexedMesh& mesh) {
+  if (mesh.positions.empty()) return 0;
+  glm::dvec3 lo = mesh.positions[0], hi = lo;
+  for (const glm::dvec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return glm::length(hi - lo);
+}
+
+double area_of(const IndexedMesh& mesh) {
+  double a = 0;
+  for (const Triangle& t : mesh.triangles) {
+    const glm::dvec3 p = mesh.positions[t[0]], q = mesh.positions[t[1]], r = mesh.positions[t[2]];
+    a += 0.5 * glm::length(glm::cross(q - p, r - p));
+  }
+  return a;
+}
+
+std::string format_length(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.5g", value);
+  return text;
+}
+
+// The next L to try from the trials so far (sizes fall as L grows).
+double next_length(const std::vector<SwingWrapperTrial>& trials, double target) {
+  const SwingWrapperTrial& last = trials.back();
+  double above = 0, below = 0;  // largest L still too big a file, smallest L already too small
+  double failed = 0;            // smallest L that did not retile
+  const SwingWrapperTrial* prev_ok = nullptr;
+  for (const SwingWrapperTrial& t : trials) {
+    if (!t.ok) {
+      failed = failed == 0 ? t.requested_length : std::min(failed, t.requested_length);
+      continue;
+    }
+    if (&t != &last) prev_ok = &t;
+    if (static_cast<double>(t.bytes) > target) above = std::max(above, t.requested_length);
+    if (static_cast<double>(t.bytes) < target) {
+      below = below == 0 ? t.requested_length : std::min(below, t.requested_length);
+    }
+  }
+  if (!last.ok) {
+    // Bisect towards the largest smaller L that worked.
+    double best_ok = 0;
+    for (const SwingWrapperTrial& t : trials) {
+      if (t.ok && t.requested_length < last.requested_length) {
+        best_ok = std::max(best_ok, t.requested_length);
+      }
+    }
+    if (best_ok > 0) return std::sqrt(best_ok * last.requested_length);
+    // A failure below a working L (a path that found no way at this L): step back half way.
+    double above_ok = 0;
+    for (const SwingWrapperTrial& t : trials) {
+      if (t.ok && (above_ok == 0 || t.requested_length < above_ok)) above_ok = t.requested_length;
+    }
+    if (above_ok > 0) {
+      return std::sqrt(above_ok * last.requested_length) *
+             (1 + 1e-3 * static_cast<double>(trials.size()));
+    }
+    // Nothing retiled yet. L may be too large for the shape (shrink), or a path may have found
+    // no way through at this L only (a local accident): alternate ever smaller and slightly
+    // larger L around the first guess.
+    const double k = std::ceil(static_cast<double>(trials.size()) / 2);
+    const double factor = trials.size() % 2 == 1 ? std::pow(0.7, k) : 1 + 0.15 * k;
+    return trials.front().requested_length * factor;
+  }
+  // Secant on log(bytes) against log(L); -2 (area over L^2) until there are two points.
+  double slope = -2;
+  if (prev_ok != nullptr && prev_ok->requested_length != last.requested_length) {
+    slope = (std::log(static_cast<double>(last.bytes)) -
+             std::log(static_cast<double>(prev_ok->bytes))) /
+            (std::log(last.requested_length) - std::log(prev_ok->requested_length));
+    slope = std::clamp(slope, -4.0, -0.5);
+  }
+  double length =
+      last.requested_length * std::exp((std::log(target) - std::log(last.bytes)) / slope);
+  // Stay inside the bracket and below the smallest failure.
+  if (above > 0 && below > 0 && (length <= above || length >= below)) {
+    length = std::sqrt(above * below);
+  }
+  if (failed > 0 && length >= failed) {
+    const double lo = std::max(above, last.requested_length);
+    length = std::sqrt(lo * failed);
+  }
+  return length;
+}
+
+}  // namespace
+
+int auto_angle_bits(double edge_length, double diagonal) {
+  if (!(edge_length > 0) || !(diagonal > 0)) return 8;
+  const double k = std::ceil(std::log2(diagonal / edge_length));
+  return static_cast<int>(std::clamp(k, 4.0, 12.0));
+}
+
+double paper_edge_length(double area, size_t target_bytes) {
+  const double bits = 8.0 * static_cast<double>(target_bytes);
+  return 4 * std::sqrt(area / (bits * kSqrt3));
+}
+
+Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
+                                                      const SwingWrapperEncodeSettings& settings) {
+  RetileOptions options = settings.retile;
+  if (settings.auto_angle_bits) {
+    options.angle_bits = auto_angle_bits(options.edge_length, diagonal_of(mesh));
+  }
+  Result<RetileResult> retiled = retile(mesh, options);
+  if (!retiled.is_ok()) return retiled.status();
+  SwingWrapperEncoding out;
+  SwingWrapperEncodeOptions codec = settings.codec;
+  codec.angle_bits = options.angle_bits;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, codec, &out.stats);
+  if (!file.is_ok()) return file.status();
+  out.file = std::move(*file);
+  out.retiled = std::move(*retiled);
+  out.requested_length = options.edge_length;
+  return out;
+}
+
+Result<TargetSizeResult> encode_to_size(
+    const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
+    const TargetSizeOptions& options,
+    const std::function<void(const SwingWrapperTrial&)>& progress) {
+  if (options.target_bytes == 0) {
+    return Status(StatusCode::kInvalidArgument, "the target size must be positive");
+  }
+  const auto target = static_cast<double>(options.target_bytes);
+  TargetSizeResult out;
+  out.first_length = paper_edge_length(area_of(mesh), options.target_bytes);
+  double length = out.first_length;
+  double best_error = HUGE_VAL;
+  Status first_failure;
+  // k is matched to the first guess and then kept: a k that changed between trials would make
+  // the size jump by a sixth at the switch and the search could not settle near it.
+  SwingWrapperEncodeSettings run = settings;
+  if (settings.auto_angle_bits) {
+    run.auto_angle_bits = false;
+    run.retile.angle_bits = auto_angle_bits(out.first_length, diagonal_of(mesh));
+  }
+  for (int t = 0; t < options.max_trials; ++t) {
+    run.retile.edge_length = length;
+    const auto start = std::chrono::steady_clock::now();
+    Result<SwingWrapperEncoding> encoded = encode_mesh_swingwrapper(mesh, run);
+    SwingWrapperTrial trial;
+    trial.requested_length = length;
+    trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (encoded.is_ok()) {
+      trial.ok = true;
+      trial.bytes = encoded->file.size();
+      trial.angle_bits = encoded->stats.angle_bits;
+      out.largest_workable_length = std::max(out.largest_workable_length, length);
+      const double error = std::abs(std::log(static_cast<double>(trial.bytes) / target));
+      if (error < best_error) {
+        best_error = error;
+        out.best = std::move(*encoded);
+      }
+    } else {
+      if (encoded.status().code() != StatusCode::kRetileFailure) return encoded.status();
+      if (first_failure.is_ok()) first_failure = encoded.status();
+      trial.failure = encoded.status().message();
+      out.smallest_failed_length =
+          out.smallest_failed_length == 0 ? length : std::min(out.smallest_failed_length, length);
+    }
+    out.trials.push_back(trial);
+    if (progress) progress(trial);
+    if (trial.ok && std::abs(static_cast<double>(trial.bytes) / target - 1) <= options.tolerance) {
+      out.within_tolerance = true;
+      break;
+    }
+    const double next = next_length(out.trials, target);
+    if (std::abs(next / length - 1) < 1e-4) break;  // no progress left
+    length = next;
+  }
+  if (out.best.file.empty()) {
+    double lo = HUGE_VAL, hi = 0;
+    for (const SwingWrapperTrial& t : out.trials) {
+      lo = std::min(lo, t.requested_length);
+      hi = std::max(hi, t.requested_length);
+    }
+    return Status(StatusCode::kRetileFailure,
+                  "no retiling succeeded for " + std::to_string(options.target_bytes) +
+                      " bytes at any L tried (" + format_length(lo) + " to " + format_length(hi) +
+                      (hi <= out.first_length ? "; the size may be too small for this shape" : "") +
+                      "): " + first_failure.message());
+  }
+  if (!out.within_tolerance) {
+    const size_t got = out.best.file.size();
+    if (got > options.target_bytes && out.smallest_failed_length > 0) {
+      out.note =
+          "the requested size needs a larger L than the shape can take: retiling fails at "
+          "L = " +
+          format_length(out.smallest_failed_length) + "; the largest workable L found is " +
+          format_length(out.largest_workable_length) + ", giving " + std::to_string(got) + " bytes";
+    } else {
+      out.note = "closest size reached in " + std::to_string(out.trials.size()) + " trials is " +
+                 std::to_string(got) + " bytes (L = " + format_length(out.best.requested_length) +
+                 ")";
+    }
+  }
+  return out;
+}
+
+}  // namespace sww

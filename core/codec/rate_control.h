@@ -1,0 +1,83 @@
+// Rate control: choosing L (and the angle bits) so that a SwingWrapper file meets a byte budget.
+//
+// Based on section 3.5 of the SwingWrapper paper: the first guess assumes equilateral triangles
+// of edge L at 4 bits each, L = 4·sqrt(A / (S·√3)) for a surface of area A and S bits. Each trial
+// is a real retiling and encoding; L is then refined by a secant on log(size) against log(L)
+// (size goes roughly as L^-2), and when a trial fails because L is too large for the shape, by
+// bisection towards the last L that worked (the paper's "largest workable L" search).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "codec/swingwrapper_codec.h"
+#include "common/status.h"
+#include "mesh/indexed_mesh.h"
+#include "retile/retiler.h"
+
+namespace sww {
+
+// Angle bits matched to L: the quantization error h·π/2^k then shrinks with L as the retiling's
+// own error does, a fixed fraction of it (k = ceil(log2(diagonal / L)), clamped to 4..12).
+// Measured on the bunny at 7,000 triangles: k = 6 costs no L2 against k = 8 and saves 0.9 bits
+// per triangle (bench/swingwrapper_bench.cpp).
+int auto_angle_bits(double edge_length, double diagonal);
+
+// The paper's first guess of L for `target_bytes`.
+double paper_edge_length(double area, size_t target_bytes);
+
+struct SwingWrapperEncodeSettings {
+  RetileOptions retile;             // edge_length and angle_bits are set per trial when automatic
+  bool auto_angle_bits = true;      // k from auto_angle_bits(); false: retile.angle_bits
+  SwingWrapperEncodeOptions codec;  // its angle_bits is set from the retiling's
+};
+
+// One retiling plus encoding at a given L.
+struct SwingWrapperTrial {
+  double requested_length = 0;
+  int angle_bits = 0;
+  bool ok = false;
+  std::string failure;  // why the retiling failed, when !ok
+  size_t bytes = 0;
+  double seconds = 0;
+};
+
+struct SwingWrapperEncoding {
+  std::vector<uint8_t> file;
+  RetileResult retiled;
+  SwingWrapperEncodeStats stats;
+  double requested_length = 0;  // the L given to the retiler (stats.edge_length is the derived L)
+};
+
+// Retiles `mesh` at settings.retile.edge_length (or the automatic k) and encodes it.
+// kRetileFailure when L does not fit the shape.
+Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
+                                                      const SwingWrapperEncodeSettings& settings);
+
+struct TargetSizeOptions {
+  size_t target_bytes = 0;
+  double tolerance = 0.03;  // relative
+  int max_trials = 10;
+};
+
+struct TargetSizeResult {
+  SwingWrapperEncoding best;  // the trial closest to the target
+  std::vector<SwingWrapperTrial> trials;
+  bool within_tolerance = false;
+  double first_length = 0;             // the paper's guess
+  double largest_workable_length = 0;  // the largest L that retiled (0 if none tried failed)
+  double smallest_failed_length = 0;   // the smallest L that failed (0 if none)
+  std::string note;                    // why the target was missed, when it was
+};
+
+// Searches L for a file of about options.target_bytes. Fails with kRetileFailure when no trial
+// retiles at all (the size is too small for any retiling of this shape), kInvalidArgument for a
+// zero target. `progress`, when given, sees every trial.
+Result<TargetSizeResult> encode_to_size(
+    const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
+    const TargetSizeOptions& options,
+    const std::function<void(const SwingWrapperTrial&)>& progress = {});
+
+}  // namespace sww

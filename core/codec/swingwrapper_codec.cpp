@@ -1,0 +1,708 @@
+// SwingWrapper encoder and incremental decoder (see swingwrapper_codec.h).
+//
+// Encoder and decoder run one and the same traversal, SwTraversal::code_face(), templated on
+// an I/O policy: the encoder's writes the values it is given, the decoder's reads them. Every
+// context, prediction and candidate list is computed from the decoded state only, so the two
+// sides cannot drift apart.
+#include "codec/swingwrapper_codec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "bitstream/byte_io.h"
+#include "bitstream/container.h"
+#include "entropy/models.h"
+#include "entropy/range_coder.h"
+#include "geometry/dihedral.h"
+#include "mesh/corner_table.h"
+#include "retile/retiler.h"
+
+namespace sww {
+namespace {
+
+// The same constant and expression as the retiler's height (retile/retiler.cpp): L·√3/2.
+constexpr double kSqrt3 = 1.7320508075688772935274463415059;
+
+// One face with its data, or one component start, never needs more input bytes than this:
+// a symbol (3 decisions) plus an M (two integers of 8 decisions and 4 direct bytes each), or
+// 36 bytes of first vertices (see kMaxBytesPerDecision).
+constexpr size_t kMaxUnitBytes = 128;
+// An adaptive decision costs at least about 0.0032 bits, a symbol three of them.
+constexpr uint64_t kMaxSymbolsPerPayloadByte = 1000;
+constexpr size_t kFirstVertexBytes = 36;
+constexpr uint32_t kNoSymbol = kNumClersSymbols;
+constexpr uint32_t kSymbolContexts = 30 * (kNumClersSymbols + 1);
+constexpr uint32_t kResidualContexts = 5 * 3;
+
+struct SwModels {
+  BitTreeModel<3> symbol[kSymbolContexts];
+  AdaptiveSIntCoder residual[kResidualContexts];
+  AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
+};
+
+int bit_length(uint32_t value) {
+  int n = 0;
+  while (value != 0) {
+    ++n;
+    value >>= 1;
+  }
+  return n;
+}
+
+double distance(const glm::dvec3& p, const glm::dvec3& q) {
+  const glm::dvec3 d = p - q;
+  return std::sqrt(glm::dot(d, d));
+}
+
+uint32_t float_bits(double value) {
+  const auto f = static_cast<float>(value);
+  uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof(bits));
+  return bits;
+}
+
+double from_float_bits(uint32_t bits) {
+  float f = 0;
+  std::memcpy(&f, &bits, sizeof(f));
+  return static_cast<double>(f);
+}
+
+// What one face carries: given to the encoder, filled in by the decoder.
+struct FaceValues {
+  Clers symbol = Clers::kC;
+  uint32_t angle_code = 0;
+  uint32_t s_offset = 0;
+  MergeInfo merge;
+};
+
+// Byte attribution of the encoder's output (see SwingWrapperEncodeStats).
+enum class Part { kFirstVertices, kConnectivity, kGeometry };
+
+class EncodeIO {
+ public:
+  static constexpr bool kDecoding = false;
+
+  template <int kBits>
+  void tree(BitTreeModel<kBits>& model, uint32_t& value, Part part) {
+    const size_t before = encoder.size();
+    model.encode(encoder, value);
+    account(part, before);
+  }
+  void uint(AdaptiveUIntCoder& model, uint32_t& value, Part part) {
+    const size_t before = encoder.size();
+    model.encode(encoder, value);
+    account(part, before);
+  }
+  void sint(AdaptiveSIntCoder& model, int32_t& value, Part part) {
+    const size_t before = encoder.size();
+    model.encode(encoder, value);
+    account(part, before);
+  }
+  void direct(uint32_t& value, int nbits, Part part) {
+    const size_t before = encoder.size();
+    encoder.encode_direct(value, nbits);
+    account(part, before);
+  }
+
+  RangeEncoder encoder;
+  size_t bytes[3] = {0, 0, 0};
+
+ private:
+  void account(Part part, size_t before) {
+    bytes[static_cast<int>(part)] += encoder.size() - before;
+  }
+};
+
+class DecodeIO {
+ public:
+  static constexpr bool kDecoding = true;
+
+  explicit DecodeIO(RangeDecoder* d) : decoder(d) {}
+  template <int kBits>
+  void tree(BitTreeModel<kBits>& model, uint32_t& value, Part) {
+    value = model.decode(*decoder);
+  }
+  void uint(AdaptiveUIntCoder& model, uint32_t& value, Part) { value = model.decode(*decoder); }
+  void sint(AdaptiveSIntCoder& model, int32_t& value, Part) { value = model.decode(*decoder); }
+  void direct(uint32_t& value, int nbits, Part) { value = decoder->decode_direct(nbits); }
+
+  RangeDecoder* decoder;
+};
+
+Status corrupt(const std::string& message) {
+  return Status(StatusCode::kCorruptData, "swingwrapper: " + message);
+}
+
+// The decoded mesh while it grows, and everything both sides derive from it.
+class SwTraversal {
+ public:
+  SwTraversal(const SwingWrapperHeader& header)
+      : header_(header), quantizer_(header.angle_bits), boundary_(false) {
+    boundary_.enable_opposites();
+    models_ = std::make_unique<SwModels>();
+  }
+
+  void reserve(size_t faces, size_t vertices) {
+    boundary_.reserve(faces, vertices);
+    positions_.reserve(vertices);
+  }
+
+  bool needs_component() const { return !boundary_.has_gate(); }
+  size_t num_faces() const { return boundary_.triangles().size(); }
+  size_t components() const { return components_; }
+  double edge_length() const { return edge_length_; }
+  const std::vector<glm::dvec3>& positions() const { return positions_; }
+  const std::vector<Triangle>& triangles() const { return boundary_.triangles(); }
+  size_t zero_residuals() const { return zero_residuals_; }
+
+  // A component's first triangle; `first` holds the float bit patterns (encoder: from the
+  // retiling, decoder: read). Derives L from the first component.
+  template <class IO>
+  Status code_component_start(IO& io, std::array<uint32_t, 9>& first) {
+    for (uint32_t& bits : first) io.direct(bits, 32, Part::kFirstVertices);
+    std::array<glm::dvec3, 3> p;
+    for (size_t k = 0; k < 9; ++k) {
+      const double value = from_float_bits(first[k]);
+      if (!std::isfinite(value)) return corrupt("a first vertex is not finite");
+      p[k / 3][static_cast<glm::length_t>(k % 3)] = value;
+    }
+    if (components_ == 0) {
+      edge_length_ = std::sqrt(glm::dot(p[1] - p[0], p[1] - p[0]));
+      height_ = edge_length_ * kSqrt3 / 2;
+      if (!(edge_length_ > 0) || !std::isfinite(height_)) {
+        return corrupt("the first two vertices coincide (L = 0)");
+      }
+    }
+    const auto v = static_cast<uint32_t>(positions_.size());
+    positions_.insert(positions_.end(), p.begin(), p.end());
+    boundary_.start_component(v, v + 1, v + 2);
+    ++components_;
+    prev1_ = prev2_ = kNoSymbol;
+    return Status::ok();
+  }
+
+  // One face across the current gate.
+  template <class IO>
+  Status code_face(IO& io, FaceValues& values) {
+    const ActiveBoundary::Gate gate = boundary_.gate();
+    const Prediction p = predict(gate);
+    uint32_t symbol = static_cast<uint32_t>(values.symbol);
+    io.tree(models_->symbol[symbol_context(gate, p)], symbol, Part::kConnectivity);
+    if (symbol >= kNumClersSymbols) return corrupt("invalid clers symbol");
+    values.symbol = static_cast<Clers>(symbol);
+    Result<uint32_t> face = 0u;
+    switch (values.symbol) {
+      case Clers::kC: {
+        SWW_RETURN_IF_ERROR(code_angle(io, p, values));
+        const auto v = static_cast<uint32_t>(positions_.size());
+        positions_.push_back(quantizer_.place_tip(p.frame, height_, values.angle_code));
+        face = boundary_.apply_c(v);
+        break;
+      }
+      case Clers::kL:
+        face = boundary_.apply_l();
+        break;
+      case Clers::kR:
+        face = boundary_.apply_r();
+        break;
+      case Clers::kE:
+        face = boundary_.apply_e();
+        break;
+      case Clers::kS:
+        SWW_RETURN_IF_ERROR(code_s_tip(io, gate, p, values));
+        face = boundary_.apply_s(values.s_offset);
+        break;
+      case Clers::kM:
+        io.uint(models_->merge_depth, values.merge.depth, Part::kConnectivity);
+        io.uint(models_->merge_offset, values.merge.offset, Part::kConnectivity);
+        if (values.merge.depth >= boundary_.stack_size()) {
+          return corrupt("M names stacked loop " + std::to_string(values.merge.depth) + " of " +
+                         std::to_string(boundary_.stack_size()));
+        }
+        face = boundary_.apply_m(values.merge.depth, values.merge.offset);
+        break;
+    }
+    if (!face.is_ok()) return face.status();
+    prev2_ = prev1_;
+    prev1_ = symbol;
+    return Status::ok();
+  }
+
+ private:
+  struct Prediction {
+    GateFrame frame;
+    uint32_t code = 0;
+    int neighbours = 0;  // dihedral angles the prediction averaged
+    glm::dvec3 tip{0.0};
+  };
+
+  // The predicted C tip at the gate.
+  Prediction predict(const ActiveBoundary::Gate& gate) const {
+    Prediction p;
+    p.frame = gate_frame(positions_[gate.a], positions_[gate.b], positions_[gate.behind]);
+    switch (header_.angle_prediction) {
+      case SwAnglePrediction::kZero:
+        break;
+      case SwAnglePrediction::kPrevious:
+        p.code = last_code_;
+        break;
+      case SwAnglePrediction::kNeighbours:
+        p.code = neighbour_prediction(gate, &p.neighbours);
+        break;
+    }
+    p.tip = quantizer_.place_tip(p.frame, height_, p.code);
+    return p;
+  }
+
+  // The dihedral angles across the two other edges of the face behind the gate, averaged.
+  uint32_t neighbour_prediction(const ActiveBoundary::Gate& gate, int* used) const {
+    const std::vector<Triangle>& tris = boundary_.triangles();
+    const std::vector<uint32_t>& opp = boundary_.opposites();
+    double sum = 0;
+    int count = 0;
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t c = 3 * gate.face + k;
+      if (tris[gate.face][k] == gate.behind || opp[c] == kInvalidIndex) continue;
+      const uint32_t x = tris[gate.face][CornerTable::next(c) % 3];
+      const uint32_t y = tris[gate.face][CornerTable::prev(c) % 3];
+      const uint32_t n = tris[opp[c] / 3][opp[c] % 3];
+      const GateFrame f = gate_frame(positions_[x], positions_[y], positions_[tris[gate.face][k]]);
+      sum += tip_angle(f, positions_[n]);
+      ++count;
+    }
+    *used = count;
+    if (count == 0) return last_code_;
+    return quantizer_.quantize(sum / count);
+  }
+
+  // Where the predicted tip falls relative to the L and R tips, with the previous symbol.
+  uint32_t symbol_context(const ActiveBoundary::Gate& gate, const Prediction& p) const {
+    if (header_.clers_context == SwClersContext::kOrder2) return prev2_ * 7 + prev1_;
+    const uint32_t left = boundary_.left_tip_node(), right = boundary_.right_tip_node();
+    const auto bucket = [&](uint32_t node) {
+      const double d = distance(p.tip, positions_[boundary_.node_vertex(node)]) / edge_length_;
+      return d < 0.25 ? 0u : d < 0.5 ? 1u : d < 0.75 ? 2u : d < 1.0 ? 3u : 4u;
+    };
+    (void)gate;
+    const uint32_t where =
+        left == right ? 25 + std::min(bucket(right), 4u) : bucket(left) * 5 + bucket(right);
+    return where * 7 + prev1_;
+  }
+
+  uint32_t residual_context(const Prediction& p) const {
+    const auto size = static_cast<uint32_t>(
+        std::min(bit_length(static_cast<uint32_t>(std::abs(prev_residual_))), 4));
+    return size * 3 + static_cast<uint32_t>(std::min(p.neighbours, 2));
+  }
+
+  template <class IO>
+  Status code_angle(IO& io, const Prediction& p, FaceValues& values) {
+    const int bits = header_.angle_bits;
+    const uint32_t mask = (1u << bits) - 1;
+    const int32_t half = 1 << (bits - 1);
+    int32_t residual = 0;
+    if (!IO::kDecoding) {
+      residual =
+          static_cast<int32_t>((values.angle_code - p.code + static_cast<uint32_t>(half)) & mask) -
+          half;
+    }
+    io.sint(models_->residual[residual_context(p)], residual, Part::kGeometry);
+    if (residual < -half || residual >= half) {
+      return corrupt("angle residual " + std::to_string(residual) + " exceeds " +
+                     std::to_string(bits) + " bits");
+    }
+    values.angle_code = (p.code + static_cast<uint32_t>(residual)) & mask;
+    prev_residual_ = residual;
+    last_code_ = values.angle_code;
+    if (residual == 0) ++zero_residuals_;
+    return Status::ok();
+  }
+
+  // An S tip: its rank among the current loop's possible tips by distance to the prediction.
+  template <class IO>
+  Status code_s_tip(IO& io, const ActiveBoundary::Gate& gate, const Prediction& p,
+                    FaceValues& values) {
+    std::vector<std::pair<double, uint32_t>>& cands = candidates_;
+    cands.clear();
+    const uint32_t h = boundary_.node_next(gate.node);
+    uint32_t offset = 0;
+    const uint32_t left = boundary_.left_tip_node();
+    // Offsets 0 and 1 are the gate's end and the R tip; the L tip and the gate node end the loop.
+    for (uint32_t n = h; n != left && n != gate.node; n = boundary_.node_next(n), ++offset) {
+      const uint32_t v = boundary_.node_vertex(n);
+      if (offset >= 2 && v != gate.a && v != gate.b) {
+        const glm::dvec3 d = positions_[v] - p.tip;
+        cands.emplace_back(glm::dot(d, d), offset);
+      }
+    }
+    std::sort(cands.begin(), cands.end());
+    uint32_t rank = 0;
+    if (!IO::kDecoding) {
+      while (rank < cands.size() && cands[rank].second != values.s_offset) ++rank;
+      if (rank == cands.size()) return Status(StatusCode::kInternal, "S tip not on the loop");
+    }
+    io.uint(models_->s_rank, rank, Part::kConnectivity);
+    if (rank >= cands.size()) {
+      return corrupt("S rank " + std::to_string(rank) + " of " + std::to_string(cands.size()));
+    }
+    values.s_offset = cands[rank].second;
+    return Status::ok();
+  }
+
+  SwingWrapperHeader header_;
+  AngleQuantizer quantizer_;
+  ActiveBoundary boundary_;
+  std::unique_ptr<SwModels> models_;
+  std::vector<glm::dvec3> positions_;
+  std::vector<std::pair<double, uint32_t>> candidates_;
+  double edge_length_ = 0, height_ = 0;
+  size_t components_ = 0;
+  uint32_t prev1_ = kNoSymbol, prev2_ = kNoSymbol;
+  int32_t prev_residual_ = 0;
+  uint32_t last_code_ = 0;
+  size_t zero_residuals_ = 0;
+};
+
+void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
+  w.put_u8(static_cast<uint8_t>(static_cast<uint8_t>(h.clers_context) |
+                                (static_cast<uint8_t>(h.angle_prediction) << 4)));
+  w.put_u8(static_cast<uint8_t>(h.angle_bits));
+  w.put_varint(h.vertices);
+  w.put_varint(h.faces);
+  w.put_varint(h.components);
+}
+
+// Checks the retiling's own counts before encoding it.
+Status check_result(const RetileResult& r) {
+  const ClersString& clers = r.clers;
+  const size_t components = clers.component_starts.size();
+  if (components == 0 || r.first_vertices.size() != components) {
+    return Status(StatusCode::kInvalidArgument, "retiling: no components or first vertices");
+  }
+  if (clers.symbols.size() + components != r.mesh.num_triangles()) {
+    return Status(StatusCode::kInvalidArgument, "retiling: symbol and face counts differ");
+  }
+  size_t c = 0, s = 0, m = 0;
+  for (Clers symbol : clers.symbols) {
+    c += symbol == Clers::kC ? 1 : 0;
+    s += symbol == Clers::kS ? 1 : 0;
+    m += symbol == Clers::kM ? 1 : 0;
+  }
+  if (c != r.angle_codes.size() || s != clers.s_offsets.size() || m != clers.merges.size()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "retiling: angle codes, S offsets or merges do not match the symbols");
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Encoder.
+
+Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
+                                                 const SwingWrapperEncodeOptions& options,
+                                                 SwingWrapperEncodeStats* stats) {
+  if (options.angle_bits < kMinAngleBits || options.angle_bits > kMaxAngleBits ||
+      static_cast<uint8_t>(options.clers_context) >= kNumSwClersContexts ||
+      static_cast<uint8_t>(options.angle_prediction) >= kNumSwAnglePredictions) {
+    return Status(StatusCode::kInvalidArgument, "swingwrapper encode: invalid options");
+  }
+  SWW_RETURN_IF_ERROR(check_result(result));
+  SwingWrapperHeader header;
+  header.clers_context = options.clers_context;
+  header.angle_prediction = options.angle_prediction;
+  header.angle_bits = options.angle_bits;
+  header.vertices = result.mesh.num_vertices();
+  header.faces = result.mesh.num_triangles();
+  header.components = result.clers.component_starts.size();
+  ByteWriter writer;
+  write_header(writer, header);
+
+  // Replay the decoder, writing each step's values.
+  const ClersString& clers = result.clers;
+  SwTraversal traversal(header);
+  traversal.reserve(result.mesh.num_triangles(), result.mesh.num_vertices());
+  EncodeIO io;
+  size_t symbol = 0, code = 0, s = 0, m = 0;
+  for (size_t c = 0; c < header.components; ++c) {
+    if (symbol != clers.component_starts[c]) {
+      return Status(StatusCode::kInvalidArgument,
+                    "swingwrapper encode: component " + std::to_string(c) + " starts at symbol " +
+                        std::to_string(clers.component_starts[c]) + ", traversal is at " +
+                        std::to_string(symbol));
+    }
+    std::array<uint32_t, 9> first{};
+    for (size_t k = 0; k < 9; ++k) {
+      first[k] = float_bits(result.first_vertices[c][k / 3][static_cast<glm::length_t>(k % 3)]);
+    }
+    SWW_RETURN_IF_ERROR(traversal.code_component_start(io, first));
+    while (!traversal.needs_component()) {
+      if (symbol >= clers.symbols.size()) {
+        return Status(StatusCode::kInvalidArgument, "swingwrapper encode: symbols run out");
+      }
+      FaceValues values;
+      values.symbol = clers.symbols[symbol++];
+      if (values.symbol == Clers::kC) values.angle_code = result.angle_codes[code++];
+      if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[s++];
+      if (values.symbol == Clers::kM) values.merge = clers.merges[m++];
+      Status status = traversal.code_face(io, values);
+      if (!status.is_ok()) {
+        return Status(
+            StatusCode::kInvalidArgument,
+            "swingwrapper encode, symbol " + std::to_string(symbol - 1) + ": " + status.message());
+      }
+    }
+  }
+  if (traversal.edge_length() != result.edge_length) {
+    return Status(StatusCode::kInvalidArgument,
+                  "swingwrapper encode: L from the first vertices differs from the retiler's");
+  }
+  if (traversal.positions().size() != result.mesh.num_vertices() ||
+      traversal.triangles() != result.mesh.triangles) {
+    return Status(StatusCode::kInvalidArgument,
+                  "swingwrapper encode: the replayed connectivity differs from the retiling");
+  }
+  for (size_t v = 0; v < result.mesh.num_vertices(); ++v) {
+    if (std::memcmp(&traversal.positions()[v], &result.mesh.positions[v], sizeof(glm::dvec3)) !=
+        0) {
+      return Status(StatusCode::kInvalidArgument,
+                    "swingwrapper encode: decoded vertex " + std::to_string(v) +
+                        " differs from the retiler's (were the angle bits " +
+                        std::to_string(options.angle_bits) + "?)");
+    }
+  }
+  std::vector<uint8_t> body = io.encoder.finish();
+  std::vector<uint8_t> payload = writer.take();
+  const size_t payload_header_bytes = payload.size();
+  payload.insert(payload.end(), body.begin(), body.end());
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, payload);
+
+  if (stats != nullptr) {
+    *stats = SwingWrapperEncodeStats{};
+    stats->total_bytes = file.size();
+    stats->header_bytes = kContainerHeaderSize + payload_header_bytes;
+    stats->first_vertex_bytes = io.bytes[0];
+    stats->connectivity_bytes = io.bytes[1];
+    // The final flush belongs to the last symbols, mostly angles.
+    stats->geometry_bytes = body.size() - std::min(body.size(), io.bytes[0] + io.bytes[1]);
+    stats->triangles = result.mesh.num_triangles();
+    stats->vertices = result.mesh.num_vertices();
+    stats->components = header.components;
+    stats->handles = clers.merges.size();
+    for (Clers sym : clers.symbols) ++stats->labels[static_cast<size_t>(sym)];
+    stats->zero_residuals = traversal.zero_residuals();
+    stats->edge_length = traversal.edge_length();
+    stats->angle_bits = options.angle_bits;
+  }
+  return file;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Header.
+
+Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, size_t size,
+                                                     size_t payload_size) {
+  ByteReader reader(payload, size);
+  Result<uint8_t> format = reader.get_u8("format");
+  if (!format.is_ok()) return format.status().with_context("swingwrapper header");
+  Result<uint8_t> bits = reader.get_u8("angle bits");
+  if (!bits.is_ok()) return bits.status().with_context("swingwrapper header");
+  Result<uint64_t> counts[3] = {reader.get_varint("vertex count"), 0u, 0u};
+  if (counts[0].is_ok()) counts[1] = reader.get_varint("face count");
+  if (counts[0].is_ok() && counts[1].is_ok()) counts[2] = reader.get_varint("component count");
+  for (const Result<uint64_t>& count : counts) {
+    if (!count.is_ok()) return count.status().with_context("swingwrapper header");
+  }
+  SwingWrapperHeader h;
+  const uint8_t clers_context = *format & 0x0f, prediction = static_cast<uint8_t>(*format >> 4);
+  if (clers_context >= kNumSwClersContexts || prediction >= kNumSwAnglePredictions) {
+    return Status(StatusCode::kUnsupported,
+                  "swingwrapper header: unknown format byte " + std::to_string(*format));
+  }
+  h.clers_context = static_cast<SwClersContext>(clers_context);
+  h.angle_prediction = static_cast<SwAnglePrediction>(prediction);
+  h.angle_bits = *bits;
+  h.vertices = *counts[0];
+  h.faces = *counts[1];
+  h.components = *counts[2];
+  h.header_bytes = reader.position();
+  if (h.angle_bits < kMinAngleBits || h.angle_bits > kMaxAngleBits) {
+    return corrupt("header: angle bits " + std::to_string(h.angle_bits) + " outside " +
+                   std::to_string(kMinAngleBits) + ".." + std::to_string(kMaxAngleBits));
+  }
+  const uint64_t body = payload_size > h.header_bytes ? payload_size - h.header_bytes : 0;
+  if (h.components == 0 || h.components * kFirstVertexBytes > body) {
+    return corrupt("header: " + std::to_string(h.components) + " components need " +
+                   std::to_string(kFirstVertexBytes) + " bytes each, " + std::to_string(body) +
+                   " body bytes remain");
+  }
+  if (h.faces < 4 * h.components || h.faces > (body + 16) * kMaxSymbolsPerPayloadByte ||
+      h.faces >= kInvalidIndex / 3) {
+    return corrupt("header: " + std::to_string(h.faces) + " faces cannot fit in " +
+                   std::to_string(body) + " body bytes");
+  }
+  if (h.vertices < 4 * h.components || h.vertices > h.faces / 2 + 2 * h.components) {
+    return corrupt("header: " + std::to_string(h.vertices) + " vertices do not fit " +
+                   std::to_string(h.faces) + " faces");
+  }
+  return h;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Incremental decoder.
+
+struct SwingWrapperPayloadDecoder::State {
+  enum class Phase { kHeader, kBody, kDone, kFailed };
+
+  size_t payload_size = 0;
+  std::vector<uint8_t> buffer;
+  bool last = false;
+  Phase phase = Phase::kHeader;
+  Status error;
+  SwingWrapperHeader header;
+  std::optional<RangeDecoder> rd;
+  std::optional<SwTraversal> traversal;
+
+  Status fail(Status status) {
+    phase = Phase::kFailed;
+    error = std::move(status);
+    return error;
+  }
+  bool unit_available() const {
+    return last || buffer.size() - header.header_bytes >= rd->position() + kMaxUnitBytes;
+  }
+  Status read_header();
+  Status read_body();
+};
+
+Status SwingWrapperPayloadDecoder::State::read_header() {
+  Result<SwingWrapperHeader> h =
+      parse_swingwrapper_header(buffer.data(), buffer.size(), payload_size);
+  if (!h.is_ok()) {
+    if (h.status().code() == StatusCode::kTruncated && !last) return Status::ok();
+    return fail(h.status());
+  }
+  header = *h;
+  traversal.emplace(header);
+  // Counts are bounded by the payload, but a streamed header may promise a payload that never
+  // comes: reserve only for what the bytes present can hold.
+  const size_t cap = buffer.size() * 64 + 1024;
+  traversal->reserve(std::min<size_t>(static_cast<size_t>(header.faces), cap),
+                     std::min<size_t>(static_cast<size_t>(header.vertices), cap));
+  phase = Phase::kBody;
+  return Status::ok();
+}
+
+Status SwingWrapperPayloadDecoder::State::read_body() {
+  if (!rd) {
+    const size_t body = buffer.size() - header.header_bytes;
+    if (!last && body < kRangeDecoderInitBytes + kMaxUnitBytes) return Status::ok();
+    rd.emplace(buffer.data() + header.header_bytes, body);
+  }
+  DecodeIO io(&*rd);
+  SwTraversal& t = *traversal;
+  while (t.num_faces() < header.faces && unit_available()) {
+    Status status;
+    if (t.needs_component()) {
+      if (t.components() == header.components) {
+        return fail(
+            corrupt("more components than the header's " + std::to_string(header.components)));
+      }
+      std::array<uint32_t, 9> first{};
+      status = t.code_component_start(io, first);
+    } else {
+      FaceValues values;
+      status = t.code_face(io, values);
+      if (status.is_ok() && t.positions().size() > header.vertices) {
+        status = corrupt("more vertices than the header's " + std::to_string(header.vertices));
+      }
+    }
+    if (status.is_ok() && rd->overrun() && last) status = rd->check("swingwrapper body");
+    if (!status.is_ok()) {
+      if (status.code() == StatusCode::kCorruptData && rd->overrun()) {
+        status = rd->check("swingwrapper body");
+      }
+      return fail(status.with_context("face " + std::to_string(t.num_faces())));
+    }
+  }
+  if (t.num_faces() < header.faces) return Status::ok();
+  if (Status status = rd->check("swingwrapper body"); !status.is_ok()) return fail(status);
+  if (!t.needs_component() || t.components() != header.components ||
+      t.positions().size() != header.vertices) {
+    return fail(corrupt("the body ends with " + std::to_string(t.components()) +
+                        " components and " + std::to_string(t.positions().size()) +
+                        " vertices, the header says " + std::to_string(header.components) +
+                        " and " + std::to_string(header.vertices)));
+  }
+  // The range coder reads exactly the bytes its encoder wrote: anything left is not ours.
+  const size_t used = header.header_bytes + rd->position();
+  if (used != payload_size) {
+    return fail(corrupt("the body ends after " + std::to_string(used) + " of the payload's " +
+                        std::to_string(payload_size) + " bytes"));
+  }
+  phase = Phase::kDone;
+  return Status::ok();
+}
+
+SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(size_t payload_size)
+    : state_(std::make_unique<State>()) {
+  state_->payload_size = payload_size;
+}
+SwingWrapperPayloadDecoder::~SwingWrapperPayloadDecoder() = default;
+SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept =
+    default;
+SwingWrapperPayloadDecoder& SwingWrapperPayloadDecoder::operator=(
+    SwingWrapperPayloadDecoder&&) noexcept = default;
+
+Status SwingWrapperPayloadDecoder::feed(const uint8_t* data, size_t size) {
+  State& s = *state_;
+  using Phase = State::Phase;
+  if (s.phase == Phase::kFailed) return s.error;
+  if (size > s.payload_size - s.buffer.size() || (s.phase == Phase::kDone && size > 0)) {
+    return s.fail(corrupt("bytes after the payload"));
+  }
+  if (size > 0) s.buffer.insert(s.buffer.end(), data, data + size);
+  s.last = s.buffer.size() == s.payload_size;
+  if (s.rd) {
+    s.rd->extend(s.buffer.data() + s.header.header_bytes, s.buffer.size() - s.header.header_bytes);
+  }
+  if (s.phase == Phase::kHeader) SWW_RETURN_IF_ERROR(s.read_header());
+  if (s.phase == Phase::kBody) {
+    Status status = s.read_body();
+    if (!status.is_ok()) return s.phase == Phase::kFailed ? status : s.fail(status);
+  }
+  if (s.last && s.phase != Phase::kDone && s.phase != Phase::kFailed) {
+    return s.fail(Status(StatusCode::kTruncated, "swingwrapper payload ends early"));
+  }
+  return Status::ok();
+}
+
+bool SwingWrapperPayloadDecoder::done() const {
+  return state_->phase == State::Phase::kDone;
+}
+
+namespace {
+const std::vector<glm::dvec3> kNoPositions;
+const std::vector<Triangle> kNoTriangles;
+}  // namespace
+
+const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
+  return state_->traversal ? state_->traversal->positions() : kNoPositions;
+}
+const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
+  return state_->traversal ? state_->traversal->triangles() : kNoTriangles;
+}
+size_t SwingWrapperPayloadDecoder::expected_triangles() const {
+  return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);
+}
+double SwingWrapperPayloadDecoder::edge_length() const {
+  return state_->traversal ? state_->traversal->edge_length() : 0;
+}
+
+}  // namespace sww

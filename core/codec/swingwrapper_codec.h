@@ -1,0 +1,137 @@
+// The SwingWrapper coder: a retiled mesh M' as first vertices, clers symbols and dihedral angles.
+//
+// Based on M. Attene, B. Falcidieno, M. Spagnuolo and J. Rossignac, "SwingWrapper: retiling
+// triangle meshes for better Edgebreaker compression" (ACM TOG 2003), section 3.4: the stream
+// holds the first three vertices of each component explicitly, the clers string and one
+// quantized dihedral angle per C vertex; L is the distance between the first two vertices. On
+// top of the paper: every symbol goes through the adaptive range coder with contexts, and the
+// angle is predicted from the decoded neighbours of the gate rather than from a constant.
+//
+// The decoder replays the Edgebreaker state machine (edgebreaker/active_boundary.h) and places
+// each C tip with gate_frame() and AngleQuantizer::place_tip() on the decoded gate, exactly as
+// the retiler did, so that it rebuilds M' bit for bit.
+//
+// Payload layout (container mode kSwingWrapper), all of it in traversal order so that any
+// prefix decodes:
+//   u8      format: clers context (low nibble, SwClersContext), angle prediction (high nibble,
+//           SwAnglePrediction)
+//   u8      angle bits k (kMinAngleBits..kMaxAngleBits)
+//   varint  vertices, faces, components of M'
+//   range-coded body, per component:
+//     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
+//                      first vertices (the retiler rounded them to float)
+//     per further face the clers symbol (a 3-bit tree per context), then
+//       C   the angle code's residual against the prediction, modulo 2^k, as a signed integer
+//           (zero flag = "the prediction is within tolerance", sign, magnitude), contexts by
+//           the previous residual's size and by how many neighbours the prediction used;
+//       S   the rank of the tip among the current loop's candidate nodes, sorted by distance to
+//           the predicted C tip (ties by offset): the decoder cannot derive S offsets from a
+//           string it has only partly read, but the geometry ranks the true tip near the top;
+//       M   the stacked loop's depth and the tip's offset on it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+#include "edgebreaker/active_boundary.h"
+#include "mesh/indexed_mesh.h"
+
+namespace sww {
+
+struct RetileResult;
+
+// Contexts of the clers symbols.
+enum class SwClersContext : uint8_t {
+  kOrder2 = 0,     // the two previous symbols (as the lossless coder)
+  kGeometric = 1,  // where the predicted tip falls relative to the L and R tips, and the
+                   // previous symbol: a retiled mesh snaps by distance, so this nearly decides
+};
+constexpr uint8_t kNumSwClersContexts = 2;
+
+// Prediction of a C vertex's angle code.
+enum class SwAnglePrediction : uint8_t {
+  kZero = 0,        // 180 degrees dihedral, the paper's constant
+  kPrevious = 1,    // the previous C vertex's code
+  kNeighbours = 2,  // the mean dihedral angle across the other two edges of the triangle
+                    // behind the gate (where their neighbours are decoded), quantized
+};
+constexpr uint8_t kNumSwAnglePredictions = 3;
+
+struct SwingWrapperEncodeOptions {
+  // Must be the RetileOptions::angle_bits the retiling was made with (RetileResult does not
+  // record it); a mismatch fails the encoder's replay check.
+  int angle_bits = 8;
+  SwClersContext clers_context = SwClersContext::kGeometric;
+  // The constant measured best on the bunny (bench/swingwrapper_bench.cpp): the retiled
+  // dihedral angles vary too much from one triangle to the next for a neighbour to predict them.
+  SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
+};
+
+struct SwingWrapperEncodeStats {
+  size_t total_bytes = 0;   // the whole .swg file
+  size_t header_bytes = 0;  // container and payload headers
+  // The range-coded body, split by what triggered each output byte (interleaved streams have
+  // no exact split; over thousands of symbols this is within a few bytes of the ideal costs).
+  size_t first_vertex_bytes = 0;  // 36 per component
+  size_t connectivity_bytes = 0;  // symbols, S ranks, merges
+  size_t geometry_bytes = 0;      // angle residuals
+  size_t triangles = 0, vertices = 0, components = 0, handles = 0;
+  std::array<size_t, kNumClersSymbols> labels{};  // C, L, E, R, S, M (first faces not counted)
+  size_t zero_residuals = 0;                      // C vertices whose prediction was exact
+  double edge_length = 0;
+  int angle_bits = 0;
+};
+
+// Encodes a finished retiling into a whole .swg file. Replays the decoder while encoding and
+// fails with kInvalidArgument if a decoded position differs from result.mesh in any bit (wrong
+// angle bits, or a retiling that is not self-consistent), so a successful encode decodes
+// exactly; kInvalidArgument also when the result's counts do not match.
+Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
+                                                 const SwingWrapperEncodeOptions& options,
+                                                 SwingWrapperEncodeStats* stats = nullptr);
+
+// The payload header, readable without decoding the body.
+struct SwingWrapperHeader {
+  SwClersContext clers_context = SwClersContext::kGeometric;
+  SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
+  int angle_bits = 0;
+  uint64_t vertices = 0, faces = 0, components = 0;
+  size_t header_bytes = 0;  // bytes of the payload header
+};
+
+// Parses and checks the payload header against the payload size (counts that cannot fit are
+// kCorruptData; a short buffer is kTruncated).
+Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, size_t size,
+                                                     size_t payload_size);
+
+// Decodes a SwingWrapper payload (without the container header) fed in chunks of any size.
+// After each feed(), triangles() holds every face decoded so far (all three of its vertices are
+// known as soon as it is decoded), in traversal order; their number never decreases. Errors
+// are sticky.
+class SwingWrapperPayloadDecoder {
+ public:
+  explicit SwingWrapperPayloadDecoder(size_t payload_size);
+  ~SwingWrapperPayloadDecoder();
+  SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept;
+  SwingWrapperPayloadDecoder& operator=(SwingWrapperPayloadDecoder&&) noexcept;
+
+  Status feed(const uint8_t* data, size_t size);
+
+  bool done() const;
+  const std::vector<glm::dvec3>& positions() const;
+  const std::vector<Triangle>& triangles() const;
+  // The number of faces of the finished mesh, once the header is in (0 before).
+  size_t expected_triangles() const;
+  // L as derived from the first component (0 before it is decoded).
+  double edge_length() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace sww

@@ -1,0 +1,192 @@
+// The command-line tool as a user runs it: encode/decode round trips, --json fields, error
+// messages that name the file, non-zero exits, and output files left untouched on failure.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "support/test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ =
+        fs::temp_directory_path() /
+        ("sww-cli-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `swingwrapper ARGS`, capturing stdout and stderr.
+  CliRun run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = (sww::test::bin_dir() / "swingwrapper").string() + " " + args +
+                                " >" + out.string() + " 2>" + err.string();
+    CliRun r;
+    const int status = std::system(command.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+
+  std::string tmp(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+std::string asset(const std::string& name) {
+  return (sww::test::assets_dir() / name).string();
+}
+
+TEST_F(Cli, SwingWrapperRoundTrip) {
+  const std::string in = asset("torus_g1.obj");
+  CliRun enc = run("encode " + in + " -o " + tmp("t.swg") + " --length 0.1");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  CliRun dec = run("decode " + tmp("t.swg") + " -o " + tmp("t.obj"));
+  ASSERT_EQ(dec.exit_code, 0) << dec.err;
+  EXPECT_TRUE(fs::exists(tmp("t.obj")));
+  CliRun info = run("info " + tmp("t.swg") + " --decode");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("swingwrapper"), std::string::npos);
+}
+
+TEST_F(Cli, LosslessRoundTripOnTheBunny) {
+  SWW_REQUIRE_MODEL(path, "glmark2-bunny.obj");
+  CliRun enc = run("encode " + path.string() + " -o " + tmp("b.swg") + " --lossless --qbits 11");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  CliRun dec = run("decode " + tmp("b.swg") + " -o " + tmp("b.ply") + " --json");
+  ASSERT_EQ(dec.exit_code, 0) << dec.err;
+  const nlohmann::json j = nlohmann::json::parse(dec.out);
+  EXPECT_EQ(j["triangles"].get<size_t>(), 69666u);
+  EXPECT_EQ(j["mode"], "lossless");
+}
+
+TEST_F(Cli, JsonHasTheNamedFields) {
+  const std::string in = asset("torus_g1.obj");
+  CliRun enc = run("encode " + in + " -o " + tmp("t.swg") + " --length 0.1 --json");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  const nlohmann::json e = nlohmann::json::parse(enc.out);
+  for (const char* key : {"bytes", "triangles", "vertices", "length", "angle_bits", "labels",
+                          "valence6_fraction", "bits_per_triangle", "timings"}) {
+    EXPECT_TRUE(e.contains(key)) << key;
+  }
+  EXPECT_TRUE(e["bits_per_triangle"].contains("connectivity"));
+  EXPECT_TRUE(e["bits_per_triangle"].contains("geometry"));
+  EXPECT_TRUE(e["timings"].contains("encode_seconds"));
+  EXPECT_EQ(e["bytes"].get<size_t>(), fs::file_size(tmp("t.swg")));
+  CliRun info = run("info " + tmp("t.swg") + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const nlohmann::json i = nlohmann::json::parse(info.out);
+  EXPECT_EQ(i["mode"], "swingwrapper");
+  EXPECT_EQ(i["triangles"], e["triangles"]);
+  EXPECT_EQ(i["vertices"], e["vertices"]);
+  EXPECT_TRUE(i.contains("bits_per_triangle"));
+  CliRun lossless = run("encode " + in + " -o " + tmp("l.swg") + " --lossless --json");
+  ASSERT_EQ(lossless.exit_code, 0) << lossless.err;
+  const nlohmann::json l = nlohmann::json::parse(lossless.out);
+  EXPECT_TRUE(l["bits_per_triangle"].contains("connectivity"));
+  EXPECT_TRUE(l["bits_per_triangle"].contains("geometry"));
+}
+
+TEST_F(Cli, TargetSize) {
+  SWW_REQUIRE_MODEL(path, "spot.obj");
+  CliRun enc = run("encode " + path.string() + " -o " + tmp("s.swg") + " --size 1500 --json");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  const nlohmann::json e = nlohmann::json::parse(enc.out);
+  EXPECT_EQ(e["requested_bytes"].get<size_t>(), 1500u);
+  EXPECT_TRUE(e.contains("trials"));
+  if (e["within_tolerance"].get<bool>()) {
+    EXPECT_NEAR(e["bytes"].get<double>(), 1500.0, 45.0);
+  } else {
+    EXPECT_FALSE(e["note"].get<std::string>().empty());
+  }
+}
+
+TEST_F(Cli, HelpExitsZero) {
+  for (const char* cmd : {"encode", "decode", "info", "compare"}) {
+    CliRun r = run(std::string(cmd) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("--json"), std::string::npos) << cmd;
+  }
+}
+
+void expect_error_naming(const CliRun& r, const std::string& file) {
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("swingwrapper: error: " + file), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, MissingInput) {
+  const std::string missing = tmp("nothing.obj");
+  expect_error_naming(run("encode " + missing + " -o " + tmp("x.swg") + " --lossless"), missing);
+  const std::string missing_swg = tmp("nothing.swg");
+  expect_error_naming(run("decode " + missing_swg + " -o " + tmp("x.obj")), missing_swg);
+  expect_error_naming(run("info " + missing_swg), missing_swg);
+  EXPECT_FALSE(fs::exists(tmp("x.swg")));
+  EXPECT_FALSE(fs::exists(tmp("x.obj")));
+}
+
+TEST_F(Cli, NonManifoldInput) {
+  const std::string broken = asset("broken/nonmanifold_edge.obj");
+  expect_error_naming(run("encode " + broken + " -o " + tmp("x.swg") + " --lossless"), broken);
+  expect_error_naming(run("encode " + broken + " -o " + tmp("x.swg") + " --length 0.1"), broken);
+  EXPECT_FALSE(fs::exists(tmp("x.swg")));
+}
+
+TEST_F(Cli, TruncatedSwg) {
+  CliRun enc = run("encode " + asset("torus_g1.obj") + " -o " + tmp("t.swg") + " --length 0.1");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  const std::string bytes = read_text(tmp("t.swg"));
+  for (size_t keep : {size_t{5}, size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
+    const std::string cut = tmp("cut.swg");
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, keep);
+    expect_error_naming(run("decode " + cut + " -o " + tmp("c.obj")), cut);
+    expect_error_naming(run("info " + cut), cut);
+    EXPECT_FALSE(fs::exists(tmp("c.obj")));
+  }
+}
+
+TEST_F(Cli, ExistingOutputIsLeftUntouched) {
+  const std::string keep = tmp("keep.swg"), keep_obj = tmp("keep.obj");
+  std::ofstream(keep, std::ios::binary) << "previous contents";
+  std::ofstream(keep_obj, std::ios::binary) << "previous mesh";
+  const std::string broken = asset("broken/nonmanifold_edge.obj");
+  EXPECT_NE(run("encode " + broken + " -o " + keep + " --lossless").exit_code, 0);
+  EXPECT_EQ(read_text(keep), "previous contents");
+  // A size no retiling can reach fails without writing.
+  EXPECT_NE(run("encode " + broken + " -o " + keep + " --size 10").exit_code, 0);
+  EXPECT_EQ(read_text(keep), "previous contents");
+  // A damaged .swg leaves the decode target alone.
+  const std::string bad = tmp("bad.swg");
+  std::ofstream(bad, std::ios::binary) << "SWG\x1a not really";
+  EXPECT_NE(run("decode " + bad + " -o " + keep_obj).exit_code, 0);
+  EXPECT_EQ(read_text(keep_obj), "previous mesh");
+  // No temporary files left beside the outputs.
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 5u);  // keep.swg, keep.obj, bad.swg, stdout.txt, stderr.txt
+}
+
+}  // namespace

@@ -1,0 +1,301 @@
+// SwingWrapper codec: the decoder rebuilds the retiler's M' bit for bit (every shared model,
+// every option), streams byte by byte, and fails cleanly on every prefix, corruption and bad
+// header; golden bytes pin the format.
+#include "codec/swingwrapper_codec.h"
+
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <string>
+
+#include "bitstream/container.h"
+#include "codec/stream_decoder.h"
+#include "geometry/dihedral.h"
+#include "mesh/mesh_io.h"
+#include "retile/retiler.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+double area(const IndexedMesh& mesh) {
+  double a = 0;
+  for (const Triangle& t : mesh.triangles) {
+    const glm::dvec3 p = mesh.positions[t[0]], q = mesh.positions[t[1]], r = mesh.positions[t[2]];
+    a += 0.5 * glm::length(glm::cross(q - p, r - p));
+  }
+  return a;
+}
+
+// L for about `triangles` equilateral triangles.
+double length_for(const IndexedMesh& mesh, double triangles) {
+  return std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * triangles));
+}
+
+// Retiles at about `triangles` triangles, shrinking L a little when the shape refuses it.
+Result<RetileResult> retile_about(const IndexedMesh& mesh, double triangles, int angle_bits = 8) {
+  RetileOptions options;
+  options.angle_bits = angle_bits;
+  options.edge_length = length_for(mesh, triangles);
+  options.attempts = 2;
+  Result<RetileResult> r = retile(mesh, options);
+  for (int attempt = 0; attempt < 2 && !r.is_ok(); ++attempt) {
+    if (r.status().code() != StatusCode::kRetileFailure) return r;
+    options.edge_length *= 0.85;
+    r = retile(mesh, options);
+  }
+  return r;
+}
+
+void expect_bitwise_equal(const IndexedMesh& decoded, const IndexedMesh& expected) {
+  ASSERT_EQ(decoded.num_vertices(), expected.num_vertices());
+  ASSERT_EQ(decoded.triangles, expected.triangles);
+  size_t differing = 0;
+  for (size_t v = 0; v < expected.num_vertices(); ++v) {
+    if (std::memcmp(&decoded.positions[v], &expected.positions[v], sizeof(glm::dvec3)) != 0) {
+      ++differing;
+    }
+  }
+  EXPECT_EQ(differing, 0u) << "decoded coordinates differ from the encoder's M'";
+}
+
+std::vector<uint8_t> encode_or_die(const RetileResult& r, SwingWrapperEncodeOptions options = {},
+                                   SwingWrapperEncodeStats* stats = nullptr) {
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(r, options, stats);
+  EXPECT_TRUE(file.is_ok()) << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
+}
+
+void expect_round_trip(const RetileResult& r, SwingWrapperEncodeOptions options = {}) {
+  SwingWrapperEncodeStats stats;
+  const std::vector<uint8_t> file = encode_or_die(r, options, &stats);
+  ASSERT_FALSE(file.empty());
+  EXPECT_EQ(stats.total_bytes, file.size());
+  Result<IndexedMesh> decoded = decode_swg(file);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  expect_bitwise_equal(*decoded, r.mesh);
+  // Re-encoding gives the same bytes.
+  EXPECT_EQ(encode_or_die(r, options), file);
+}
+
+// A tetrahedron as the retiler would report it: first triangle, then C, R, E.
+RetileResult tetrahedron_retiling(uint32_t code) {
+  RetileResult r;
+  const std::array<glm::dvec3, 3> first = {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0),
+                                           glm::dvec3(0.5, 0.75, 0)};
+  r.first_vertices.push_back(first);
+  r.edge_length = 1.0;
+  const AngleQuantizer quantizer(8);
+  const glm::dvec3 tip = quantizer.place_tip(gate_frame(first[0], first[1], first[2]),
+                                             1.0 * 1.7320508075688772935274463415059 / 2, code);
+  r.mesh.positions = {first[0], first[1], first[2], tip};
+  r.mesh.triangles = {{0, 1, 2}, {1, 0, 3}, {1, 3, 2}, {2, 3, 0}};
+  r.clers.symbols = {Clers::kC, Clers::kR, Clers::kE};
+  r.clers.component_starts = {0};
+  r.angle_codes = {code};
+  return r;
+}
+
+TEST(SwingWrapperCodec, TetrahedronRoundTrip) {
+  expect_round_trip(tetrahedron_retiling(100));
+}
+
+TEST(SwingWrapperCodec, GoldenBytes) {
+  SwingWrapperEncodeOptions options;
+  const std::vector<uint8_t> file = encode_or_die(tetrahedron_retiling(100), options);
+  const std::vector<uint8_t> golden = {
+      0x53, 0x57, 0x47, 0x1a, 0x01, 0x01, 0x00, 0x00, 0x2f, 0x00, 0x00, 0x00, 0x32,
+      0x77, 0x71, 0x79, 0x01, 0x08, 0x04, 0x04, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00,
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x3f, 0x7f, 0xc0, 0x80, 0x00, 0x00,
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x3e, 0xff, 0xc1, 0x00, 0x3f, 0x3f, 0xc0,
+      0xc0, 0x00, 0x00, 0x00, 0x00, 0x00, 0xf1, 0x77, 0x93, 0x00, 0x00};
+  EXPECT_EQ(file, golden) << "the SwingWrapper format changed: bump the version byte";
+}
+
+TEST(SwingWrapperCodec, WrongAngleBitsFailTheReplay) {
+  SwingWrapperEncodeOptions options;
+  options.angle_bits = 7;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(tetrahedron_retiling(100), options);
+  ASSERT_FALSE(file.is_ok());
+  EXPECT_EQ(file.status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(SwingWrapperCodec, SphereEveryOption) {
+  Result<RetileResult> r = retile_about(test::sphere(4), 600);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  for (uint8_t c = 0; c < kNumSwClersContexts; ++c) {
+    for (uint8_t p = 0; p < kNumSwAnglePredictions; ++p) {
+      SwingWrapperEncodeOptions options;
+      options.clers_context = static_cast<SwClersContext>(c);
+      options.angle_prediction = static_cast<SwAnglePrediction>(p);
+      SCOPED_TRACE(testing::Message() << "context " << int{c} << " prediction " << int{p});
+      expect_round_trip(*r, options);
+    }
+  }
+}
+
+TEST(SwingWrapperCodec, AngleBits) {
+  for (int bits : {4, 6, 10, 12}) {
+    Result<RetileResult> r = retile_about(test::sphere(4), 400, bits);
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    SwingWrapperEncodeOptions options;
+    options.angle_bits = bits;
+    expect_round_trip(*r, options);
+  }
+}
+
+TEST(SwingWrapperCodec, TorusHasAHandle) {
+  Result<IndexedMesh> mesh = load_mesh((test::assets_dir() / "torus_g1.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  Result<RetileResult> r = retile_about(*mesh, 1500);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  EXPECT_GE(r->clers.merges.size(), 1u);
+  expect_round_trip(*r);
+}
+
+TEST(SwingWrapperCodec, TwoComponents) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "two_spheres.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  Result<RetileResult> r = retile_about(*mesh, 800);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  EXPECT_EQ(r->clers.component_starts.size(), 2u);
+  expect_round_trip(*r);
+}
+
+// Every shared model the retiler can take, at about 3000 triangles.
+class SharedModelRoundTrip : public testing::TestWithParam<const char*> {};
+
+TEST_P(SharedModelRoundTrip, DecodesBitForBit) {
+  SWW_REQUIRE_MODEL(path, GetParam());
+  LoadOptions load;
+  load.repair = true;
+  Result<IndexedMesh> mesh = load_mesh(path.string(), load, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  Result<RetileResult> r = retile_about(*mesh, 3000);
+  if (!r.is_ok() && r.status().code() == StatusCode::kRetileFailure) {
+    GTEST_SKIP() << GetParam() << ": the retiler cannot take it: " << r.status().message();
+  }
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  expect_round_trip(*r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, SharedModelRoundTrip,
+                         testing::Values("glmark2-bunny.obj", "stanford-bunny.obj", "fandisk.obj",
+                                         "spot.obj", "rocker-arm.obj", "alligator.obj",
+                                         "beetle-alt.obj", "suzanne.obj", "teapot.obj"),
+                         [](const testing::TestParamInfo<const char*>& param) {
+                           std::string name = param.param;
+                           name = name.substr(0, name.find('.'));
+                           for (char& c : name) c = std::isalnum(c) ? c : '_';
+                           return name;
+                         });
+
+// Fed one byte at a time, the decoder never loses triangles and ends where decode_swg() does.
+void expect_streams_byte_by_byte(const std::vector<uint8_t>& file) {
+  Result<IndexedMesh> whole = decode_swg(file);
+  ASSERT_TRUE(whole.is_ok()) << whole.status().message();
+  StreamDecoder decoder;
+  size_t previous = 0, increases = 0;
+  for (size_t i = 0; i < file.size(); ++i) {
+    Status status = decoder.feed(&file[i], 1);
+    ASSERT_TRUE(status.is_ok()) << "byte " << i << ": " << status.message();
+    ASSERT_GE(decoder.triangles().size(), previous);
+    increases += decoder.triangles().size() > previous ? 1 : 0;
+    previous = decoder.triangles().size();
+  }
+  ASSERT_TRUE(decoder.done());
+  EXPECT_GT(increases, 2u) << "triangles should arrive progressively";
+  expect_bitwise_equal(decoder.mesh(), *whole);
+}
+
+TEST(SwingWrapperStreaming, SphereByteByByte) {
+  Result<RetileResult> r = retile_about(test::sphere(4), 600);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  expect_streams_byte_by_byte(encode_or_die(*r));
+}
+
+TEST(SwingWrapperStreaming, BunnyByteByByte) {
+  SWW_REQUIRE_MODEL(path, "glmark2-bunny.obj");
+  Result<IndexedMesh> mesh = load_mesh(path.string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  Result<RetileResult> r = retile_about(*mesh, 7000);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  expect_streams_byte_by_byte(encode_or_die(*r));
+}
+
+TEST(SwingWrapperBadInput, EveryPrefixFailsCleanly) {
+  Result<RetileResult> r = retile_about(test::sphere(3), 200);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const std::vector<uint8_t> file = encode_or_die(*r);
+  for (size_t n = 0; n < file.size(); ++n) {
+    Result<IndexedMesh> decoded = decode_swg(file.data(), n);
+    EXPECT_FALSE(decoded.is_ok()) << "prefix of " << n << " bytes";
+    // The payload alone, without the CRC's protection, must fail cleanly too.
+    if (n > kContainerHeaderSize) {
+      SwingWrapperPayloadDecoder payload(file.size() - kContainerHeaderSize);
+      Status status = payload.feed(file.data() + kContainerHeaderSize, n - kContainerHeaderSize);
+      EXPECT_FALSE(payload.done());
+      (void)status;
+    }
+  }
+}
+
+// Rewraps a damaged payload with a valid CRC, so that the decoder's own checks are exercised.
+std::vector<uint8_t> rewrap(const std::vector<uint8_t>& file, size_t at, uint8_t value) {
+  std::vector<uint8_t> payload(file.begin() + kContainerHeaderSize, file.end());
+  payload[at] = value;
+  return wrap_container(ContainerMode::kSwingWrapper, payload);
+}
+
+TEST(SwingWrapperBadInput, CorruptBytesNeverCrash) {
+  Result<RetileResult> r = retile_about(test::sphere(3), 200);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const std::vector<uint8_t> file = encode_or_die(*r);
+  const size_t payload = file.size() - kContainerHeaderSize;
+  size_t failures = 0;
+  for (size_t at = 0; at < payload; ++at) {
+    for (uint8_t flip : {uint8_t{0x01}, uint8_t{0x80}, uint8_t{0xff}}) {
+      const std::vector<uint8_t> bad = rewrap(file, at, file[kContainerHeaderSize + at] ^ flip);
+      Result<IndexedMesh> decoded = decode_swg(bad);
+      failures += decoded.is_ok() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(failures, payload);  // most damage is detected; none may crash (ASan build)
+  // The CRC catches damage in the unmodified container.
+  std::vector<uint8_t> bad = file;
+  bad.back() ^= 1;
+  Result<IndexedMesh> decoded = decode_swg(bad);
+  ASSERT_FALSE(decoded.is_ok());
+  EXPECT_NE(decoded.status().message().find("CRC"), std::string::npos);
+}
+
+TEST(SwingWrapperBadInput, HeaderChecks) {
+  const std::vector<uint8_t> file = encode_or_die(tetrahedron_retiling(100));
+  // Unknown format byte, angle bits out of range, huge counts.
+  const std::vector<std::pair<size_t, uint8_t>> edits = {{0, 0x7f}, {1, 1}, {1, 40}, {3, 0x7f}};
+  const StatusCode expected[] = {StatusCode::kUnsupported, StatusCode::kCorruptData,
+                                 StatusCode::kCorruptData, StatusCode::kCorruptData};
+  for (size_t i = 0; i < edits.size(); ++i) {
+    Result<IndexedMesh> decoded = decode_swg(rewrap(file, edits[i].first, edits[i].second));
+    ASSERT_FALSE(decoded.is_ok()) << "edit " << i;
+    EXPECT_EQ(decoded.status().code(), expected[i]) << decoded.status().message();
+  }
+  // A header claiming billions of faces in a few bytes.
+  std::vector<uint8_t> payload = {0x21, 8,    0x84, 0x80, 0x80, 0x80, 0x08,
+                                  0x88, 0x80, 0x80, 0x80, 0x10, 1};
+  payload.resize(payload.size() + 40, 0);
+  Result<IndexedMesh> decoded = decode_swg(wrap_container(ContainerMode::kSwingWrapper, payload));
+  ASSERT_FALSE(decoded.is_ok());
+  EXPECT_EQ(decoded.status().code(), StatusCode::kCorruptData) << decoded.status().message();
+  // A future container version.
+  std::vector<uint8_t> future = file;
+  future[4] = kFormatVersion + 1;
+  decoded = decode_swg(future);
+  ASSERT_FALSE(decoded.is_ok());
+  EXPECT_EQ(decoded.status().code(), StatusCode::kUnsupported);
+}
+
+}  // namespace
+}  // namespace sww
