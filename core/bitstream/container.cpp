@@ -2,6 +2,7 @@
 // telling check first (magic, version, mode, flags, size, CRC).
 #include "bitstream/container.h"
 
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -43,6 +44,44 @@ Status check_magic(const uint8_t* data, size_t size) {
   return Status::ok();
 }
 
+// Carry-less multiplication modulo the CRC-32 polynomial, in CRC-32's reflected bit order (bit
+// 31 is the coefficient of x^0, bit 0 that of x^31; 0xEDB88320 is x^32 mod P).
+uint32_t multiply_mod_p(uint32_t a, uint32_t b) {
+  constexpr uint32_t kReflectedPoly = 0xEDB88320u;
+  uint32_t product = 0;
+  uint32_t b_times_xi = b;  // b * x^i mod P
+  for (int i = 0; i < 32; ++i) {
+    if ((a >> (31 - i)) & 1u) product ^= b_times_xi;
+    const bool overflow = (b_times_xi & 1u) != 0;
+    b_times_xi = (b_times_xi >> 1) ^ (overflow ? kReflectedPoly : 0u);
+  }
+  return product;
+}
+
+// x^(8 n) mod P: what appending n zero bytes does to a CRC, by square and multiply.
+uint32_t zero_bytes_operator(uint64_t n) {
+  uint32_t result = 0x80000000u;  // x^0
+  uint32_t power = 0x00800000u;   // x^8
+  for (; n != 0; n >>= 1) {
+    if (n & 1u) result = multiply_mod_p(result, power);
+    power = multiply_mod_p(power, power);
+  }
+  return result;
+}
+
+// The bytes 4..11 of a header (version, mode, flags, payload size) as written.
+std::array<uint8_t, 8> covered_header_bytes(uint8_t version, uint8_t mode, uint16_t flags,
+                                            uint32_t payload_size) {
+  return {version,
+          mode,
+          static_cast<uint8_t>(flags & 0xFFu),
+          static_cast<uint8_t>(flags >> 8),
+          static_cast<uint8_t>(payload_size & 0xFFu),
+          static_cast<uint8_t>((payload_size >> 8) & 0xFFu),
+          static_cast<uint8_t>((payload_size >> 16) & 0xFFu),
+          static_cast<uint8_t>(payload_size >> 24)};
+}
+
 bool is_known_mode(uint8_t mode) {
   return mode == static_cast<uint8_t>(ContainerMode::kLossless) ||
          mode == static_cast<uint8_t>(ContainerMode::kSwingWrapper);
@@ -69,7 +108,10 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
   writer.put_u8(static_cast<uint8_t>(mode));
   writer.put_u16(0);
   writer.put_u32(static_cast<uint32_t>(payload.size()));
-  writer.put_u32(crc32(payload.data(), payload.size()));
+  const std::array<uint8_t, 8> covered = covered_header_bytes(
+      kFormatVersion, static_cast<uint8_t>(mode), 0, static_cast<uint32_t>(payload.size()));
+  writer.put_u32(
+      crc32_update(crc32(covered.data(), covered.size()), payload.data(), payload.size()));
   writer.put_bytes(payload);
   return writer.take();
 }
@@ -89,7 +131,12 @@ Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size)
   const uint8_t mode = *reader.get_u8("mode");
   header.flags = *reader.get_u16("flags");
   header.payload_size = *reader.get_u32("payload size");
-  header.payload_crc = *reader.get_u32("payload CRC");
+  header.stored_crc = *reader.get_u32("CRC");
+  // crc(h || p) = crc(h) * x^(8 |p|) + crc(p): the payload's own CRC follows.
+  const std::array<uint8_t, 8> covered =
+      covered_header_bytes(header.version, mode, header.flags, header.payload_size);
+  header.payload_crc = header.stored_crc ^ multiply_mod_p(crc32(covered.data(), covered.size()),
+                                                          zero_bytes_operator(header.payload_size));
 
   if (header.version > kFormatVersion) {
     return Status(StatusCode::kUnsupported, "format version " + std::to_string(header.version) +
@@ -124,9 +171,11 @@ Status check_container_payload(const ContainerHeader& header, const uint8_t* pay
   }
   const uint32_t computed = crc32(payload, size);
   if (computed != header.payload_crc) {
-    return Status(StatusCode::kCorruptData, "payload CRC mismatch (stored " +
-                                                hex(header.payload_crc, 8) + ", computed " +
-                                                hex(computed, 8) + ")");
+    // Report the stored field and what it should have been for these header bytes.
+    const uint32_t expected_stored = header.stored_crc ^ header.payload_crc ^ computed;
+    return Status(StatusCode::kCorruptData, "CRC mismatch in the header or the payload (stored " +
+                                                hex(header.stored_crc, 8) + ", computed " +
+                                                hex(expected_stored, 8) + ")");
   }
   return Status::ok();
 }

@@ -7,10 +7,18 @@
 //   5       1     mode, ContainerMode
 //   6       2     flags, u16 little-endian, must be 0 in version 1
 //   8       4     payload size in bytes, u32 little-endian
-//   12      4     CRC-32 (IEEE, as zlib) of the payload, u32 little-endian
+//   12      4     CRC-32 (IEEE, as zlib) of bytes 4..11 followed by the payload, u32
+//                 little-endian: a damaged version, mode, flags or size field fails the check
+//                 like a damaged payload byte
 //   16      ...   payload
 //
 // The payload's own layout belongs to the mode (see codec/); the container only frames it.
+//
+// Streaming decoders CRC the payload as it arrives. So that they need not know about the
+// header bytes, parse_container_header() folds those out of the stored value: CRC-32 is linear,
+// crc(h || p) = crc(h) * x^(8 |p|) mod P + crc(p), so the CRC the payload alone must have follows
+// from the stored CRC, the header bytes and the payload size. A changed header byte changes
+// that expected value, and the payload check fails.
 #pragma once
 
 #include <cstddef>
@@ -38,7 +46,10 @@ struct ContainerHeader {
   ContainerMode mode = ContainerMode::kLossless;
   uint16_t flags = 0;
   uint32_t payload_size = 0;  // bytes following the header
-  uint32_t payload_crc = 0;   // crc32() of those bytes
+  uint32_t stored_crc = 0;    // the CRC field as stored (header bytes 4..11 and the payload)
+  // The crc32() the payload bytes alone must have, derived from stored_crc and the header
+  // fields by parse_container_header(); compare it with crc32(payload).
+  uint32_t payload_crc = 0;
 };
 
 // A parsed, verified container. `payload` points into the caller's buffer (no copy) and lives
@@ -67,12 +78,13 @@ Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size)
 
 // Checks that `payload` (size bytes) matches header.payload_size and header.payload_crc, for
 // streaming decoders once the last byte has arrived. kTruncated / kCorruptData as below.
+// (A streaming decoder may instead compare crc32_update() over the payload with payload_crc.)
 Status check_container_payload(const ContainerHeader& header, const uint8_t* payload, size_t size);
 
 // Parses a complete file: the header as parse_container_header(), then
 //   kTruncated    "payload is 1200 bytes, 800 present";
 //   kCorruptData  bytes after the payload ("... trailing bytes after the payload"), or
-//                 "payload CRC mismatch (stored 0x..., computed 0x...)".
+//                 "CRC mismatch in the header or the payload (stored 0x..., computed 0x...)".
 Result<ContainerView> parse_container(const uint8_t* data, size_t size);
 
 }  // namespace sww

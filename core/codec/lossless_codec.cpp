@@ -63,58 +63,108 @@ int64_t rounded_mean(int64_t sum, int64_t count) {
 // Positions are coded in prediction-degree order (as Draco's high compression levels do): the
 // next vertex is always one with the most parallelograms available among the vertices decoded
 // so far, so that most predictions average two or three parallelograms.
+//
+// A vertex w's priority is 4 min(P, 3) + min(N, 3) (capped at 15), where, over the corners c of
+// w, N counts the corners whose next vertex x is decoded and P those whose parallelogram
+// (x, y = prev vertex, z = the vertex across the edge xy) is complete:
+//
+//        x
+//      / | \    w is predicted as x + y - z, the parallelogram across the edge xy
+//     w  |  z
+//      \ | /    (a corner c of w: x = V[next(c)], y = V[prev(c)], z = V[O[c]])
+//        y
+//
+// Every vertex's work runs on its fan, gathered once (load_fan): swinging from c_0, corner c_i
+// has next vertex r_i and prev vertex r_(i-1) (the ring, cyclic), and across from it the far
+// vertex f_i. Face i is (v, r_i, r_(i-1)); the face across the edge (v, r_i) holds r_(i+1).
+//
+//      r_(i-1) ----- r_i            decoding v completes, for each i, at most three corners:
+//        / \  face i  / \           prev(c_i) (vertex r_(i-1); v is its x, r_i its y,
+//       /   \       /   \            r_(i+1) its z), next(c_i) (vertex r_i; v is its y,
+//      ...    \     /   r_(i+1)       r_(i-1) its x, r_(i-2) its z) and O[c_i] (vertex f_i;
+//              \   /                 v is its z, r_i and r_(i-1) its x and y)
+//                v
+//
+// So the counts are kept incrementally, and decoding v re-queues only v's ring, as the original
+// recount by swinging did (two rings away counts grow too, but their queue entries wait for a
+// neighbour, which keeps the coding order of the recount and thus the output bytes).
 struct PredictionMesh {
   static constexpr int kPriorities = 16;
 
-  const std::vector<Triangle>* triangles = nullptr;
-  const std::vector<uint32_t>* opposites = nullptr;
+  std::vector<uint32_t> corner_vertex;  // V: the vertex of each corner
+  const uint32_t* opposite = nullptr;   // O, borrowed from the traversal or the decoder
+  uint32_t num_corners = 0;
   std::vector<uint32_t> vertex_corner;  // a corner of each vertex
   std::vector<uint8_t> is_dummy;
   std::vector<uint8_t> decoded;
   std::vector<QPoint> q;               // quantized positions of decoded vertices
   std::vector<uint8_t> residual_bits;  // bit length of each decoded vertex's largest residual
   std::vector<uint8_t> priority;
+  std::vector<uint8_t> neighbours;      // N of each vertex, saturating at 3
+  std::vector<uint8_t> parallelograms;  // P of each vertex, saturating at 3
   std::vector<uint32_t> queue[kPriorities];
   uint32_t scan = 0;  // no vertex below it is still waiting
   int32_t max_q = 0;
   uint32_t last_real = kInvalidIndex;  // the last decoded vertex
+  // The fan of the vertex being coded (load_fan): corners c_i, ring r_i, far vertices f_i.
+  std::vector<uint32_t> fan_corner, fan_ring, fan_far;
 
   void init(const std::vector<Triangle>& tris, const std::vector<uint32_t>& opp,
             uint32_t num_vertices) {
-    triangles = &tris;
-    opposites = &opp;
+    num_corners = static_cast<uint32_t>(tris.size() * 3);
+    corner_vertex.resize(num_corners);
     vertex_corner.assign(num_vertices, kInvalidIndex);
-    for (uint32_t c = 0; c < tris.size() * 3; ++c) {
-      uint32_t& slot = vertex_corner[tris[c / 3][c % 3]];
-      if (slot == kInvalidIndex) slot = c;
+    for (uint32_t f = 0; f < tris.size(); ++f) {
+      for (uint32_t k = 0; k < 3; ++k) {
+        const uint32_t v = tris[f][k];
+        corner_vertex[3 * f + k] = v;
+        if (vertex_corner[v] == kInvalidIndex) vertex_corner[v] = 3 * f + k;
+      }
     }
+    opposite = opp.data();
     is_dummy.assign(num_vertices, 0);
     decoded.assign(num_vertices, 0);
     q.assign(num_vertices, QPoint{0, 0, 0});
     residual_bits.assign(num_vertices, 0);
     priority.assign(num_vertices, 0);
+    neighbours.assign(num_vertices, 0);
+    parallelograms.assign(num_vertices, 0);
+    for (std::vector<uint32_t>& bucket : queue) bucket.reserve(num_vertices / 8 + 16);
   }
 
-  uint32_t vertex(uint32_t c) const { return (*triangles)[c / 3][c % 3]; }
-  // The next corner of the same vertex (closed mesh: each fan is a cycle).
-  uint32_t swing(uint32_t c) const { return CornerTable::prev((*opposites)[CornerTable::prev(c)]); }
+  static uint32_t next(uint32_t c) { return CornerTable::next(c); }
+  static uint32_t prev(uint32_t c) { return CornerTable::prev(c); }
 
-  // Parallelograms available to v, and its decoded neighbours, as a queue priority.
-  uint8_t compute_priority(uint32_t v) const {
-    int parallelograms = 0, neighbours = 0;
+  // Gathers v's fan, swinging from vertex_corner[v]. The fan of a valid corner table is a
+  // cycle; the corner count bounds the walk all the same. fan_ring holds r_(k-2), r_(k-1),
+  // r_0 .. r_(k-1), r_0, so that ring() can index i - 2 .. i + 1 without wrapping.
+  void load_fan(uint32_t v) {
+    fan_corner.clear();
+    fan_far.clear();
+    fan_ring.resize(2);
     const uint32_t start = vertex_corner[v];
     uint32_t c = start;
-    uint32_t guard = 0;
     do {
-      const uint32_t x = vertex(CornerTable::next(c)), y = vertex(CornerTable::prev(c));
-      if (decoded[x]) {
-        ++neighbours;
-        if (decoded[y] && decoded[vertex((*opposites)[c])]) ++parallelograms;
-      }
-      c = swing(c);
-    } while (c != start && ++guard < 1024);
-    return static_cast<uint8_t>(
-        std::min(kPriorities - 1, 4 * std::min(parallelograms, 3) + std::min(neighbours, 3)));
+      fan_corner.push_back(c);
+      fan_ring.push_back(corner_vertex[next(c)]);
+      fan_far.push_back(corner_vertex[opposite[c]]);
+      c = prev(opposite[prev(c)]);
+    } while (c != start && fan_corner.size() < num_corners);
+    const size_t k = fan_corner.size();
+    fan_ring[0] = fan_ring[2 + (2 * k - 2) % k];
+    fan_ring[1] = fan_ring[2 + k - 1];
+    fan_ring.push_back(fan_ring[2]);
+  }
+  // r_0 of the loaded fan; valid from index -2 to k.
+  const uint32_t* ring() const { return fan_ring.data() + 2; }
+  size_t fan_size() const { return fan_corner.size(); }
+
+  uint8_t current_priority(uint32_t w) const {
+    return static_cast<uint8_t>(std::min(kPriorities - 1, 4 * parallelograms[w] + neighbours[w]));
+  }
+
+  static void bump(std::vector<uint8_t>& counts, uint32_t w) {
+    if (counts[w] < 3) ++counts[w];
   }
 
   // The vertex to code next, or kInvalidIndex when all are done.
@@ -131,51 +181,54 @@ struct PredictionMesh {
     return scan < decoded.size() ? scan : kInvalidIndex;
   }
 
-  // Records v as decoded and raises its neighbours' priorities.
+  // Records v (whose fan is loaded) as decoded, completes the counts it takes part in and
+  // re-queues its ring.
   void mark_decoded(uint32_t v) {
     decoded[v] = 1;
     last_real = v;
-    const uint32_t start = vertex_corner[v];
-    uint32_t c = start;
-    uint32_t guard = 0;
-    do {
-      const uint32_t w = vertex(CornerTable::next(c));
-      if (!decoded[w] && !is_dummy[w]) {
-        const uint8_t p = compute_priority(w);
-        if (p != priority[w] || p == 0) {
-          priority[w] = p;
-          queue[p].push_back(w);
-        }
+    const auto k = static_cast<ptrdiff_t>(fan_size());
+    const uint32_t* r = ring();
+    const uint32_t* far = fan_far.data();
+    for (ptrdiff_t i = 0; i < k; ++i) {
+      bump(neighbours, r[i - 1]);
+      if (decoded[r[i]] && decoded[r[i + 1]]) bump(parallelograms, r[i - 1]);
+      if (decoded[r[i - 1]] && decoded[r[i - 2]]) bump(parallelograms, r[i]);
+      if (decoded[r[i]] && decoded[r[i - 1]]) bump(parallelograms, far[i]);
+    }
+    for (ptrdiff_t i = 0; i < k; ++i) {
+      const uint32_t w = r[i];
+      if (decoded[w] || is_dummy[w]) continue;
+      const uint8_t p = current_priority(w);
+      if (p != priority[w] || p == 0) {
+        priority[w] = p;
+        queue[p].push_back(w);
       }
-      c = swing(c);
-    } while (c != start && ++guard < 1024);
+    }
   }
 
-  // Predicts vertex v from the decoded vertices; returns the number of parallelograms used
-  // (capped at 3; 0 when it fell back to a neighbour or the previous vertex) and sets the
-  // neighbourhood's activity bucket.
-  int predict(uint32_t v, QPoint* prediction, int* activity) const {
+  // Predicts vertex v (whose fan is loaded) from the decoded vertices; returns the number of
+  // parallelograms used (capped at 3; 0 when it fell back to a neighbour or the previous
+  // vertex) and sets the neighbourhood's activity bucket.
+  int predict(QPoint* prediction, int* activity) const {
     int64_t sum[3] = {0, 0, 0};
     int64_t count = 0;
     int activity_sum = 0, activity_count = 0;
     uint32_t neighbour = kInvalidIndex;
-    const uint32_t start = vertex_corner[v];
-    uint32_t c = start;
-    uint32_t guard = 0;
-    do {
-      const uint32_t x = vertex(CornerTable::next(c)), y = vertex(CornerTable::prev(c));
-      if (decoded[x]) {
-        if (neighbour == kInvalidIndex) neighbour = x;
-        activity_sum += residual_bits[x];
-        ++activity_count;
-        const uint32_t z = vertex((*opposites)[c]);
-        if (decoded[y] && decoded[z]) {
-          for (size_t k = 0; k < 3; ++k) sum[k] += int64_t{q[x][k]} + q[y][k] - q[z][k];
-          ++count;
-        }
+    const auto k = static_cast<ptrdiff_t>(fan_size());
+    const uint32_t* r = ring();
+    const uint32_t* far = fan_far.data();
+    for (ptrdiff_t i = 0; i < k; ++i) {
+      const uint32_t x = r[i];
+      if (!decoded[x]) continue;
+      if (neighbour == kInvalidIndex) neighbour = x;
+      activity_sum += residual_bits[x];
+      ++activity_count;
+      const uint32_t y = r[i - 1], z = far[i];
+      if (decoded[y] && decoded[z]) {
+        for (size_t a = 0; a < 3; ++a) sum[a] += int64_t{q[x][a]} + q[y][a] - q[z][a];
+        ++count;
       }
-      c = swing(c);
-    } while (c != start && ++guard < 1024);
+    }
     if (activity_count > 0) {
       *activity =
           std::min(kActivityBuckets - 1, (activity_sum + activity_count / 2) / activity_count);
@@ -185,9 +238,9 @@ struct PredictionMesh {
       *activity = kActivityBuckets - 1;
     }
     if (count > 0) {
-      for (size_t k = 0; k < 3; ++k) {
-        const int64_t p = rounded_mean(sum[k], count);
-        (*prediction)[k] = static_cast<int32_t>(std::clamp<int64_t>(p, 0, max_q));
+      for (size_t a = 0; a < 3; ++a) {
+        const int64_t p = rounded_mean(sum[a], count);
+        (*prediction)[a] = static_cast<int32_t>(std::clamp<int64_t>(p, 0, max_q));
       }
       return static_cast<int>(std::min<int64_t>(count, 3));
     }
@@ -206,7 +259,8 @@ struct PredictionMesh {
 void encode_vertex(RangeEncoder& encoder, GeometryModels& models, PredictionMesh& pm, uint32_t v) {
   QPoint prediction;
   int activity = 0;
-  const int count = pm.predict(v, &prediction, &activity);
+  pm.load_fan(v);
+  const int count = pm.predict(&prediction, &activity);
   uint32_t largest = 0;
   for (size_t k = 0; k < 3; ++k) {
     const int32_t residual = pm.q[v][k] - prediction[k];
@@ -221,7 +275,8 @@ void encode_vertex(RangeEncoder& encoder, GeometryModels& models, PredictionMesh
 bool decode_vertex(RangeDecoder& decoder, GeometryModels& models, PredictionMesh& pm, uint32_t v) {
   QPoint prediction;
   int activity = 0;
-  const int count = pm.predict(v, &prediction, &activity);
+  pm.load_fan(v);
+  const int count = pm.predict(&prediction, &activity);
   uint32_t largest = 0;
   for (size_t k = 0; k < 3; ++k) {
     const int32_t residual = models.residual[count][activity][k].decode(decoder);
@@ -548,12 +603,23 @@ Status LosslessPayloadDecoder::State::read_header() {
   quantizer.min = {fields[0], fields[1], fields[2]};
   quantizer.step = fields[3];
   quantizer.max_q = static_cast<int32_t>((1u << *bits) - 1);
-  if (!std::isfinite(fields[0]) || !std::isfinite(fields[1]) || !std::isfinite(fields[2]) ||
-      !std::isfinite(fields[3]) || fields[3] <= 0) {
-    return fail(Status(StatusCode::kCorruptData, "lossless header: invalid quantizer"));
+  // Every grid point must dequantize to a finite coordinate: the far corner of the grid too.
+  bool finite = std::isfinite(fields[3]) && fields[3] > 0;
+  for (int k = 0; k < 3 && finite; ++k) {
+    finite = std::isfinite(fields[k]) && std::isfinite(fields[k] + quantizer.max_q * fields[3]);
+  }
+  if (!finite) {
+    return fail(Status(StatusCode::kCorruptData,
+                       "lossless header: the quantization grid (min " + std::to_string(fields[0]) +
+                           ", " + std::to_string(fields[1]) + ", " + std::to_string(fields[2]) +
+                           ", step " + std::to_string(fields[3]) +
+                           ") does not map to finite coordinates"));
   }
   body_offset = reader.position();
-  clers.symbols.reserve(static_cast<size_t>(num_faces - num_components));
+  // The declared counts are only bounded by the declared payload size, which a streamed file
+  // may not live up to: reserve for what the bytes present can hold, grow with what decodes.
+  clers.symbols.reserve(static_cast<size_t>(
+      std::min<uint64_t>(num_faces - num_components, uint64_t{buffer.size()} * 64)));
   phase = Phase::kSymbols;
   return Status::ok();
 }
@@ -620,7 +686,20 @@ Status LosslessPayloadDecoder::State::finish_connectivity() {
                                                      " vertices, header says " +
                                                      std::to_string(num_vertices)));
   }
-  pm.init(connectivity.triangles(), connectivity.opposites(), static_cast<uint32_t>(num_vertices));
+  // The geometry pass swings around every vertex: each edge must be glued to exactly one other
+  // (a closed surface), which a consistent string guarantees; check rather than trust it.
+  const std::vector<uint32_t>& opposites = connectivity.opposites();
+  if (opposites.size() != connectivity.triangles().size() * 3) {
+    return fail(
+        Status(StatusCode::kCorruptData, "lossless connectivity: the surface is not closed"));
+  }
+  for (size_t c = 0; c < opposites.size(); ++c) {
+    if (opposites[c] >= opposites.size() || opposites[opposites[c]] != c) {
+      return fail(Status(StatusCode::kCorruptData, "lossless connectivity: corner " +
+                                                       std::to_string(c) + " has no opposite"));
+    }
+  }
+  pm.init(connectivity.triangles(), opposites, static_cast<uint32_t>(num_vertices));
   pm.max_q = quantizer.max_q;
   phase = Phase::kHoles;
   return read_holes();
@@ -643,6 +722,7 @@ Status LosslessPayloadDecoder::State::read_holes() {
     if (!pm.is_dummy[f[0]] && !pm.is_dummy[f[1]] && !pm.is_dummy[f[2]]) ++real_faces;
   }
   output_id.assign(static_cast<size_t>(num_vertices), kInvalidIndex);
+  triangles.reserve(real_faces);
   positions.reserve(static_cast<size_t>(num_vertices - num_dummies));
   phase = Phase::kGeometry;
   return read_geometry();
@@ -665,23 +745,26 @@ Status LosslessPayloadDecoder::State::read_geometry() {
   if (positions.size() < real_vertices) return Status::ok();
   Status status = rd->check("lossless geometry");
   if (!status.is_ok()) return fail(status);
+  // The range coder reads exactly the bytes its encoder wrote: anything left is not ours.
+  if (body_offset + rd->position() != payload_size) {
+    return fail(Status(StatusCode::kCorruptData, "lossless payload: the body ends after " +
+                                                     std::to_string(body_offset + rd->position()) +
+                                                     " of " + std::to_string(payload_size) +
+                                                     " bytes"));
+  }
   phase = Phase::kDone;
   return Status::ok();
 }
 
 // Hands out the faces around v that v completes.
-void LosslessPayloadDecoder::State::expose_triangles_of(uint32_t v) {
+void LosslessPayloadDecoder::State::expose_triangles_of(uint32_t /*v*/) {
   const std::vector<Triangle>& all = connectivity.triangles();
-  const uint32_t start = pm.vertex_corner[v];
-  uint32_t c = start;
-  uint32_t guard = 0;
-  do {
+  for (const uint32_t c : pm.fan_corner) {
     const Triangle& f = all[c / 3];
     if (pm.decoded[f[0]] && pm.decoded[f[1]] && pm.decoded[f[2]]) {
       triangles.push_back({output_id[f[0]], output_id[f[1]], output_id[f[2]]});
     }
-    c = pm.swing(c);
-  } while (c != start && ++guard < 1024);
+  }
 }
 
 LosslessPayloadDecoder::LosslessPayloadDecoder(size_t payload_size)

@@ -1,4 +1,5 @@
-// Corner table construction by sorting directed edges (no hashing, linear memory).
+// Corner table construction by sorting directed edges (no hashing, linear memory): a counting
+// sort by the lower vertex, then each vertex's few edges by (higher vertex, corner).
 #include "mesh/corner_table.h"
 
 #include <algorithm>
@@ -31,8 +32,6 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
   table.o_.assign(num_corners, kInvalidIndex);
   table.vertex_corner_.assign(num_vertices, kInvalidIndex);
 
-  std::vector<DirectedEdge> edges;
-  edges.reserve(num_corners);
   for (uint32_t f = 0; f < triangles.size(); ++f) {
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t v = triangles[f][k];
@@ -45,6 +44,8 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
       if (table.vertex_corner_[v] == kInvalidIndex) table.vertex_corner_[v] = 3 * f + k;
     }
   }
+  // Bucket the edges by their lower vertex (counting sort, stable in corner order).
+  std::vector<uint32_t> bucket_start(size_t{num_vertices} + 1, 0);
   for (uint32_t c = 0; c < num_corners; ++c) {
     const uint32_t a = table.v_[next(c)];
     const uint32_t b = table.v_[prev(c)];
@@ -52,20 +53,45 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
       return Status(StatusCode::kInvalidMesh,
                     "face " + std::to_string(c / 3) + " repeats vertex " + std::to_string(a));
     }
-    edges.push_back({std::min(a, b), std::max(a, b), c, a < b});
+    ++bucket_start[std::min(a, b) + 1];
   }
-  std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
+  for (uint32_t v = 0; v < num_vertices; ++v) bucket_start[v + 1] += bucket_start[v];
+  std::vector<DirectedEdge> edges(num_corners);
+  {
+    std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (uint32_t c = 0; c < num_corners; ++c) {
+      const uint32_t a = table.v_[next(c)];
+      const uint32_t b = table.v_[prev(c)];
+      edges[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), c, a < b};
+    }
+  }
+  // Within a bucket, order by the higher vertex; corners are already increasing, so a stable
+  // insertion sort gives the (lo, hi, corner) order. Large buckets (high valence) use std::sort.
+  const auto less = [](const DirectedEdge& x, const DirectedEdge& y) {
     if (x.hi != y.hi) return x.hi < y.hi;
     return x.corner < y.corner;
-  });
+  };
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    DirectedEdge* first = edges.data() + bucket_start[v];
+    DirectedEdge* last = edges.data() + bucket_start[v + 1];
+    if (last - first > 32) {
+      std::sort(first, last, less);
+      continue;
+    }
+    for (DirectedEdge* i = first + 1; i < last; ++i) {
+      const DirectedEdge e = *i;
+      DirectedEdge* j = i;
+      for (; j > first && less(e, *(j - 1)); --j) *j = *(j - 1);
+      *j = e;
+    }
+  }
   for (size_t i = 0; i < edges.size();) {
     size_t j = i + 1;
     while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
     if (j - i > 2) {
-      return Status(StatusCode::kInvalidMesh, "non-manifold " + edge_name(edges[i].lo, edges[i].hi) +
-                                                  " is shared by " + std::to_string(j - i) +
-                                                  " faces");
+      return Status(StatusCode::kInvalidMesh,
+                    "non-manifold " + edge_name(edges[i].lo, edges[i].hi) + " is shared by " +
+                        std::to_string(j - i) + " faces");
     }
     if (j - i == 2) {
       if (edges[i].forward == edges[i + 1].forward) {

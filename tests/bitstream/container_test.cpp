@@ -24,10 +24,11 @@ bool contains(const std::string& text, const std::string& part) {
 
 TEST(Container, GoldenHeader) {
   const std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, {1, 2, 3});
+  // The CRC field covers bytes 4..11 and the payload: crc32(01 01 00 00 03 00 00 00 01 02 03).
   const std::vector<uint8_t> expected = {'S', 'W', 'G',  0x1A, 1,    1,    0, 0, 3, 0,
-                                         0,   0,   0x1D, 0x80, 0xBC, 0x55, 1, 2, 3};
+                                         0,   0,   0x80, 0x46, 0xDE, 0xDE, 1, 2, 3};
   EXPECT_EQ(file, expected);
-  EXPECT_EQ(crc32(file.data() + 16, 3), 0x55BC801Du);
+  EXPECT_EQ(crc32_update(crc32(file.data() + 4, 8), file.data() + 16, 3), 0xDEDE4680u);
 }
 
 TEST(Container, RoundTrip) {
@@ -67,24 +68,35 @@ TEST(Container, EveryTruncationFailsCleanly) {
   EXPECT_EQ(parse_container(nullptr, 0).status().code(), StatusCode::kTruncated);
 }
 
-// The CRC covers the payload only (as the layout specifies), so the one flip that goes unseen is
-// bit 0 of the mode byte, which turns one valid mode into the other; the payload decoder of the
-// wrong mode then has to reject the payload.
+// The CRC covers header bytes 4..11 as well as the payload, so every flip is caught, including
+// bit 0 of the mode byte (which would turn one valid mode into the other).
 TEST(Container, EverySingleBitFlipIsDetected) {
   const std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, sample_payload(24));
-  constexpr size_t kModeBit0 = 5 * 8;
   for (size_t bit = 0; bit < file.size() * 8; ++bit) {
     std::vector<uint8_t> damaged = file;
     damaged[bit / 8] = static_cast<uint8_t>(damaged[bit / 8] ^ (1u << (bit % 8)));
     Result<ContainerView> view = parse_container(damaged.data(), damaged.size());
-    if (bit == kModeBit0) {
-      ASSERT_TRUE(view.is_ok());
-      EXPECT_EQ(view->mode(), ContainerMode::kSwingWrapper);
-      continue;
-    }
     ASSERT_FALSE(view.is_ok()) << "bit " << bit;
     EXPECT_FALSE(view.status().message().empty());
     EXPECT_NE(view.status().code(), StatusCode::kOk);
+  }
+}
+
+// A streaming decoder CRCs the payload alone and compares with header.payload_crc; a changed
+// header field must change that expected value.
+TEST(Container, PayloadCrcFollowsFromTheStoredCrc) {
+  for (size_t size : {size_t{0}, size_t{1}, size_t{7}, size_t{1000}, size_t{70000}}) {
+    const std::vector<uint8_t> payload = sample_payload(size);
+    std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, payload);
+    Result<ContainerHeader> header = parse_container_header(file.data(), file.size());
+    ASSERT_TRUE(header.is_ok());
+    EXPECT_EQ(header->payload_crc, crc32(payload.data(), payload.size())) << size;
+    EXPECT_EQ(header->stored_crc, crc32_update(crc32(file.data() + 4, 8), file.data() + 16, size))
+        << size;
+    file[5] = 0;  // mode flipped to lossless: a valid header, but the CRC no longer matches
+    Result<ContainerHeader> flipped = parse_container_header(file.data(), file.size());
+    ASSERT_TRUE(flipped.is_ok());
+    EXPECT_NE(flipped->payload_crc, crc32(payload.data(), payload.size())) << size;
   }
 }
 
@@ -146,7 +158,8 @@ TEST(Container, TrailingBytesAndCrcMismatch) {
   file.back() ^= 0x01;
   Result<ContainerView> crc = parse_container(file.data(), file.size());
   EXPECT_EQ(crc.status().code(), StatusCode::kCorruptData);
-  EXPECT_TRUE(contains(crc.status().message(), "payload CRC mismatch (stored 0x"))
+  EXPECT_TRUE(
+      contains(crc.status().message(), "CRC mismatch in the header or the payload (stored 0x"))
       << crc.status().message();
 }
 

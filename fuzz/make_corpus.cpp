@@ -1,0 +1,112 @@
+// Writes the fuzzers' seed corpus: small valid files of both modes, from synthetic meshes
+// (tests/support/synthetic_meshes.h) and one asset, each a few hundred bytes to ~2 KB.
+//
+//   build-fuzz/bin/sww_fuzz_corpus tests/fuzz_corpus
+//
+// writes OUT/<target>/<name> for fuzz_decode_swg and fuzz_stream_chunks (whole files; the
+// stream target's inputs start with 4 chunking-seed bytes) and fuzz_lossless_payload /
+// fuzz_swingwrapper_payload (payloads, after one split byte). Same bytes on every run.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bitstream/container.h"
+#include "codec/lossless_codec.h"
+#include "codec/swingwrapper_codec.h"
+#include "common/file_io.h"
+#include "mesh/mesh_io.h"
+#include "retile/retiler.h"
+#include "support/synthetic_meshes.h"
+
+namespace sww {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool write(const fs::path& dir, const std::string& name, const std::vector<uint8_t>& bytes) {
+  fs::create_directories(dir);
+  const Status status = write_file_atomic((dir / name).string(), bytes);
+  if (!status.is_ok()) std::fprintf(stderr, "sww_fuzz_corpus: %s\n", status.message().c_str());
+  return status.is_ok();
+}
+
+// One .swg file, written for every target that takes its mode.
+bool add_file(const fs::path& out, const std::string& name, const std::vector<uint8_t>& file) {
+  const std::vector<uint8_t> payload(file.begin() + kContainerHeaderSize, file.end());
+  const bool lossless = file[5] == static_cast<uint8_t>(ContainerMode::kLossless);
+  std::vector<uint8_t> chunked = {0x5e, 0x1f, 0x33, 0x07};
+  chunked.insert(chunked.end(), file.begin(), file.end());
+  std::vector<uint8_t> split = {0x80};
+  split.insert(split.end(), payload.begin(), payload.end());
+  return write(out / "fuzz_decode_swg", name, file) &&
+         write(out / "fuzz_stream_chunks", name, chunked) &&
+         write(out / (lossless ? "fuzz_lossless_payload" : "fuzz_swingwrapper_payload"), name,
+               split);
+}
+
+bool add_lossless(const fs::path& out, const std::string& name, const IndexedMesh& mesh, int bits) {
+  LosslessEncodeOptions options;
+  options.quantization_bits = bits;
+  Result<std::vector<uint8_t>> file = encode_lossless(mesh, options);
+  if (!file.is_ok()) {
+    std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
+                 file.status().message().c_str());
+    return false;
+  }
+  return add_file(out, name, *file);
+}
+
+bool add_swingwrapper(const fs::path& out, const std::string& name, const IndexedMesh& mesh,
+                      double edge_length) {
+  RetileOptions options;
+  options.edge_length = edge_length;
+  Result<RetileResult> retiled = retile(mesh, options);
+  if (!retiled.is_ok()) {
+    std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
+                 retiled.status().message().c_str());
+    return false;
+  }
+  SwingWrapperEncodeOptions encode;
+  encode.angle_bits = options.angle_bits;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, encode);
+  if (!file.is_ok()) {
+    std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
+                 file.status().message().c_str());
+    return false;
+  }
+  return add_file(out, name, *file);
+}
+
+IndexedMesh open_sphere() {
+  IndexedMesh mesh = test::sphere(2);
+  mesh.triangles.erase(mesh.triangles.begin() + 40);
+  mesh.triangles.erase(mesh.triangles.begin() + 10);
+  return mesh;
+}
+
+}  // namespace
+}  // namespace sww
+
+int main(int argc, char** argv) {
+  using namespace sww;
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: sww_fuzz_corpus OUT_DIR\n");
+    return 2;
+  }
+  const std::filesystem::path out = argv[1];
+  IndexedMesh triangle;
+  triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  triangle.triangles = {{0, 1, 2}};
+  bool ok = true;
+  ok &= add_lossless(out, "triangle_q4.swg", triangle, 4);
+  ok &= add_lossless(out, "tetrahedron_q12.swg", test::tetrahedron(), 12);
+  ok &= add_lossless(out, "sphere1_q8.swg", test::sphere(1), 8);
+  ok &= add_lossless(out, "torus_8x5_q10.swg", test::torus(8, 5), 10);
+  ok &= add_lossless(out, "open_sphere2_q6.swg", open_sphere(), 6);
+  ok &= add_lossless(out, "two_components_q5.swg",
+                     test::merged(test::sphere(1), test::torus(6, 4), {3, 0, 0}), 5);
+  ok &= add_swingwrapper(out, "sphere3_L04.swg", test::sphere(3), 0.4);
+  ok &= add_swingwrapper(out, "torus_L03.swg", test::torus(30, 14), 0.3);
+  return ok ? 0 : 1;
+}

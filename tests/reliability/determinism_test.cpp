@@ -1,0 +1,91 @@
+// Determinism: the same input and options give the same .swg bytes on every run and in every
+// build. The CRC-32 of the whole file of fixed inputs is pinned here; the release and the
+// sanitizer (ASan + UBSan, RelWithDebInfo) trees run this same test, so both must produce
+// exactly these bytes.
+//
+// A deliberate format or encoder change updates the golden values below in the same commit
+// (print them with --gtest_also_run_disabled_tests --gtest_filter=*PrintGolden*).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "bitstream/crc32.h"
+#include "mesh/mesh_io.h"
+#include "reliability_util.h"
+
+namespace sww {
+namespace {
+
+struct Encoded {
+  std::vector<uint8_t> lossless_torus;  // assets/torus_g1.obj, default options
+  std::vector<uint8_t> lossless_q16;    // a synthetic sphere, 16 bits
+};
+
+Encoded encode_fixed_inputs() {
+  Encoded e;
+  Result<IndexedMesh> torus =
+      load_mesh((test::assets_dir() / "torus_g1.obj").string(), LoadOptions{}, nullptr);
+  EXPECT_TRUE(torus.is_ok()) << torus.status().message();
+  if (torus.is_ok()) {
+    Result<std::vector<uint8_t>> file = encode_lossless(*torus, {});
+    if (file.is_ok()) e.lossless_torus = *file;
+  }
+  LosslessEncodeOptions q16;
+  q16.quantization_bits = 16;
+  Result<std::vector<uint8_t>> sphere = encode_lossless(test::sphere(3), q16);
+  if (sphere.is_ok()) e.lossless_q16 = *sphere;
+  return e;
+}
+
+uint32_t crc(const std::vector<uint8_t>& bytes) {
+  return crc32(bytes.data(), bytes.size());
+}
+
+// Golden values: size and CRC-32 of each whole file. The SwingWrapper values are 0 until that
+// coder's format settles (TODO(#5): pin them); its test then skips, but SameBytesOnEveryRun
+// still checks it run to run.
+constexpr size_t kTorusSize = 2299;
+constexpr uint32_t kTorusCrc = 0x488BA909u;
+constexpr size_t kSphereQ16Size = 1255;
+constexpr uint32_t kSphereQ16Crc = 0x32614AFEu;
+constexpr size_t kSwingWrapperSize = 0;
+constexpr uint32_t kSwingWrapperCrc = 0x00000000u;
+
+TEST(Determinism, SameBytesOnEveryRun) {
+  const Encoded first = encode_fixed_inputs();
+  const Encoded second = encode_fixed_inputs();
+  EXPECT_EQ(first.lossless_torus, second.lossless_torus);
+  EXPECT_EQ(first.lossless_q16, second.lossless_q16);
+}
+
+TEST(Determinism, SwingWrapperSameBytesOnEveryRun) {
+  const std::vector<uint8_t> first = test::small_swingwrapper_file();
+  EXPECT_EQ(first, test::small_swingwrapper_file());
+}
+
+TEST(Determinism, LosslessGoldenBytesInEveryBuild) {
+  const Encoded e = encode_fixed_inputs();
+  EXPECT_EQ(e.lossless_torus.size(), kTorusSize);
+  EXPECT_EQ(crc(e.lossless_torus), kTorusCrc);
+  EXPECT_EQ(e.lossless_q16.size(), kSphereQ16Size);
+  EXPECT_EQ(crc(e.lossless_q16), kSphereQ16Crc);
+}
+
+TEST(Determinism, SwingWrapperGoldenBytesInEveryBuild) {
+  if (kSwingWrapperSize == 0) GTEST_SKIP() << "SwingWrapper golden values not pinned yet";
+  const std::vector<uint8_t> file = test::small_swingwrapper_file();
+  EXPECT_EQ(file.size(), kSwingWrapperSize)
+      << "the SwingWrapper encoder or retiler output changed: update the golden values";
+  EXPECT_EQ(crc(file), kSwingWrapperCrc);
+}
+
+TEST(Determinism, DISABLED_PrintGolden) {
+  const Encoded e = encode_fixed_inputs();
+  const std::vector<uint8_t> sw = test::small_swingwrapper_file();
+  std::printf("torus %zu 0x%08X\nsphere_q16 %zu 0x%08X\nswingwrapper %zu 0x%08X\n",
+              e.lossless_torus.size(), crc(e.lossless_torus), e.lossless_q16.size(),
+              crc(e.lossless_q16), sw.size(), crc(sw));
+}
+
+}  // namespace
+}  // namespace sww
