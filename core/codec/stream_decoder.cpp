@@ -103,7 +103,23 @@ const std::vector<Triangle>& StreamDecoder::triangles() const {
 }
 
 IndexedMesh StreamDecoder::mesh() const {
-  return IndexedMesh{positions(), triangles()};
+  // Vertices that only faces closing holes used are not part of the delivered mesh.
+  const std::vector<glm::dvec3>& all = positions();
+  std::vector<uint32_t> index(all.size(), kInvalidIndex);
+  for (const Triangle& t : triangles()) {
+    for (uint32_t v : t) index[v] = 0;
+  }
+  IndexedMesh out;
+  for (size_t v = 0; v < all.size(); ++v) {
+    if (index[v] == kInvalidIndex) continue;
+    index[v] = static_cast<uint32_t>(out.positions.size());
+    out.positions.push_back(all[v]);
+  }
+  out.triangles = triangles();
+  for (Triangle& t : out.triangles) {
+    for (uint32_t& v : t) v = index[v];
+  }
+  return out;
 }
 
 Result<IndexedMesh> decode_swg(const uint8_t* data, size_t size) {

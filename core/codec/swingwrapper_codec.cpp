@@ -40,6 +40,7 @@ constexpr uint32_t kSymbolContexts = 30 * (kNumClersSymbols + 1);
 constexpr uint32_t kResidualContexts = 5 * 3;
 
 struct SwModels {
+  BitTreeModel<1> hole[3];  // behind the gate: not a hole, a hole; a component's first face
   BitTreeModel<3> symbol[kSymbolContexts];
   AdaptiveSIntCoder residual[kResidualContexts];
   AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
@@ -75,6 +76,7 @@ double from_float_bits(uint32_t bits) {
 // What one face carries: given to the encoder, filled in by the decoder.
 struct FaceValues {
   Clers symbol = Clers::kC;
+  uint32_t hole = 0;  // the face closes a hole of M
   uint32_t angle_code = 0;
   uint32_t s_offset = 0;
   MergeInfo merge;
@@ -163,7 +165,7 @@ class SwTraversal {
   // A component's first triangle; `first` holds the float bit patterns (encoder: from the
   // retiling, decoder: read). Derives L from the first component.
   template <class IO>
-  Status code_component_start(IO& io, std::array<uint32_t, 9>& first) {
+  Status code_component_start(IO& io, std::array<uint32_t, 9>& first, uint32_t& hole) {
     for (uint32_t& bits : first) io.direct(bits, 32, Part::kFirstVertices);
     std::array<glm::dvec3, 3> p;
     for (size_t k = 0; k < 9; ++k) {
@@ -183,8 +185,25 @@ class SwTraversal {
     boundary_.start_component(v, v + 1, v + 2);
     ++components_;
     prev1_ = prev2_ = kNoSymbol;
+    code_hole(io, 2, hole);
     return Status::ok();
   }
+
+  // The hole flag of the face just added (with_holes streams only); context: the flag of the
+  // face behind its gate, or 2 for a component's first face.
+  template <class IO>
+  void code_hole(IO& io, uint32_t context, uint32_t& hole) {
+    if (header_.has_holes) {
+      io.tree(models_->hole[context], hole, Part::kConnectivity);
+    } else {
+      hole = 0;
+    }
+    holes_.push_back(static_cast<uint8_t>(hole));
+    if (hole == 0) visible_.push_back(boundary_.triangles().back());
+  }
+
+  const std::vector<Triangle>& visible_triangles() const { return visible_; }
+  const std::vector<uint8_t>& hole_flags() const { return holes_; }
 
   // One face across the current gate.
   template <class IO>
@@ -228,6 +247,7 @@ class SwTraversal {
         break;
     }
     if (!face.is_ok()) return face.status();
+    code_hole(io, holes_[gate.face], values.hole);
     prev2_ = prev1_;
     prev1_ = symbol;
     return Status::ok();
@@ -358,6 +378,8 @@ class SwTraversal {
   AngleQuantizer quantizer_;
   ActiveBoundary boundary_;
   std::unique_ptr<SwModels> models_;
+  std::vector<uint8_t> holes_;     // per face
+  std::vector<Triangle> visible_;  // the faces that are not holes, in order
   std::vector<glm::dvec3> positions_;
   std::vector<std::pair<double, uint32_t>> candidates_;
   double edge_length_ = 0, height_ = 0;
@@ -370,7 +392,8 @@ class SwTraversal {
 
 void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
   w.put_u8(static_cast<uint8_t>(static_cast<uint8_t>(h.clers_context) |
-                                (static_cast<uint8_t>(h.angle_prediction) << 4)));
+                                (static_cast<uint8_t>(h.angle_prediction) << 4) |
+                                (h.has_holes ? 0x80 : 0)));
   w.put_u8(static_cast<uint8_t>(h.angle_bits));
   w.put_varint(h.vertices);
   w.put_varint(h.faces);
@@ -421,6 +444,11 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
   header.vertices = result.mesh.num_vertices();
   header.faces = result.mesh.num_triangles();
   header.components = result.clers.component_starts.size();
+  for (uint8_t hole : result.hole_faces) header.has_holes = header.has_holes || hole != 0;
+  if (header.has_holes && result.hole_faces.size() != result.mesh.num_triangles()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "swingwrapper encode: hole flags do not match the faces");
+  }
   ByteWriter writer;
   write_header(writer, header);
 
@@ -441,7 +469,8 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
     for (size_t k = 0; k < 9; ++k) {
       first[k] = float_bits(result.first_vertices[c][k / 3][static_cast<glm::length_t>(k % 3)]);
     }
-    SWW_RETURN_IF_ERROR(traversal.code_component_start(io, first));
+    uint32_t first_hole = header.has_holes ? result.hole_faces[traversal.num_faces()] : 0;
+    SWW_RETURN_IF_ERROR(traversal.code_component_start(io, first, first_hole));
     while (!traversal.needs_component()) {
       if (symbol >= clers.symbols.size()) {
         return Status(StatusCode::kInvalidArgument, "swingwrapper encode: symbols run out");
@@ -451,6 +480,7 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
       if (values.symbol == Clers::kC) values.angle_code = result.angle_codes[code++];
       if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[s++];
       if (values.symbol == Clers::kM) values.merge = clers.merges[m++];
+      if (header.has_holes) values.hole = result.hole_faces[traversal.num_faces()];
       Status status = traversal.code_face(io, values);
       if (!status.is_ok()) {
         return Status(
@@ -520,7 +550,9 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
     if (!count.is_ok()) return count.status().with_context("swingwrapper header");
   }
   SwingWrapperHeader h;
-  const uint8_t clers_context = *format & 0x0f, prediction = static_cast<uint8_t>(*format >> 4);
+  const uint8_t clers_context = *format & 0x0f;
+  const auto prediction = static_cast<uint8_t>((*format >> 4) & 0x07);
+  h.has_holes = (*format & 0x80) != 0;
   if (clers_context >= kNumSwClersContexts || prediction >= kNumSwAnglePredictions) {
     return Status(StatusCode::kUnsupported,
                   "swingwrapper header: unknown format byte " + std::to_string(*format));
@@ -615,7 +647,8 @@ Status SwingWrapperPayloadDecoder::State::read_body() {
             corrupt("more components than the header's " + std::to_string(header.components)));
       }
       std::array<uint32_t, 9> first{};
-      status = t.code_component_start(io, first);
+      uint32_t hole = 0;
+      status = t.code_component_start(io, first, hole);
     } else {
       FaceValues values;
       status = t.code_face(io, values);
@@ -696,7 +729,7 @@ const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
   return state_->traversal ? state_->traversal->positions() : kNoPositions;
 }
 const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
-  return state_->traversal ? state_->traversal->triangles() : kNoTriangles;
+  return state_->traversal ? state_->traversal->visible_triangles() : kNoTriangles;
 }
 size_t SwingWrapperPayloadDecoder::expected_triangles() const {
   return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);

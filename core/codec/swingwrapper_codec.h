@@ -27,7 +27,11 @@
 //       S   the rank of the tip among the current loop's candidate nodes, sorted by distance to
 //           the predicted C tip (ties by offset): the decoder cannot derive S offsets from a
 //           string it has only partly read, but the geometry ranks the true tip near the top;
-//       M   the stacked loop's depth and the tip's offset on it.
+//       M   the stacked loop's depth and the tip's offset on it;
+//     and, when the mesh has holes (format bit 7), after every face (the first ones too) one
+//     adaptive flag: the face closes a hole of M and is not part of the delivered mesh (the
+//     traversal stays closed, as with Edgebreaker's dummy vertices); its context is the flag
+//     of the face behind the gate.
 #pragma once
 
 #include <array>
@@ -99,6 +103,7 @@ struct SwingWrapperHeader {
   SwClersContext clers_context = SwClersContext::kGeometric;
   SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
   int angle_bits = 0;
+  bool has_holes = false;  // per-face hole flags follow each face (format byte bit 7)
   uint64_t vertices = 0, faces = 0, components = 0;
   size_t header_bytes = 0;  // bytes of the payload header
 };

@@ -1569,20 +1569,24 @@ Result<RetileResult> Retiler::result() const {
 }
 
 IndexedMesh without_holes(const RetileResult& result) {
-  IndexedMesh out;
+  // Keep the vertices' order (the decoder's), dropping those only hole faces use.
   std::vector<uint32_t> index(result.mesh.num_vertices(), kInvalidIndex);
+  std::vector<Triangle> kept;
   for (size_t f = 0; f < result.mesh.num_triangles(); ++f) {
     if (f < result.hole_faces.size() && result.hole_faces[f]) continue;
-    Triangle t = result.mesh.triangles[f];
-    for (uint32_t& v : t) {
-      if (index[v] == kInvalidIndex) {
-        index[v] = static_cast<uint32_t>(out.positions.size());
-        out.positions.push_back(result.mesh.positions[v]);
-      }
-      v = index[v];
-    }
-    out.triangles.push_back(t);
+    kept.push_back(result.mesh.triangles[f]);
+    for (uint32_t v : kept.back()) index[v] = 0;
   }
+  IndexedMesh out;
+  for (size_t v = 0; v < index.size(); ++v) {
+    if (index[v] == kInvalidIndex) continue;
+    index[v] = static_cast<uint32_t>(out.positions.size());
+    out.positions.push_back(result.mesh.positions[v]);
+  }
+  for (Triangle& t : kept) {
+    for (uint32_t& v : t) v = index[v];
+  }
+  out.triangles = std::move(kept);
   return out;
 }
 

@@ -136,7 +136,8 @@ class Retiler {
   std::unique_ptr<Impl> impl_;
 };
 
-// M' as delivered: `result.mesh` without its hole faces and the vertices only they used.
+// M' as delivered: `result.mesh` without its hole faces and the vertices only they used
+// (the others keep their order, as the decoder delivers them).
 IndexedMesh without_holes(const RetileResult& result);
 
 // Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails;

@@ -74,7 +74,7 @@ void expect_round_trip(const RetileResult& r, SwingWrapperEncodeOptions options 
   EXPECT_EQ(stats.total_bytes, file.size());
   Result<IndexedMesh> decoded = decode_swg(file);
   ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
-  expect_bitwise_equal(*decoded, r.mesh);
+  expect_bitwise_equal(*decoded, without_holes(r));
   // Re-encoding gives the same bytes.
   EXPECT_EQ(encode_or_die(r, options), file);
 }
