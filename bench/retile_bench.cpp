@@ -2,6 +2,7 @@
 // triangle input (the bunny after two Loop subdivisions) to the same density of output.
 // Prints seconds, input triangles per second and peak memory per input triangle.
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_measures.h"
 #include "retile/retiler.h"
 
 // OpenMesh's subdivider trips g++ 12's -Wmaybe-uninitialized at -O3 inside std::vector (a
@@ -23,15 +24,6 @@ namespace {
 std::string model_path(const char* name) {
   const char* env = std::getenv("SWW_MODELS_DIR");
   return std::string(env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR) + "/" + name;
-}
-
-double area(const sww::IndexedMesh& mesh) {
-  double sum = 0;
-  for (const sww::Triangle& t : mesh.triangles) {
-    sum += 0.5 * glm::length(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                        mesh.positions[t[2]] - mesh.positions[t[0]]));
-  }
-  return sum;
 }
 
 sww::IndexedMesh subdivided(const sww::IndexedMesh& mesh, int levels) {
@@ -70,7 +62,7 @@ long peak_rss_kib() {
 
 void retile_to(benchmark::State& state, const sww::IndexedMesh& mesh, double triangles) {
   sww::RetileOptions options;
-  options.edge_length = std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * triangles));
+  options.edge_length = std::sqrt(4 * sww::surface_area(mesh) / (std::sqrt(3.0) * triangles));
   size_t out = 0;
   for (auto _ : state) {
     sww::Result<sww::RetileResult> r = sww::retile(mesh, options);

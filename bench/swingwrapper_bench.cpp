@@ -15,6 +15,7 @@
 #include "codec/stream_decoder.h"
 #include "codec/swingwrapper_codec.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_measures.h"
 #include "metrics/surface_distance.h"
 #include "retile/retiler.h"
 
@@ -30,15 +31,6 @@ std::string model_path() {
   return (dir / "glmark2-bunny.obj").string();
 }
 
-double area(const IndexedMesh& mesh) {
-  double a = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3 p = mesh.positions[t[0]], q = mesh.positions[t[1]], r = mesh.positions[t[2]];
-    a += 0.5 * glm::length(glm::cross(q - p, r - p));
-  }
-  return a;
-}
-
 struct Setup {
   IndexedMesh input;
   RetileResult retiled;
@@ -49,7 +41,7 @@ struct Setup {
 Result<RetileResult> retile_bunny(const IndexedMesh& mesh, int angle_bits) {
   RetileOptions options;
   options.angle_bits = angle_bits;
-  options.edge_length = std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * kTargetTriangles));
+  options.edge_length = std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * kTargetTriangles));
   return retile(mesh, options);
 }
 

@@ -23,13 +23,4 @@ Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
   return mesh;
 }
 
-double surface_area(const IndexedMesh& mesh) {
-  double area = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    area += 0.5 * glm::length(glm::cross(b - a, c - a));
-  }
-  return area;
-}
-
 }  // namespace sww::cli

@@ -6,6 +6,7 @@
 
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
+#include "mesh/mesh_measures.h"
 #include "mesh/mesh_validate.h"
 
 namespace sww::cli {
@@ -14,9 +15,6 @@ namespace sww::cli {
 // `quiet`. The report, when given, receives the counts.
 Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
                                MeshReport* report = nullptr);
-
-// Surface area of a mesh.
-double surface_area(const IndexedMesh& mesh);
 
 class Stopwatch {
  public:

@@ -8,29 +8,12 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "mesh/mesh_measures.h"
+
 namespace sww {
 namespace {
 
 constexpr double kSqrt3 = 1.7320508075688772935274463415059;
-
-double diagonal_of(const IndexedMesh& mesh) {
-  if (mesh.positions.empty()) return 0;
-  glm::dvec3 lo = mesh.positions[0], hi = lo;
-  for (const glm::dvec3& p : mesh.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return glm::length(hi - lo);
-}
-
-double area_of(const IndexedMesh& mesh) {
-  double a = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3 p = mesh.positions[t[0]], q = mesh.positions[t[1]], r = mesh.positions[t[2]];
-    a += 0.5 * glm::length(glm::cross(q - p, r - p));
-  }
-  return a;
-}
 
 std::string format_length(double value) {
   char text[32];
@@ -118,7 +101,7 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
                                                       const SwingWrapperEncodeSettings& settings) {
   RetileOptions options = settings.retile;
   if (settings.auto_angle_bits) {
-    options.angle_bits = auto_angle_bits(options.edge_length, diagonal_of(mesh));
+    options.angle_bits = auto_angle_bits(options.edge_length, bounding_box_diagonal(mesh));
   }
   Result<RetileResult> retiled = retile(mesh, options);
   if (!retiled.is_ok()) return retiled.status();
@@ -142,7 +125,7 @@ Result<TargetSizeResult> encode_to_size(
   }
   const auto target = static_cast<double>(options.target_bytes);
   TargetSizeResult out;
-  out.first_length = paper_edge_length(area_of(mesh), options.target_bytes);
+  out.first_length = paper_edge_length(surface_area(mesh), options.target_bytes);
   double length = out.first_length;
   double best_error = HUGE_VAL;
   Status first_failure;
@@ -151,7 +134,7 @@ Result<TargetSizeResult> encode_to_size(
   SwingWrapperEncodeSettings run = settings;
   if (settings.auto_angle_bits) {
     run.auto_angle_bits = false;
-    run.retile.angle_bits = auto_angle_bits(out.first_length, diagonal_of(mesh));
+    run.retile.angle_bits = auto_angle_bits(out.first_length, bounding_box_diagonal(mesh));
   }
   for (int t = 0; t < options.max_trials; ++t) {
     run.retile.edge_length = length;

@@ -12,6 +12,7 @@
 #include "codec/stream_decoder.h"
 #include "geometry/dihedral.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_measures.h"
 #include "retile/retiler.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
@@ -19,18 +20,9 @@
 namespace sww {
 namespace {
 
-double area(const IndexedMesh& mesh) {
-  double a = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3 p = mesh.positions[t[0]], q = mesh.positions[t[1]], r = mesh.positions[t[2]];
-    a += 0.5 * glm::length(glm::cross(q - p, r - p));
-  }
-  return a;
-}
-
 // L for about `triangles` equilateral triangles.
 double length_for(const IndexedMesh& mesh, double triangles) {
-  return std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * triangles));
+  return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
 }
 
 // Retiles at about `triangles` triangles, shrinking L a little when the shape refuses it.

@@ -8,6 +8,7 @@
 #include "edgebreaker/clers_decoder.h"
 #include "mesh/corner_table.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_measures.h"
 #include "mesh/topology.h"
 #include "metrics/surface_distance.h"
 #include "support/synthetic_meshes.h"
@@ -16,18 +17,9 @@
 namespace sww {
 namespace {
 
-double area(const IndexedMesh& mesh) {
-  double sum = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    sum += 0.5 * glm::length(glm::cross(b - a, c - a));
-  }
-  return sum;
-}
-
 // L for about `triangles` equilateral triangles over the mesh's area.
 double length_for(const IndexedMesh& mesh, double triangles) {
-  return std::sqrt(4 * area(mesh) / (std::sqrt(3.0) * triangles));
+  return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
 }
 
 IndexedMesh load(const std::filesystem::path& path) {
@@ -84,7 +76,7 @@ RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles) {
         0.5 * glm::length(glm::cross(r.partition.positions[t[1]] - r.partition.positions[t[0]],
                                      r.partition.positions[t[2]] - r.partition.positions[t[0]]));
   }
-  EXPECT_NEAR(area(r.partition), area(mesh), 1e-9 * area(mesh));
+  EXPECT_NEAR(surface_area(r.partition), surface_area(mesh), 1e-9 * surface_area(mesh));
   // Only triangles that close a hole of M may stand for no part of it.
   for (size_t id = 0; id < triangloid_area.size(); ++id) {
     const bool hole = id < r.hole_faces.size() && r.hole_faces[id] != 0;
@@ -255,7 +247,8 @@ void expect_failure_report(const IndexedMesh& mesh, double edge_length) {
   EXPECT_NE(r.status().message().find(failure.reason), std::string::npos);
   // The reported point lies on (or next to) M.
   double nearest = 1e300;
-  for (const glm::dvec3& p : mesh.positions) nearest = std::min(nearest, glm::length(p - failure.point));
+  for (const glm::dvec3& p : mesh.positions)
+    nearest = std::min(nearest, glm::length(p - failure.point));
   EXPECT_LT(nearest, 2 * edge_length) << failure.message();
   std::printf("report: %s\n", failure.message().c_str());
 }
