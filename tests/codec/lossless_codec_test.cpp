@@ -7,6 +7,8 @@
 
 #include "codec/stream_decoder.h"
 #include "mesh/corner_table.h"
+#include "mesh/mesh_io.h"
+#include "mesh/topology.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
@@ -51,6 +53,53 @@ void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
   ASSERT_TRUE(again.is_ok());
   EXPECT_EQ(*again, *file);
 }
+
+TopologyInfo topology(const IndexedMesh& mesh) {
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  EXPECT_TRUE(table.is_ok()) << table.status().message();
+  return table.is_ok() ? compute_topology(*table) : TopologyInfo{};
+}
+
+// Every manifold shared model and generated asset round-trips with the same topology.
+class LosslessModelRoundTrip : public testing::TestWithParam<const char*> {};
+
+TEST_P(LosslessModelRoundTrip, SameTopologyAndFaces) {
+  const std::string name = GetParam();
+  std::filesystem::path path = test::assets_dir() / name;
+  if (!std::filesystem::exists(path)) path = test::models_dir() / name;
+  if (!std::filesystem::exists(path)) {
+    GTEST_SKIP() << name << " not found in assets/ or " << test::models_dir()
+                 << "; set SWW_MODELS_DIR to the folder with the shared models";
+  }
+  LoadOptions load;
+  load.repair = true;  // suzanne and teapot are broken as found
+  Result<IndexedMesh> mesh = load_mesh(path.string(), load, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  expect_lossless_round_trip(*mesh);
+  Result<std::vector<uint8_t>> file = encode_lossless(*mesh, {});
+  ASSERT_TRUE(file.is_ok());
+  Result<IndexedMesh> decoded = decode_swg(*file);
+  ASSERT_TRUE(decoded.is_ok());
+  const TopologyInfo before = topology(*mesh), after = topology(*decoded);
+  EXPECT_EQ(after.num_components, before.num_components);
+  EXPECT_EQ(after.num_boundary_loops, before.num_boundary_loops);
+  EXPECT_EQ(after.genus, before.genus);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, LosslessModelRoundTrip,
+                         testing::Values("glmark2-bunny.obj", "stanford-bunny.obj", "fandisk.obj",
+                                         "spot.obj", "rocker-arm.obj", "alligator.obj",
+                                         "beetle-alt.obj", "suzanne.obj", "teapot.obj",
+                                         "torus_g1.obj", "torus_g2.obj", "torus_g3.obj",
+                                         "sphere_3holes.obj", "two_spheres.obj"),
+                         [](const testing::TestParamInfo<const char*>& param) {
+                           std::string name = param.param;
+                           name = name.substr(0, name.find('.'));
+                           for (char& c : name)
+                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
 
 TEST(LosslessCodec, Tetrahedron) {
   expect_lossless_round_trip(test::tetrahedron());
