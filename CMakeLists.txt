@@ -21,7 +21,8 @@ set(SWW_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
 
 find_program(SWW_CCACHE ccache)
 if(SWW_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${SWW_CCACHE}")
+  # Precompiled headers (app/cli, tests) are cacheable only with this sloppiness.
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_SLOPPINESS=pch_defines,time_macros "${SWW_CCACHE}")
   set(CMAKE_C_COMPILER_LAUNCHER "${SWW_CCACHE}")
 endif()
 

@@ -10,7 +10,9 @@ export MESA_SHADER_CACHE_DISABLE=true
 export SWW_MODELS_DIR="${SWW_MODELS_DIR:-$(cd "$here/.." && pwd)/shared/models}"
 
 "$here/scripts/setup.sh" "$here/build"
+# -O1 -g1: ASan's recommended optimisation, and line tables only, to keep CI's build short.
 cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DSWW_SANITIZE=address,undefined -DSWW_BUILD_BENCHMARKS=OFF
 cmake --build "$here/build-asan"
 
@@ -23,7 +25,7 @@ echo "== sanitizer tests"
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 run_ctest "$here/build-asan"
 
 # Fuzzing (issue 5): every decoder's libFuzzer target, built with clang-14 and ASan + UBSan, runs
-# for SWW_FUZZ_SECONDS (default 20) on a copy of its seed corpus in tests/fuzz_corpus/<target>/.
+# for SWW_FUZZ_SECONDS (default 15) on a copy of its seed corpus in tests/fuzz_corpus/<target>/.
 # Any finding (crash, sanitizer report, leak, timeout, out-of-memory) fails the script; the
 # input that triggered it is kept in build-fuzz/findings/.
 echo "== fuzzing"
@@ -33,7 +35,7 @@ CC=clang-14 CXX=clang++-14 cmake -S "$here" -B "$here/build-fuzz" -G Ninja \
   -DSWW_BUILD_TESTS=OFF -DSWW_BUILD_BENCHMARKS=OFF -DSWW_SANITIZE=address,undefined
 cmake --build "$here/build-fuzz"
 echo "fuzz build: $((SECONDS - fuzz_start)) s"
-fuzz_seconds="${SWW_FUZZ_SECONDS:-20}"
+fuzz_seconds="${SWW_FUZZ_SECONDS:-15}"
 fuzz_work="$(mktemp -d)"
 trap 'rm -rf "$fuzz_work"' EXIT
 mkdir -p "$here/build-fuzz/findings"

@@ -18,6 +18,7 @@ function(sww_test_suite dir)
   endif()
   add_executable(sww_${dir}_tests ${srcs})
   target_link_libraries(sww_${dir}_tests PRIVATE ${ARG_DEPS} sww_test_support GTest::gtest_main)
+  target_precompile_headers(sww_${dir}_tests PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(sww_${dir}_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "${dir}."
     PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT 600)
 endfunction()
