@@ -40,6 +40,11 @@ if(SWW_WERROR)
 endif()
 if(SWW_SANITIZE)
   add_compile_options(-fsanitize=${SWW_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # ASan's instrumentation misleads g++ 12's uninitialized-use analysis inside the standard
+  # library (std::regex, std::function); the release tree keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=${SWW_SANITIZE})
   add_compile_definitions(SWW_ENABLE_ASSERTS=1)
 endif()

@@ -1047,6 +1047,12 @@ Status Retiler::Impl::try_triangle(uint32_t a, uint32_t b, uint32_t tip, uint32_
                                    bool tip_is_new, Rejection* why, Clers* label) {
   const bool left_glued = !tip_is_new && tip_node == boundary.left_tip_node();
   const bool right_glued = !tip_is_new && tip_node == boundary.right_tip_node();
+  if (!tip_is_new && tip == boundary.gate().behind) {
+    // The triangle behind the gate, turned over: a component of two faces.
+    why->stage = "snap";
+    why->reason = "the snap would repeat the triangle behind the gate (L is too large)";
+    return Status(StatusCode::kRetileFailure, why->reason);
+  }
   if ((!left_glued && has_edge(a, tip)) || (!right_glued && has_edge(tip, b))) {
     why->stage = "snap";
     why->reason = "the snap would repeat an edge of M' (non-manifold)";
