@@ -179,8 +179,10 @@ int main(int argc, char** argv) {
     if (!gl_status) {
       rc = fail(gl_status.message());
     } else if (scripted) {
+      // The stream view plays the SwingWrapper file of the retiling.
       const bool retile = options.view == ViewKind::kPartition ||
-                          options.view == ViewKind::kClers || options.view == ViewKind::kError;
+                          options.view == ViewKind::kClers || options.view == ViewKind::kError ||
+                          options.view == ViewKind::kStream;
       // A step-through capture shows the stepping state, not a finished retile.
       const bool retile_now = retile && options.steps == 0;
       const Status status = app.prepare_synchronously(retile_now);

@@ -1,8 +1,10 @@
-// Loading, lossless coding and retiling for the viewer (see model_pipeline.h).
+// Loading, lossless coding and SwingWrapper coding for the viewer (see model_pipeline.h).
 #include "model_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
+#include <cstdio>
+#include <unordered_map>
 
 #include "codec/stream_decoder.h"
 #include "mesh/mesh_io.h"
@@ -34,29 +36,24 @@ Status measure_against(const LoadedModel& model, const IndexedMesh& test,
 
 }  // namespace
 
-double edge_length_for_size(double area, uint64_t target_bytes) {
-  const double bits = 8.0 * static_cast<double>(target_bytes);
-  if (!(area > 0.0) || !(bits > 0.0)) return 0.0;
-  return 4.0 * std::sqrt(area / (bits * std::sqrt(3.0)));
-}
-
-double expected_retile_triangles(double area, double edge_length) {
-  if (!(edge_length > 0.0)) return 1.0;
-  const double equilateral = std::sqrt(3.0) / 4.0 * edge_length * edge_length;
-  return std::max(1.0, area / equilateral);
-}
-
-double entropy_bytes(const std::array<size_t, kNumClersSymbols>& counts) {
-  double total = 0.0;
-  for (size_t c : counts) total += static_cast<double>(c);
-  if (total <= 0.0) return 0.0;
-  double bits = 0.0;
-  for (size_t c : counts) {
-    if (c == 0) continue;
-    const double p = static_cast<double>(c) / total;
-    bits -= static_cast<double>(c) * std::log2(p);
+std::vector<std::vector<glm::dvec3>> partition_boundaries(const IndexedMesh& partition,
+                                                          const std::vector<int32_t>& ids) {
+  // Each undirected edge meets its first face here; the second face compares ids with it.
+  std::unordered_map<uint64_t, int32_t> first_face_id;
+  first_face_id.reserve(partition.triangles.size() * 2);
+  std::vector<std::vector<glm::dvec3>> lines;
+  for (size_t f = 0; f < partition.triangles.size() && f < ids.size(); ++f) {
+    const Triangle& t = partition.triangles[f];
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t a = t[i], b = t[(i + 1) % 3];
+      const uint64_t key = (static_cast<uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+      const auto [at, inserted] = first_face_id.emplace(key, ids[f]);
+      if (!inserted && at->second != ids[f]) {
+        lines.push_back({partition.positions[a], partition.positions[b]});
+      }
+    }
   }
-  return bits / 8.0;
+  return lines;
 }
 
 Result<LoadedModel> load_model(const std::string& path, JobProgress& progress) {
@@ -108,15 +105,48 @@ bool have_retiler() {
 
 namespace {
 
-// Copies the retiler's state (M', labels, partition, paths) into `out`.
-void snapshot_retiler(const Retiler& retiler, RetiledModel* out) {
-  out->mesh.positions = retiler.positions();
-  out->mesh.triangles = retiler.triangles();
-  out->labels = retiler.face_labels();
-  out->partition = retiler.partition_mesh();
-  out->partition_ids = retiler.partition_ids();
-  out->paths = retiler.paths();
+// The views of a coded M': the delivered mesh, and the labels of its faces (face_labels has one
+// per face of the traversal mesh, hole faces included, in the same order).
+void show_encoding(const RetileResult& retiled, RetiledModel* out) {
+  out->mesh = without_holes(retiled);
+  out->labels.clear();
+  out->labels.reserve(out->mesh.num_triangles());
+  for (size_t f = 0; f < retiled.face_labels.size(); ++f) {
+    if (f < retiled.hole_faces.size() && retiled.hole_faces[f]) continue;
+    out->labels.push_back(retiled.face_labels[f]);
+  }
+  out->partition = retiled.partition;
+  out->partition_ids = retiled.partition_ids;
+  out->paths = partition_boundaries(out->partition, out->partition_ids);
   out->histogram = clers_histogram(out->labels);
+  out->retile_stats = retiled.stats;
+}
+
+// No trial retiled: runs the retiler once more at the first trial's L, step by step, to show
+// where sampling fails and M' as far as it got.
+Status show_failure(const LoadedModel& model, const RetileOptions& options, JobProgress& progress,
+                    RetiledModel* out) {
+  progress.set(0.8f, "locating the failure");
+  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(model.mesh, options);
+  if (!retiler) return retiler.status();
+  Status status;
+  while (!(*retiler)->finished() && status.is_ok()) {
+    if (progress.is_cancelled()) return cancelled();
+    status = (*retiler)->step();
+  }
+  if (!status && status.code() != StatusCode::kRetileFailure) return status;
+  if (const RetileFailure* failure = (*retiler)->failure()) {
+    out->failure = *failure;
+    out->failure_message = failure->message();
+  }
+  out->mesh.positions = (*retiler)->positions();
+  out->mesh.triangles = (*retiler)->triangles();
+  out->labels = (*retiler)->face_labels();
+  out->partition = (*retiler)->partition_mesh();
+  out->partition_ids = (*retiler)->partition_ids();
+  out->paths = (*retiler)->paths();
+  out->histogram = clers_histogram(out->labels);
+  return Status::ok();
 }
 
 }  // namespace
@@ -125,57 +155,72 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
                                   JobProgress& progress) {
   RetiledModel out;
   out.settings = settings;
-  out.edge_length = edge_length_for_size(model.area, settings.target_bytes);
-  RetileOptions options;
-  options.edge_length = out.edge_length;
-  options.snap_threshold_rel = settings.snap_threshold_rel;
-  options.angle_bits = settings.angle_bits;
+  SwingWrapperEncodeSettings codec;
+  codec.retile.snap_threshold_rel = settings.snap_threshold_rel;
+  codec.retile.angle_bits = settings.angle_bits;
+  codec.auto_angle_bits = settings.auto_angle_bits;
+  TargetSizeOptions target;
+  target.target_bytes = static_cast<size_t>(settings.target_bytes);
 
-  // Retiler::create, then step() until finished, failed or cancelled.
-  progress.set(0.0f, "retiling");
+  // encode_to_size: real retilings and encodings until the file is near the target.
+  progress.set(0.0f, "coding: trial 1");
   const Clock::time_point start = Clock::now();
-  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(model.mesh, options);
-  if (!retiler) return retiler.status();
-  const double expected = expected_retile_triangles(model.area, out.edge_length);
-  Status status;
-  while (!(*retiler)->finished()) {
-    if (progress.is_cancelled()) return cancelled();
-    status = (*retiler)->step();
-    if (!status) break;
-    const double steps = static_cast<double>((*retiler)->steps_taken());
-    progress.set_fraction(static_cast<float>(0.8 * std::min(steps / expected, 1.0)));
+  auto on_trial = [&](const SwingWrapperTrial& trial) {
+    out.trials.push_back(trial);
+    char stage[96];
+    if (trial.ok) {
+      std::snprintf(stage, sizeof stage, "coding: trial %zu, L = %.4g: %zu bytes",
+                    out.trials.size(), trial.requested_length, trial.bytes);
+    } else {
+      std::snprintf(stage, sizeof stage, "coding: trial %zu, L = %.4g: retiling failed",
+                    out.trials.size(), trial.requested_length);
+    }
+    const double share = static_cast<double>(out.trials.size()) / target.max_trials;
+    progress.set(static_cast<float>(0.75 * std::min(share, 1.0)), stage);
+  };
+  Result<TargetSizeResult> coded = encode_to_size(model.mesh, codec, target, on_trial,
+                                                  [&progress] { return progress.is_cancelled(); });
+  out.encode_ms = ms_since(start);
+  if (!coded) {
+    if (coded.status().code() != StatusCode::kRetileFailure) return coded.status();
+    RetileOptions options = codec.retile;
+    options.edge_length = paper_edge_length(model.area, target.target_bytes);
+    if (settings.auto_angle_bits) {
+      options.angle_bits = auto_angle_bits(options.edge_length, model.bounds.diagonal());
+    }
+    SWW_RETURN_IF_ERROR(show_failure(model, options, progress, &out));
+    if (!out.failure) out.failure_message = coded.status().message();
+    progress.set(1.0f, "done");
+    return out;
   }
-  out.retile_ms = ms_since(start);
-  out.finished = (*retiler)->finished() && status.is_ok();
-  if (!status && status.code() != StatusCode::kRetileFailure) return status;
-  if (const RetileFailure* failure = (*retiler)->failure()) {
-    out.failure = *failure;
-    out.failure_message = failure->message();
-  }
-  snapshot_retiler(**retiler, &out);
-  if (out.finished) {
-    Result<RetileResult> result = (*retiler)->result();
-    if (!result) return result.status();
-    out.stats = result->stats;
-    out.mesh = std::move(result->mesh);
-    out.labels = std::move(result->face_labels);
-    out.partition = std::move(result->partition);
-    out.partition_ids = std::move(result->partition_ids);
-    out.histogram = clers_histogram(out.labels);
-  }
-  out.clers_bytes_estimate = entropy_bytes(out.histogram);
-  out.angle_bytes = static_cast<double>(out.histogram[static_cast<size_t>(Clers::kC)]) *
-                    settings.angle_bits / 8.0;
+  out.encoded = true;
+  out.within_tolerance = coded->within_tolerance;
+  out.note = coded->note;
+  out.stats = coded->best.stats;
+  out.requested_length = coded->best.requested_length;
+  out.swg = std::make_shared<const std::vector<uint8_t>>(std::move(coded->best.file));
+  show_encoding(coded->best.retiled, &out);
 
-  // measure: M' against M, only for a finished M'.
-  if (out.finished && !out.mesh.triangles.empty()) {
-    if (progress.is_cancelled()) return cancelled();
-    progress.set(0.85f, "measuring (M' vs M)");
-    const Clock::time_point measure_start = Clock::now();
-    SWW_RETURN_IF_ERROR(measure_against(model, out.mesh, &out.vertex_distances, &out.distance));
-    out.measure_ms = ms_since(measure_start);
-    out.measured = true;
+  // decode_swg: timing, and the receiver's mesh must be the delivered M'.
+  if (progress.is_cancelled()) return cancelled();
+  progress.set(0.8f, "decoding");
+  const Clock::time_point decode_start = Clock::now();
+  Result<IndexedMesh> decoded = decode_swg(*out.swg);
+  if (!decoded) return decoded.status().with_context("decoding the SwingWrapper .swg");
+  out.decode_ms = ms_since(decode_start);
+  if (decoded->num_triangles() != out.mesh.num_triangles()) {
+    return Status(StatusCode::kCorruptData,
+                  "the SwingWrapper .swg decodes to " + std::to_string(decoded->num_triangles()) +
+                      " triangles, M' has " + std::to_string(out.mesh.num_triangles()));
   }
+
+  // measure: M' against M.
+  if (progress.is_cancelled()) return cancelled();
+  progress.set(0.85f, "measuring (M' vs M)");
+  const Clock::time_point measure_start = Clock::now();
+  SWW_RETURN_IF_ERROR(measure_against(model, out.mesh, &out.vertex_distances, &out.distance));
+  out.measure_ms = ms_since(measure_start);
+  out.measured = true;
   progress.set(1.0f, "done");
   return out;
 }

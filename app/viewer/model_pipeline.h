@@ -1,9 +1,7 @@
 // The viewer's work, off the UI thread: loading a model and coding it losslessly (stream demo,
-// stats, error map of the decoded mesh), and retiling it at a target size (partition, clers
-// and error views, rate-distortion points).
-//
-// Target size to edge length follows the SwingWrapper paper (section 3.5):
-//   L = 4 * sqrt(A / (S * sqrt(3))),  A = area of M, S = target size in bits.
+// stats, error map of the decoded mesh), and coding it with SwingWrapper at a target size
+// (codec/rate_control.h chooses L by real trials), with the partition, clers and error views and
+// the rate-distortion points of the result.
 #pragma once
 
 #include <array>
@@ -15,6 +13,7 @@
 
 #include "background_job.h"
 #include "codec/lossless_codec.h"
+#include "codec/rate_control.h"
 #include "draw_data.h"
 #include "mesh/indexed_mesh.h"
 #include "mesh/mesh_validate.h"
@@ -24,12 +23,6 @@
 
 namespace sww::viewer {
 
-// L for a target size (see the file comment); 0 when the area or the size is not positive.
-double edge_length_for_size(double area, uint64_t target_bytes);
-// The number of equilateral triangles of side L that cover `area` (the retiler's step count,
-// roughly), for progress bars; at least 1.
-double expected_retile_triangles(double area, double edge_length);
-
 struct LoadedModel {
   std::string path;
   IndexedMesh mesh;  // M
@@ -37,7 +30,7 @@ struct LoadedModel {
   MeshBounds bounds;
   double area = 0;
   std::shared_ptr<const TriangleBvh> bvh;  // of M, shared with the retile jobs
-  // The lossless .swg of M: the stream demo plays it.
+  // The lossless .swg of M: the stream demo plays it until a SwingWrapper file exists.
   std::shared_ptr<const std::vector<uint8_t>> swg;
   LosslessEncodeStats lossless;
   double encode_ms = 0, decode_ms = 0;
@@ -53,29 +46,36 @@ Result<LoadedModel> load_model(const std::string& path, JobProgress& progress);
 struct RetileSettings {
   uint64_t target_bytes = 4000;
   double snap_threshold_rel = 0.5;
-  int angle_bits = 8;
+  bool auto_angle_bits = true;  // k matched to L by the codec (auto_angle_bits())
+  int angle_bits = 8;           // k when not automatic
 };
 
 struct RetiledModel {
   RetileSettings settings;
-  double edge_length = 0;
-  bool finished = false;                 // false: `failure` says where it stopped
-  std::optional<RetileFailure> failure;  // set when sampling failed
+  // The SwingWrapper coding, when a trial retiled (encoded); otherwise `failure` says why.
+  bool encoded = false;
+  std::shared_ptr<const std::vector<uint8_t>> swg;  // the .swg of M', shared with the stream demo
+  SwingWrapperEncodeStats stats;  // real byte counts; stats.edge_length is L as decoded
+  double requested_length = 0;    // the L given to the retiler
+  std::vector<SwingWrapperTrial> trials;
+  bool within_tolerance = false;
+  std::string note;  // why the target size was missed, when it was
+  RetileStats retile_stats;
+  std::optional<RetileFailure> failure;  // where sampling failed, when no trial retiled
   std::string failure_message;
-  IndexedMesh mesh;  // M' (so far, when it failed)
+  // What the views show: M' as delivered (without_holes()) and one label per delivered face;
+  // when no trial retiled, M' as far as the failed run got. partition_ids name faces of the
+  // traversal mesh (RetileResult::mesh), hole faces included.
+  IndexedMesh mesh;
   std::vector<Clers> labels;
   IndexedMesh partition;
   std::vector<int32_t> partition_ids;
   std::vector<std::vector<glm::dvec3>> paths;
-  RetileStats stats;
   std::array<size_t, kNumClersSymbols> histogram{};
-  double retile_ms = 0;
-  // Estimated stream sizes until the SwingWrapper codec exists: the clers string at its order-0
-  // entropy and k raw bits per new (C) vertex.
-  double clers_bytes_estimate = 0;
-  double angle_bytes = 0;
-  bool measured = false;                 // false when M' is empty or the run failed
-  std::vector<double> vertex_distances;  // per vertex of M', to M
+  double encode_ms = 0;                  // every trial of encode_to_size
+  double decode_ms = 0;                  // decode_swg of `swg`
+  bool measured = false;                 // false when no trial retiled
+  std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
   SurfaceDistance distance;              // M versus M'
   double measure_ms = 0;
 };
@@ -83,13 +83,17 @@ struct RetiledModel {
 // Whether this build has the retiler (core/retile/retiler.cpp existed at configure time).
 bool have_retiler();
 
-// Retiles `model` at `settings`. A sampling failure is not an error: the result then holds M'
-// as far as it got and the failure. Errors: kInvalidArgument from the retiler's options,
-// kCancelled, kUnsupported when the retiler is not built.
+// Codes `model` with SwingWrapper at about settings.target_bytes (encode_to_size, one progress
+// step per trial, cancel checked between trials), decodes the file and measures M'. When no
+// trial retiles, this is not an error: the result then holds the failure of the first trial's L
+// and M' as far as that run got. Errors: kInvalidArgument from the retiler's options, kCancelled,
+// kUnsupported when the retiler is not built, kCorruptData when the file does not decode to M'.
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress);
 
-// The order-0 entropy, in bytes, of a symbol string with these counts.
-double entropy_bytes(const std::array<size_t, kNumClersSymbols>& counts);
+// The lines between triangloids of a partition (M split along the bounding paths): one segment
+// per edge whose two faces belong to different triangloids.
+std::vector<std::vector<glm::dvec3>> partition_boundaries(const IndexedMesh& partition,
+                                                          const std::vector<int32_t>& ids);
 
 }  // namespace sww::viewer

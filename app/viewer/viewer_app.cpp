@@ -47,6 +47,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   view_ = options.view;
   target_bytes_ = static_cast<int>(std::min<uint64_t>(options.target_size_bytes, 1u << 30));
   snap_threshold_ = static_cast<float>(options.snap_threshold_rel);
+  auto_angle_bits_ = options.auto_angle_bits;
   angle_bits_ = options.angle_bits;
   std::error_code ec;
   browser_dir_ = std::filesystem::current_path(ec).string();
@@ -68,8 +69,24 @@ RetileSettings ViewerApp::current_settings() const {
   RetileSettings s;
   s.target_bytes = static_cast<uint64_t>(std::max(target_bytes_, 1));
   s.snap_threshold_rel = snap_threshold_;
+  s.auto_angle_bits = auto_angle_bits_;
   s.angle_bits = angle_bits_;
   return s;
+}
+
+RetileOptions ViewerApp::step_through_options() const {
+  RetileOptions options;
+  options.snap_threshold_rel = snap_threshold_;
+  if (retiled_ && retiled_->encoded) {
+    options.edge_length = retiled_->requested_length;
+    options.angle_bits = retiled_->stats.angle_bits;
+    return options;
+  }
+  options.edge_length = paper_edge_length(model_->area, current_settings().target_bytes);
+  options.angle_bits = auto_angle_bits_
+                           ? auto_angle_bits(options.edge_length, model_->bounds.diagonal())
+                           : angle_bits_;
+  return options;
 }
 
 bool ViewerApp::busy() const {
@@ -111,10 +128,7 @@ Status ViewerApp::prepare_synchronously(bool retile) {
 
 void ViewerApp::prepare_step_through_synchronously(size_t steps) {
 #ifdef SWW_HAVE_RETILER
-  RetileOptions options;
-  options.edge_length = edge_length_for_size(model_->area, current_settings().target_bytes);
-  options.snap_threshold_rel = snap_threshold_;
-  options.angle_bits = angle_bits_;
+  const RetileOptions options = step_through_options();
   Result<std::unique_ptr<RetilerStepSource>> source =
       RetilerStepSource::create(model_mesh_, options);
   if (!source) {
@@ -184,10 +198,7 @@ void ViewerApp::on_model_loaded(LoadedModel model) {
   upload_retile_display();
   failure_lines_buf_.clear();
   step_lines_buf_.clear();
-  stream_.reset(model_->swg);
-  stream_.set_bandwidth(stream_bandwidth_);
-  stream_buf_.clear();
-  stream_drawn_ = 0;
+  reset_stream();
   const std::string name = std::filesystem::path(model_->path).filename().string();
   std::ostringstream text;
   text << name << ": " << model_->mesh.num_vertices() << " vertices, "
@@ -209,25 +220,27 @@ void ViewerApp::start_retile() {
 void ViewerApp::on_retiled(RetiledModel retiled) {
   retiled_ = std::move(retiled);
   if (retiled_->measured) {
-    rd_curve_.add({retiled_->settings.target_bytes,
-                   retiled_->clers_bytes_estimate + retiled_->angle_bytes,
+    rd_curve_.add({retiled_->settings.target_bytes, retiled_->stats.total_bytes,
                    retiled_->distance.symmetric.rms_pct, retiled_->distance.symmetric.max_pct});
   }
-  if (retiled_->failure) {
+  if (!retiled_->encoded) {
     add_message(true, "retile failed: " + retiled_->failure_message);
     shown_failure_ = retiled_->failure;
     // Scripted captures keep the whole model in frame (the marker and the reason still show);
     // interactive sessions fly to the failure.
-    if (options_.screenshot_path.empty() && options_.benchmark_frames == 0) {
-      fly_to_failure(*retiled_->failure);
+    if (shown_failure_ && options_.screenshot_path.empty() && options_.benchmark_frames == 0) {
+      fly_to_failure(*shown_failure_);
     }
   } else {
     shown_failure_.reset();
     std::ostringstream text;
-    text << "retiled: " << retiled_->mesh.num_triangles()
-         << " triangles at L = " << retiled_->edge_length;
+    text << "coded: " << retiled_->stats.total_bytes << " bytes (target "
+         << retiled_->settings.target_bytes << ") in " << retiled_->trials.size() << " trials, "
+         << retiled_->mesh.num_triangles() << " triangles at L = " << retiled_->stats.edge_length;
     add_message(false, text.str());
+    if (!retiled_->within_tolerance) add_message(false, "size missed: " + retiled_->note);
   }
+  reset_stream();
   if (!stepper_) {
     display_ = RetileDisplay();
     display_.mesh = retiled_->mesh;
@@ -251,10 +264,7 @@ void ViewerApp::on_retiled(RetiledModel retiled) {
 void ViewerApp::start_step_through() {
   if (!model_) return;
 #ifdef SWW_HAVE_RETILER
-  RetileOptions options;
-  options.edge_length = edge_length_for_size(model_->area, current_settings().target_bytes);
-  options.snap_threshold_rel = snap_threshold_;
-  options.angle_bits = angle_bits_;
+  const RetileOptions options = step_through_options();
   std::shared_ptr<const IndexedMesh> mesh = model_mesh_;
   stepper_.reset();
   step_create_job_.start([mesh,
@@ -406,6 +416,21 @@ void ViewerApp::upload_failure_overlay(const RetileFailure& failure,
   failure_lines_buf_.upload(lines);
 }
 
+void ViewerApp::reset_stream() {
+  if (!model_) return;
+  if (retiled_ && retiled_->encoded) {
+    stream_.reset(retiled_->swg);
+    stream_label_ = "SwingWrapper .swg of M' (target " +
+                    std::to_string(retiled_->settings.target_bytes) + " B)";
+  } else {
+    stream_.reset(model_->swg);
+    stream_label_ = "lossless .swg of M (no retiling yet)";
+  }
+  stream_.set_bandwidth(stream_bandwidth_);
+  stream_buf_.clear();
+  stream_drawn_ = 0;
+}
+
 void ViewerApp::advance_stream(float dt_seconds) {
   stream_.advance(dt_seconds);
   const StreamDecoder& decoder = stream_.decoder();
@@ -416,7 +441,7 @@ void ViewerApp::advance_stream(float dt_seconds) {
   }
   if (have == stream_drawn_ || !model_) return;
   // Colour by arrival order, so that the traversal's growth shows.
-  const size_t expected = std::max<size_t>(model_->lossless.triangles, 1);
+  const size_t expected = std::max<size_t>(decoder.expected_triangles(), 1);
   std::vector<Rgba8> face_colors(have);
   for (size_t f = stream_drawn_; f < have; ++f) {
     face_colors[f] = error_color(static_cast<double>(f) / static_cast<double>(expected));
@@ -563,9 +588,15 @@ std::string ViewerApp::summary() const {
     out << "; step-through at step " << stepper_->steps_taken()
         << (stepper_->status() ? "" : " (failed)");
   } else if (retiled_) {
-    out << "; retiled " << retiled_->mesh.num_triangles() << " triangles, L "
-        << retiled_->edge_length << (retiled_->finished ? "" : " (failed)");
+    out << "; retiled " << retiled_->mesh.num_triangles() << " triangles";
+    if (retiled_->encoded) {
+      out << ", L " << retiled_->stats.edge_length << ", " << retiled_->stats.total_bytes
+          << " bytes (target " << retiled_->settings.target_bytes << ")";
+    } else {
+      out << " (failed)";
+    }
   }
+  out << "; stream plays the " << stream_label_;
   if (stepper_ || retiled_) {
     out << "; labels";
     for (int i = 0; i < kNumClersSymbols; ++i) {

@@ -1,6 +1,7 @@
 // ViewerApp: the viewer's state and frame logic. It owns the GL buffers (one per view), the
-// worker jobs (load + lossless coding + measuring; retiling + measuring), the step-through and
-// the stream demo, and draws the ImGui panels (viewer_panels.cpp) and the 3D views.
+// worker jobs (load + lossless coding + measuring; SwingWrapper coding + measuring), the
+// step-through and the stream demo, and draws the ImGui panels (viewer_panels.cpp) and the 3D
+// views.
 //
 // Frame order (main.cpp): begin_frame(dt) polls the jobs and advances the step-through and the
 // stream within a time budget; build_ui() runs inside the ImGui frame; render() draws the views
@@ -56,8 +57,8 @@ class ViewerApp {
   // Starts loading `path` on the worker (the previous model stays until it is ready).
   void open_model(const std::string& path);
   // Scripted capture: loads, codes and retiles on this thread, then sets up the requested view.
-  // Retiles only when `retile` (the partition, clers and error views need it). Returns the load
-  // error; a retile failure is only reported (the views show it).
+  // Retiles only when `retile` (the partition, clers, error and stream views need it). Returns the
+  // load error; a retile failure is only reported (the views show it).
   Status prepare_synchronously(bool retile);
 
   void begin_frame(float dt_seconds, int fb_width, int fb_height);
@@ -71,7 +72,8 @@ class ViewerApp {
 
   void add_message(bool error, const std::string& text);
   const std::vector<Message>& messages() const { return messages_; }
-  // One line for scripted runs: triangle counts and the label histogram of the clers view.
+  // One line for scripted runs: triangle counts, the file the stream plays and the label
+  // histogram of the clers view.
   std::string summary() const;
   bool busy() const;
   size_t displayed_triangles() const;
@@ -83,6 +85,9 @@ class ViewerApp {
   void on_retiled(RetiledModel retiled);
   void start_retile();
   RetileSettings current_settings() const;
+  // The retiler options of a step-through: the current coding's L and k when there is one,
+  // otherwise the paper's first guess for the target size.
+  RetileOptions step_through_options() const;
 
   // Step-through.
   void start_step_through();
@@ -97,6 +102,8 @@ class ViewerApp {
   void upload_step_overlay();
   void upload_failure_overlay(const RetileFailure& failure, const std::vector<glm::dvec3>& pos);
   void advance_stream(float dt_seconds);
+  // Plays the SwingWrapper file of the current coding, or the lossless one before any.
+  void reset_stream();
 
   // Input and layout.
   void handle_input(int fb_width, int fb_height);
@@ -115,6 +122,7 @@ class ViewerApp {
   void panel_messages();
   void window_file_browser();
   void save_outputs(int what);
+  void plot_rate_distortion();
 
   ViewerOptions options_;
   Renderer renderer_;
@@ -133,6 +141,7 @@ class ViewerApp {
   // Settings (sliders).
   int target_bytes_ = 4000;
   float snap_threshold_ = 0.5f;
+  bool auto_angle_bits_ = true;
   int angle_bits_ = 8;
 
   // View state.
@@ -166,7 +175,8 @@ class ViewerApp {
 
   // Stream demo.
   StreamDemo stream_;
-  size_t stream_drawn_ = 0;  // triangles already in stream_buf_
+  std::string stream_label_;  // which file is playing
+  size_t stream_drawn_ = 0;   // triangles already in stream_buf_
   float stream_bandwidth_ = 20000.0f;
 
   // File browser and saving.

@@ -5,6 +5,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <string>
+
+#include "geometry/dihedral.h"
 
 namespace sww::viewer {
 namespace {
@@ -12,7 +15,7 @@ namespace {
 constexpr std::array<const char*, kNumViewKinds> kViewNames = {"original", "partition", "clers",
                                                                "error", "stream"};
 
-Status bad_value(const std::string& flag, const char* expected, const std::string& value) {
+Status bad_value(const std::string& flag, const std::string& expected, const std::string& value) {
   return Status(StatusCode::kInvalidArgument,
                 flag + ": expected " + expected + ", got '" + value + "'");
 }
@@ -54,8 +57,19 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     if (!snap || *snap < 0.0 || *snap > 1.0) return bad_value(flag, "a number in [0, 1]", value);
     options->snap_threshold_rel = *snap;
   } else if (flag == "--angle-bits") {
+    if (value == "auto") {
+      options->auto_angle_bits = true;
+      return Status::ok();
+    }
     const auto bits = parse_uint(value);
-    if (!bits || *bits < 1 || *bits > 16) return bad_value(flag, "an integer in [1, 16]", value);
+    if (!bits || *bits < static_cast<uint64_t>(kMinAngleBits) ||
+        *bits > static_cast<uint64_t>(kMaxAngleBits)) {
+      return bad_value(flag,
+                       "auto or an integer in [" + std::to_string(kMinAngleBits) + ", " +
+                           std::to_string(kMaxAngleBits) + "]",
+                       value);
+    }
+    options->auto_angle_bits = false;
     options->angle_bits = static_cast<int>(*bits);
   } else if (flag == "--stream-fraction") {
     const auto fraction = parse_double(value);
@@ -123,9 +137,9 @@ std::string viewer_usage() {
          "  --screenshot PATH       render one 1280x800 frame after the work is done, write a PNG, "
          "exit\n"
          "  --view NAME             original, partition, clers, error or stream\n"
-         "  --size BYTES            SwingWrapper target file size (sets L)\n"
+         "  --size BYTES            SwingWrapper target file size (the codec searches L)\n"
          "  --snap F                snap threshold as a fraction of L\n"
-         "  --angle-bits K          bits per dihedral angle\n"
+         "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
          "  --stream-fraction F     share of the file received in a stream capture\n"
          "  --steps N               capture the step-through after N retiling steps\n"
          "  --benchmark-frames N    render N frames, print the mean frame time, exit\n";

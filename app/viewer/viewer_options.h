@@ -1,7 +1,7 @@
 // Command line of swingwrapper-viewer: the model to open and the scripted-capture flags.
 //
 //   swingwrapper-viewer [MODEL] [--screenshot PATH] [--view original|partition|clers|error|stream]
-//                       [--size BYTES] [--snap F] [--angle-bits K] [--stream-fraction F]
+//                       [--size BYTES] [--snap F] [--angle-bits K|auto] [--stream-fraction F]
 //                       [--steps N] [--benchmark-frames N]
 #pragma once
 
@@ -30,6 +30,7 @@ struct ViewerOptions {
   ViewKind view = ViewKind::kOriginal;
   uint64_t target_size_bytes = 4000;  // the SwingWrapper target file size
   double snap_threshold_rel = 0.5;    // snap radius as a fraction of L
+  bool auto_angle_bits = true;        // k matched to L by the codec; false: angle_bits
   int angle_bits = 8;
   double stream_fraction = 0.5;  // --view stream captures: the share of the file received
   int benchmark_frames = 0;      // > 0: render that many frames, print the mean time, exit

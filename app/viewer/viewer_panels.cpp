@@ -10,6 +10,7 @@
 
 #include "codec/stream_decoder.h"
 #include "common/file_io.h"
+#include "geometry/dihedral.h"
 #include "mesh/mesh_io.h"
 #include "palette.h"
 #include "viewer_app.h"
@@ -95,6 +96,8 @@ void ViewerApp::panel_file() {
   if (ImGui::Button("Save decoded")) save_outputs(1);
   ImGui::SameLine();
   if (ImGui::Button("Save M'")) save_outputs(2);
+  ImGui::SameLine();
+  if (ImGui::Button("Save M' .swg")) save_outputs(3);
 }
 
 void ViewerApp::save_outputs(int what) {
@@ -109,6 +112,13 @@ void ViewerApp::save_outputs(int what) {
   } else if (what == 1) {
     path = (dir / (stem + "-decoded.ply")).string();
     status = save_mesh(path, model_->decoded);
+  } else if (what == 3) {
+    if (!retiled_ || !retiled_->encoded) {
+      add_message(true, "save: no SwingWrapper file yet");
+      return;
+    }
+    path = (dir / (stem + "-swingwrapper.swg")).string();
+    status = write_file_atomic(path, *retiled_->swg);
   } else {
     if (!retiled_ || retiled_->mesh.triangles.empty()) {
       add_message(true, "save: no retiled mesh yet");
@@ -168,14 +178,19 @@ void ViewerApp::panel_retile() {
   ImGui::SliderFloat("snap (x L)", &snap_threshold_, 0.0f, 1.0f, "%.2f",
                      ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
-  ImGui::SliderInt("angle bits", &angle_bits_, 2, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
+  ImGui::BeginDisabled(auto_angle_bits_);
+  ImGui::SliderInt("angle bits", &angle_bits_, kMinAngleBits, kMaxAngleBits, "%d",
+                   ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
-  if (model_) {
-    const double L = edge_length_for_size(model_->area, current_settings().target_bytes);
-    ImGui::Text("L = %.5g  (%.3g %% of the diagonal)", L,
-                100.0 * L / std::max(model_->bounds.diagonal(), 1e-300));
-    ImGui::TextDisabled("L = 4 sqrt(A / (S sqrt 3)), A = %.4g, S = %d bits", model_->area,
-                        8 * target_bytes_);
+  ImGui::EndDisabled();
+  changed |= ImGui::Checkbox("auto angle bits (k matched to L)", &auto_angle_bits_);
+  if (model_ && retiled_ && retiled_->encoded) {
+    const SwingWrapperEncodeStats& s = retiled_->stats;
+    ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
+                100.0 * s.edge_length / std::max(model_->bounds.diagonal(), 1e-300), s.angle_bits);
+    ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled_->trials.size());
+  } else if (model_) {
+    ImGui::TextDisabled("L and k: chosen by the codec for the target size");
   }
   if (!have_retiler()) {
     ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
@@ -241,7 +256,7 @@ void ViewerApp::panel_step() {
 
 void ViewerApp::panel_stream() {
   if (!ImGui::CollapsingHeader("Streaming demo")) return;
-  ImGui::TextDisabled("plays the lossless .swg of this model");
+  ImGui::TextWrapped("playing: %s", stream_label_.c_str());
   if (ImGui::SliderFloat("bytes/s", &stream_bandwidth_, 100.0f, 2e6f, "%.0f",
                          ImGuiSliderFlags_Logarithmic)) {
     stream_.set_bandwidth(stream_bandwidth_);
@@ -281,39 +296,69 @@ void ViewerApp::panel_stats() {
              have ? static_cast<double>(r->mesh.num_vertices()) : kNone, have);
     stat_row("triangles", "%.0f", static_cast<double>(model_->mesh.num_triangles()),
              have ? static_cast<double>(r->mesh.num_triangles()) : kNone, have);
+    const bool coded = have && r->encoded;
+    const SwingWrapperEncodeStats* sw = coded ? &r->stats : nullptr;
+    stat_row("file B", "%.0f", static_cast<double>(l.total_bytes),
+             coded ? static_cast<double>(sw->total_bytes) : kNone, coded);
     stat_row("connectivity B", "%.0f", static_cast<double>(l.connectivity_bytes),
-             have ? r->clers_bytes_estimate : kNone, have);
+             coded ? static_cast<double>(sw->connectivity_bytes) : kNone, coded);
     stat_row("geometry B", "%.0f", static_cast<double>(l.geometry_bytes),
-             have ? r->angle_bytes : kNone, have);
+             coded ? static_cast<double>(sw->geometry_bytes) : kNone, coded);
     const double tri = static_cast<double>(std::max<size_t>(l.triangles, 1));
     const double rtri =
         have ? static_cast<double>(std::max<size_t>(r->mesh.num_triangles(), 1)) : 1;
     stat_row("bits / triangle", "%.2f", 8.0 * static_cast<double>(l.total_bytes) / tri,
-             have ? 8.0 * (r->clers_bytes_estimate + r->angle_bytes) / rtri : kNone, have);
+             coded ? 8.0 * static_cast<double>(sw->total_bytes) / rtri : kNone, coded);
     stat_row("L2 % diag", "%.4f", model_->decoded_distance.symmetric.rms_pct,
              have && r->measured ? r->distance.symmetric.rms_pct : kNone, have);
     stat_row("Hausdorff % diag", "%.4f", model_->decoded_distance.symmetric.max_pct,
              have && r->measured ? r->distance.symmetric.max_pct : kNone, have);
-    stat_row("encode ms", "%.1f", model_->encode_ms, have ? r->retile_ms : kNone, have);
-    stat_row("decode ms", "%.1f", model_->decode_ms, kNone, false);
-    stat_row("valence-6 share", "%.3f", kNone, have ? r->stats.valence6_fraction : kNone,
-             have && r->finished);
+    stat_row("encode ms", "%.1f", model_->encode_ms, have ? r->encode_ms : kNone, have);
+    stat_row("decode ms", "%.1f", model_->decode_ms, coded ? r->decode_ms : kNone, coded);
+    stat_row("valence-6 share", "%.3f", kNone, coded ? r->retile_stats.valence6_fraction : kNone,
+             coded);
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("original: lossless .swg, %zu bytes, 12-bit positions", model_->swg->size());
-  if (have) {
-    ImGui::TextDisabled("retiled bytes: clers order-0 entropy + k bits per C (estimate,");
-    ImGui::TextDisabled("SwingWrapper codec not built yet); encode ms = retiling");
+  ImGui::TextDisabled("original: lossless .swg, 12-bit positions");
+  if (have && r->encoded) {
+    const double off = 100.0 * (static_cast<double>(r->stats.total_bytes) /
+                                    static_cast<double>(r->settings.target_bytes) -
+                                1.0);
+    ImGui::TextDisabled("SwingWrapper: %zu B for %" PRIu64 " B asked (%+.1f %%)",
+                        r->stats.total_bytes, r->settings.target_bytes, off);
+    ImGui::TextDisabled("encode ms = %zu trials of retiling + coding", r->trials.size());
+    if (!r->within_tolerance) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.6f, 0.3f, 1));
+      ImGui::TextWrapped("target missed: %s", r->note.c_str());
+      ImGui::PopStyleColor();
+    }
   }
   if (!have_retiler()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
-  const std::vector<float> l2 = rd_curve_.l2_series();
-  if (!l2.empty()) {
-    char label[96];
-    std::snprintf(label, sizeof label, "%zu sizes, %" PRIu64 "..%" PRIu64 " B", l2.size(),
-                  rd_curve_.points().front().target_bytes, rd_curve_.points().back().target_bytes);
-    ImGui::PlotLines("L2 % vs size", l2.data(), static_cast<int>(l2.size()), 0, label, 0.0f,
-                     FLT_MAX, ImVec2(0, 70));
+  plot_rate_distortion();
+}
+
+void ViewerApp::plot_rate_distortion() {
+  const std::vector<RdPlotPoint> points = rd_curve_.plot_points();
+  if (points.empty()) return;
+  const RdPoint& lo = rd_curve_.points().front();
+  const RdPoint& hi = rd_curve_.points().back();
+  ImGui::Text("L2 %% diag vs file bytes (%zu sizes)", points.size());
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 70.0f);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(30, 40, 60, 255));
+  // x: log of the file size between the smallest and the largest; y: L2 from 0 up.
+  auto at = [&](const RdPlotPoint& q) {
+    return ImVec2(p.x + 6.0f + q.x * (size.x - 12.0f),
+                  p.y + size.y - 6.0f - q.y * (size.y - 12.0f));
+  };
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) draw->AddLine(at(points[i - 1]), at(points[i]), IM_COL32(120, 170, 255, 255), 1.5f);
+    draw->AddCircleFilled(at(points[i]), 3.0f, IM_COL32(255, 255, 255, 255));
   }
+  ImGui::Dummy(size);
+  ImGui::TextDisabled("%zu B: %.4f %%   %zu B: %.4f %%", lo.file_bytes, lo.l2_pct, hi.file_bytes,
+                      hi.l2_pct);
 }
 
 void ViewerApp::panel_messages() {
@@ -403,7 +448,7 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
           total > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(total) : 0.0);
     }
   } else if (view == ViewKind::kPartition) {
-    ImGui::Text("%zu triangloids, %zu paths", display_.mesh.num_triangles(), display_.paths.size());
+    ImGui::Text("%zu triangloids", display_.mesh.num_triangles());
   } else if (view == ViewKind::kError && model_) {
     ImGui::TextDisabled("%s", error_source_.c_str());
     const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -420,6 +465,7 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
     const double diag = std::max(model_->bounds.diagonal(), 1e-300);
     ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max_ / diag);
   } else if (view == ViewKind::kStream) {
+    ImGui::TextDisabled("%s", stream_label_.c_str());
     ImGui::Text("%zu / %zu bytes, %zu triangles", stream_.bytes_received(), stream_.total_bytes(),
                 stream_.decoder().triangles().size());
   }

@@ -118,8 +118,8 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
 
 Result<TargetSizeResult> encode_to_size(
     const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
-    const TargetSizeOptions& options,
-    const std::function<void(const SwingWrapperTrial&)>& progress) {
+    const TargetSizeOptions& options, const std::function<void(const SwingWrapperTrial&)>& progress,
+    const std::function<bool()>& cancelled) {
   if (options.target_bytes == 0) {
     return Status(StatusCode::kInvalidArgument, "the target size must be positive");
   }
@@ -137,6 +137,10 @@ Result<TargetSizeResult> encode_to_size(
     run.retile.angle_bits = auto_angle_bits(out.first_length, bounding_box_diagonal(mesh));
   }
   for (int t = 0; t < options.max_trials; ++t) {
+    if (cancelled && cancelled()) {
+      return Status(StatusCode::kCancelled,
+                    "encode_to_size: cancelled after " + std::to_string(t) + " trials");
+    }
     run.retile.edge_length = length;
     const auto start = std::chrono::steady_clock::now();
     Result<SwingWrapperEncoding> encoded = encode_mesh_swingwrapper(mesh, run);

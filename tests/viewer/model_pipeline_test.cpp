@@ -1,33 +1,13 @@
-// The viewer's work: L from the target size, loading and coding a model, retiling it.
+// The viewer's work: loading and coding a model, coding it with SwingWrapper at a target size.
 #include "model_pipeline.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
+#include "codec/stream_decoder.h"
 #include "support/test_support.h"
 
 namespace sww::viewer {
 namespace {
-
-TEST(ModelPipeline, EdgeLengthFollowsThePaperFormula) {
-  // L = 4 sqrt(A / (S sqrt 3)), S in bits.
-  EXPECT_NEAR(edge_length_for_size(10.0, 1000), 4.0 * std::sqrt(10.0 / (8000.0 * std::sqrt(3.0))),
-              1e-15);
-  // Four times the size halves L.
-  EXPECT_NEAR(edge_length_for_size(3.0, 4000) * 2.0, edge_length_for_size(3.0, 1000), 1e-15);
-  EXPECT_EQ(edge_length_for_size(0.0, 1000), 0.0);
-  EXPECT_EQ(edge_length_for_size(1.0, 0), 0.0);
-  // At that L, equilateral triangles of side L cover A with S / 4 triangles (4 bits each).
-  const double area = 5.0, L = edge_length_for_size(area, 2000);
-  EXPECT_NEAR(expected_retile_triangles(area, L), 16000.0 / 4.0, 1e-6);
-}
-
-TEST(ModelPipeline, EntropyOfCounts) {
-  EXPECT_DOUBLE_EQ(entropy_bytes({}), 0.0);
-  EXPECT_DOUBLE_EQ(entropy_bytes({8, 0, 0, 0, 0, 0}), 0.0);
-  EXPECT_DOUBLE_EQ(entropy_bytes({8, 8, 0, 0, 0, 0}), 2.0);  // 16 symbols x 1 bit
-}
 
 TEST(ModelPipeline, LoadsEncodesAndMeasuresAnAsset) {
   JobProgress progress;
@@ -63,33 +43,108 @@ TEST(ModelPipeline, CancelStopsLoading) {
   EXPECT_EQ(model.status().code(), StatusCode::kCancelled);
 }
 
-TEST(ModelPipeline, RetilesAnAssetOrSaysWhyNot) {
+TEST(ModelPipeline, CodesAnAssetNearTheTargetSize) {
+  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
   JobProgress progress;
   Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
   ASSERT_TRUE(model.is_ok());
   RetileSettings settings;
-  settings.target_bytes = 500;
+  settings.target_bytes = 1500;
   Result<RetiledModel> retiled = retile_model(*model, settings, progress);
-  if (!have_retiler()) {
-    ASSERT_FALSE(retiled.is_ok());
-    EXPECT_EQ(retiled.status().code(), StatusCode::kUnsupported);
-    return;
-  }
   ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
-  EXPECT_DOUBLE_EQ(retiled->edge_length, edge_length_for_size(model->area, 500));
-  EXPECT_GT(retiled->mesh.num_triangles(), 0u);
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  EXPECT_FALSE(retiled->failure.has_value());
+  // The real file: its size, the codec's split and L as decoded.
+  ASSERT_NE(retiled->swg, nullptr);
+  EXPECT_EQ(retiled->stats.total_bytes, retiled->swg->size());
+  EXPECT_GT(retiled->stats.connectivity_bytes, 0u);
+  EXPECT_GT(retiled->stats.geometry_bytes, 0u);
+  EXPECT_LT(retiled->stats.connectivity_bytes + retiled->stats.geometry_bytes,
+            retiled->stats.total_bytes);
+  EXPECT_GT(retiled->stats.edge_length, 0.0);
+  EXPECT_GT(retiled->requested_length, 0.0);
+  ASSERT_FALSE(retiled->trials.empty());
+  if (retiled->within_tolerance) {
+    EXPECT_NEAR(static_cast<double>(retiled->swg->size()), 1500.0, 1500.0 * 0.03);
+    EXPECT_TRUE(retiled->note.empty());
+  } else {
+    EXPECT_FALSE(retiled->note.empty());
+  }
+  // Automatic k: the codec's match to the first guess of L.
+  EXPECT_EQ(retiled->stats.angle_bits,
+            auto_angle_bits(paper_edge_length(model->area, 1500), model->bounds.diagonal()));
+  // The views show the delivered M', one label per face; the file decodes to it.
   EXPECT_EQ(retiled->labels.size(), retiled->mesh.num_triangles());
   size_t total = 0;
   for (size_t c : retiled->histogram) total += c;
   EXPECT_EQ(total, retiled->labels.size());
-  if (retiled->finished) {
-    EXPECT_TRUE(retiled->measured);
-    EXPECT_EQ(retiled->vertex_distances.size(), retiled->mesh.num_vertices());
-    EXPECT_FALSE(retiled->failure.has_value());
-  } else {
-    ASSERT_TRUE(retiled->failure.has_value());
-    EXPECT_FALSE(retiled->failure_message.empty());
-  }
+  Result<IndexedMesh> decoded = decode_swg(*retiled->swg);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  EXPECT_EQ(decoded->num_triangles(), retiled->mesh.num_triangles());
+  EXPECT_EQ(decoded->num_vertices(), retiled->mesh.num_vertices());
+  EXPECT_FALSE(retiled->paths.empty());
+  EXPECT_TRUE(retiled->measured);
+  EXPECT_EQ(retiled->vertex_distances.size(), retiled->mesh.num_vertices());
+  EXPECT_GT(retiled->distance.symmetric.rms_pct, 0.0);
+  EXPECT_FLOAT_EQ(progress.fraction(), 1.0f);
+}
+
+TEST(ModelPipeline, ExplicitAngleBitsReachTheFile) {
+  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
+  JobProgress progress;
+  Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  RetileSettings settings;
+  settings.target_bytes = 1500;
+  settings.auto_angle_bits = false;
+  settings.angle_bits = 9;
+  Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  EXPECT_EQ(retiled->stats.angle_bits, 9);
+}
+
+TEST(ModelPipeline, HoleFacesAreNotShown) {
+  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
+  JobProgress progress;
+  Result<LoadedModel> model =
+      load_model((test::assets_dir() / "sphere_3holes.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok()) << model.status().message();
+  RetileSettings settings;
+  settings.target_bytes = 800;
+  Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  // The stream holds the hole faces too, so that the traversal closes; the decoder drops them.
+  EXPECT_GT(retiled->stats.triangles, retiled->mesh.num_triangles());
+  EXPECT_EQ(retiled->labels.size(), retiled->mesh.num_triangles());
+  Result<IndexedMesh> decoded = decode_swg(*retiled->swg);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  EXPECT_EQ(decoded->num_triangles(), retiled->mesh.num_triangles());
+}
+
+TEST(ModelPipeline, CancelStopsCoding) {
+  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
+  JobProgress progress;
+  Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  progress.cancel();
+  Result<RetiledModel> retiled = retile_model(*model, RetileSettings{}, progress);
+  ASSERT_FALSE(retiled.is_ok());
+  EXPECT_EQ(retiled.status().code(), StatusCode::kCancelled);
+}
+
+TEST(ModelPipeline, PartitionBoundariesSeparateTriangloids) {
+  // A unit square as two triangles: one boundary segment on the diagonal when they differ.
+  IndexedMesh square;
+  square.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const auto lines = partition_boundaries(square, {4, 7});
+  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_EQ(lines[0].size(), 2u);
+  EXPECT_EQ(lines[0][0], glm::dvec3(0, 0, 0));
+  EXPECT_EQ(lines[0][1], glm::dvec3(1, 1, 0));
+  EXPECT_TRUE(partition_boundaries(square, {4, 4}).empty());
 }
 
 }  // namespace

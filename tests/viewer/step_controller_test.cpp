@@ -115,7 +115,7 @@ TEST(StepController, PlaysAtTheChosenSpeed) {
 TEST(StepController, DrivesTheRetiler) {
   auto mesh = std::make_shared<const IndexedMesh>(test::torus(48, 24));
   RetileOptions options;
-  options.edge_length = edge_length_for_size(mesh_area(*mesh), 600);
+  options.edge_length = paper_edge_length(mesh_area(*mesh), 600);
   Result<std::unique_ptr<RetilerStepSource>> source = RetilerStepSource::create(mesh, options);
   ASSERT_TRUE(source.is_ok()) << source.status().message();
   StepController c(std::move(*source));

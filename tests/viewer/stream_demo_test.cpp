@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "codec/lossless_codec.h"
+#include "codec/rate_control.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww::viewer {
@@ -59,6 +60,30 @@ TEST(StreamDemo, SeekAndRewind) {
   demo.rewind();
   EXPECT_EQ(demo.bytes_received(), 0u);
   EXPECT_TRUE(demo.decoder().triangles().empty());
+}
+
+TEST(StreamDemo, PlaysASwingWrapperFile) {
+  const IndexedMesh mesh = test::torus(48, 24);
+  TargetSizeOptions target;
+  target.target_bytes = 800;
+  Result<TargetSizeResult> coded = encode_to_size(mesh, SwingWrapperEncodeSettings{}, target);
+  ASSERT_TRUE(coded.is_ok()) << coded.status().message();
+  const size_t triangles = without_holes(coded->best.retiled).num_triangles();
+  auto file = std::make_shared<const std::vector<uint8_t>>(coded->best.file);
+  StreamDemo demo;
+  demo.reset(file);
+  demo.set_bandwidth(200.0);
+  demo.play();
+  size_t last = 0;
+  while (!demo.finished()) {
+    demo.advance(0.1);
+    ASSERT_TRUE(demo.status().is_ok()) << demo.status().message();
+    EXPECT_GE(demo.decoder().triangles().size(), last);
+    last = demo.decoder().triangles().size();
+  }
+  EXPECT_EQ(demo.decoder().mode(), ContainerMode::kSwingWrapper);
+  EXPECT_TRUE(demo.decoder().done());
+  EXPECT_EQ(demo.decoder().triangles().size(), triangles);
 }
 
 TEST(StreamDemo, CorruptFileStopsWithAnError) {

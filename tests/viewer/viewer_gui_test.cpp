@@ -91,6 +91,11 @@ TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
     GTEST_SKIP() << "retiler not built; the view says so";
   }
   EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
+  if (view == "stream" && run.output.find("retiler: not built") == std::string::npos) {
+    // The stream plays the SwingWrapper file of the retiling, not the lossless one.
+    EXPECT_NE(run.output.find("stream plays the SwingWrapper .swg"), std::string::npos)
+        << run.output;
+  }
   EXPECT_GT(stats.distinct_colors, 50u);
   fs::remove(png);
 }

@@ -12,6 +12,7 @@ TEST(ViewerOptions, DefaultsToTheGlmarkBunny) {
   EXPECT_EQ(options->model_path, kDefaultModelPath);
   EXPECT_TRUE(options->screenshot_path.empty());
   EXPECT_EQ(options->view, ViewKind::kOriginal);
+  EXPECT_TRUE(options->auto_angle_bits);
 }
 
 TEST(ViewerOptions, ParsesScriptedCapture) {
@@ -24,16 +25,19 @@ TEST(ViewerOptions, ParsesScriptedCapture) {
   EXPECT_EQ(options->view, ViewKind::kClers);
   EXPECT_EQ(options->target_size_bytes, 3000u);
   EXPECT_DOUBLE_EQ(options->snap_threshold_rel, 0.25);
+  EXPECT_FALSE(options->auto_angle_bits);
   EXPECT_EQ(options->angle_bits, 6);
+  options = parse_viewer_options({"--angle-bits", "6", "--angle-bits", "auto"});
+  ASSERT_TRUE(options.is_ok()) << options.status().message();
+  EXPECT_TRUE(options->auto_angle_bits);
 }
 
 TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
   const std::vector<std::vector<std::string>> bad = {
-      {"--size", "abc"},  {"--size", "0"},
-      {"--size", "-5"},   {"--view", "top"},
-      {"--snap", "2"},    {"--angle-bits", "0"},
-      {"--size"},         {"--frobnicate", "1"},
-      {"a.obj", "b.obj"}, {"--benchmark-frames", "0"}};
+      {"--size", "abc"},      {"--size", "0"},          {"--size", "-5"},
+      {"--view", "top"},      {"--snap", "2"},          {"--angle-bits", "1"},
+      {"--angle-bits", "17"}, {"--angle-bits", "Auto"}, {"--size"},
+      {"--frobnicate", "1"},  {"a.obj", "b.obj"},       {"--benchmark-frames", "0"}};
   for (const auto& args : bad) {
     Result<ViewerOptions> options = parse_viewer_options(args);
     ASSERT_FALSE(options.is_ok()) << args.front();
