@@ -41,9 +41,8 @@ uint32_t crc(const std::vector<uint8_t>& bytes) {
   return crc32(bytes.data(), bytes.size());
 }
 
-// Golden values: size and CRC-32 of each whole file. The SwingWrapper values are 0 until that
-// coder's format settles (TODO(#5): pin them); its test then skips, but SameBytesOnEveryRun
-// still checks it run to run.
+// Golden values: size and CRC-32 of each whole file. A format change updates them in the same
+// commit (print them with the disabled PrintGolden test).
 constexpr size_t kTorusSize = 2299;
 constexpr uint32_t kTorusCrc = 0x488BA909u;
 constexpr size_t kSphereQ16Size = 1255;
