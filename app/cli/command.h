@@ -6,6 +6,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <array>
+#include <cstddef>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
@@ -23,6 +25,9 @@ void fail(const std::string& message);
 
 // Prints `value` as one JSON object on stdout.
 void print_json(const nlohmann::json& value);
+
+// The label histogram as {"C": n, "L": n, "E": n, "R": n, "S": n, "M": n}.
+nlohmann::json labels_json(const std::array<size_t, 6>& counts);
 
 }  // namespace sww::cli
 

@@ -42,6 +42,11 @@ void print_json(const nlohmann::json& value) {
   std::cout << value.dump(2) << std::endl;
 }
 
+nlohmann::json labels_json(const std::array<size_t, 6>& counts) {
+  return {{"C", counts[0]}, {"L", counts[1]}, {"E", counts[2]},
+          {"R", counts[3]}, {"S", counts[4]}, {"M", counts[5]}};
+}
+
 }  // namespace sww::cli
 
 int main(int argc, char** argv) {
