@@ -43,9 +43,15 @@ RunResult run_viewer(const std::string& args, bool unset_display = false) {
   static int counter = 0;
   const fs::path log = fs::temp_directory_path() / ("sww_viewer_test_" + std::to_string(getpid()) +
                                                     "_" + std::to_string(++counter) + ".log");
+  // Under the sanitizer build, LeakSanitizer reports allocations inside Mesa's GL driver,
+  // which is loaded and unloaded at run time (its frames show as "<unknown module>"): leak
+  // checks stay on for the viewer's own logic tests, off for the real window here. ASan and
+  // UBSan still check every access of the viewer process.
   const std::string command = std::string(unset_display ? "env -u DISPLAY " : "") +
-                              "MESA_SHADER_CACHE_DISABLE=true '" + viewer_binary().string() + "' " +
-                              args + " > '" + log.string() + "' 2>&1";
+                              "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" "
+                              "MESA_SHADER_CACHE_DISABLE=true '" +
+                              viewer_binary().string() + "' " + args + " > '" + log.string() +
+                              "' 2>&1";
   RunResult result;
   const int status = std::system(command.c_str());
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
