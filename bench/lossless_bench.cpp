@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_support.h"
 #include "codec/compare.h"
 #include "codec/lossless_codec.h"
 #include "codec/stream_decoder.h"
@@ -19,9 +20,7 @@ namespace {
 using namespace sww;
 
 std::string model_path() {
-  const char* env = std::getenv("SWW_MODELS_DIR");
-  const std::filesystem::path dir = env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR;
-  return (dir / "glmark2-bunny.obj").string();
+  return bench::model_path("glmark2-bunny.obj");
 }
 
 struct Setup {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "codec/lossless_codec.h"
 #include "codec/stream_decoder.h"
 #include "mesh/mesh_io.h"
@@ -89,9 +90,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) paths.emplace_back(argv[i]);
   if (paths.empty()) {
-    const char* env = std::getenv("SWW_MODELS_DIR");
-    const std::string dir = env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR;
-    paths.push_back(dir + "/glmark2-bunny.obj");
+    paths.push_back(sww::bench::model_path("glmark2-bunny.obj"));
   }
   constexpr int kRepeats = 20;
   for (const std::string& path : paths) {

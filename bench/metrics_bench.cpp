@@ -11,16 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "mesh/mesh_io.h"
 #include "metrics/surface_distance.h"
 #include "metrics/triangle_bvh.h"
 
 namespace {
-
-std::string models_dir() {
-  if (const char* env = std::getenv("SWW_MODELS_DIR"); env != nullptr && *env != '\0') return env;
-  return SWW_DEFAULT_MODELS_DIR;
-}
 
 // A deterministic value in [-1, 1) from an index (splitmix64's output function).
 double noise(uint64_t i) {
@@ -39,7 +35,7 @@ struct BunnyPair {
 const BunnyPair* bunny_pair() {
   static const std::optional<BunnyPair> pair = []() -> std::optional<BunnyPair> {
     sww::Result<sww::IndexedMesh> mesh =
-        sww::load_mesh(models_dir() + "/glmark2-bunny.obj", sww::LoadOptions{}, nullptr);
+        sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), sww::LoadOptions{}, nullptr);
     if (!mesh) return std::nullopt;
     BunnyPair p{*mesh, *mesh};
     glm::dvec3 lo = p.original.positions[0], hi = lo;

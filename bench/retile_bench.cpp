@@ -1,6 +1,7 @@
 // Retiling speed and memory: the Debian bunny to about 7,000 triangles, and a one-million
 // triangle input (the bunny after two Loop subdivisions) to the same density of output.
 // Prints seconds, input triangles per second and peak memory per input triangle.
+#include "bench_support.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"
 #include "retile/retiler.h"
@@ -20,11 +21,6 @@
 #include <string>
 
 namespace {
-
-std::string model_path(const char* name) {
-  const char* env = std::getenv("SWW_MODELS_DIR");
-  return std::string(env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR) + "/" + name;
-}
 
 sww::IndexedMesh subdivided(const sww::IndexedMesh& mesh, int levels) {
   using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
@@ -81,7 +77,8 @@ void retile_to(benchmark::State& state, const sww::IndexedMesh& mesh, double tri
 }
 
 void BM_RetileBunny7000(benchmark::State& state) {
-  sww::Result<sww::IndexedMesh> mesh = sww::load_mesh(model_path("glmark2-bunny.obj"), {}, nullptr);
+  sww::Result<sww::IndexedMesh> mesh =
+      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
   if (!mesh.is_ok()) {
     state.SkipWithError(mesh.status().message().c_str());
     return;
@@ -91,7 +88,8 @@ void BM_RetileBunny7000(benchmark::State& state) {
 BENCHMARK(BM_RetileBunny7000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_RetileMillionTriangles(benchmark::State& state) {
-  sww::Result<sww::IndexedMesh> mesh = sww::load_mesh(model_path("glmark2-bunny.obj"), {}, nullptr);
+  sww::Result<sww::IndexedMesh> mesh =
+      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
   if (!mesh.is_ok()) {
     state.SkipWithError(mesh.status().message().c_str());
     return;

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <string>
 
+#include "bench_support.h"
 #include "codec/stream_decoder.h"
 #include "codec/swingwrapper_codec.h"
 #include "mesh/mesh_io.h"
@@ -26,9 +27,7 @@ using namespace sww;
 constexpr double kTargetTriangles = 7000;
 
 std::string model_path() {
-  const char* env = std::getenv("SWW_MODELS_DIR");
-  const std::filesystem::path dir = env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR;
-  return (dir / "glmark2-bunny.obj").string();
+  return bench::model_path("glmark2-bunny.obj");
 }
 
 struct Setup {

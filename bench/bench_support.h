@@ -1,0 +1,22 @@
+// Shared by the benchmark programs: where the shared test meshes are.
+//
+// SWW_MODELS_DIR in the environment first, then the CMake option of the same name (compiled in
+// as SWW_DEFAULT_MODELS_DIR), as for the tests.
+#pragma once
+
+#include <cstdlib>
+#include <string>
+
+namespace sww::bench {
+
+inline std::string models_dir() {
+  const char* env = std::getenv("SWW_MODELS_DIR");
+  return env != nullptr && *env != '\0' ? env : SWW_DEFAULT_MODELS_DIR;
+}
+
+// The path of shared model `name`, e.g. "glmark2-bunny.obj".
+inline std::string model_path(const char* name) {
+  return models_dir() + "/" + name;
+}
+
+}  // namespace sww::bench
