@@ -5,4 +5,6 @@ foreach(src ${bench_srcs})
   add_executable(sww_${name} ${src})
   target_link_libraries(sww_${name} PRIVATE sww_core benchmark::benchmark OpenMeshTools)
   target_compile_definitions(sww_${name} PRIVATE SWW_DEFAULT_MODELS_DIR="${SWW_MODELS_DIR}")
+  # tests/support: helpers shared with the test suites (heap accounting).
+  target_include_directories(sww_${name} PRIVATE "${CMAKE_SOURCE_DIR}/tests")
 endforeach()

@@ -21,31 +21,14 @@
 #include "codec/lossless_codec.h"
 #include "codec/stream_decoder.h"
 #include "mesh/mesh_io.h"
+#include "support/heap_counter.h"
 
 namespace {
 
-std::atomic<size_t> g_live{0};
-std::atomic<size_t> g_peak{0};
-
-void note_alloc(void* p) {
-  if (p == nullptr) return;
-  const size_t live = g_live.fetch_add(malloc_usable_size(p)) + malloc_usable_size(p);
-  size_t peak = g_peak.load();
-  while (live > peak && !g_peak.compare_exchange_weak(peak, live)) {
-  }
-}
-
-// Out of line, so that the compiler does not pair the free() with a new-expression it inlined
-// (GCC's -Wmismatched-new-delete).
-__attribute__((noinline)) void release(void* p) {
-  if (p != nullptr) g_live.fetch_sub(malloc_usable_size(p));
-  std::free(p);
-}
-
 // Resets the peak to the current live size and returns that baseline.
 size_t start_measure() {
-  g_peak.store(g_live.load());
-  return g_live.load();
+  sww::heap::peak.store(sww::heap::live.load());
+  return sww::heap::live.load();
 }
 
 long max_rss_kb() {
@@ -55,36 +38,6 @@ long max_rss_kb() {
 }
 
 }  // namespace
-
-void* operator new(size_t size) {
-  void* p = std::malloc(size == 0 ? 1 : size);
-  if (p == nullptr) throw std::bad_alloc();
-  note_alloc(p);
-  return p;
-}
-void* operator new[](size_t size) {
-  return operator new(size);
-}
-void* operator new(size_t size, const std::nothrow_t&) noexcept {
-  void* p = std::malloc(size == 0 ? 1 : size);
-  note_alloc(p);
-  return p;
-}
-void* operator new[](size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void operator delete(void* p) noexcept {
-  release(p);
-}
-void operator delete[](void* p) noexcept {
-  operator delete(p);
-}
-void operator delete(void* p, size_t) noexcept {
-  operator delete(p);
-}
-void operator delete[](void* p, size_t) noexcept {
-  operator delete(p);
-}
 
 int main(int argc, char** argv) {
   std::vector<std::string> paths;
@@ -104,7 +57,7 @@ int main(int argc, char** argv) {
     // Encode: peak above what the caller holds (the input mesh), output included.
     size_t base = start_measure();
     sww::Result<std::vector<uint8_t>> file = sww::encode_lossless(*mesh, {});
-    const size_t encode_peak = g_peak.load() - base;
+    const size_t encode_peak = sww::heap::peak.load() - base;
     if (!file.is_ok()) {
       std::fprintf(stderr, "sww_memory_bench: %s\n", file.status().message().c_str());
       return 1;
@@ -113,20 +66,20 @@ int main(int argc, char** argv) {
     // Decode: peak above the input file, the decoded mesh included.
     base = start_measure();
     sww::Result<sww::IndexedMesh> decoded = sww::decode_swg(*file);
-    const size_t decode_peak = g_peak.load() - base;
+    const size_t decode_peak = sww::heap::peak.load() - base;
     const auto out_triangles = static_cast<double>(decoded.is_ok() ? decoded->num_triangles() : 0);
     decoded = sww::Status(sww::StatusCode::kCancelled, "released");
 
     // Repeated encodes: the live heap after each must come back to where it started.
     file = sww::Status(sww::StatusCode::kCancelled, "released");
-    const size_t live_before = g_live.load();
+    const size_t live_before = sww::heap::live.load();
     size_t live_max = live_before;
     for (int r = 0; r < kRepeats; ++r) {
       sww::Result<std::vector<uint8_t>> again = sww::encode_lossless(*mesh, {});
       again = sww::Status(sww::StatusCode::kCancelled, "released");
-      live_max = std::max(live_max, g_live.load());
+      live_max = std::max(live_max, sww::heap::live.load());
     }
-    const long growth = static_cast<long>(g_live.load()) - static_cast<long>(live_before);
+    const long growth = static_cast<long>(sww::heap::live.load()) - static_cast<long>(live_before);
 
     std::printf("%s: %.0f triangles\n", path.c_str(), triangles);
     std::printf("  encode peak  %8.1f KB  %6.1f bytes per input triangle   (goal <= 300)\n",

@@ -15,50 +15,9 @@
 #include "codec/stream_decoder.h"
 #include "mesh/mesh_io.h"
 #include "reliability_util.h"
+#include "support/heap_counter.h"
 
-namespace {
-
-std::atomic<size_t> g_live{0};
-std::atomic<size_t> g_peak{0};
-
-void note_alloc(void* p) {
-  if (p == nullptr) return;
-  const size_t live = g_live.fetch_add(malloc_usable_size(p)) + malloc_usable_size(p);
-  size_t peak = g_peak.load();
-  while (live > peak && !g_peak.compare_exchange_weak(peak, live)) {
-  }
-}
-
-// Out of line, so that the compiler does not pair the free() with a new-expression it inlined
-// (GCC's -Wmismatched-new-delete).
-__attribute__((noinline)) void release(void* p) {
-  if (p != nullptr) g_live.fetch_sub(malloc_usable_size(p));
-  std::free(p);
-}
-
-}  // namespace
-
-void* operator new(size_t size) {
-  void* p = std::malloc(size == 0 ? 1 : size);
-  if (p == nullptr) throw std::bad_alloc();
-  note_alloc(p);
-  return p;
-}
-void* operator new[](size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  release(p);
-}
-void operator delete[](void* p) noexcept {
-  operator delete(p);
-}
-void operator delete(void* p, size_t) noexcept {
-  operator delete(p);
-}
-void operator delete[](void* p, size_t) noexcept {
-  operator delete(p);
-}
+namespace {}  // namespace
 
 namespace sww {
 namespace {
@@ -68,10 +27,10 @@ constexpr size_t kHostileLimitBytes = 16u << 20;
 // Runs f() and returns the heap peak it reached above the heap in use before.
 template <typename F>
 size_t peak_of(F&& f) {
-  const size_t base = g_live.load();
-  g_peak.store(base);
+  const size_t base = sww::heap::live.load();
+  sww::heap::peak.store(base);
   f();
-  return g_peak.load() - base;
+  return sww::heap::peak.load() - base;
 }
 
 // A lossless payload header claiming `faces` faces (and as many vertices as they allow),
@@ -162,12 +121,12 @@ TEST(MemoryBounds, EncodeStaysUnder300BytesPerTriangle) {
 TEST(MemoryBounds, RepeatedEncodesDoNotGrow) {
   const IndexedMesh mesh = test::torus(40, 20);
   { Result<std::vector<uint8_t>> warm = encode_lossless(mesh, {}); }
-  const size_t before = g_live.load();
+  const size_t before = sww::heap::live.load();
   for (int i = 0; i < 10; ++i) {
     Result<std::vector<uint8_t>> file = encode_lossless(mesh, {});
     ASSERT_TRUE(file.is_ok());
   }
-  EXPECT_EQ(g_live.load(), before);
+  EXPECT_EQ(sww::heap::live.load(), before);
 }
 
 }  // namespace
