@@ -696,21 +696,40 @@ void Retiler::Impl::shorten(VH a, VH b, std::vector<PathNode>* nodes) const {
   }
 }
 
-// The fallback: a shortest path through the unmarked part of M over a graph of the vertices
-// and edge midpoints of its faces (moves stay inside one face), so that it can leave a vertex
-// through a wedge of a single face and approximates geodesics far better than mesh edges.
+// The fallback: a shortest path through the unmarked part of M over a graph of the vertices and
+// Steiner points on the edges of its faces (moves stay inside one face), so that it can leave a
+// vertex through a wedge of a single face and approximates geodesics far better than mesh
+// edges. Each edge carries points about L/4 apart (at least its midpoint), so that the graph
+// stays fine where M's faces are much larger than the new triangles (CAD models, or retiling
+// finer than the input).
 bool Retiler::Impl::graph_path(VH a, VH b, std::vector<PathNode>* out) {
   const SurfaceMesh& m = surface.mesh();
   const uint32_t s = next_stamp();
-  const int nv = static_cast<int>(m.n_vertices());
-  std::unordered_map<int, std::pair<double, int>> best;  // node -> (distance, parent)
-  using Item = std::pair<double, int>;
+  constexpr int64_t kPointsPerEdge = 32;  // id = nv + edge * 32 + point
+  const int64_t nv = static_cast<int64_t>(m.n_vertices());
+  const double spacing = 0.25 * edge_length;
+  std::unordered_map<int64_t, std::pair<double, int64_t>> best;  // node -> (distance, parent)
+  using Item = std::pair<double, int64_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   const double limit = 4 * length(surface.point(b) - surface.point(a)) + 2 * edge_length;
-  auto node_point = [&](int id) {
-    if (id < nv) return surface.point(VH(id));
-    const HH h = m.halfedge_handle(EH(id - nv), 0);
-    return 0.5 * (surface.point(m.from_vertex_handle(h)) + surface.point(m.to_vertex_handle(h)));
+  auto points_on = [&](EH e) {
+    const HH h = m.halfedge_handle(e, 0);
+    const double len =
+        length(surface.point(m.to_vertex_handle(h)) - surface.point(m.from_vertex_handle(h)));
+    const double k = spacing > 0 ? std::ceil(len / spacing) - 1 : 1;
+    return static_cast<int64_t>(std::clamp(k, 1.0, static_cast<double>(kPointsPerEdge - 1)));
+  };
+  auto edge_t = [&](int64_t id, EH e) {
+    const int64_t j = (id - nv) % kPointsPerEdge;
+    return static_cast<double>(j + 1) / static_cast<double>(points_on(e) + 1);
+  };
+  auto node_edge = [&](int64_t id) { return EH(static_cast<int>((id - nv) / kPointsPerEdge)); };
+  auto node_point = [&](int64_t id) {
+    if (id < nv) return surface.point(VH(static_cast<int>(id)));
+    const EH e = node_edge(id);
+    const HH h = m.halfedge_handle(e, 0);
+    const glm::dvec3 p0 = surface.point(m.from_vertex_handle(h));
+    return p0 + edge_t(id, e) * (surface.point(m.to_vertex_handle(h)) - p0);
   };
   auto vertex_ok = [&](VH v) { return v == b || vertex_free(v); };
   auto edge_ok = [&](EH e) {
@@ -718,9 +737,8 @@ bool Retiler::Impl::graph_path(VH a, VH b, std::vector<PathNode>* out) {
     const FH f = m.face_handle(m.halfedge_handle(e, 0));
     return surface.triangloid(f) < 0;
   };
-  std::vector<int> around;
-  auto relax = [&](int from, double d, int to) {
-    const double nd = d + length(node_point(to) - node_point(from));
+  auto relax = [&](int64_t from, const glm::dvec3& from_point, double d, int64_t to) {
+    const double nd = d + length(node_point(to) - from_point);
     auto it = best.find(to);
     if (it == best.end() || nd < it->second.first) {
       best[to] = {nd, from};
@@ -728,18 +746,24 @@ bool Retiler::Impl::graph_path(VH a, VH b, std::vector<PathNode>* out) {
     }
   };
   // Every node reachable inside one unmarked face.
-  auto face_moves = [&](FH f, int from, double d) {
+  auto face_moves = [&](FH f, int64_t from, double d) {
     if (!f.is_valid() || surface.triangloid(f) >= 0) return;
+    const glm::dvec3 from_point = node_point(from);
     for (HH h : m.fh_range(f)) {
       const VH v = m.to_vertex_handle(h);
-      if (v.idx() != from && vertex_ok(v)) relax(from, d, v.idx());
+      if (v.idx() != from && vertex_ok(v)) relax(from, from_point, d, v.idx());
       const EH e = m.edge_handle(h);
-      if (nv + e.idx() != from && edge_ok(e)) relax(from, d, nv + e.idx());
+      if (!edge_ok(e)) continue;
+      const int64_t first = nv + static_cast<int64_t>(e.idx()) * kPointsPerEdge;
+      for (int64_t j = 0, k = points_on(e); j < k; ++j) {
+        if (first + j != from) relax(from, from_point, d, first + j);
+      }
     }
   };
   best[a.idx()] = {0.0, -1};
   queue.emplace(0.0, a.idx());
   bool reached = false;
+  std::unordered_map<int64_t, uint32_t> expanded_points;
   while (!queue.empty()) {
     const auto [d, id] = queue.top();
     queue.pop();
@@ -750,26 +774,26 @@ bool Retiler::Impl::graph_path(VH a, VH b, std::vector<PathNode>* out) {
     }
     if (d > limit) break;
     if (id < nv) {
-      if (vertex_stamp[static_cast<size_t>(id)] == s) continue;
-      vertex_stamp[static_cast<size_t>(id)] = s;
-      for (FH f : m.vf_range(VH(id))) face_moves(f, id, d);
+      const auto v = static_cast<size_t>(id);
+      if (vertex_stamp[v] == s) continue;
+      vertex_stamp[v] = s;
+      for (FH f : m.vf_range(VH(static_cast<int>(id)))) face_moves(f, id, d);
     } else {
-      const EH e(id - nv);
-      if (edge_stamp[static_cast<size_t>(e.idx())] == s) continue;
-      edge_stamp[static_cast<size_t>(e.idx())] = s;
+      if (!expanded_points.emplace(id, 1).second) continue;
+      const EH e = node_edge(id);
       for (int k = 0; k < 2; ++k)
         face_moves(m.face_handle(m.halfedge_handle(e, static_cast<unsigned>(k))), id, d);
     }
   }
   if (!reached) return false;
   out->clear();
-  for (int id = best[b.idx()].second; id != a.idx(); id = best[id].second) {
+  for (int64_t id = best[b.idx()].second; id != a.idx(); id = best[id].second) {
     PathNode node;
     if (id < nv) {
-      node.vertex = VH(id);
+      node.vertex = VH(static_cast<int>(id));
     } else {
-      node.edge = EH(id - nv);
-      node.t = 0.5;
+      node.edge = node_edge(id);
+      node.t = edge_t(id, node.edge);
     }
     out->push_back(node);
   }

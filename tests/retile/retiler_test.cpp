@@ -133,6 +133,17 @@ TEST(Retiler, TwoComponents) {
   expect_valid_retiling(test::merged(test::sphere(4), test::torus(48, 18), {3, 0, 0}), 900);
 }
 
+// New triangles far smaller than the input's faces (L about a tenth of the input's edges): the
+// paths then run across single large faces, as on CAD models.
+TEST(Retiler, FinerThanTheInput) {
+  const IndexedMesh coarse_sphere = test::sphere(1);  // 32 faces, edges about 0.77
+  const RetileResult s = expect_valid_retiling(coarse_sphere, 3000);
+  EXPECT_GT(s.mesh.num_triangles(), 2000u);
+  const IndexedMesh coarse_torus = test::torus(12, 6);  // 144 faces
+  const RetileResult t = expect_valid_retiling(coarse_torus, 4000);
+  EXPECT_GT(t.mesh.num_triangles(), 3000u);
+}
+
 TEST(Retiler, GeneratedGenus3) {
   const std::filesystem::path path = test::assets_dir() / "torus_g3.obj";
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
