@@ -311,6 +311,25 @@ Result<uint32_t> ActiveBoundary::apply_m(uint32_t depth, uint32_t offset) {
   return split_or_merge(w);
 }
 
+void ActiveBoundary::mark_dummy(uint32_t vertex) {
+  if (vertex >= dummy_.size()) dummy_.resize(static_cast<size_t>(vertex) + 1, 0);
+  if (dummy_[vertex] == 0) ++num_dummies_;
+  dummy_[vertex] = 1;
+}
+
+Status ActiveBoundary::skip_dummy_gates() {
+  if (num_dummies_ == 0 || gate_ == kNoNode) return Status::ok();
+  const uint32_t start = gate_;
+  while (is_dummy(nodes_[gate_].vertex) || is_dummy(nodes_[nodes_[gate_].next].vertex)) {
+    gate_ = nodes_[gate_].next;
+    if (gate_ == start) {
+      return Status(StatusCode::kCorruptData,
+                    "every edge of the current loop touches a hole's dummy vertex");
+    }
+  }
+  return Status::ok();
+}
+
 Result<uint32_t> ActiveBoundary::apply_tip_node(uint32_t tip, Clers* label) {
   const uint32_t left = left_tip_node();
   const uint32_t right = right_tip_node();

@@ -116,6 +116,18 @@ class ActiveBoundary {
   const std::vector<Triangle>& triangles() const { return triangles_; }
   std::vector<Triangle>& mutable_triangles() { return triangles_; }
 
+  // Holes of M' as fans around dummy vertices (one per hole, no geometry). The traversal never
+  // stops at a gate that touches a dummy vertex: after every step the caller moves the gate on
+  // along its loop, past such edges, with skip_dummy_gates(). The fan then grows only from the
+  // gates along the hole, whose tips are the dummy vertex (L, R, E, S or M), so every real
+  // vertex is created across a gate of two real vertices. Encoder and decoder must mark the
+  // same vertices and skip at the same moments.
+  void mark_dummy(uint32_t vertex);
+  bool is_dummy(uint32_t vertex) const { return vertex < dummy_.size() && dummy_[vertex] != 0; }
+  bool has_dummies() const { return num_dummies_ > 0; }
+  // kCorruptData when every edge of the current loop touches a dummy vertex.
+  Status skip_dummy_gates();
+
  private:
   struct Node {
     uint32_t vertex = 0;
@@ -139,6 +151,8 @@ class ActiveBoundary {
   std::vector<Node> nodes_;
   std::vector<uint32_t> stack_;  // gate nodes of the loops still to traverse
   std::vector<uint32_t> vertex_head_;
+  std::vector<uint8_t> dummy_;  // per vertex: 1 for a hole's dummy vertex
+  size_t num_dummies_ = 0;
   std::vector<Triangle> triangles_;
   std::vector<uint32_t> opposites_;
   uint32_t gate_ = kNoNode;

@@ -27,7 +27,9 @@ class ClersDecoder {
   // Creates the first triangle of a component and its three vertices.
   void start_component();
   // Applies one symbol. `s_offset` is used by S, `merge` by M.
-  Status step(Clers symbol, uint32_t s_offset, const MergeInfo& merge);
+  // With `dummy`, a C creates a hole's dummy vertex; after every step the gate moves past edges
+  // that touch dummy vertices.
+  Status step(Clers symbol, uint32_t s_offset, const MergeInfo& merge, bool dummy = false);
 
   uint32_t num_vertices() const { return num_vertices_; }
   const ActiveBoundary& boundary() const { return boundary_; }

@@ -28,6 +28,10 @@ struct ClersString {
   std::vector<uint32_t> component_starts;  // index of each component's first symbol
   std::vector<MergeInfo> merges;           // one per M, in order
   std::vector<uint32_t> s_offsets;         // one per S, in order (the decoder derives them)
+  // Symbols (indices into `symbols`, ascending) whose C creates a hole's dummy vertex (see
+  // ActiveBoundary::skip_dummy_gates). With dummies the S offsets are taken as given: the
+  // backward pass that derives them assumes the plain traversal.
+  std::vector<uint32_t> dummy_symbols;
 };
 
 struct ClersTraversal {
