@@ -41,6 +41,14 @@ constexpr uint32_t kResidualContexts = 5 * 3;
 
 struct SwModels {
   BitTreeModel<1> hole[3];  // behind the gate: not a hole, a hole; a component's first face
+  // Dummy-vertex holes: the flag before the symbol (context: dummies at the L and R tips), the
+  // symbols of hole faces (context: the same), whether a C tip has a height code (context: gate
+  // vertices on a hole) and the code.
+  BitTreeModel<1> hole_gate[3];
+  BitTreeModel<3> hole_symbol[3];
+  BitTreeModel<1> has_height[3];
+  AdaptiveUIntCoder height;
+  AdaptiveSIntCoder lateral;
   BitTreeModel<3> symbol[kSymbolContexts];
   AdaptiveSIntCoder residual[kResidualContexts];
   AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
@@ -78,6 +86,8 @@ struct FaceValues {
   Clers symbol = Clers::kC;
   uint32_t hole = 0;  // the face closes a hole of M
   uint32_t angle_code = 0;
+  uint32_t height_code = 0;  // dummy-vertex holes: the C tip's tip_height() code
+  int32_t lateral_code = 0;  // and its tip_lateral() code
   uint32_t s_offset = 0;
   MergeInfo merge;
 };
@@ -211,15 +221,38 @@ class SwTraversal {
     const ActiveBoundary::Gate gate = boundary_.gate();
     const Prediction p = predict(gate);
     uint32_t symbol = static_cast<uint32_t>(values.symbol);
-    io.tree(models_->symbol[symbol_context(gate, p)], symbol, Part::kConnectivity);
+    const bool dummies = header_.has_dummies;
+    uint32_t dummy_context = 0;
+    if (dummies) {
+      dummy_context =
+          (boundary_.is_dummy(boundary_.node_vertex(boundary_.left_tip_node())) ? 1u : 0u) +
+          (boundary_.is_dummy(boundary_.node_vertex(boundary_.right_tip_node())) ? 1u : 0u);
+      io.tree(models_->hole_gate[dummy_context], values.hole, Part::kConnectivity);
+    }
+    const bool hole_first = dummies && values.hole != 0;
+    if (hole_first) {
+      io.tree(models_->hole_symbol[dummy_context], symbol, Part::kConnectivity);
+    } else {
+      io.tree(models_->symbol[symbol_context(gate, p)], symbol, Part::kConnectivity);
+    }
     if (symbol >= kNumClersSymbols) return corrupt("invalid clers symbol");
     values.symbol = static_cast<Clers>(symbol);
     Result<uint32_t> face = 0u;
     switch (values.symbol) {
       case Clers::kC: {
-        SWW_RETURN_IF_ERROR(code_angle(io, p, values));
         const auto v = static_cast<uint32_t>(positions_.size());
-        positions_.push_back(quantizer_.place_tip(p.frame, height_, values.angle_code));
+        if (hole_first) {
+          // A hole's dummy vertex: no geometry, kept at the gate's midpoint.
+          positions_.push_back(p.frame.mid);
+          boundary_.mark_dummy(v);
+          face = boundary_.apply_c(v);
+          break;
+        }
+        SWW_RETURN_IF_ERROR(code_angle(io, p, values));
+        if (dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
+        positions_.push_back(quantizer_.place_tip(p.frame, tip_height(height_, values.height_code),
+                                                  values.angle_code) +
+                             tip_lateral(height_, values.lateral_code) * p.frame.e);
         face = boundary_.apply_c(v);
         break;
       }
@@ -233,7 +266,7 @@ class SwTraversal {
         face = boundary_.apply_e();
         break;
       case Clers::kS:
-        SWW_RETURN_IF_ERROR(code_s_tip(io, gate, p, values));
+        SWW_RETURN_IF_ERROR(code_s_tip(io, gate, p, hole_first, values));
         face = boundary_.apply_s(values.s_offset);
         break;
       case Clers::kM:
@@ -247,7 +280,18 @@ class SwTraversal {
         break;
     }
     if (!face.is_ok()) return face.status();
-    code_hole(io, holes_[gate.face], values.hole);
+    if (dummies) {
+      holes_.push_back(static_cast<uint8_t>(values.hole));
+      if (values.hole == 0) visible_.push_back(boundary_.triangles().back());
+      if (values.hole != 0) {
+        if (near_hole_.size() < positions_.size()) near_hole_.resize(positions_.size(), 0);
+        near_hole_[gate.a] = near_hole_[gate.b] = 1;
+      }
+      if (Status skipped = boundary_.skip_dummy_gates(); !skipped.is_ok())
+        return corrupt(skipped.message());
+    } else {
+      code_hole(io, holes_[gate.face], values.hole);
+    }
     prev2_ = prev1_;
     prev1_ = symbol;
     return Status::ok();
@@ -343,9 +387,37 @@ class SwTraversal {
     return Status::ok();
   }
 
-  // An S tip: its rank among the current loop's possible tips by distance to the prediction.
+  // A C tip's height code (dummy-vertex holes): 0 but for tips on M's boundary.
   template <class IO>
-  Status code_s_tip(IO& io, const ActiveBoundary::Gate& gate, const Prediction& p,
+  Status code_height(IO& io, const ActiveBoundary::Gate& gate, FaceValues& values) {
+    const auto on_hole = [&](uint32_t v) { return v < near_hole_.size() && near_hole_[v] != 0; };
+    const uint32_t context = (on_hole(gate.a) ? 1u : 0u) + (on_hole(gate.b) ? 1u : 0u);
+    uint32_t coded = values.height_code != 0 ? 1u : 0u;
+    io.tree(models_->has_height[context], coded, Part::kGeometry);
+    if (coded == 0) {
+      values.height_code = 0;
+      values.lateral_code = 0;
+      return Status::ok();
+    }
+    uint32_t code = values.height_code - 1;
+    io.uint(models_->height, code, Part::kGeometry);
+    if (code + 1 > kMaxTipHeightCode) {
+      return corrupt("tip height code " + std::to_string(code + 1) + " exceeds " +
+                     std::to_string(kMaxTipHeightCode));
+    }
+    values.height_code = code + 1;
+    io.sint(models_->lateral, values.lateral_code, Part::kGeometry);
+    if (values.lateral_code < -kMaxTipLateral || values.lateral_code > kMaxTipLateral) {
+      return corrupt("tip lateral code " + std::to_string(values.lateral_code) + " exceeds " +
+                     std::to_string(kMaxTipLateral));
+    }
+    return Status::ok();
+  }
+
+  // An S tip: its rank among the current loop's possible tips by distance to the prediction
+  // (with dummy-vertex holes: among the dummy vertices for a hole face, the others otherwise).
+  template <class IO>
+  Status code_s_tip(IO& io, const ActiveBoundary::Gate& gate, const Prediction& p, bool hole,
                     FaceValues& values) {
     std::vector<std::pair<double, uint32_t>>& cands = candidates_;
     cands.clear();
@@ -355,7 +427,8 @@ class SwTraversal {
     // Offsets 0 and 1 are the gate's end and the R tip; the L tip and the gate node end the loop.
     for (uint32_t n = h; n != left && n != gate.node; n = boundary_.node_next(n), ++offset) {
       const uint32_t v = boundary_.node_vertex(n);
-      if (offset >= 2 && v != gate.a && v != gate.b) {
+      if (offset >= 2 && v != gate.a && v != gate.b &&
+          (!header_.has_dummies || boundary_.is_dummy(v) == hole)) {
         const glm::dvec3 d = positions_[v] - p.tip;
         cands.emplace_back(glm::dot(d, d), offset);
       }
@@ -378,8 +451,9 @@ class SwTraversal {
   AngleQuantizer quantizer_;
   ActiveBoundary boundary_;
   std::unique_ptr<SwModels> models_;
-  std::vector<uint8_t> holes_;     // per face
-  std::vector<Triangle> visible_;  // the faces that are not holes, in order
+  std::vector<uint8_t> holes_;      // per face
+  std::vector<uint8_t> near_hole_;  // per vertex: on a hole face (dummy-vertex holes)
+  std::vector<Triangle> visible_;   // the faces that are not holes, in order
   std::vector<glm::dvec3> positions_;
   std::vector<std::pair<double, uint32_t>> candidates_;
   double edge_length_ = 0, height_ = 0;
@@ -393,7 +467,7 @@ class SwTraversal {
 void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
   w.put_u8(static_cast<uint8_t>(static_cast<uint8_t>(h.clers_context) |
                                 (static_cast<uint8_t>(h.angle_prediction) << 4) |
-                                (h.has_holes ? 0x80 : 0)));
+                                (h.has_dummies ? 0x40 : 0) | (h.has_holes ? 0x80 : 0)));
   w.put_u8(static_cast<uint8_t>(h.angle_bits));
   w.put_varint(h.vertices);
   w.put_varint(h.faces);
@@ -416,7 +490,10 @@ Status check_result(const RetileResult& r) {
     s += symbol == Clers::kS ? 1 : 0;
     m += symbol == Clers::kM ? 1 : 0;
   }
-  if (c != r.angle_codes.size() || s != clers.s_offsets.size() || m != clers.merges.size()) {
+  if (c != r.angle_codes.size() + clers.dummy_symbols.size() || s != clers.s_offsets.size() ||
+      m != clers.merges.size() ||
+      (!r.height_codes.empty() && (r.height_codes.size() != r.angle_codes.size() ||
+                                   r.lateral_codes.size() != r.angle_codes.size()))) {
     return Status(StatusCode::kInvalidArgument,
                   "retiling: angle codes, S offsets or merges do not match the symbols");
   }
@@ -437,6 +514,7 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
     return Status(StatusCode::kInvalidArgument, "swingwrapper encode: invalid options");
   }
   SWW_RETURN_IF_ERROR(check_result(result));
+  const ClersString& clers = result.clers;
   SwingWrapperHeader header;
   header.clers_context = options.clers_context;
   header.angle_prediction = options.angle_prediction;
@@ -445,6 +523,7 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
   header.faces = result.mesh.num_triangles();
   header.components = result.clers.component_starts.size();
   for (uint8_t hole : result.hole_faces) header.has_holes = header.has_holes || hole != 0;
+  header.has_dummies = header.has_holes && !clers.dummy_symbols.empty();
   if (header.has_holes && result.hole_faces.size() != result.mesh.num_triangles()) {
     return Status(StatusCode::kInvalidArgument,
                   "swingwrapper encode: hole flags do not match the faces");
@@ -453,11 +532,10 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
   write_header(writer, header);
 
   // Replay the decoder, writing each step's values.
-  const ClersString& clers = result.clers;
   SwTraversal traversal(header);
   traversal.reserve(result.mesh.num_triangles(), result.mesh.num_vertices());
   EncodeIO io;
-  size_t symbol = 0, code = 0, s = 0, m = 0;
+  size_t symbol = 0, code = 0, s = 0, m = 0, dummies = 0;
   for (size_t c = 0; c < header.components; ++c) {
     if (symbol != clers.component_starts[c]) {
       return Status(StatusCode::kInvalidArgument,
@@ -476,8 +554,17 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
         return Status(StatusCode::kInvalidArgument, "swingwrapper encode: symbols run out");
       }
       FaceValues values;
+      const bool dummy =
+          dummies < clers.dummy_symbols.size() && clers.dummy_symbols[dummies] == symbol;
+      if (dummy) ++dummies;
       values.symbol = clers.symbols[symbol++];
-      if (values.symbol == Clers::kC) values.angle_code = result.angle_codes[code++];
+      if (values.symbol == Clers::kC && !dummy) {
+        if (!result.height_codes.empty()) {
+          values.height_code = result.height_codes[code];
+          values.lateral_code = result.lateral_codes[code];
+        }
+        values.angle_code = result.angle_codes[code++];
+      }
       if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[s++];
       if (values.symbol == Clers::kM) values.merge = clers.merges[m++];
       if (header.has_holes) values.hole = result.hole_faces[traversal.num_faces()];
@@ -551,8 +638,14 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   }
   SwingWrapperHeader h;
   const uint8_t clers_context = *format & 0x0f;
-  const auto prediction = static_cast<uint8_t>((*format >> 4) & 0x07);
+  const auto prediction = static_cast<uint8_t>((*format >> 4) & 0x03);
   h.has_holes = (*format & 0x80) != 0;
+  h.has_dummies = (*format & 0x40) != 0;
+  if (h.has_dummies && !h.has_holes) {
+    return Status(StatusCode::kUnsupported,
+                  "swingwrapper header: dummy-vertex holes without hole flags (format byte " +
+                      std::to_string(*format) + ")");
+  }
   if (clers_context >= kNumSwClersContexts || prediction >= kNumSwAnglePredictions) {
     return Status(StatusCode::kUnsupported,
                   "swingwrapper header: unknown format byte " + std::to_string(*format));

@@ -104,6 +104,10 @@ struct SwingWrapperHeader {
   SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
   int angle_bits = 0;
   bool has_holes = false;  // per-face hole flags follow each face (format byte bit 7)
+  // Holes are fans around dummy vertices (format byte bit 6, with bit 7): each face's hole flag
+  // comes before its symbol, a hole face's C creates a dummy vertex without an angle, and every
+  // other C carries a tip height code (geometry/dihedral.h, tip_height()).
+  bool has_dummies = false;
   uint64_t vertices = 0, faces = 0, components = 0;
   size_t header_bytes = 0;  // bytes of the payload header
 };

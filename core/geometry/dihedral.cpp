@@ -1,6 +1,7 @@
 // Gate frames, tip angles and their quantization (see dihedral.h).
 #include "geometry/dihedral.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -69,6 +70,21 @@ double AngleQuantizer::angle(uint32_t code) const {
 
 glm::dvec3 AngleQuantizer::place_tip(const GateFrame& frame, double height, uint32_t code) const {
   return frame.mid + height * (cos_[code] * frame.u + sin_[code] * frame.w);
+}
+
+uint32_t tip_height_code(double height, double distance) {
+  const double steps = height > 0 && std::isfinite(distance)
+                           ? std::round(distance / height * static_cast<double>(kTipHeightSteps))
+                           : static_cast<double>(kTipHeightSteps);
+  return static_cast<uint32_t>(std::clamp(steps, 1.0, static_cast<double>(kMaxTipHeightCode)));
+}
+
+int32_t tip_lateral_code(double height, double lateral) {
+  const double steps = height > 0 && std::isfinite(lateral)
+                           ? std::round(lateral / height * static_cast<double>(kTipHeightSteps))
+                           : 0.0;
+  return static_cast<int32_t>(
+      std::clamp(steps, -static_cast<double>(kMaxTipLateral), static_cast<double>(kMaxTipLateral)));
 }
 
 }  // namespace sww

@@ -32,6 +32,28 @@ GateFrame gate_frame(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3&
 double tip_angle(const GateFrame& frame, const glm::dvec3& point);
 
 // Quantizes angles to `bits` bits: code k stands for the angle 2*pi*k / 2^bits.
+// Tips on M's boundary (holes as dummy-vertex fans) stand where the boundary is rather than at
+// L·√3/2 from their gate: their distance from the gate's midpoint within the bisecting plane
+// is `height` * code / kTipHeightSteps for a height code in 1..kMaxTipHeightCode (0: the full
+// `height`, as for every other tip), and they are moved off the plane along the gate by
+// `height` * lateral / kTipHeightSteps for a lateral code in -kMaxTipLateral..kMaxTipLateral.
+// Encoder and decoder call these functions.
+constexpr uint32_t kTipHeightSteps = 16;
+constexpr uint32_t kMaxTipHeightCode = 24;  // 1.5 times the full height
+constexpr int32_t kMaxTipLateral = 16;      // the full height either way
+inline double tip_height(double height, uint32_t code) {
+  return code == 0 || code > kMaxTipHeightCode
+             ? height
+             : height * static_cast<double>(code) / static_cast<double>(kTipHeightSteps);
+}
+inline double tip_lateral(double height, int32_t code) {
+  return height * static_cast<double>(code) / static_cast<double>(kTipHeightSteps);
+}
+// The codes nearest to a point at in-plane distance `distance` and offset `lateral` along the
+// gate; the height code is 1..kMaxTipHeightCode (never 0).
+uint32_t tip_height_code(double height, double distance);
+int32_t tip_lateral_code(double height, double lateral);
+
 class AngleQuantizer {
  public:
   explicit AngleQuantizer(int bits);

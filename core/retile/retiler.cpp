@@ -26,6 +26,11 @@ using namespace retiling;
 
 namespace {
 
+// Tips go onto M's boundary where it is within this many heights of the gate (kDummyFans).
+constexpr double kBoundaryReach = 1.3;
+// Samples this close to M's boundary (times L) move onto it (kDummyFans).
+constexpr double kBoundarySnap = 0.35;
+
 constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
 glm::dvec3 unit(const glm::dvec3& v) {
@@ -53,6 +58,7 @@ struct Candidate {
   glm::dvec3 point{0.0};
   EH edge;  // the edge it lies on, or invalid when it is inside `face`
   FH face;
+  bool on_boundary = false;  // where the walk left M through its boundary, short of the circle
 };
 
 // A node of a path before it is committed: a vertex of M, or a point on an edge.
@@ -282,9 +288,14 @@ struct Retiler::Impl {
   size_t real_faces;                    // faces of M; the others close its holes
   size_t real_vertices;                 // vertices of M; the others are the holes' centres
   std::vector<uint32_t> patch_of_face;  // per virtual face (index - real_faces): its hole
-  double target_length = 0;             // L as asked for
-  double edge_length = 0;               // L as the decoder derives it (set by the first component)
-  double height = 0;                    // L·√3/2
+  // HoleMode::kDummyFans: M keeps its boundary; per input vertex its boundary loop (-1: none);
+  // per loop its dummy vertex of M' once a gate has reached it.
+  bool fans = false;
+  std::vector<int32_t> loop_of_vertex;
+  std::vector<uint32_t> dummy_of_loop;
+  double target_length = 0;  // L as asked for
+  double edge_length = 0;    // L as the decoder derives it (set by the first component)
+  double height = 0;         // L·√3/2
   double snap_radius = 0;
 
   std::vector<glm::dvec3> positions;  // decoded positions of M' vertices
@@ -294,6 +305,8 @@ struct Retiler::Impl {
   std::unordered_map<uint64_t, std::vector<VH>> paths;  // from the lower vertex id to the higher
   ClersString clers;
   std::vector<uint32_t> angle_codes;
+  std::vector<uint8_t> height_codes;  // per C vertex, aligned with angle_codes
+  std::vector<int8_t> lateral_codes;
   std::vector<std::array<glm::dvec3, 3>> first_vertices;
 
   std::vector<std::vector<uint32_t>> components;  // input faces of each component
@@ -314,6 +327,14 @@ struct Retiler::Impl {
   std::vector<std::pair<double, int>> heap_buffer;
 
   void init_components(const IndexedMesh& input);
+  void init_loops(const CornerTable& table);
+  // Holes (kDummyFans).
+  int32_t loop_of(VH v) const;
+  bool is_hole_gate(uint32_t a, uint32_t b) const;
+  Status hole_face(const ActiveBoundary::Gate& gate, RetileStep* info);
+  bool boundary_arc(VH a, VH b, std::vector<VH>* out) const;
+  // Applies a snap onto the border node `tip_node` and records its symbol's data.
+  Status record_tip(uint32_t tip_node, bool left_glued, bool right_glued, Clers* label);
   std::vector<uint8_t> hole_faces() const;
   Status step(RetileStep* info);
   Status start_component(RetileStep* info);
@@ -357,6 +378,13 @@ struct Retiler::Impl {
   std::vector<std::pair<double, uint32_t>> border_vertices_near(const Candidate& c, double radius,
                                                                 uint32_t a, uint32_t b);
   bool candidate_in_triangloid(const Candidate& c, int32_t* which) const;
+  // The nearest point of M's boundary within `radius` of c (along M), as a candidate.
+  bool nearest_boundary_point(const Candidate& c, double radius, Candidate* out);
+  // Walks M's boundary from v (forward: M on the left) over free boundary edges, for at most
+  // `distance`: the first point where it crosses the plane (origin, normal), or else the point
+  // at `distance`.
+  bool along_boundary(VH v, bool forward, double distance, const glm::dvec3& origin,
+                      const glm::dvec3& normal, Candidate* out) const;
 
   // Triangloids.
   bool mark_triangloid(const std::vector<VH>& loop, int32_t id, Rejection* why);
@@ -386,6 +414,36 @@ void Retiler::Impl::init_components(const IndexedMesh& input) {
       }
     }
   }
+  // Distance along edges to M's boundary (kDummyFans: seeds keep away from it).
+  std::vector<double> to_boundary;
+  if (fans) {
+    const SurfaceMesh& sm = surface.mesh();
+    to_boundary.assign(sm.n_vertices(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (VH v : sm.vertices()) {
+      if (sm.is_boundary(v)) {
+        to_boundary[static_cast<size_t>(v.idx())] = 0;
+        queue.emplace(0.0, v.idx());
+      }
+    }
+    while (!queue.empty()) {
+      const auto [d, vi] = queue.top();
+      queue.pop();
+      if (d > to_boundary[static_cast<size_t>(vi)]) continue;
+      const glm::dvec3 pv = surface.point(VH(vi));
+      for (VH w : sm.vv_range(VH(vi))) {
+        const double nd = d + length(surface.point(w) - pv);
+        if (nd < to_boundary[static_cast<size_t>(w.idx())]) {
+          to_boundary[static_cast<size_t>(w.idx())] = nd;
+          queue.emplace(nd, w.idx());
+        }
+      }
+    }
+  }
+  auto near_boundary = [&](VH v) {
+    return !to_boundary.empty() && to_boundary[static_cast<size_t>(v.idx())] < 1.5 * target_length;
+  };
   for (const std::vector<uint32_t>& faces : components) {
     // The seed: the user's vertex when it lies in this component, else the lowest vertex.
     VH best;
@@ -408,6 +466,13 @@ void Retiler::Impl::init_components(const IndexedMesh& input) {
     auto near_hole = [&](VH v) {
       for (FH g : sm.vf_range(v)) {
         if (surface.original_face(g) >= real_faces) return true;
+      }
+      if (fans) {
+        // At least about L from M's boundary, so that the first triangle lies on M.
+        for (VH w : sm.vv_range(v)) {
+          if (sm.is_boundary(w)) return true;
+        }
+        return near_boundary(v);
       }
       return false;
     };
@@ -434,6 +499,12 @@ void Retiler::Impl::init_components(const IndexedMesh& input) {
 std::vector<uint8_t> Retiler::Impl::hole_faces() const {
   const size_t n = boundary.triangles().size();
   std::vector<uint8_t> holes(n, 0);
+  if (fans) {
+    for (size_t f = 0; f < n; ++f) {
+      for (uint32_t v : boundary.triangles()[f]) holes[f] = holes[f] || boundary.is_dummy(v);
+    }
+    return holes;
+  }
   if (real_faces == surface.mesh().n_faces() && real_vertices == surface.mesh().n_vertices()) {
     bool any_virtual = false;
     for (FH f : surface.mesh().faces())
@@ -821,6 +892,10 @@ bool Retiler::Impl::commit_path(VH a, VH b, const std::vector<PathNode>& nodes,
 }
 
 bool Retiler::Impl::compute_path(VH a, VH b, std::vector<VH>* out, Rejection* why) {
+  if (fans && boundary_arc(a, b, out)) {
+    ++stats.plane_paths;
+    return true;
+  }
   std::vector<PathNode> nodes;
   if (plane_path(a, b, &nodes)) {
     shorten(a, b, &nodes);
@@ -880,7 +955,7 @@ std::vector<Candidate> Retiler::Impl::circle_candidates(const glm::dvec3& mid,
           const glm::dvec3 d = exit.point - entry.point;
           const double r_exit = length(exit.point - mid);
           walked += length(d);
-          if (r_exit >= height) {
+          if (!found && r_exit >= height) {
             // Solve |entry + s d - mid| = height for s in (0, 1].
             const glm::dvec3 q = entry.point - mid;
             const double qa = glm::dot(d, d), qb = 2 * glm::dot(d, q),
@@ -892,8 +967,23 @@ std::vector<Candidate> Retiler::Impl::circle_candidates(const glm::dvec3& mid,
             c.face = entry.face;
             c.edge = s_hit >= 1.0 - 1e-9 ? exit.edge : EH();
             found = true;
+            if (!fans) return false;
+          }
+          // With dummy-vertex holes, a walk that leaves M through its boundary before the
+          // circle, or a little after it, puts the tip on the boundary (at a coded height), so
+          // that no strip too thin for a triangle is left along the boundary.
+          const double beyond = kBoundaryReach * height;
+          if (!exit.face.is_valid()) {
+            if (fans && r_exit > 1e-3 * height && r_exit < beyond) {
+              c.point = exit.point;
+              c.face = entry.face;
+              c.edge = exit.edge;
+              c.on_boundary = true;
+              found = true;
+            }
             return false;
           }
+          if (found && r_exit >= beyond) return false;
           return walked < 8 * height;
         });
     if (found) result.push_back(c);
@@ -915,6 +1005,103 @@ bool Retiler::Impl::candidate_in_triangloid(const Candidate& c, int32_t* which) 
   }
   *which = surface.triangloid(c.face);
   return *which >= 0;
+}
+
+bool Retiler::Impl::along_boundary(VH v, bool forward, double distance, const glm::dvec3& origin,
+                                   const glm::dvec3& normal, Candidate* out) const {
+  const SurfaceMesh& m = surface.mesh();
+  if (!m.is_boundary(v)) return false;
+  auto side = [&](const glm::dvec3& p) { return glm::dot(p - origin, normal); };
+  double walked = 0;
+  bool have_fallback = false;
+  Candidate fallback;
+  for (size_t guard = 0; guard < m.n_vertices() && walked < 2 * distance; ++guard) {
+    HH step;  // the boundary edge's halfedge with M on its left, leaving or entering v
+    for (HH h : m.voh_range(v)) {
+      const HH inner = forward ? h : m.opposite_halfedge_handle(h);
+      if (!m.is_boundary(inner) && m.is_boundary(m.opposite_halfedge_handle(inner))) step = inner;
+    }
+    if (!step.is_valid()) break;
+    const FH face = m.face_handle(step);
+    if (surface.triangloid(face) >= 0 || surface.is_path(m.edge_handle(step))) break;
+    const VH w = forward ? m.to_vertex_handle(step) : m.from_vertex_handle(step);
+    const glm::dvec3 pv = surface.point(v), pw = surface.point(w);
+    const double len = length(pw - pv);
+    auto at = [&](double t, Candidate* c) {
+      c->point = pv + t * (pw - pv);
+      c->edge = m.edge_handle(step);
+      c->face = face;
+      c->on_boundary = true;
+    };
+    const double sv = side(pv), sw = side(pw);
+    if ((sv < 0) != (sw < 0)) {
+      Candidate crossing;
+      at(std::clamp(sv / (sv - sw), 0.0, 1.0), &crossing);
+      if (length(crossing.point - origin) >= 0.5 * height) {
+        *out = crossing;
+        return true;
+      }
+    }
+    if (!have_fallback && walked + len >= distance) {
+      at(len > 0 ? (distance - walked) / len : 0.0, &fallback);
+      have_fallback = true;
+    }
+    walked += len;
+    if (surface.sample_of(w) >= 0) break;
+    v = w;
+  }
+  if (have_fallback) *out = fallback;
+  return have_fallback;
+}
+
+bool Retiler::Impl::nearest_boundary_point(const Candidate& c, double radius, Candidate* out) {
+  const SurfaceMesh& m = surface.mesh();
+  const uint32_t s = next_stamp();
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  auto seed = [&](VH v) { queue.emplace(length(surface.point(v) - c.point), v.idx()); };
+  if (c.edge.is_valid()) {
+    for (int k = 0; k < 2; ++k)
+      seed(m.to_vertex_handle(m.halfedge_handle(c.edge, static_cast<unsigned>(k))));
+  } else {
+    for (VH v : m.fv_range(c.face)) seed(v);
+  }
+  double best = radius;
+  bool found = false;
+  while (!queue.empty()) {
+    const auto [d, vi] = queue.top();
+    queue.pop();
+    if (d > best) break;
+    const VH v(vi);
+    if (vertex_stamp[static_cast<size_t>(vi)] == s) continue;
+    vertex_stamp[static_cast<size_t>(vi)] = s;
+    const glm::dvec3 pv = surface.point(v);
+    for (HH h : m.voh_range(v)) {
+      const VH w = m.to_vertex_handle(h);
+      if (vertex_stamp[static_cast<size_t>(w.idx())] != s)
+        queue.emplace(d + length(surface.point(w) - pv), w.idx());
+      // A boundary edge at v: its point nearest to c.
+      const HH inner = m.is_boundary(h) ? m.opposite_halfedge_handle(h) : HH();
+      if (!inner.is_valid()) continue;
+      const FH face = m.face_handle(inner);
+      if (surface.triangloid(face) >= 0 || surface.is_path(m.edge_handle(h))) continue;
+      const glm::dvec3 pw = surface.point(w), e = pw - pv;
+      const double len2 = glm::dot(e, e);
+      const double t = len2 > 0 ? std::clamp(glm::dot(c.point - pv, e) / len2, 0.0, 1.0) : 0.0;
+      const glm::dvec3 q = pv + t * e;
+      const double dq = length(q - c.point);
+      if (dq < best) {
+        best = dq;
+        found = true;
+        out->point = q;
+        out->face = face;
+        const EH edge = m.edge_handle(h);
+        out->edge = edge;
+        out->on_boundary = true;
+      }
+    }
+  }
+  return found;
 }
 
 // Border vertices of M' whose samples lie within `radius` of c on M, nearest first (the paper's
@@ -1120,22 +1307,186 @@ Status Retiler::Impl::try_triangle(uint32_t a, uint32_t b, uint32_t tip, uint32_
   if (tip_is_new) {
     boundary.apply_c(tip);
     *label = Clers::kC;
-  } else {
-    Result<ActiveBoundary::Location> where = boundary.locate(tip_node);
-    const bool merge = where.is_ok() && !where->on_current_loop && !left_glued && !right_glued;
-    MergeInfo info;
-    if (merge) {
-      info.depth = where->depth;
-      info.offset = where->offset;
-      info.length = boundary.loop_length_from(boundary.stacked_gate_node(where->depth));
-    }
-    Result<uint32_t> applied = boundary.apply_tip_node(tip_node, label);
-    if (!applied.is_ok()) return Status(StatusCode::kInternal, applied.status().message());
-    if (*label == Clers::kS) clers.s_offsets.push_back(where->offset);
-    if (*label == Clers::kM) clers.merges.push_back(info);
+    clers.symbols.push_back(*label);
+    return Status::ok();
   }
+  return record_tip(tip_node, left_glued, right_glued, label);
+}
+
+Status Retiler::Impl::record_tip(uint32_t tip_node, bool left_glued, bool right_glued,
+                                 Clers* label) {
+  Result<ActiveBoundary::Location> where = boundary.locate(tip_node);
+  const bool merge = where.is_ok() && !where->on_current_loop && !left_glued && !right_glued;
+  MergeInfo info;
+  if (merge) {
+    info.depth = where->depth;
+    info.offset = where->offset;
+    info.length = boundary.loop_length_from(boundary.stacked_gate_node(where->depth));
+  }
+  Result<uint32_t> applied = boundary.apply_tip_node(tip_node, label);
+  if (!applied.is_ok()) return Status(StatusCode::kInternal, applied.status().message());
+  if (*label == Clers::kS) clers.s_offsets.push_back(where->offset);
+  if (*label == Clers::kM) clers.merges.push_back(info);
   clers.symbols.push_back(*label);
   return Status::ok();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Holes as dummy-vertex fans (HoleMode::kDummyFans).
+
+void Retiler::Impl::init_loops(const CornerTable& table) {
+  loop_of_vertex.assign(real_vertices, -1);
+  std::vector<uint32_t> out_corner(real_vertices, kInvalidIndex);
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (table.is_boundary(c)) out_corner[table.vertex(CornerTable::next(c))] = c;
+  }
+  std::vector<uint8_t> done(table.num_corners(), 0);
+  int32_t loops = 0;
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (!table.is_boundary(c) || done[c]) continue;
+    for (uint32_t e = c; e != kInvalidIndex && !done[e];
+         e = out_corner[table.vertex(CornerTable::prev(e))]) {
+      done[e] = 1;
+      loop_of_vertex[table.vertex(CornerTable::next(e))] = loops;
+      loop_of_vertex[table.vertex(CornerTable::prev(e))] = loops;
+    }
+    ++loops;
+  }
+  dummy_of_loop.assign(static_cast<size_t>(loops), kInvalidIndex);
+}
+
+// The boundary loop of M through v: an input vertex knows it; a vertex made by splitting a
+// boundary edge finds the next input vertex along the boundary.
+int32_t Retiler::Impl::loop_of(VH v) const {
+  const SurfaceMesh& m = surface.mesh();
+  HH h;
+  for (HH out : m.voh_range(v)) {
+    if (m.is_boundary(out)) h = out;
+  }
+  if (!h.is_valid()) return -1;
+  for (size_t guard = 0; guard < m.n_halfedges(); ++guard) {
+    const auto x = static_cast<size_t>(m.from_vertex_handle(h).idx());
+    if (x < real_vertices) return loop_of_vertex[x];
+    h = m.next_halfedge_handle(h);
+  }
+  return -1;
+}
+
+// A gate along a hole: its path runs on M's boundary, with M on its left (the side of the
+// triangle behind) and nothing on its right.
+bool Retiler::Impl::is_hole_gate(uint32_t a, uint32_t b) const {
+  if (!fans || boundary.is_dummy(a) || boundary.is_dummy(b)) return false;
+  const SurfaceMesh& m = surface.mesh();
+  const std::vector<VH> path = path_between(a, b);
+  if (path.size() < 2) return false;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const HH h = m.find_halfedge(path[i], path[i + 1]);
+    if (!h.is_valid() || m.is_boundary(h) || !m.is_boundary(m.opposite_halfedge_handle(h)))
+      return false;
+  }
+  return true;
+}
+
+// The triangle across a gate along a hole: its tip is the hole's dummy vertex, new (C) the
+// first time, else a snap onto it. It stands for no part of M.
+Status Retiler::Impl::hole_face(const ActiveBoundary::Gate& gate, RetileStep* info) {
+  const uint32_t a = gate.a, b = gate.b;
+  const int32_t loop = loop_of(samples[a]);
+  RetileFailure f;
+  f.stage = "hole";
+  f.gate_a = a;
+  f.gate_b = b;
+  f.point = surface.point(samples[a]);
+  if (loop < 0 || static_cast<size_t>(loop) >= dummy_of_loop.size()) {
+    f.reason = "a gate along M's boundary belongs to no boundary loop";
+    return fail(f);
+  }
+  uint32_t& dummy = dummy_of_loop[static_cast<size_t>(loop)];
+  Clers label = Clers::kC;
+  if (dummy == kInvalidIndex || !boundary.vertex_on_boundary(dummy)) {
+    if (dummy != kInvalidIndex) {
+      f.reason = "the hole's fan closed before all of the hole's gates were reached";
+      return fail(f);
+    }
+    dummy = static_cast<uint32_t>(positions.size());
+    const GateFrame frame = gate_frame(positions[a], positions[b], positions[gate.behind]);
+    positions.push_back(frame.mid);
+    samples.emplace_back();
+    boundary.mark_dummy(dummy);
+    clers.dummy_symbols.push_back(static_cast<uint32_t>(clers.symbols.size()));
+    boundary.apply_c(dummy);
+    clers.symbols.push_back(Clers::kC);
+  } else {
+    // The dummy's node: a neighbour of the gate, else one on the current loop, else any.
+    const std::vector<uint32_t> nodes = boundary.nodes_of_vertex(dummy);
+    uint32_t node = nodes.front();
+    bool found = false;
+    for (uint32_t n : nodes) {
+      if (n == boundary.left_tip_node() || n == boundary.right_tip_node()) {
+        node = n;
+        found = true;
+      }
+    }
+    for (uint32_t n : nodes) {
+      if (found) break;
+      Result<ActiveBoundary::Location> where = boundary.locate(n);
+      if (where.is_ok() && where->on_current_loop) {
+        node = n;
+        found = true;
+      }
+    }
+    const bool left_glued = node == boundary.left_tip_node();
+    const bool right_glued = node == boundary.right_tip_node();
+    if ((!left_glued && has_edge(a, dummy)) || (!right_glued && has_edge(dummy, b))) {
+      f.reason = "the hole's triangle would repeat an edge of M' (non-manifold)";
+      return fail(f);
+    }
+    SWW_RETURN_IF_ERROR(record_tip(node, left_glued, right_glued, &label));
+  }
+  paths.emplace(edge_key(a, dummy), std::vector<VH>{});
+  paths.emplace(edge_key(dummy, b), std::vector<VH>{});
+  labels.push_back(label);
+  starts.push_back(0);
+  if (info != nullptr) {
+    info->gate_a = a;
+    info->gate_b = b;
+    info->behind = gate.behind;
+    info->label = label;
+    info->face = static_cast<uint32_t>(labels.size() - 1);
+    info->tip = dummy;
+    info->snapped_to = label == Clers::kC ? -1 : static_cast<int64_t>(dummy);
+  }
+  return Status::ok();
+}
+
+// Two samples on the same boundary loop of M, b following a along it (M on the left) within a
+// few L, with no other sample, path or triangloid in between: the arc is their path.
+bool Retiler::Impl::boundary_arc(VH a, VH b, std::vector<VH>* out) const {
+  const SurfaceMesh& m = surface.mesh();
+  if (!m.is_boundary(a) || !m.is_boundary(b)) return false;
+  out->assign(1, a);
+  double walked = 0;
+  VH v = a;
+  for (size_t guard = 0; guard < m.n_vertices(); ++guard) {
+    HH along;
+    for (HH h : m.voh_range(v)) {
+      if (!m.is_boundary(h) && m.is_boundary(m.opposite_halfedge_handle(h))) along = h;
+    }
+    if (!along.is_valid()) return false;
+    const FH face = m.face_handle(along);
+    if (surface.triangloid(face) >= 0 || surface.is_path(m.edge_handle(along))) return false;
+    const VH w = m.to_vertex_handle(along);
+    walked += length(surface.point(w) - surface.point(v));
+    if (walked > 3 * edge_length) return false;
+    out->push_back(w);
+    if (w == b) return true;
+    if (surface.sample_of(w) >= 0) return false;
+    for (HH h : m.voh_range(w)) {
+      if (surface.is_path(m.edge_handle(h))) return false;
+    }
+    v = w;
+  }
+  return false;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1268,6 +1619,7 @@ Status Retiler::Impl::start_component(RetileStep* info) {
 
 Status Retiler::Impl::grow(RetileStep* info) {
   const ActiveBoundary::Gate gate = boundary.gate();
+  if (is_hole_gate(gate.a, gate.b)) return hole_face(gate, info);
   const uint32_t a = gate.a, b = gate.b, behind = gate.behind;
   const GateFrame frame = gate_frame(positions[a], positions[b], positions[behind]);
   RetileFailure f;
@@ -1294,6 +1646,23 @@ Status Retiler::Impl::grow(RetileStep* info) {
     if (d > best) {
       best = d;
       chosen = &c;
+    }
+  }
+  // With dummy-vertex holes a sample close to M's boundary moves onto it, so that no strip too
+  // thin for a triangle is left between the two.
+  Candidate moved;
+  if (fans && chosen != nullptr && !chosen->on_boundary &&
+      nearest_boundary_point(*chosen, kBoundarySnap * edge_length, &moved)) {
+    chosen = &moved;
+  }
+  // A gate ending on M's boundary whose sample would stand too near it (the boundary turns
+  // across the gate, or there is no sample): the tip goes about L along the boundary.
+  Candidate along;
+  if (fans && (chosen == nullptr ||
+               (chosen->on_boundary && length(chosen->point - frame.mid) < 0.5 * height))) {
+    if (along_boundary(samples[a], true, edge_length, frame.mid, frame.e, &along) ||
+        along_boundary(samples[b], false, edge_length, frame.mid, frame.e, &along)) {
+      chosen = &along;
     }
   }
   // Snap targets: border vertices near the sample, or, with no sample, near the gate.
@@ -1356,7 +1725,18 @@ Status Retiler::Impl::grow(RetileStep* info) {
   // 2. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
   if (!done && chosen != nullptr && !in_triangloid) {
     const uint32_t code = quantizer.quantize(tip_angle(frame, chosen->point));
-    const glm::dvec3 decoded = quantizer.place_tip(frame, height, code);
+    // A tip on M's boundary stands where the boundary is: quantized height in the bisecting
+    // plane and offset along the gate.
+    uint32_t height_code = 0;
+    int32_t lateral_code = 0;
+    if (chosen->on_boundary) {
+      const glm::dvec3 x = chosen->point - frame.mid;
+      height_code = tip_height_code(height, std::sqrt(glm::dot(x, frame.u) * glm::dot(x, frame.u) +
+                                                      glm::dot(x, frame.w) * glm::dot(x, frame.w)));
+      lateral_code = tip_lateral_code(height, glm::dot(x, frame.e));
+    }
+    const glm::dvec3 decoded = quantizer.place_tip(frame, tip_height(height, height_code), code) +
+                               tip_lateral(height, lateral_code) * frame.e;
     const VH vh = surface.insert_point(chosen->point, chosen->edge, chosen->face);
     if (surface.sample_of(vh) < 0) {
       const auto t = static_cast<uint32_t>(positions.size());
@@ -1368,6 +1748,8 @@ Status Retiler::Impl::grow(RetileStep* info) {
         done = true;
         tip = t;
         angle_codes.push_back(code);
+        height_codes.push_back(static_cast<uint8_t>(height_code));
+        lateral_codes.push_back(static_cast<int8_t>(lateral_code));
       } else {
         surface.set_sample(vh, -1);
         samples.pop_back();
@@ -1430,6 +1812,14 @@ Status Retiler::Impl::step(RetileStep* info) {
   } else {
     status = grow(info);
   }
+  if (status.is_ok() && fans) {
+    if (Status skipped = boundary.skip_dummy_gates(); !skipped.is_ok()) {
+      RetileFailure f;
+      f.stage = "hole";
+      f.reason = skipped.message();
+      status = fail(f);
+    }
+  }
   if (status.is_ok()) {
     ++steps;
     ++stats.labels[static_cast<size_t>(labels.back())];
@@ -1484,14 +1874,21 @@ Result<std::unique_ptr<Retiler>> Retiler::create(const IndexedMesh& mesh,
                                                 std::to_string(bad[0]) + "; repair the mesh first");
   }
   std::unique_ptr<Retiler> retiler(new Retiler());
+  bool has_boundary = false;
+  for (uint32_t c = 0; c < table->num_corners() && !has_boundary; ++c)
+    has_boundary = table->is_boundary(c);
+  const bool fans = has_boundary && options.holes != HoleMode::kPatches;
   std::vector<uint32_t> patch_of_face;
-  const IndexedMesh closed = close_holes_with_fans(mesh, *table, &patch_of_face);
-  retiler->impl_ =
-      std::make_unique<Impl>(closed, mesh.num_triangles(), mesh.num_vertices(), options);
+  const IndexedMesh closed =
+      fans ? IndexedMesh{} : close_holes_with_fans(mesh, *table, &patch_of_face);
+  retiler->impl_ = std::make_unique<Impl>(fans ? mesh : closed, mesh.num_triangles(),
+                                          mesh.num_vertices(), options);
   Impl& impl = *retiler->impl_;
   impl.patch_of_face = std::move(patch_of_face);
   impl.target_length = options.edge_length;
-  impl.init_components(closed);
+  impl.fans = fans;
+  if (fans) impl.init_loops(*table);
+  impl.init_components(fans ? mesh : closed);
   return retiler;
 }
 
@@ -1557,7 +1954,9 @@ std::vector<int32_t> Retiler::partition_ids() const {
 
 std::vector<std::vector<glm::dvec3>> Retiler::paths() const {
   std::vector<std::pair<uint64_t, const std::vector<VH>*>> sorted;
-  for (const auto& [key, path] : impl_->paths) sorted.emplace_back(key, &path);
+  for (const auto& [key, path] : impl_->paths) {
+    if (!path.empty()) sorted.emplace_back(key, &path);  // edges to a hole's dummy have none
+  }
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::vector<glm::dvec3>> out;
   for (const auto& [key, path] : sorted) {
@@ -1578,23 +1977,42 @@ Result<RetileResult> Retiler::result() const {
   r.starts_component = impl.starts;
   r.clers = impl.clers;
   r.angle_codes = impl.angle_codes;
+  if (std::any_of(impl.height_codes.begin(), impl.height_codes.end(),
+                  [](uint8_t code) { return code != 0; })) {
+    r.height_codes = impl.height_codes;
+    r.lateral_codes = impl.lateral_codes;
+  }
   r.first_vertices = impl.first_vertices;
   r.edge_length = impl.edge_length;
   r.partition = partition_mesh();
   r.partition_ids = partition_ids();
   r.hole_faces = impl.hole_faces();
+  if (impl.boundary.has_dummies()) {
+    r.dummy_vertices.assign(r.mesh.num_vertices(), 0);
+    for (size_t v = 0; v < r.dummy_vertices.size(); ++v)
+      r.dummy_vertices[v] = impl.boundary.is_dummy(static_cast<uint32_t>(v)) ? 1 : 0;
+  }
   r.stats = impl.stats;
   r.stats.steps = impl.steps;
   r.stats.seconds = std::chrono::duration<double>(impl.busy).count();
-  // Valence-6 fraction over the vertices of M'.
+  // Valence-6 fraction over the interior vertices of M' (those on no hole face).
   std::vector<uint32_t> valence(r.mesh.num_vertices(), 0);
-  for (const Triangle& t : r.mesh.triangles) {
-    for (uint32_t v : t) ++valence[v];
+  std::vector<uint8_t> on_hole(r.mesh.num_vertices(), 0);
+  for (size_t f = 0; f < r.mesh.num_triangles(); ++f) {
+    const bool hole = f < r.hole_faces.size() && r.hole_faces[f] != 0;
+    for (uint32_t v : r.mesh.triangles[f]) {
+      ++valence[v];
+      if (hole) on_hole[v] = 1;
+    }
   }
-  size_t six = 0;
-  for (uint32_t v : valence) six += v == 6 ? 1 : 0;
+  size_t six = 0, interior = 0;
+  for (size_t v = 0; v < valence.size(); ++v) {
+    if (on_hole[v]) continue;
+    ++interior;
+    six += valence[v] == 6 ? 1u : 0u;
+  }
   r.stats.valence6_fraction =
-      valence.empty() ? 0 : static_cast<double>(six) / static_cast<double>(valence.size());
+      interior == 0 ? 0 : static_cast<double>(six) / static_cast<double>(interior);
   return r;
 }
 
@@ -1683,14 +2101,25 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
                             RetileFailure* failure) {
   Status first_error;
   const int attempts = std::max(1, options.attempts);
-  for (int attempt = 0; attempt < attempts; ++attempt) {
+  // With kAuto, the dummy-vertex runs first, then (only for a mesh with holes) the patches.
+  bool has_boundary = false;
+  if (options.holes == HoleMode::kAuto) {
+    Result<CornerTable> table =
+        CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+    for (uint32_t c = 0; table.is_ok() && c < table->num_corners() && !has_boundary; ++c)
+      has_boundary = table->is_boundary(c);
+  }
+  const int runs = has_boundary ? 2 * attempts : attempts;
+  for (int run_index = 0; run_index < runs; ++run_index) {
+    const int attempt = run_index % attempts;
     RetileOptions run = options;
     run.seed_vertex = attempt_seed(mesh, options, attempt);
+    if (has_boundary) run.holes = run_index < attempts ? HoleMode::kDummyFans : HoleMode::kPatches;
     Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
     if (!retiler.is_ok()) return retiler.status();
     const Status status = (*retiler)->run();
     if (status.is_ok()) return (*retiler)->result();
-    if (attempt == 0) {
+    if (run_index == 0) {
       first_error = status;
       if (failure != nullptr && (*retiler)->failure() != nullptr) *failure = *(*retiler)->failure();
     }

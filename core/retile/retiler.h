@@ -32,6 +32,18 @@
 
 namespace sww {
 
+// How the boundary loops (holes) of M are retiled.
+enum class HoleMode : uint8_t {
+  // Edgebreaker's dummy vertices: the growth stops at M's boundary, whose arcs become edges of
+  // M'; the gates along a hole get one virtual triangle each, all sharing the hole's dummy
+  // vertex (no geometry). Falls back to kPatches when every attempt fails.
+  kAuto,
+  kDummyFans,  // the same, without the fallback
+  // Each hole is first closed by a patch of virtual faces that is retiled like M; the new
+  // triangles that stand mostly for the patch are flagged as holes.
+  kPatches,
+};
+
 struct RetileOptions {
   double edge_length = 0;                // L, in model units (> 0)
   double snap_threshold_rel = 0.5;       // snap radius as a fraction of L (the paper's 0.5)
@@ -41,6 +53,7 @@ struct RetileOptions {
   // retile() only: when a run fails, start again from other seed vertices, up to this many
   // runs in all (the same L; the decoder never needs to know the seed).
   int attempts = 4;
+  HoleMode holes = HoleMode::kAuto;
 };
 
 // Why and where retiling stopped.
@@ -88,12 +101,20 @@ struct RetileResult {
   std::vector<uint8_t> starts_component;  // per face of M': 1 for a component's first face
   ClersString clers;                      // the stream's string, merges and S offsets
   std::vector<uint32_t> angle_codes;      // per C vertex in order, the k-bit dihedral angle
+  // Per C vertex in order: its tip_height() and tip_lateral() codes (0 and 0: L·√3/2 in the
+  // bisecting plane; others only for tips on M's boundary with dummy-vertex holes). Empty when
+  // every code is 0.
+  std::vector<uint8_t> height_codes;
+  std::vector<int8_t> lateral_codes;
   std::vector<std::array<glm::dvec3, 3>> first_vertices;  // per component, as decoded
   double edge_length = 0;                                 // L as the decoder derives it
   // Per face of `mesh`: 1 where the triangle closes a hole of M (its triangloid lies mostly on
   // the virtual faces that close M's boundary loops). Empty or all 0 for a closed M. The
   // stream keeps these faces so that the traversal stays closed; without_holes() drops them.
   std::vector<uint8_t> hole_faces;
+  // Per vertex of `mesh`: 1 for a hole's dummy vertex (HoleMode::kDummyFans; it has no
+  // geometry and sits at the midpoint of the gate that created it). Empty when there is none.
+  std::vector<uint8_t> dummy_vertices;
   IndexedMesh partition;               // M split along the triangloid boundaries
   std::vector<int32_t> partition_ids;  // per face of `partition`: its triangloid (face of M')
   RetileStats stats;
@@ -101,9 +122,9 @@ struct RetileResult {
 
 class Retiler {
  public:
-  // Prepares to retile a manifold, oriented mesh (see load_mesh); boundary loops are closed with
-  // virtual fans and become holes of M' again. kInvalidArgument for bad options, kInvalidMesh
-  // for a non-manifold or non-finite mesh.
+  // Prepares to retile a manifold, oriented mesh (see load_mesh); boundary loops become holes
+  // of M' again (options.holes; kAuto is kDummyFans here, the fallback is retile()'s).
+  // kInvalidArgument for bad options, kInvalidMesh for a non-manifold or non-finite mesh.
   static Result<std::unique_ptr<Retiler>> create(const IndexedMesh& mesh,
                                                  const RetileOptions& options);
   ~Retiler();
@@ -140,8 +161,9 @@ class Retiler {
 // (the others keep their order, as the decoder delivers them).
 IndexedMesh without_holes(const RetileResult& result);
 
-// Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails;
-// the failure reported is the first run's. `failure`, when given, receives it.
+// Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails,
+// then, with HoleMode::kAuto on a mesh with holes, with patches; the failure reported is the
+// first run's. `failure`, when given, receives it.
 Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
                             RetileFailure* failure = nullptr);
 

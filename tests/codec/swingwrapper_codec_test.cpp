@@ -156,6 +156,33 @@ TEST(SwingWrapperCodec, TwoComponents) {
   expect_round_trip(*r);
 }
 
+// Holes as dummy-vertex fans: boundary tips with height and lateral codes, hole faces without
+// angles; bit for bit, also byte by byte through the stream decoder. Patches still round-trip.
+TEST(SwingWrapperCodec, HolesAsDummyVertexFans) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  RetileOptions options;
+  options.edge_length = length_for(*mesh, 1500);
+  options.holes = HoleMode::kDummyFans;
+  Result<RetileResult> r = retile(*mesh, options);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_FALSE(r->dummy_vertices.empty());
+  ASSERT_FALSE(r->height_codes.empty());
+  expect_round_trip(*r);
+  const std::vector<uint8_t> file = encode_or_die(*r);
+  StreamDecoder decoder;
+  for (uint8_t byte : file) ASSERT_TRUE(decoder.feed(&byte, 1).is_ok());
+  ASSERT_TRUE(decoder.done());
+  expect_bitwise_equal(decoder.mesh(), without_holes(*r));
+
+  options.holes = HoleMode::kPatches;
+  Result<RetileResult> patched = retile(*mesh, options);
+  ASSERT_TRUE(patched.is_ok()) << patched.status().message();
+  EXPECT_TRUE(patched->dummy_vertices.empty());
+  expect_round_trip(*patched);
+}
+
 // Every shared model the retiler can take, at about 3000 triangles.
 class SharedModelRoundTrip : public testing::TestWithParam<const char*> {};
 

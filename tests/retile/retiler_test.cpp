@@ -40,8 +40,10 @@ TopologyInfo topology_of(const IndexedMesh& mesh) {
 
 // Checks every structural property of a finished retiling of a mesh with about `triangles`
 // triangles (L from the area, then corrected once by the count it gave).
-RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles) {
+RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles,
+                                   HoleMode holes = HoleMode::kAuto) {
   RetileOptions options;
+  options.holes = holes;
   options.edge_length = length_for(mesh, triangles);
   Result<RetileResult> first = retile(mesh, options);
   if (first.is_ok()) {
@@ -99,7 +101,27 @@ RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles) {
     e += label == Clers::kE;
     m += label == Clers::kM;
   }
-  EXPECT_EQ(r.angle_codes.size(), c);
+  EXPECT_EQ(r.angle_codes.size() + r.clers.dummy_symbols.size(), c);
+  // Dummy-vertex holes: one dummy per hole of M, one hole face per boundary edge of M'.
+  if (!r.dummy_vertices.empty()) {
+    size_t dummies = 0, hole_faces = 0;
+    for (uint8_t d : r.dummy_vertices) dummies += d;
+    for (uint8_t h : r.hole_faces) hole_faces += h;
+    EXPECT_EQ(dummies, in.num_boundary_loops);
+    EXPECT_EQ(r.clers.dummy_symbols.size(), dummies);
+    Result<CornerTable> delivered = CornerTable::build(
+        without_holes(r).triangles, static_cast<uint32_t>(without_holes(r).num_vertices()));
+    EXPECT_TRUE(delivered.is_ok());
+    size_t boundary_edges = 0;
+    for (uint32_t k = 0; delivered.is_ok() && k < delivered->num_corners(); ++k)
+      boundary_edges += delivered->is_boundary(k);
+    EXPECT_EQ(hole_faces, boundary_edges);
+    for (size_t f = 0; f < r.mesh.num_triangles(); ++f) {
+      bool has_dummy = false;
+      for (uint32_t v : r.mesh.triangles[f]) has_dummy = has_dummy || r.dummy_vertices[v] != 0;
+      EXPECT_EQ(has_dummy, r.hole_faces[f] != 0) << "face " << f;
+    }
+  }
   EXPECT_EQ(r.mesh.num_vertices(), c + 3 * r.first_vertices.size());
   EXPECT_EQ(e, s + r.first_vertices.size() - m);  // each S opens a branch an E closes
   return r;
@@ -186,19 +208,41 @@ TEST(Retiler, SphereWithThreeHoles) {
   const std::filesystem::path path = test::assets_dir() / "sphere_3holes.obj";
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   const IndexedMesh mesh = load(path);
-  const RetileResult r = expect_valid_retiling(mesh, 2000);
+  const RetileResult r = expect_valid_retiling(mesh, 2000, HoleMode::kDummyFans);
+  EXPECT_FALSE(r.dummy_vertices.empty());
   Result<SurfaceDistance> d = measure_surface_distance(mesh, without_holes(r));
   ASSERT_TRUE(d.is_ok());
   // Boundaries are distorted more than the rest (the paper's section 3.5): report it.
   std::printf("sphere with 3 holes: %zu triangles, L2 %.4f%%, Hausdorff %.4f%%\n",
               without_holes(r).num_triangles(), d->symmetric.rms_pct, d->symmetric.max_pct);
   EXPECT_LT(d->symmetric.rms_pct, 0.5);
+  // The patch mode still works, and costs more hole faces.
+  const RetileResult patched = expect_valid_retiling(mesh, 2000, HoleMode::kPatches);
+  EXPECT_TRUE(patched.dummy_vertices.empty());
+  size_t fan_faces = 0, patch_faces = 0;
+  for (uint8_t h : r.hole_faces) fan_faces += h;
+  for (uint8_t h : patched.hole_faces) patch_faces += h;
+  std::printf("hole faces: %zu as dummy-vertex fans, %zu as patches\n", fan_faces, patch_faces);
+  EXPECT_LT(fan_faces, patch_faces);
+}
+
+// An open sheet with no thickness (one boundary loop): only the dummy-vertex holes can take it.
+TEST(Retiler, AlligatorOpenSheet) {
+  SWW_REQUIRE_MODEL(path, "alligator.obj");
+  const IndexedMesh mesh = load(path);
+  const RetileResult r = expect_valid_retiling(mesh, 2000, HoleMode::kDummyFans);
+  Result<SurfaceDistance> d = measure_surface_distance(mesh, without_holes(r));
+  ASSERT_TRUE(d.is_ok());
+  std::printf("alligator: %zu triangles, L2 %.4f%%, Hausdorff %.4f%%, valence 6 %.1f%%\n",
+              without_holes(r).num_triangles(), d->symmetric.rms_pct, d->symmetric.max_pct,
+              100 * r.stats.valence6_fraction);
+  EXPECT_LT(d->symmetric.rms_pct, 0.2);
 }
 
 TEST(Retiler, StanfordBunnyWithFiveHoles) {
   SWW_REQUIRE_MODEL(path, "stanford-bunny.obj");
   const IndexedMesh mesh = load(path);
-  const RetileResult r = expect_valid_retiling(mesh, 6000);
+  const RetileResult r = expect_valid_retiling(mesh, 6000, HoleMode::kDummyFans);
   Result<SurfaceDistance> d = measure_surface_distance(mesh, without_holes(r));
   ASSERT_TRUE(d.is_ok());
   std::printf("stanford bunny: %zu triangles, L2 %.4f%%, Hausdorff %.4f%%\n",
