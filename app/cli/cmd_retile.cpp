@@ -22,6 +22,7 @@ struct RetileArgs {
   int64_t seed_vertex = -1;
   int path_iterations = 10;
   int attempts = 4;
+  std::string holes = "auto";
   bool json = false;
   bool repair = false;
   bool largest = false;
@@ -99,6 +100,9 @@ void run_retile(const RetileArgs& args) {
   options.angle_bits = args.angle_bits;
   options.path_iterations = args.path_iterations;
   options.attempts = args.attempts;
+  options.holes = args.holes == "fans"      ? HoleMode::kDummyFans
+                  : args.holes == "patches" ? HoleMode::kPatches
+                                            : HoleMode::kAuto;
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
 
   RetileFailure failure;
@@ -150,6 +154,8 @@ void run_retile(const RetileArgs& args) {
                 {"triangles", retiled.num_triangles()},
                 {"vertices", retiled.num_vertices()},
                 {"hole_faces", hole_faces},
+                {"hole_mode",
+                 result->dummy_vertices.empty() ? (hole_faces == 0 ? "none" : "patches") : "fans"},
                 {"input_triangles", mesh->num_triangles()},
                 {"labels", labels_json(s.labels)},
                 {"valence6_fraction", s.valence6_fraction},
@@ -188,6 +194,10 @@ void setup_retile(CLI::App& app) {
   cmd->add_option("--path-iterations", args->path_iterations, "Path shortening passes")
       ->capture_default_str();
   cmd->add_option("--attempts", args->attempts, "Runs from other seeds when one fails")
+      ->capture_default_str();
+  cmd->add_option("--holes", args->holes,
+                  "Holes of M: fans (dummy vertices), patches, or auto (fans, then patches)")
+      ->check(CLI::IsMember({"auto", "fans", "patches"}))
       ->capture_default_str();
   cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
   cmd->add_flag(

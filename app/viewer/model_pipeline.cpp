@@ -97,6 +97,19 @@ Result<LoadedModel> load_model(const std::string& path, JobProgress& progress) {
   return model;
 }
 
+void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
+                     std::vector<Clers>* labels) {
+  size_t kept = 0;
+  for (size_t f = 0; f < mesh->triangles.size(); ++f) {
+    if (f < holes.size() && holes[f] != 0) continue;
+    mesh->triangles[kept] = mesh->triangles[f];
+    if (f < labels->size()) (*labels)[kept] = (*labels)[f];
+    ++kept;
+  }
+  mesh->triangles.resize(kept);
+  labels->resize(std::min(labels->size(), kept));
+}
+
 #ifdef SWW_HAVE_RETILER
 
 bool have_retiler() {
@@ -142,6 +155,7 @@ Status show_failure(const LoadedModel& model, const RetileOptions& options, JobP
   out->mesh.positions = (*retiler)->positions();
   out->mesh.triangles = (*retiler)->triangles();
   out->labels = (*retiler)->face_labels();
+  drop_hole_faces((*retiler)->hole_faces(), &out->mesh, &out->labels);
   out->partition = (*retiler)->partition_mesh();
   out->partition_ids = (*retiler)->partition_ids();
   out->paths = (*retiler)->paths();

@@ -83,6 +83,11 @@ struct RetiledModel {
 // Whether this build has the retiler (core/retile/retiler.cpp existed at configure time).
 bool have_retiler();
 
+// Drops the faces flagged in `holes` (per face; shorter means the rest are kept) from `mesh`
+// and `labels` alike: the faces that close holes of M are not shown.
+void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
+                     std::vector<Clers>* labels);
+
 // Codes `model` with SwingWrapper at about settings.target_bytes (encode_to_size, one progress
 // step per trial, cancel checked between trials), decodes the file and measures M'. When no
 // trial retiles, this is not an error: the result then holds the failure of the first trial's L

@@ -294,6 +294,7 @@ void ViewerApp::refresh_step_display() {
   display_.mesh.positions = retiler.positions();
   display_.mesh.triangles = retiler.triangles();
   display_.labels = retiler.face_labels();
+  drop_hole_faces(retiler.hole_faces(), &display_.mesh, &display_.labels);
   display_.partition = retiler.partition_mesh();
   display_.partition_ids = retiler.partition_ids();
   display_.paths = retiler.paths();

@@ -1919,6 +1919,9 @@ const std::vector<Triangle>& Retiler::triangles() const {
 const std::vector<Clers>& Retiler::face_labels() const {
   return impl_->labels;
 }
+std::vector<uint8_t> Retiler::hole_faces() const {
+  return impl_->hole_faces();
+}
 
 IndexedMesh Retiler::partition_mesh() const {
   const SurfaceMesh& m = impl_->surface.mesh();

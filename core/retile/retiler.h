@@ -142,6 +142,8 @@ class Retiler {
   const std::vector<glm::dvec3>& positions() const;
   const std::vector<Triangle>& triangles() const;
   const std::vector<Clers>& face_labels() const;
+  // Per face so far: 1 where it closes a hole of M (see RetileResult::hole_faces).
+  std::vector<uint8_t> hole_faces() const;
   // The partition so far: M split along the committed paths, triangloid per face (-1: none yet).
   IndexedMesh partition_mesh() const;
   std::vector<int32_t> partition_ids() const;
