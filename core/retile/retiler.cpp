@@ -30,6 +30,9 @@ namespace {
 constexpr double kBoundaryReach = 1.3;
 // Samples this close to M's boundary (times L) move onto it (kDummyFans).
 constexpr double kBoundarySnap = 0.35;
+// A triangle behind a gate whose tip is nearer the gate's line than this many heights is flat:
+// "farther from its tip" then says little about which side is ahead.
+constexpr double kFlatBehind = 0.3;
 
 constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
@@ -1638,11 +1641,16 @@ Status Retiler::Impl::grow(RetileStep* info) {
     for (const Candidate& c : candidates) info->candidates.push_back(c.point);
     info->snap_radius = snap_radius;
   }
-  // Of the intersections, the one farther from the tip behind the gate.
+  // Of the intersections, the one farther from the tip behind the gate; when that triangle is
+  // nearly flat (its tip close to the gate's line), the one farther ahead of the gate instead.
   const Candidate* chosen = nullptr;
-  double best = -1;
+  double best = -std::numeric_limits<double>::infinity();
+  const glm::dvec3 to_behind = positions[behind] - frame.mid;
+  const bool flat_behind =
+      length(to_behind - glm::dot(to_behind, frame.e) * frame.e) < kFlatBehind * height;
   for (const Candidate& c : candidates) {
-    const double d = length(c.point - positions[behind]);
+    const double d = flat_behind ? glm::dot(c.point - frame.mid, frame.u)
+                                 : length(c.point - positions[behind]);
     if (d > best) {
       best = d;
       chosen = &c;
