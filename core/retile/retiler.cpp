@@ -17,6 +17,7 @@
 
 #include "geometry/dihedral.h"
 #include "mesh/corner_table.h"
+#include "mesh/topology.h"
 #include "mesh/triangulate.h"
 #include "retile/surface.h"
 
@@ -258,6 +259,13 @@ IndexedMesh close_holes_with_fans(const IndexedMesh& mesh, const CornerTable& ta
   return closed;
 }
 
+bool has_boundary(const CornerTable& table) {
+  for (uint32_t c = 0; c < table.num_corners(); ++c) {
+    if (table.is_boundary(c)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string RetileFailure::message() const {
@@ -336,6 +344,9 @@ struct Retiler::Impl {
   bool is_hole_gate(uint32_t a, uint32_t b) const;
   Status hole_face(const ActiveBoundary::Gate& gate, RetileStep* info);
   bool boundary_arc(VH a, VH b, std::vector<VH>* out) const;
+  // The halfedge of the boundary edge of M leaving v (forward) or entering it, with M on its
+  // left; invalid when there is none or it is already taken (its face marked, or a path).
+  HH free_boundary_step(VH v, bool forward) const;
   // Applies a snap onto the border node `tip_node` and records its symbol's data.
   Status record_tip(uint32_t tip_node, bool left_glued, bool right_glued, Clers* label);
   std::vector<uint8_t> hole_faces() const;
@@ -1019,14 +1030,9 @@ bool Retiler::Impl::along_boundary(VH v, bool forward, double distance, const gl
   bool have_fallback = false;
   Candidate fallback;
   for (size_t guard = 0; guard < m.n_vertices() && walked < 2 * distance; ++guard) {
-    HH step;  // the boundary edge's halfedge with M on its left, leaving or entering v
-    for (HH h : m.voh_range(v)) {
-      const HH inner = forward ? h : m.opposite_halfedge_handle(h);
-      if (!m.is_boundary(inner) && m.is_boundary(m.opposite_halfedge_handle(inner))) step = inner;
-    }
+    const HH step = free_boundary_step(v, forward);
     if (!step.is_valid()) break;
     const FH face = m.face_handle(step);
-    if (surface.triangloid(face) >= 0 || surface.is_path(m.edge_handle(step))) break;
     const VH w = forward ? m.to_vertex_handle(step) : m.from_vertex_handle(step);
     const glm::dvec3 pv = surface.point(v), pw = surface.point(w);
     const double len = length(pw - pv);
@@ -1173,20 +1179,14 @@ bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rej
   std::vector<HH> border;
   border.reserve(loop.size());
   std::vector<FH> region;
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const HH h = m.find_halfedge(loop[i], loop[(i + 1) % loop.size()]);
-    if (!h.is_valid()) {
-      why->reason = "its bounding paths do not join";
-      return false;
-    }
-    border.push_back(h);
-    const FH f = m.face_handle(h);
+  // Adds face f to the region unless it lies beyond M's boundary or in another triangloid.
+  auto admit = [&](FH f, const char* marked_reason) {
     if (!f.is_valid()) {
       why->reason = "it reaches the boundary of M";
       return false;
     }
     if (surface.triangloid(f) >= 0) {
-      why->reason = "it overlaps another triangloid";
+      why->reason = marked_reason;
       why->triangloid = surface.triangloid(f);
       return false;
     }
@@ -1194,6 +1194,16 @@ bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rej
       face_stamp[static_cast<size_t>(f.idx())] = s;
       region.push_back(f);
     }
+    return true;
+  };
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const HH h = m.find_halfedge(loop[i], loop[(i + 1) % loop.size()]);
+    if (!h.is_valid()) {
+      why->reason = "its bounding paths do not join";
+      return false;
+    }
+    border.push_back(h);
+    if (!admit(m.face_handle(h), "it overlaps another triangloid")) return false;
   }
   // Flood inwards without crossing any path.
   const double area_limit = 8 * edge_length * edge_length;
@@ -1207,20 +1217,7 @@ bool Retiler::Impl::mark_triangloid(const std::vector<VH>& loop, int32_t id, Rej
     }
     for (HH h : m.fh_range(f)) {
       if (surface.is_path(m.edge_handle(h))) continue;
-      const FH g = m.opposite_face_handle(h);
-      if (!g.is_valid()) {
-        why->reason = "it reaches the boundary of M";
-        return false;
-      }
-      if (surface.triangloid(g) >= 0) {
-        why->reason = "it touches another triangloid";
-        why->triangloid = surface.triangloid(g);
-        return false;
-      }
-      if (face_stamp[static_cast<size_t>(g.idx())] != s) {
-        face_stamp[static_cast<size_t>(g.idx())] = s;
-        region.push_back(g);
-      }
+      if (!admit(m.opposite_face_handle(h), "it touches another triangloid")) return false;
     }
   }
   // Reaching its own boundary from outside: the region holds the end of a handle (figure 5).
@@ -1338,24 +1335,12 @@ Status Retiler::Impl::record_tip(uint32_t tip_node, bool left_glued, bool right_
 // Holes as dummy-vertex fans (HoleMode::kDummyFans).
 
 void Retiler::Impl::init_loops(const CornerTable& table) {
+  const TopologyInfo topology = compute_topology(table);
   loop_of_vertex.assign(real_vertices, -1);
-  std::vector<uint32_t> out_corner(real_vertices, kInvalidIndex);
-  for (uint32_t c = 0; c < table.num_corners(); ++c) {
-    if (table.is_boundary(c)) out_corner[table.vertex(CornerTable::next(c))] = c;
+  for (size_t loop = 0; loop < topology.boundary_loops.size(); ++loop) {
+    for (uint32_t v : topology.boundary_loops[loop]) loop_of_vertex[v] = static_cast<int32_t>(loop);
   }
-  std::vector<uint8_t> done(table.num_corners(), 0);
-  int32_t loops = 0;
-  for (uint32_t c = 0; c < table.num_corners(); ++c) {
-    if (!table.is_boundary(c) || done[c]) continue;
-    for (uint32_t e = c; e != kInvalidIndex && !done[e];
-         e = out_corner[table.vertex(CornerTable::prev(e))]) {
-      done[e] = 1;
-      loop_of_vertex[table.vertex(CornerTable::next(e))] = loops;
-      loop_of_vertex[table.vertex(CornerTable::prev(e))] = loops;
-    }
-    ++loops;
-  }
-  dummy_of_loop.assign(static_cast<size_t>(loops), kInvalidIndex);
+  dummy_of_loop.assign(topology.boundary_loops.size(), kInvalidIndex);
 }
 
 // The boundary loop of M through v: an input vertex knows it; a vertex made by splitting a
@@ -1464,6 +1449,18 @@ Status Retiler::Impl::hole_face(const ActiveBoundary::Gate& gate, RetileStep* in
 
 // Two samples on the same boundary loop of M, b following a along it (M on the left) within a
 // few L, with no other sample, path or triangloid in between: the arc is their path.
+HH Retiler::Impl::free_boundary_step(VH v, bool forward) const {
+  const SurfaceMesh& m = surface.mesh();
+  for (HH h : m.voh_range(v)) {
+    const HH inner = forward ? h : m.opposite_halfedge_handle(h);
+    if (m.is_boundary(inner) || !m.is_boundary(m.opposite_halfedge_handle(inner))) continue;
+    if (surface.triangloid(m.face_handle(inner)) >= 0 || surface.is_path(m.edge_handle(inner)))
+      return HH();
+    return inner;
+  }
+  return HH();
+}
+
 bool Retiler::Impl::boundary_arc(VH a, VH b, std::vector<VH>* out) const {
   const SurfaceMesh& m = surface.mesh();
   if (!m.is_boundary(a) || !m.is_boundary(b)) return false;
@@ -1471,13 +1468,8 @@ bool Retiler::Impl::boundary_arc(VH a, VH b, std::vector<VH>* out) const {
   double walked = 0;
   VH v = a;
   for (size_t guard = 0; guard < m.n_vertices(); ++guard) {
-    HH along;
-    for (HH h : m.voh_range(v)) {
-      if (!m.is_boundary(h) && m.is_boundary(m.opposite_halfedge_handle(h))) along = h;
-    }
+    const HH along = free_boundary_step(v, true);
     if (!along.is_valid()) return false;
-    const FH face = m.face_handle(along);
-    if (surface.triangloid(face) >= 0 || surface.is_path(m.edge_handle(along))) return false;
     const VH w = m.to_vertex_handle(along);
     walked += length(surface.point(w) - surface.point(v));
     if (walked > 3 * edge_length) return false;
@@ -1649,8 +1641,8 @@ Status Retiler::Impl::grow(RetileStep* info) {
   const bool flat_behind =
       length(to_behind - glm::dot(to_behind, frame.e) * frame.e) < kFlatBehind * height;
   for (const Candidate& c : candidates) {
-    const double d = flat_behind ? glm::dot(c.point - frame.mid, frame.u)
-                                 : length(c.point - positions[behind]);
+    const double d =
+        flat_behind ? glm::dot(c.point - frame.mid, frame.u) : length(c.point - positions[behind]);
     if (d > best) {
       best = d;
       chosen = &c;
@@ -1882,10 +1874,7 @@ Result<std::unique_ptr<Retiler>> Retiler::create(const IndexedMesh& mesh,
                                                 std::to_string(bad[0]) + "; repair the mesh first");
   }
   std::unique_ptr<Retiler> retiler(new Retiler());
-  bool has_boundary = false;
-  for (uint32_t c = 0; c < table->num_corners() && !has_boundary; ++c)
-    has_boundary = table->is_boundary(c);
-  const bool fans = has_boundary && options.holes != HoleMode::kPatches;
+  const bool fans = has_boundary(*table) && options.holes != HoleMode::kPatches;
   std::vector<uint32_t> patch_of_face;
   const IndexedMesh closed =
       fans ? IndexedMesh{} : close_holes_with_fans(mesh, *table, &patch_of_face);
@@ -2112,32 +2101,36 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
                             RetileFailure* failure) {
   Status first_error;
   const int attempts = std::max(1, options.attempts);
-  // With kAuto, the dummy-vertex runs first, then (only for a mesh with holes) the patches.
-  bool has_boundary = false;
-  if (options.holes == HoleMode::kAuto) {
-    Result<CornerTable> table =
-        CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
-    for (uint32_t c = 0; table.is_ok() && c < table->num_corners() && !has_boundary; ++c)
-      has_boundary = table->is_boundary(c);
-  }
-  const int runs = has_boundary ? 2 * attempts : attempts;
-  for (int run_index = 0; run_index < runs; ++run_index) {
-    const int attempt = run_index % attempts;
-    RetileOptions run = options;
-    run.seed_vertex = attempt_seed(mesh, options, attempt);
-    if (has_boundary) run.holes = run_index < attempts ? HoleMode::kDummyFans : HoleMode::kPatches;
-    Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
-    if (!retiler.is_ok()) return retiler.status();
-    const Status status = (*retiler)->run();
-    if (status.is_ok()) return (*retiler)->result();
-    if (run_index == 0) {
-      first_error = status;
-      if (failure != nullptr && (*retiler)->failure() != nullptr) *failure = *(*retiler)->failure();
+  // kAuto runs as kDummyFans first (Retiler::create); the patches only when every seed failed
+  // and the mesh has holes at all.
+  auto with_seeds = [&](HoleMode holes) -> Result<RetileResult> {
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+      RetileOptions run = options;
+      run.seed_vertex = attempt_seed(mesh, options, attempt);
+      run.holes = holes;
+      Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
+      if (!retiler.is_ok()) return retiler.status();
+      const Status status = (*retiler)->run();
+      if (status.is_ok()) return (*retiler)->result();
+      if (first_error.is_ok()) {
+        first_error = status;
+        if (failure != nullptr && (*retiler)->failure() != nullptr)
+          *failure = *(*retiler)->failure();
+      }
+      // Failures of the start itself (L too large for a component) do not depend on the seed
+      // much; still try the others, they are cheap when they fail early.
     }
-    // Failures of the start itself (L too large for a component) do not depend on the seed
-    // much; still try the others, they are cheap when they fail early.
+    return first_error;
+  };
+  Result<RetileResult> result = with_seeds(options.holes);
+  if (result.is_ok() || result.status().code() != StatusCode::kRetileFailure ||
+      options.holes != HoleMode::kAuto) {
+    return result;
   }
-  return first_error;
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  if (!table.is_ok() || !has_boundary(*table)) return result;
+  return with_seeds(HoleMode::kPatches);
 }
 
 }  // namespace sww
