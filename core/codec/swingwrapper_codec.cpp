@@ -208,6 +208,11 @@ class SwTraversal {
     } else {
       hole = 0;
     }
+    record_hole(hole);
+  }
+
+  // Keeps the hole flag of the face just added; only the other faces are delivered.
+  void record_hole(uint32_t hole) {
     holes_.push_back(static_cast<uint8_t>(hole));
     if (hole == 0) visible_.push_back(boundary_.triangles().back());
   }
@@ -281,8 +286,7 @@ class SwTraversal {
     }
     if (!face.is_ok()) return face.status();
     if (dummies) {
-      holes_.push_back(static_cast<uint8_t>(values.hole));
-      if (values.hole == 0) visible_.push_back(boundary_.triangles().back());
+      record_hole(values.hole);
       if (values.hole != 0) {
         if (near_hole_.size() < positions_.size()) near_hole_.resize(positions_.size(), 0);
         near_hole_[gate.a] = near_hole_[gate.b] = 1;
