@@ -34,16 +34,10 @@ Setup& setup() {
   static Setup s = [] {
     Setup r;
     Result<IndexedMesh> mesh = load_mesh(model_path(), {}, nullptr);
-    if (!mesh.is_ok()) {
-      std::printf("skipping: %s\n", mesh.status().message().c_str());
-      return r;
-    }
+    if (!bench::usable(mesh)) return r;
     r.mesh = *mesh;
     Result<std::vector<uint8_t>> file = encode_lossless(r.mesh, {}, &r.stats);
-    if (!file.is_ok()) {
-      std::printf("skipping: %s\n", file.status().message().c_str());
-      return r;
-    }
+    if (!bench::usable(file)) return r;
     r.file = *file;
     r.ok = true;
     return r;

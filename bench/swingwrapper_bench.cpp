@@ -48,22 +48,13 @@ Setup& setup() {
   static Setup s = [] {
     Setup r;
     Result<IndexedMesh> mesh = load_mesh(model_path(), {}, nullptr);
-    if (!mesh.is_ok()) {
-      std::printf("skipping: %s\n", mesh.status().message().c_str());
-      return r;
-    }
+    if (!bench::usable(mesh)) return r;
     r.input = *mesh;
     Result<RetileResult> retiled = retile_bunny(r.input, 8);
-    if (!retiled.is_ok()) {
-      std::printf("skipping: %s\n", retiled.status().message().c_str());
-      return r;
-    }
+    if (!bench::usable(retiled)) return r;
     r.retiled = *retiled;
     Result<std::vector<uint8_t>> file = encode_swingwrapper(r.retiled, {});
-    if (!file.is_ok()) {
-      std::printf("skipping: %s\n", file.status().message().c_str());
-      return r;
-    }
+    if (!bench::usable(file)) return r;
     r.file = *file;
     r.ok = true;
     return r;
