@@ -73,7 +73,7 @@ TEST(SurfaceDistance, NestedSquaresMatchTheAnalyticIntegrals) {
 // d times its distance from the centre (1 minus the sagitta).
 TEST(SurfaceDistance, ConcentricSpheresAreTheRadiusGapApart) {
   const double d = 0.01;
-  const IndexedMesh inner = test::make_icosphere(5, 1.0);
+  const IndexedMesh inner = assets::make_icosphere(5, 1.0, test::kOrigin);
   const IndexedMesh outer = test::scaled(inner, 1.0 + d);
   Result<SurfaceDistance> r = measure_surface_distance(inner, outer);
   ASSERT_TRUE(r.is_ok()) << r.status().message();
@@ -90,22 +90,23 @@ TEST(SurfaceDistance, ConcentricSpheresAreTheRadiusGapApart) {
 TEST(SurfaceDistance, SpheresOfDifferentTessellation) {
   const double d = 0.05;
   Result<SurfaceDistance> r =
-      measure_surface_distance(test::make_icosphere(5, 1.0), test::make_icosphere(4, 1.0 + d));
+      measure_surface_distance(assets::make_icosphere(5, 1.0, test::kOrigin),
+                               assets::make_icosphere(4, 1.0 + d, test::kOrigin));
   ASSERT_TRUE(r.is_ok()) << r.status().message();
   EXPECT_NEAR(r->forward.mean, d, 0.02 * d);
   EXPECT_NEAR(r->backward.rms, d, 0.02 * d);
 }
 
 TEST(SurfaceDistance, IdenticalMeshesAreZeroApart) {
-  const IndexedMesh sphere = test::make_icosphere(4, 2.0);
+  const IndexedMesh sphere = assets::make_icosphere(4, 2.0, test::kOrigin);
   Result<SurfaceDistance> r = measure_surface_distance(sphere, sphere);
   ASSERT_TRUE(r.is_ok());
   expect_all(r->symmetric, 0.0, 1e-14);
 }
 
 TEST(SurfaceDistance, DeterministicAcrossRunsAndThreads) {
-  const IndexedMesh a = test::make_icosphere(4, 1.0);
-  const IndexedMesh b = test::make_icosphere(3, 1.02);
+  const IndexedMesh a = assets::make_icosphere(4, 1.0, test::kOrigin);
+  const IndexedMesh b = assets::make_icosphere(3, 1.02, test::kOrigin);
   MeasureOptions options;
   options.samples_per_direction = 100'000;
   options.num_threads = 1;

@@ -139,7 +139,7 @@ IndexedMesh make_soup(uint32_t num_triangles, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> coord(-1.0, 1.0);
   std::uniform_real_distribution<double> small(-0.05, 0.05);
-  IndexedMesh mesh = test::make_icosphere(3, 0.7);
+  IndexedMesh mesh = assets::make_icosphere(3, 0.7, test::kOrigin);
   for (uint32_t i = 0; i < num_triangles; ++i) {
     const glm::dvec3 center(coord(rng), coord(rng), coord(rng));
     const auto base = static_cast<uint32_t>(mesh.positions.size());
@@ -198,7 +198,7 @@ TEST(TriangleBvh, SingleTriangleAndIdenticalCentroids) {
 }
 
 TEST(TriangleBvh, NanQueryGivesNan) {
-  Result<TriangleBvh> bvh = TriangleBvh::build(test::make_icosphere(1, 1.0));
+  Result<TriangleBvh> bvh = TriangleBvh::build(assets::make_icosphere(1, 1.0, test::kOrigin));
   ASSERT_TRUE(bvh.is_ok());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const ClosestPoint cp = bvh->closest_point({nan, 0, 0});
