@@ -87,17 +87,22 @@ std::string make_truncated_ply() {
   return out;
 }
 
+// "v x y z" with the coordinates as written in every asset.
+void append_vertex_line(std::string& out, const glm::dvec3& p) {
+  out += "v ";
+  append_number(out, p.x);
+  out += ' ';
+  append_number(out, p.y);
+  out += ' ';
+  append_number(out, p.z);
+  out += '\n';
+}
+
 std::string tetrahedron_with(const std::string& comment, const std::string& extra_vertex,
                              const std::string& faces) {
   std::string out = "# " + comment + "\n";
   for (const glm::dvec3& p : tetrahedron_positions()) {
-    out += "v ";
-    append_number(out, p.x);
-    out += ' ';
-    append_number(out, p.y);
-    out += ' ';
-    append_number(out, p.z);
-    out += '\n';
+    append_vertex_line(out, p);
   }
   return out + extra_vertex + faces;
 }
@@ -118,13 +123,7 @@ std::string format_obj(const std::vector<glm::dvec3>& positions,
   std::string out;
   for (const std::string& line : comment) out += "# " + line + "\n";
   for (const glm::dvec3& p : positions) {
-    out += "v ";
-    append_number(out, p.x);
-    out += ' ';
-    append_number(out, p.y);
-    out += ' ';
-    append_number(out, p.z);
-    out += '\n';
+    append_vertex_line(out, p);
   }
   for (const auto& f : faces) {
     out += 'f';
