@@ -23,6 +23,7 @@ struct RetileArgs {
   int path_iterations = 10;
   int attempts = 4;
   std::string holes = "auto";
+  std::string corners = "on";
   bool json = false;
   bool repair = false;
   bool largest = false;
@@ -103,6 +104,7 @@ void run_retile(const RetileArgs& args) {
   options.holes = args.holes == "fans"      ? HoleMode::kDummyFans
                   : args.holes == "patches" ? HoleMode::kPatches
                                             : HoleMode::kAuto;
+  options.close_corners = args.corners == "on";
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
 
   RetileFailure failure;
@@ -156,6 +158,8 @@ void run_retile(const RetileArgs& args) {
                 {"hole_faces", hole_faces},
                 {"hole_mode",
                  result->dummy_vertices.empty() ? (hole_faces == 0 ? "none" : "patches") : "fans"},
+                {"close_corners", options.close_corners},
+                {"corner_closings", s.corner_closings},
                 {"input_triangles", mesh->num_triangles()},
                 {"labels", labels_json(s.labels)},
                 {"valence6_fraction", s.valence6_fraction},
@@ -198,6 +202,11 @@ void setup_retile(CLI::App& app) {
   cmd->add_option("--holes", args->holes,
                   "Holes of M: fans (dummy vertices), patches, or auto (fans, then patches)")
       ->check(CLI::IsMember({"auto", "fans", "patches"}))
+      ->capture_default_str();
+  cmd->add_option("--corners", args->corners,
+                  "Corner closing for valence 6 before the paper's snap: on, or off (the paper's "
+                  "rule alone)")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
   cmd->add_flag(

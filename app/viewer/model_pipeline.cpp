@@ -171,6 +171,7 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   out.settings = settings;
   SwingWrapperEncodeSettings codec;
   codec.retile.snap_threshold_rel = settings.snap_threshold_rel;
+  codec.retile.close_corners = settings.close_corners;
   codec.retile.angle_bits = settings.angle_bits;
   codec.auto_angle_bits = settings.auto_angle_bits;
   TargetSizeOptions target;

@@ -46,6 +46,7 @@ Result<LoadedModel> load_model(const std::string& path, JobProgress& progress);
 struct RetileSettings {
   uint64_t target_bytes = 4000;
   double snap_threshold_rel = 0.5;
+  bool close_corners = true;    // RetileOptions::close_corners
   bool auto_angle_bits = true;  // k matched to L by the codec (auto_angle_bits())
   int angle_bits = 8;           // k when not automatic
 };

@@ -47,6 +47,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   view_ = options.view;
   target_bytes_ = static_cast<int>(std::min<uint64_t>(options.target_size_bytes, 1u << 30));
   snap_threshold_ = static_cast<float>(options.snap_threshold_rel);
+  close_corners_ = options.close_corners;
   auto_angle_bits_ = options.auto_angle_bits;
   angle_bits_ = options.angle_bits;
   std::error_code ec;
@@ -69,6 +70,7 @@ RetileSettings ViewerApp::current_settings() const {
   RetileSettings s;
   s.target_bytes = static_cast<uint64_t>(std::max(target_bytes_, 1));
   s.snap_threshold_rel = snap_threshold_;
+  s.close_corners = close_corners_;
   s.auto_angle_bits = auto_angle_bits_;
   s.angle_bits = angle_bits_;
   return s;
@@ -77,6 +79,7 @@ RetileSettings ViewerApp::current_settings() const {
 RetileOptions ViewerApp::step_through_options() const {
   RetileOptions options;
   options.snap_threshold_rel = snap_threshold_;
+  options.close_corners = close_corners_;
   if (retiled_ && retiled_->encoded) {
     options.edge_length = retiled_->requested_length;
     options.angle_bits = retiled_->stats.angle_bits;

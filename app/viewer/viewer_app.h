@@ -141,6 +141,7 @@ class ViewerApp {
   // Settings (sliders).
   int target_bytes_ = 4000;
   float snap_threshold_ = 0.5f;
+  bool close_corners_ = true;
   bool auto_angle_bits_ = true;
   int angle_bits_ = 8;
 

@@ -56,6 +56,9 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     const auto snap = parse_double(value);
     if (!snap || *snap < 0.0 || *snap > 1.0) return bad_value(flag, "a number in [0, 1]", value);
     options->snap_threshold_rel = *snap;
+  } else if (flag == "--corners") {
+    if (value != "on" && value != "off") return bad_value(flag, "on or off", value);
+    options->close_corners = value == "on";
   } else if (flag == "--angle-bits") {
     if (value == "auto") {
       options->auto_angle_bits = true;
@@ -140,6 +143,7 @@ std::string viewer_usage() {
          "  --size BYTES            SwingWrapper target file size (the codec searches L)\n"
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
+         "  --corners on|off        corner closing for valence 6 (off: the paper's snap rule)\n"
          "  --stream-fraction F     share of the file received in a stream capture\n"
          "  --steps N               capture the step-through after N retiling steps\n"
          "  --benchmark-frames N    render N frames, print the mean frame time, exit\n";

@@ -30,6 +30,7 @@ struct ViewerOptions {
   ViewKind view = ViewKind::kOriginal;
   uint64_t target_size_bytes = 4000;  // the SwingWrapper target file size
   double snap_threshold_rel = 0.5;    // snap radius as a fraction of L
+  bool close_corners = true;          // corner closing for valence 6 (false: the paper's rule)
   bool auto_angle_bits = true;        // k matched to L by the codec; false: angle_bits
   int angle_bits = 8;
   double stream_fraction = 0.5;  // --view stream captures: the share of the file received

@@ -178,6 +178,12 @@ void ViewerApp::panel_retile() {
   ImGui::SliderFloat("snap (x L)", &snap_threshold_, 0.0f, 1.0f, "%.2f",
                      ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
+  changed |= ImGui::Checkbox("close corners for valence 6", &close_corners_);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "before the paper's snap, close a border vertex's corner when that gives it "
+        "6 triangles; off: the paper's rule alone");
+  }
   ImGui::BeginDisabled(auto_angle_bits_);
   ImGui::SliderInt("angle bits", &angle_bits_, kMinAngleBits, kMaxAngleBits, "%d",
                    ImGuiSliderFlags_AlwaysClamp);
@@ -244,7 +250,10 @@ void ViewerApp::panel_step() {
                 s->gate_b, s->tip);
     ImGui::Text("circle r %.4g, %zu candidates, snap r %.4g%s", s->circle_radius,
                 s->candidates.size(), s->snap_radius,
-                s->snapped_to >= 0 ? ", snapped" : (s->has_sample ? ", new vertex" : ""));
+                s->closed_corner     ? ", corner closed"
+                : s->snapped_to >= 0 ? ", snapped"
+                : s->has_sample      ? ", new vertex"
+                                     : "");
   }
   if (!stepper_->status()) {
     ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "failed:");

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <limits>
 #include <map>
 #include <queue>
@@ -34,6 +35,14 @@ constexpr double kBoundarySnap = 0.35;
 // A triangle behind a gate whose tip is nearer the gate's line than this many heights is flat:
 // "farther from its tip" then says little about which side is ahead.
 constexpr double kFlatBehind = 0.3;
+// Corner closing (RetileOptions::close_corners). A border vertex at the end of the gate whose
+// corner one more triangle would close (its neighbour on the border as the tip) gets that
+// triangle now when it would then have 6 triangles and the corner's angle is below
+// kCloseForSix degrees, or more than 6 and below kCloseAboveSix; provided M does not bulge over
+// the corner: the sample lies within kCloseFlatness·L of the closing triangle's plane.
+constexpr double kCloseForSix = 100;
+constexpr double kCloseAboveSix = 120;
+constexpr double kCloseFlatness = 0.1;
 
 constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
@@ -319,6 +328,8 @@ struct Retiler::Impl {
   std::vector<uint8_t> height_codes;  // per C vertex, aligned with angle_codes
   std::vector<int8_t> lateral_codes;
   std::vector<std::array<glm::dvec3, 3>> first_vertices;
+  std::vector<uint32_t> incident;  // per vertex of M': its triangles so far (incident_faces())
+  size_t incident_counted = 0;     // the triangles counted in `incident`
 
   std::vector<std::vector<uint32_t>> components;  // input faces of each component
   std::vector<VH> seeds;
@@ -338,6 +349,12 @@ struct Retiler::Impl {
   std::vector<std::pair<double, int>> heap_buffer;
 
   void init_components(const IndexedMesh& input);
+  // The triangles of M' so far at vertex v.
+  uint32_t incident_faces(uint32_t v);
+  // Corner closing: whether the triangle across the gate with tip w, the border neighbour of
+  // the gate's end v (the other end: `other`), should be tried before the paper's snap.
+  bool closes_corner(uint32_t v, uint32_t other, uint32_t w, uint32_t behind,
+                     const Candidate* sample);
   void init_loops(const CornerTable& table);
   // Holes (kDummyFans).
   int32_t loop_of(VH v) const;
@@ -1612,6 +1629,36 @@ Status Retiler::Impl::start_component(RetileStep* info) {
   return Status::ok();
 }
 
+uint32_t Retiler::Impl::incident_faces(uint32_t v) {
+  const std::vector<Triangle>& tris = boundary.triangles();
+  for (; incident_counted < tris.size(); ++incident_counted) {
+    for (uint32_t x : tris[incident_counted]) {
+      if (x >= incident.size()) incident.resize(std::max<size_t>(x + 1, 2 * incident.size()), 0);
+      ++incident[x];
+    }
+  }
+  return v < incident.size() ? incident[v] : 0;
+}
+
+bool Retiler::Impl::closes_corner(uint32_t v, uint32_t other, uint32_t w, uint32_t behind,
+                                  const Candidate* sample) {
+  if (w == other || w == behind || boundary.is_dummy(v) || boundary.is_dummy(w)) return false;
+  const glm::dvec3 to_other = positions[other] - positions[v];
+  const glm::dvec3 to_w = positions[w] - positions[v];
+  const double angle = glm::degrees(std::acos(
+      std::clamp(glm::dot(to_other, to_w) / (length(to_other) * length(to_w)), -1.0, 1.0)));
+  const uint32_t valence = incident_faces(v) + 1;
+  const bool wanted =
+      (valence == 6 && angle < kCloseForSix) || (valence > 6 && angle < kCloseAboveSix);
+  if (!wanted) return false;
+  if (sample == nullptr) return true;
+  const glm::dvec3 normal = glm::cross(to_other, to_w);
+  const double normal_length = length(normal);
+  if (!(normal_length > 0)) return false;
+  return std::abs(glm::dot(sample->point - positions[v], normal)) / normal_length <=
+         kCloseFlatness * edge_length;
+}
+
 Status Retiler::Impl::grow(RetileStep* info) {
   const ActiveBoundary::Gate gate = boundary.gate();
   if (is_hole_gate(gate.a, gate.b)) return hole_face(gate, info);
@@ -1719,10 +1766,22 @@ Status Retiler::Impl::grow(RetileStep* info) {
       if (info != nullptr) info->snapped_to = w;
     }
   };
-  // 1. The paper's snap: the nearest border vertices within the snap radius (any distance when
+  // 1. Corner closing: a border neighbour whose corner is ready to close, so that its vertex
+  //    gets valence 6 (the paper's rule alone leaves about a quarter of the vertices irregular).
+  if (options.close_corners) {
+    const uint32_t left = boundary.node_vertex(boundary.left_tip_node());
+    const uint32_t right = boundary.node_vertex(boundary.right_tip_node());
+    if (closes_corner(b, a, right, behind, chosen)) try_snap(right);
+    if (!done && closes_corner(a, b, left, behind, chosen)) try_snap(left);
+    if (done) {
+      ++stats.corner_closings;
+      if (info != nullptr) info->closed_corner = true;
+    }
+  }
+  // 2. The paper's snap: the nearest border vertices within the snap radius (any distance when
   //    the sample fell inside a triangloid), nearest first.
   for (size_t k = 0; k < near.size() && k < 6 && !done; ++k) try_snap(near[k].second);
-  // 2. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
+  // 3. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
   if (!done && chosen != nullptr && !in_triangloid) {
     const uint32_t code = quantizer.quantize(tip_angle(frame, chosen->point));
     // A tip on M's boundary stands where the boundary is: quantized height in the bisecting
@@ -1757,7 +1816,7 @@ Status Retiler::Impl::grow(RetileStep* info) {
       }
     }
   }
-  // 3. Last resort where the front closes in a narrow channel: the neighbours on the border
+  // 4. Last resort where the front closes in a narrow channel: the neighbours on the border
   //    (L, R or E triangles) and other border vertices a little farther away.
   if (!done) {
     Candidate around;

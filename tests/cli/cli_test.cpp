@@ -111,6 +111,24 @@ TEST_F(Cli, JsonHasTheNamedFields) {
   EXPECT_TRUE(l["bits_per_triangle"].contains("geometry"));
 }
 
+// --corners off keeps the paper's snap rule alone: a valid retiling, fewer vertices of valence 6.
+TEST_F(Cli, CornerClosingCanBeTurnedOff) {
+  const std::string in = asset("torus_g1.obj");
+  double valence6[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    CliRun r = run("retile " + in + " -o " + tmp("t.obj") + " --triangles 2000 --json --corners " +
+                   (on ? "on" : "off"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["close_corners"].get<bool>(), on == 1);
+    valence6[on] = j["valence6_fraction"].get<double>();
+  }
+  EXPECT_GT(valence6[1], valence6[0] + 0.05);
+  CliRun bad = run("retile " + in + " -o " + tmp("t.obj") + " --triangles 2000 --corners maybe");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--corners"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, TargetSize) {
   SWW_REQUIRE_MODEL(path, "spot.obj");
   CliRun enc = run("encode " + path.string() + " -o " + tmp("s.swg") + " --size 1500 --json");

@@ -47,8 +47,8 @@ constexpr size_t kTorusSize = 2299;
 constexpr uint32_t kTorusCrc = 0x488BA909u;
 constexpr size_t kSphereQ16Size = 1255;
 constexpr uint32_t kSphereQ16Crc = 0x32614AFEu;
-constexpr size_t kSwingWrapperSize = 134;
-constexpr uint32_t kSwingWrapperCrc = 0xB77019ACu;
+constexpr size_t kSwingWrapperSize = 137;
+constexpr uint32_t kSwingWrapperCrc = 0xD6CD393Du;
 
 TEST(Determinism, SameBytesOnEveryRun) {
   const Encoded first = encode_fixed_inputs();

@@ -41,9 +41,10 @@ TopologyInfo topology_of(const IndexedMesh& mesh) {
 // Checks every structural property of a finished retiling of a mesh with about `triangles`
 // triangles (L from the area, then corrected once by the count it gave).
 RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles,
-                                   HoleMode holes = HoleMode::kAuto) {
+                                   HoleMode holes = HoleMode::kAuto, bool close_corners = true) {
   RetileOptions options;
   options.holes = holes;
+  options.close_corners = close_corners;
   options.edge_length = length_for(mesh, triangles);
   Result<RetileResult> first = retile(mesh, options);
   if (first.is_ok()) {
@@ -193,6 +194,7 @@ TEST(Retiler, BunnyRegularityAndAccuracy) {
               r.mesh.num_triangles(), 100 * cr_fraction(r), 100 * valence6_fraction(r.mesh),
               d->symmetric.rms_pct, d->symmetric.max_pct);
   EXPECT_LE(d->symmetric.rms_pct, 0.11);
+  EXPECT_GE(valence6_fraction(r.mesh), 0.75);  // closed: every vertex is interior
 }
 
 TEST(Retiler, SpotRegularity) {
@@ -202,6 +204,19 @@ TEST(Retiler, SpotRegularity) {
   EXPECT_GE(cr_fraction(r), 0.90);
   std::printf("spot: %zu triangles, C+R %.1f%%, valence 6 %.1f%%\n", r.mesh.num_triangles(),
               100 * cr_fraction(r), 100 * valence6_fraction(r.mesh));
+  EXPECT_GE(valence6_fraction(r.mesh), 0.75);
+}
+
+// The paper's snap rule alone (no corner closing) still retiles, less regularly.
+TEST(Retiler, PaperSnapRuleAlone) {
+  SWW_REQUIRE_MODEL(path, "spot.obj");
+  const IndexedMesh spot = load(path);
+  const RetileResult closing = expect_valid_retiling(spot, 5000);
+  const RetileResult paper = expect_valid_retiling(spot, 5000, HoleMode::kAuto, false);
+  std::printf("spot valence 6: %.1f%% with corner closing, %.1f%% with the paper's rule alone\n",
+              100 * valence6_fraction(closing.mesh), 100 * valence6_fraction(paper.mesh));
+  EXPECT_GT(valence6_fraction(closing.mesh), valence6_fraction(paper.mesh) + 0.05);
+  EXPECT_GE(cr_fraction(paper), 0.90);
 }
 
 TEST(Retiler, SphereWithThreeHoles) {

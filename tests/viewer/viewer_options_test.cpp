@@ -13,12 +13,13 @@ TEST(ViewerOptions, DefaultsToTheGlmarkBunny) {
   EXPECT_TRUE(options->screenshot_path.empty());
   EXPECT_EQ(options->view, ViewKind::kOriginal);
   EXPECT_TRUE(options->auto_angle_bits);
+  EXPECT_TRUE(options->close_corners);
 }
 
 TEST(ViewerOptions, ParsesScriptedCapture) {
-  Result<ViewerOptions> options =
-      parse_viewer_options({"assets/torus_g1.obj", "--screenshot", "out.png", "--view", "clers",
-                            "--size", "3000", "--snap", "0.25", "--angle-bits", "6"});
+  Result<ViewerOptions> options = parse_viewer_options(
+      {"assets/torus_g1.obj", "--screenshot", "out.png", "--view", "clers", "--size", "3000",
+       "--snap", "0.25", "--angle-bits", "6", "--corners", "off"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_EQ(options->model_path, "assets/torus_g1.obj");
   EXPECT_EQ(options->screenshot_path, "out.png");
@@ -27,6 +28,7 @@ TEST(ViewerOptions, ParsesScriptedCapture) {
   EXPECT_DOUBLE_EQ(options->snap_threshold_rel, 0.25);
   EXPECT_FALSE(options->auto_angle_bits);
   EXPECT_EQ(options->angle_bits, 6);
+  EXPECT_FALSE(options->close_corners);
   options = parse_viewer_options({"--angle-bits", "6", "--angle-bits", "auto"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_TRUE(options->auto_angle_bits);
@@ -37,7 +39,8 @@ TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
       {"--size", "abc"},      {"--size", "0"},          {"--size", "-5"},
       {"--view", "top"},      {"--snap", "2"},          {"--angle-bits", "1"},
       {"--angle-bits", "17"}, {"--angle-bits", "Auto"}, {"--size"},
-      {"--frobnicate", "1"},  {"a.obj", "b.obj"},       {"--benchmark-frames", "0"}};
+      {"--frobnicate", "1"},  {"a.obj", "b.obj"},       {"--benchmark-frames", "0"},
+      {"--corners", "yes"}};
   for (const auto& args : bad) {
     Result<ViewerOptions> options = parse_viewer_options(args);
     ASSERT_FALSE(options.is_ok()) << args.front();
