@@ -1643,6 +1643,9 @@ uint32_t Retiler::Impl::incident_faces(uint32_t v) {
 bool Retiler::Impl::closes_corner(uint32_t v, uint32_t other, uint32_t w, uint32_t behind,
                                   const Candidate* sample) {
   if (w == other || w == behind || boundary.is_dummy(v) || boundary.is_dummy(w)) return false;
+  // On M's boundary the corner belongs to the boundary's shape: the paper's rule decides.
+  const SurfaceMesh& m = surface.mesh();
+  if (m.is_boundary(samples[v]) || m.is_boundary(samples[w])) return false;
   const glm::dvec3 to_other = positions[other] - positions[v];
   const glm::dvec3 to_w = positions[w] - positions[v];
   const double angle = glm::degrees(std::acos(
