@@ -1698,6 +1698,23 @@ Status Retiler::Impl::grow(RetileStep* info) {
       chosen = &c;
     }
   }
+  // A gate touching M's boundary whose sample fell into a triangloid, while another
+  // intersection lies ahead of the gate on free surface: the gate runs along a strip between
+  // the front and the boundary (the triangle behind is a sliver), so "farther from the tip
+  // behind" picked the wrong side. The free intersection ahead is taken instead.
+  int32_t ignored = -1;
+  const SurfaceMesh& sm = surface.mesh();
+  if (fans && chosen != nullptr && (sm.is_boundary(samples[a]) || sm.is_boundary(samples[b])) &&
+      candidate_in_triangloid(*chosen, &ignored)) {
+    double ahead = 0;
+    for (const Candidate& c : candidates) {
+      const double d = glm::dot(c.point - frame.mid, frame.u);
+      if (d > ahead && !candidate_in_triangloid(c, &ignored)) {
+        ahead = d;
+        chosen = &c;
+      }
+    }
+  }
   // With dummy-vertex holes a sample close to M's boundary moves onto it, so that no strip too
   // thin for a triangle is left between the two.
   Candidate moved;

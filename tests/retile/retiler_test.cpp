@@ -241,6 +241,20 @@ TEST(Retiler, SphereWithThreeHoles) {
   EXPECT_LT(fan_faces, patch_faces);
 }
 
+// Fine retilings of open surfaces keep to the dummy-vertex holes: gates that run along a thin
+// strip between the front and M's boundary (both stopped with "the circle misses M" before).
+TEST(Retiler, HoleFansAtFineSizes) {
+  const IndexedMesh sphere = load(test::assets_dir() / "sphere_3holes.obj");
+  for (double triangles : {5000.0, 12000.0}) {
+    const RetileResult r = expect_valid_retiling(sphere, triangles, HoleMode::kDummyFans);
+    EXPECT_FALSE(r.dummy_vertices.empty()) << triangles;
+  }
+  SWW_REQUIRE_MODEL(path, "alligator.obj");
+  const IndexedMesh alligator = load(path);  // 3,208 vertices: finer than the input
+  const RetileResult r = expect_valid_retiling(alligator, 16000, HoleMode::kDummyFans);
+  EXPECT_GT(without_holes(r).num_triangles(), 12000u);
+}
+
 // An open sheet with no thickness (one boundary loop): only the dummy-vertex holes can take it.
 TEST(Retiler, AlligatorOpenSheet) {
   SWW_REQUIRE_MODEL(path, "alligator.obj");
