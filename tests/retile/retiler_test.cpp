@@ -197,14 +197,17 @@ TEST(Retiler, BunnyRegularityAndAccuracy) {
   EXPECT_GE(valence6_fraction(r.mesh), 0.75);  // closed: every vertex is interior
 }
 
-TEST(Retiler, SpotRegularity) {
-  SWW_REQUIRE_MODEL(path, "spot.obj");
-  const RetileResult r = expect_valid_retiling(load(path), 5000);
-  ASSERT_GT(r.mesh.num_triangles(), 0u);
-  EXPECT_GE(cr_fraction(r), 0.90);
-  std::printf("spot: %zu triangles, C+R %.1f%%, valence 6 %.1f%%\n", r.mesh.num_triangles(),
-              100 * cr_fraction(r), 100 * valence6_fraction(r.mesh));
-  EXPECT_GE(valence6_fraction(r.mesh), 0.75);
+// The paper's regularity claim at about 5,000 triangles (it shows 96 % C or R, 82 % valence 6).
+TEST(Retiler, RegularityAtFiveThousandTriangles) {
+  for (const char* name : {"spot.obj", "glmark2-bunny.obj"}) {
+    SWW_REQUIRE_MODEL(path, name);
+    const RetileResult r = expect_valid_retiling(load(path), 5000);
+    ASSERT_GT(r.mesh.num_triangles(), 0u);
+    EXPECT_GE(cr_fraction(r), 0.90) << name;
+    std::printf("%s: %zu triangles, C+R %.1f%%, valence 6 %.1f%%\n", name, r.mesh.num_triangles(),
+                100 * cr_fraction(r), 100 * valence6_fraction(r.mesh));
+    EXPECT_GE(valence6_fraction(r.mesh), 0.75) << name;  // closed: every vertex is interior
+  }
 }
 
 // The paper's snap rule alone (no corner closing) still retiles, less regularly.
