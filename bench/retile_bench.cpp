@@ -1,6 +1,7 @@
 // Retiling speed and memory: the Debian bunny to about 7,000 triangles, and a one-million
 // triangle input (the bunny after two Loop subdivisions) to the same density of output.
-// Prints seconds, input triangles per second and peak memory per input triangle.
+// Prints seconds, input triangles per second and peak memory per input triangle. The viewer's
+// step back replays from the start: the time to set up and replay 10,000 steps on the bunny.
 #include "bench_support.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"
@@ -14,6 +15,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -98,6 +100,48 @@ void BM_RetileMillionTriangles(benchmark::State& state) {
   retile_to(state, big, 7000);
 }
 BENCHMARK(BM_RetileMillionTriangles)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// What the viewer's step back costs: a new retiler (setup) and 10,000 steps with their reports.
+void BM_ReplayTenThousandSteps(benchmark::State& state) {
+  sww::Result<sww::IndexedMesh> mesh =
+      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
+  if (!mesh.is_ok()) {
+    state.SkipWithError(mesh.status().message().c_str());
+    return;
+  }
+  constexpr size_t kSteps = 10000;
+  sww::RetileOptions options;
+  // Enough triangles that the run does not end before kSteps.
+  options.edge_length = std::sqrt(4 * sww::surface_area(*mesh) / (std::sqrt(3.0) * 12000));
+  using Clock = std::chrono::steady_clock;
+  double setup_seconds = 0, step_seconds = 0;
+  size_t steps = 0;
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    sww::Result<std::unique_ptr<sww::Retiler>> retiler = sww::Retiler::create(*mesh, options);
+    if (!retiler.is_ok()) {
+      state.SkipWithError(retiler.status().message().c_str());
+      return;
+    }
+    const Clock::time_point t1 = Clock::now();
+    sww::RetileStep info;
+    for (steps = 0; steps < kSteps && !(*retiler)->finished(); ++steps) {
+      info = sww::RetileStep();
+      if (!(*retiler)->step(&info).is_ok()) {
+        state.SkipWithError("the replay failed");
+        return;
+      }
+    }
+    const Clock::time_point t2 = Clock::now();
+    setup_seconds += std::chrono::duration<double>(t1 - t0).count();
+    step_seconds += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["setup_ms"] = 1e3 * setup_seconds / n;
+  state.counters["steps_ms"] = 1e3 * step_seconds / n;
+}
+BENCHMARK(BM_ReplayTenThousandSteps)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
