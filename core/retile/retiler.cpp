@@ -1648,8 +1648,10 @@ bool Retiler::Impl::closes_corner(uint32_t v, uint32_t other, uint32_t w, uint32
   if (m.is_boundary(samples[v]) || m.is_boundary(samples[w])) return false;
   const glm::dvec3 to_other = positions[other] - positions[v];
   const glm::dvec3 to_w = positions[w] - positions[v];
-  const double angle = glm::degrees(std::acos(
-      std::clamp(glm::dot(to_other, to_w) / (length(to_other) * length(to_w)), -1.0, 1.0)));
+  const double lengths = length(to_other) * length(to_w);
+  if (!(lengths > 0)) return false;
+  const double angle =
+      glm::degrees(std::acos(std::clamp(glm::dot(to_other, to_w) / lengths, -1.0, 1.0)));
   const uint32_t valence = incident_faces(v) + 1;
   const bool wanted =
       (valence == 6 && angle < kCloseForSix) || (valence > 6 && angle < kCloseAboveSix);
