@@ -8,11 +8,13 @@
 // surface M with the circle of radius L·√3/2 around AB's midpoint in AB's bisecting plane, takes
 // the intersection farther from the tip behind the gate, and either snaps it to a nearby vertex
 // of the active border (labels L, R, E, S, or M where a handle closes) or makes it a new vertex
-// (C) whose position is fixed by one quantized dihedral angle. Every C vertex is placed from
-// the decoded (quantized) positions, never the exact ones, so that the decoder rebuilds M' bit
-// for bit. The region of M that a new triangle stands for (its triangloid) is bounded by
-// approximate geodesics on M, committed to M by edge splits, and must be a disk that touches
-// no other triangloid.
+// (C) whose position is fixed by one quantized dihedral angle. Before the paper's snap, a border
+// vertex at an end of the gate may get the triangle that closes its corner when that leaves it
+// with valence 6 (RetileOptions::close_corners); the clers string records the choice, so the
+// decoder is the same either way. Every C vertex is placed from the decoded (quantized)
+// positions, never the exact ones, so that the decoder rebuilds M' bit for bit. The region of
+// M that a new triangle stands for (its triangloid) is bounded by approximate geodesics on M,
+// committed to M by edge splits, and must be a disk that touches no other triangloid.
 //
 // The retiler is a state machine: step() adds one triangle and says what happened, for the
 // viewer's step-through; retile() runs it to the end.
