@@ -26,7 +26,7 @@ struct EncodeArgs {
   int angle_bits = 0;  // 0: matched to L
   int64_t seed_vertex = -1;
   bool paper = false;
-  std::string corners = "on";
+  bool corners = true;
   bool json = false;
   bool repair = false;
 };
@@ -103,7 +103,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
   SwingWrapperEncodeSettings settings;
   settings.retile.edge_length = args.length;
   settings.retile.snap_threshold_rel = args.snap;
-  settings.retile.close_corners = args.corners == "on";
+  settings.retile.close_corners = args.corners;
   if (args.seed_vertex >= 0) settings.retile.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
   settings.auto_angle_bits = args.angle_bits == 0;
   settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
@@ -228,11 +228,7 @@ void setup_encode(CLI::App& app) {
                   "Bits per dihedral angle (default: matched to L)")
       ->check(CLI::Range(kMinAngleBits, kMaxAngleBits));
   cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
-  cmd->add_option("--corners", args->corners,
-                  "Corner closing for valence 6 before the paper's snap: on, or off (the paper's "
-                  "rule alone)")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
+  add_corners_option(cmd, &args->corners);
   cmd->add_flag("--paper", args->paper,
                 "The paper's coder: 180-degree prediction, clers contexts by previous symbols");
   cmd->add_flag("--json", args->json, "Print one JSON object");

@@ -23,7 +23,7 @@ struct RetileArgs {
   int path_iterations = 10;
   int attempts = 4;
   std::string holes = "auto";
-  std::string corners = "on";
+  bool corners = true;
   bool json = false;
   bool repair = false;
   bool largest = false;
@@ -104,7 +104,7 @@ void run_retile(const RetileArgs& args) {
   options.holes = args.holes == "fans"      ? HoleMode::kDummyFans
                   : args.holes == "patches" ? HoleMode::kPatches
                                             : HoleMode::kAuto;
-  options.close_corners = args.corners == "on";
+  options.close_corners = args.corners;
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
 
   RetileFailure failure;
@@ -203,11 +203,7 @@ void setup_retile(CLI::App& app) {
                   "Holes of M: fans (dummy vertices), patches, or auto (fans, then patches)")
       ->check(CLI::IsMember({"auto", "fans", "patches"}))
       ->capture_default_str();
-  cmd->add_option("--corners", args->corners,
-                  "Corner closing for valence 6 before the paper's snap: on, or off (the paper's "
-                  "rule alone)")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
+  add_corners_option(cmd, &args->corners);
   cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
   cmd->add_flag(
       "--largest", args->largest,

@@ -29,6 +29,10 @@ void print_json(const nlohmann::json& value);
 // The label histogram as {"C": n, "L": n, "E": n, "R": n, "S": n, "M": n}.
 nlohmann::json labels_json(const std::array<size_t, 6>& counts);
 
+// --corners on|off (RetileOptions::close_corners) for the commands that retile; `*on` is set
+// from the value given.
+void add_corners_option(CLI::App* cmd, bool* on);
+
 }  // namespace sww::cli
 
 #define SWW_REGISTER_COMMAND(name, setup) \

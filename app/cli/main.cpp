@@ -47,6 +47,14 @@ nlohmann::json labels_json(const std::array<size_t, 6>& counts) {
           {"R", counts[3]}, {"S", counts[4]}, {"M", counts[5]}};
 }
 
+void add_corners_option(CLI::App* cmd, bool* on) {
+  cmd->add_option_function<std::string>(
+         "--corners", [on](const std::string& value) { *on = value == "on"; },
+         "Corner closing for valence 6 before the paper's snap: on (default), or off (the "
+         "paper's rule alone)")
+      ->check(CLI::IsMember({"on", "off"}));
+}
+
 }  // namespace sww::cli
 
 int main(int argc, char** argv) {
