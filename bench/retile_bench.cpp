@@ -58,9 +58,16 @@ long peak_rss_kib() {
   return usage.ru_maxrss;
 }
 
+// The Debian bunny, loaded once for all the benchmarks.
+const sww::Result<sww::IndexedMesh>& bunny() {
+  static const sww::Result<sww::IndexedMesh> mesh =
+      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
+  return mesh;
+}
+
 void retile_to(benchmark::State& state, const sww::IndexedMesh& mesh, double triangles) {
   sww::RetileOptions options;
-  options.edge_length = std::sqrt(4 * sww::surface_area(mesh) / (std::sqrt(3.0) * triangles));
+  options.edge_length = sww::edge_length_for_triangles(mesh, triangles);
   size_t out = 0;
   for (auto _ : state) {
     sww::Result<sww::RetileResult> r = sww::retile(mesh, options);
@@ -79,8 +86,7 @@ void retile_to(benchmark::State& state, const sww::IndexedMesh& mesh, double tri
 }
 
 void BM_RetileBunny7000(benchmark::State& state) {
-  sww::Result<sww::IndexedMesh> mesh =
-      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
+  const sww::Result<sww::IndexedMesh>& mesh = bunny();
   if (!mesh.is_ok()) {
     state.SkipWithError(mesh.status().message().c_str());
     return;
@@ -90,8 +96,7 @@ void BM_RetileBunny7000(benchmark::State& state) {
 BENCHMARK(BM_RetileBunny7000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_RetileMillionTriangles(benchmark::State& state) {
-  sww::Result<sww::IndexedMesh> mesh =
-      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
+  const sww::Result<sww::IndexedMesh>& mesh = bunny();
   if (!mesh.is_ok()) {
     state.SkipWithError(mesh.status().message().c_str());
     return;
@@ -103,8 +108,7 @@ BENCHMARK(BM_RetileMillionTriangles)->Unit(benchmark::kMillisecond)->Iterations(
 
 // What the viewer's step back costs: a new retiler (setup) and 10,000 steps with their reports.
 void BM_ReplayTenThousandSteps(benchmark::State& state) {
-  sww::Result<sww::IndexedMesh> mesh =
-      sww::load_mesh(sww::bench::model_path("glmark2-bunny.obj"), {}, nullptr);
+  const sww::Result<sww::IndexedMesh>& mesh = bunny();
   if (!mesh.is_ok()) {
     state.SkipWithError(mesh.status().message().c_str());
     return;
@@ -112,7 +116,7 @@ void BM_ReplayTenThousandSteps(benchmark::State& state) {
   constexpr size_t kSteps = 10000;
   sww::RetileOptions options;
   // Enough triangles that the run does not end before kSteps.
-  options.edge_length = std::sqrt(4 * sww::surface_area(*mesh) / (std::sqrt(3.0) * 12000));
+  options.edge_length = sww::edge_length_for_triangles(*mesh, 12000);
   using Clock = std::chrono::steady_clock;
   double setup_seconds = 0, step_seconds = 0;
   size_t steps = 0;

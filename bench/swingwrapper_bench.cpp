@@ -40,7 +40,7 @@ struct Setup {
 Result<RetileResult> retile_bunny(const IndexedMesh& mesh, int angle_bits) {
   RetileOptions options;
   options.angle_bits = angle_bits;
-  options.edge_length = std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * kTargetTriangles));
+  options.edge_length = edge_length_for_triangles(mesh, kTargetTriangles);
   return retile(mesh, options);
 }
 

@@ -93,9 +93,7 @@ void run_retile(const RetileArgs& args) {
   RetileOptions options;
   options.edge_length = args.length;
   if (args.triangles > 0) {
-    // Equilateral triangles of edge L tile area A with A / (L^2 sqrt(3) / 4) of them.
-    options.edge_length =
-        std::sqrt(4 * surface_area(*mesh) / (std::sqrt(3.0) * static_cast<double>(args.triangles)));
+    options.edge_length = edge_length_for_triangles(*mesh, static_cast<double>(args.triangles));
   }
   options.snap_threshold_rel = args.snap;
   options.angle_bits = args.angle_bits;

@@ -18,6 +18,7 @@
 
 #include "geometry/dihedral.h"
 #include "mesh/corner_table.h"
+#include "mesh/mesh_measures.h"
 #include "mesh/topology.h"
 #include "mesh/triangulate.h"
 #include "retile/surface.h"
@@ -2095,6 +2096,10 @@ Result<RetileResult> Retiler::result() const {
   r.stats.valence6_fraction =
       interior == 0 ? 0 : static_cast<double>(six) / static_cast<double>(interior);
   return r;
+}
+
+double edge_length_for_triangles(const IndexedMesh& mesh, double triangles) {
+  return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
 }
 
 IndexedMesh without_holes(const RetileResult& result) {

@@ -172,6 +172,10 @@ class Retiler {
 // (the others keep their order, as the decoder delivers them).
 IndexedMesh without_holes(const RetileResult& result);
 
+// The L at which about `triangles` equilateral triangles cover the area of `mesh` (they tile
+// area A with A / (L^2 sqrt(3) / 4) of them); the retiler makes somewhat fewer or more.
+double edge_length_for_triangles(const IndexedMesh& mesh, double triangles);
+
 // Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails,
 // then, with HoleMode::kAuto on a mesh with holes, with patches; the failure reported is the
 // first run's. `failure`, when given, receives it.

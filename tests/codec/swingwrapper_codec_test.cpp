@@ -20,16 +20,11 @@
 namespace sww {
 namespace {
 
-// L for about `triangles` equilateral triangles.
-double length_for(const IndexedMesh& mesh, double triangles) {
-  return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
-}
-
 // Retiles at about `triangles` triangles, shrinking L a little when the shape refuses it.
 Result<RetileResult> retile_about(const IndexedMesh& mesh, double triangles, int angle_bits = 8) {
   RetileOptions options;
   options.angle_bits = angle_bits;
-  options.edge_length = length_for(mesh, triangles);
+  options.edge_length = edge_length_for_triangles(mesh, triangles);
   options.attempts = 2;
   Result<RetileResult> r = retile(mesh, options);
   for (int attempt = 0; attempt < 2 && !r.is_ok(); ++attempt) {
@@ -163,7 +158,7 @@ TEST(SwingWrapperCodec, HolesAsDummyVertexFans) {
       load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), {}, nullptr);
   ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
   RetileOptions options;
-  options.edge_length = length_for(*mesh, 1500);
+  options.edge_length = edge_length_for_triangles(*mesh, 1500);
   options.holes = HoleMode::kDummyFans;
   Result<RetileResult> r = retile(*mesh, options);
   ASSERT_TRUE(r.is_ok()) << r.status().message();

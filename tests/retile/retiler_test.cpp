@@ -17,11 +17,6 @@
 namespace sww {
 namespace {
 
-// L for about `triangles` equilateral triangles over the mesh's area.
-double length_for(const IndexedMesh& mesh, double triangles) {
-  return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
-}
-
 IndexedMesh load(const std::filesystem::path& path) {
   MeshReport report;
   Result<IndexedMesh> mesh = load_mesh(path.string(), {}, &report);
@@ -45,7 +40,7 @@ RetileResult expect_valid_retiling(const IndexedMesh& mesh, double triangles,
   RetileOptions options;
   options.holes = holes;
   options.close_corners = close_corners;
-  options.edge_length = length_for(mesh, triangles);
+  options.edge_length = edge_length_for_triangles(mesh, triangles);
   Result<RetileResult> first = retile(mesh, options);
   if (first.is_ok()) {
     options.edge_length *=
@@ -285,7 +280,7 @@ TEST(Retiler, StanfordBunnyWithFiveHoles) {
 TEST(Retiler, StepByStepMatchesRun) {
   const IndexedMesh mesh = test::torus(48, 18);
   RetileOptions options;
-  options.edge_length = length_for(mesh, 400);
+  options.edge_length = edge_length_for_triangles(mesh, 400);
   Result<std::unique_ptr<Retiler>> stepped = Retiler::create(mesh, options);
   ASSERT_TRUE(stepped.is_ok());
   RetileStep step;
