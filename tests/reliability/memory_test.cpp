@@ -17,8 +17,6 @@
 #include "reliability_util.h"
 #include "support/heap_counter.h"
 
-namespace {}  // namespace
-
 namespace sww {
 namespace {
 
@@ -31,6 +29,17 @@ size_t peak_of(F&& f) {
   sww::heap::peak.store(base);
   f();
   return sww::heap::peak.load() - base;
+}
+
+// Feeds `file` to a StreamDecoder one byte at a time (it must not finish) and returns the
+// heap peak that reached.
+size_t streamed_peak(const std::vector<uint8_t>& file) {
+  return peak_of([&] {
+    StreamDecoder stream;
+    Status status;
+    for (size_t i = 0; i < file.size() && status.is_ok(); ++i) status = stream.feed(&file[i], 1);
+    EXPECT_FALSE(stream.done());
+  });
 }
 
 // A lossless payload header claiming `faces` faces (and as many vertices as they allow),
@@ -72,13 +81,7 @@ TEST(MemoryBounds, FortyByteLosslessFileWithHugeCounts) {
 TEST(MemoryBounds, StreamedLosslessHeaderPromisingGigabytes) {
   const std::vector<uint8_t> file = file_claiming(ContainerMode::kLossless, 0xFFFFFFF0u,
                                                   lossless_payload_claiming(1'000'000'000, 40));
-  const size_t peak = peak_of([&] {
-    StreamDecoder stream;
-    Status status;
-    for (size_t i = 0; i < file.size() && status.is_ok(); ++i) status = stream.feed(&file[i], 1);
-    EXPECT_FALSE(stream.done());
-  });
-  EXPECT_LT(peak, kHostileLimitBytes);
+  EXPECT_LT(streamed_peak(file), kHostileLimitBytes);
 }
 
 TEST(MemoryBounds, StreamedSwingWrapperHeaderPromisingGigabytes) {
@@ -99,13 +102,7 @@ TEST(MemoryBounds, StreamedSwingWrapperHeaderPromisingGigabytes) {
   payload.resize(40, 0x5A);
   const std::vector<uint8_t> file =
       file_claiming(ContainerMode::kSwingWrapper, 0xFFFFFFF0u, payload);
-  const size_t peak = peak_of([&] {
-    StreamDecoder stream;
-    Status status;
-    for (size_t i = 0; i < file.size() && status.is_ok(); ++i) status = stream.feed(&file[i], 1);
-    EXPECT_FALSE(stream.done());
-  });
-  EXPECT_LT(peak, kHostileLimitBytes);
+  EXPECT_LT(streamed_peak(file), kHostileLimitBytes);
 }
 
 TEST(MemoryBounds, EncodeStaysUnder300BytesPerTriangle) {
