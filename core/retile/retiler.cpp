@@ -2049,6 +2049,21 @@ std::vector<std::vector<glm::dvec3>> Retiler::paths() const {
   return out;
 }
 
+RetileSnapshot Retiler::snapshot() const {
+  RetileSnapshot s;
+  s.mesh.positions = positions();
+  s.mesh.triangles = triangles();
+  s.labels = face_labels();
+  s.hole_faces = hole_faces();
+  s.partition = partition_mesh();
+  s.partition_ids = partition_ids();
+  s.paths = paths();
+  if (impl_->failure) s.failure = *impl_->failure;
+  s.steps = impl_->steps;
+  s.finished = impl_->finished;
+  return s;
+}
+
 Result<RetileResult> Retiler::result() const {
   const Impl& impl = *impl_;
   if (!impl.finished) return Status(StatusCode::kInvalidArgument, "the retiling is not finished");

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,20 @@ struct RetileResult {
   RetileStats stats;
 };
 
+// The retiling so far, as an observer (the viewer's step-through) sees it: filled in one place,
+// Retiler::snapshot(), and owned by the caller.
+struct RetileSnapshot {
+  IndexedMesh mesh;                    // M' so far, with decoded positions
+  std::vector<Clers> labels;           // per face of `mesh`
+  std::vector<uint8_t> hole_faces;     // per face of `mesh`: 1 where it closes a hole of M
+  IndexedMesh partition;               // M split along the committed paths (hole patches left out)
+  std::vector<int32_t> partition_ids;  // per face of `partition`; -1: none yet
+  std::vector<std::vector<glm::dvec3>> paths;  // one polyline on M per edge of M'
+  std::optional<RetileFailure> failure;        // why it stopped, when it did
+  size_t steps = 0;
+  bool finished = false;
+};
+
 class Retiler {
  public:
   // Prepares to retile a manifold, oriented mesh (see load_mesh); boundary loops become holes
@@ -158,6 +173,9 @@ class Retiler {
   std::vector<int32_t> partition_ids() const;
   // The bounding paths on M, one polyline per edge of M'.
   std::vector<std::vector<glm::dvec3>> paths() const;
+
+  // Everything above in one struct (copies; costs about as much as the accessors together).
+  RetileSnapshot snapshot() const;
 
   // The finished result (only after finished()).
   Result<RetileResult> result() const;
