@@ -33,6 +33,13 @@ class CornerTable {
   uint32_t vertex(uint32_t c) const { return v_[c]; }
   uint32_t opposite(uint32_t c) const { return o_[c]; }
   bool is_boundary(uint32_t c) const { return o_[c] == kInvalidIndex; }
+  // Whether any edge has a single face (the mesh has holes).
+  bool has_boundary() const {
+    for (uint32_t o : o_) {
+      if (o == kInvalidIndex) return true;
+    }
+    return false;
+  }
 
   // Some corner of vertex v (kInvalidIndex for an unreferenced vertex).
   uint32_t corner_of_vertex(uint32_t v) const { return vertex_corner_[v]; }

@@ -35,6 +35,10 @@
 
 namespace sww {
 
+namespace retiling {
+class Growth;
+}
+
 // How the boundary loops (holes) of M are retiled.
 enum class HoleMode : uint8_t {
   // Edgebreaker's dummy vertices: the growth stops at M's boundary, whose arcs become edges of
@@ -182,8 +186,7 @@ class Retiler {
 
  private:
   Retiler();
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<retiling::Growth> growth_;
 };
 
 // M' as delivered: `result.mesh` without its hole faces and the vertices only they used

@@ -4,15 +4,9 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "retile/retile_types.h"
+
 namespace sww::retiling {
-namespace {
-
-glm::dvec3 unit(const glm::dvec3& v) {
-  const double n = std::sqrt(glm::dot(v, v));
-  return n > 0 ? v / n : glm::dvec3(0.0);
-}
-
-}  // namespace
 
 Surface::Surface(const IndexedMesh& mesh) {
   mesh_.reserve(mesh.num_vertices() * 2, mesh.num_triangles() * 4, mesh.num_triangles() * 4);
@@ -172,6 +166,17 @@ bool Surface::walk_plane(
     entry = exit;
   }
   return false;
+}
+
+HH Surface::free_boundary_step(VH v, bool forward) const {
+  for (HH h : mesh_.voh_range(v)) {
+    const HH inner = forward ? h : mesh_.opposite_halfedge_handle(h);
+    if (mesh_.is_boundary(inner) || !mesh_.is_boundary(mesh_.opposite_halfedge_handle(inner)))
+      continue;
+    if (triangloid(mesh_.face_handle(inner)) >= 0 || is_path(mesh_.edge_handle(inner))) return HH();
+    return inner;
+  }
+  return HH();
 }
 
 }  // namespace sww::retiling

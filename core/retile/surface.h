@@ -96,6 +96,10 @@ class Surface {
       const glm::dvec3& origin, const glm::dvec3& normal, const CurvePoint& start, size_t max_faces,
       const std::function<bool(const CurvePoint& entry, const CurvePoint& exit)>& visit) const;
 
+  // The halfedge of the boundary edge of M leaving v (forward) or entering it, with M on its
+  // left; invalid when there is none or it is already taken (its face marked, or a path).
+  HH free_boundary_step(VH v, bool forward) const;
+
   // The face that contains the halfedge's left side, or invalid at a boundary.
   FH face_of(HH h) const { return mesh_.face_handle(h); }
 

@@ -1,0 +1,110 @@
+// Retiling to the end with retries, and the search for the largest workable L (see retiler.h).
+#include <algorithm>
+#include <cmath>
+
+#include "mesh/corner_table.h"
+#include "mesh/mesh_measures.h"
+#include "retile/retiler.h"
+
+namespace sww {
+
+double edge_length_for_triangles(const IndexedMesh& mesh, double triangles) {
+  return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
+}
+
+Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileOptions& options,
+                                          int runs) {
+  if (!(options.edge_length > 0))
+    return Status(StatusCode::kInvalidArgument, "the starting L must be positive");
+  LargestLength best;
+  double ok_length = 0, bad_length = 0;
+  auto trial = [&](double length_to_try) -> Result<bool> {
+    RetileOptions o = options;
+    o.edge_length = length_to_try;
+    RetileFailure failure;
+    Result<RetileResult> r = retile(mesh, o, &failure);
+    ++best.runs;
+    if (r.is_ok()) {
+      ok_length = length_to_try;
+      best.edge_length = length_to_try;
+      best.result = std::move(*r);
+      return true;
+    }
+    if (r.status().code() != StatusCode::kRetileFailure) return r.status();
+    bad_length = length_to_try;
+    best.failed_length = length_to_try;
+    best.failure = failure;
+    return false;
+  };
+  // Bracket: grow from a success, or shrink from a failure.
+  Result<bool> first = trial(options.edge_length);
+  if (!first.is_ok()) return first.status();
+  const double floor_length = options.edge_length / 1024;
+  while (best.runs < runs) {
+    if (ok_length > 0 && bad_length > 0) break;
+    const double next = ok_length > 0 ? ok_length * 2 : bad_length / 2;
+    if (next < floor_length) break;
+    Result<bool> t = trial(next);
+    if (!t.is_ok()) return t.status();
+  }
+  if (ok_length == 0) {
+    return Status(StatusCode::kRetileFailure, "no edge length down to " +
+                                                  std::to_string(floor_length) +
+                                                  " retiles the mesh: " + best.failure.message());
+  }
+  // Bisect (geometrically) between the largest success and the smallest failure.
+  while (best.runs < runs && bad_length > 0 && bad_length / ok_length > 1.02) {
+    const double mid = std::sqrt(ok_length * bad_length);
+    Result<bool> t = trial(mid);
+    if (!t.is_ok()) return t.status();
+  }
+  best.failed_length = bad_length;
+  return best;
+}
+
+uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int attempt) {
+  const uint32_t first = options.seed_vertex != kInvalidIndex ? options.seed_vertex : 0;
+  if (attempt == 0 || mesh.num_vertices() == 0) return first;
+  // Golden-ratio steps through the vertex numbering.
+  const auto n = static_cast<uint64_t>(mesh.num_vertices());
+  const auto step = static_cast<uint64_t>(0.6180339887498949 * static_cast<double>(n)) | 1u;
+  return static_cast<uint32_t>((first + static_cast<uint64_t>(attempt) * step) % n);
+}
+
+Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
+                            RetileFailure* failure) {
+  Status first_error;
+  const int attempts = std::max(1, options.attempts);
+  // kAuto runs as kDummyFans first (Retiler::create); the patches only when every seed failed
+  // and the mesh has holes at all.
+  auto with_seeds = [&](HoleMode holes) -> Result<RetileResult> {
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+      RetileOptions run = options;
+      run.seed_vertex = attempt_seed(mesh, options, attempt);
+      run.holes = holes;
+      Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
+      if (!retiler.is_ok()) return retiler.status();
+      const Status status = (*retiler)->run();
+      if (status.is_ok()) return (*retiler)->result();
+      if (first_error.is_ok()) {
+        first_error = status;
+        if (failure != nullptr && (*retiler)->failure() != nullptr)
+          *failure = *(*retiler)->failure();
+      }
+      // Failures of the start itself (L too large for a component) do not depend on the seed
+      // much; still try the others, they are cheap when they fail early.
+    }
+    return first_error;
+  };
+  Result<RetileResult> result = with_seeds(options.holes);
+  if (result.is_ok() || result.status().code() != StatusCode::kRetileFailure ||
+      options.holes != HoleMode::kAuto) {
+    return result;
+  }
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  if (!table.is_ok() || !table->has_boundary()) return result;
+  return with_seeds(HoleMode::kPatches);
+}
+
+}  // namespace sww
