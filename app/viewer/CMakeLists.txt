@@ -16,17 +16,12 @@ add_library(sww_viewer_logic STATIC
   orbit_camera.cpp
   palette.cpp
   rate_distortion.cpp
+  retiler_step_source.cpp
   step_controller.cpp
   stream_demo.cpp
   viewer_options.cpp)
 target_include_directories(sww_viewer_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sww_viewer_logic PUBLIC sww_core glm::glm Threads::Threads PkgConfig::STB)
-
-# The retile-dependent views need core/retile/retiler.cpp; until it exists they say so.
-if(EXISTS "${CMAKE_SOURCE_DIR}/core/retile/retiler.cpp")
-  target_sources(sww_viewer_logic PRIVATE retiler_step_source.cpp)
-  target_compile_definitions(sww_viewer_logic PUBLIC SWW_HAVE_RETILER=1)
-endif()
 
 # GLSL from shaders/ embedded as string constants (regenerated when a shader changes).
 set(sww_shaders

@@ -110,12 +110,6 @@ void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
   labels->resize(std::min(labels->size(), kept));
 }
 
-#ifdef SWW_HAVE_RETILER
-
-bool have_retiler() {
-  return true;
-}
-
 namespace {
 
 // The views of a coded M': the delivered mesh, and the labels of its faces (face_labels has one
@@ -239,18 +233,5 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   progress.set(1.0f, "done");
   return out;
 }
-
-#else
-
-bool have_retiler() {
-  return false;
-}
-
-Result<RetiledModel> retile_model(const LoadedModel&, const RetileSettings&, JobProgress&) {
-  return Status(StatusCode::kUnsupported,
-                "retiler not built (core/retile/retiler.cpp was missing at configure time)");
-}
-
-#endif
 
 }  // namespace sww::viewer

@@ -81,9 +81,6 @@ struct RetiledModel {
   double measure_ms = 0;
 };
 
-// Whether this build has the retiler (core/retile/retiler.cpp existed at configure time).
-bool have_retiler();
-
 // Drops the faces flagged in `holes` (per face; shorter means the rest are kept) from `mesh`
 // and `labels` alike: the faces that close holes of M are not shown.
 void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
@@ -93,7 +90,7 @@ void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
 // step per trial, cancel checked between trials), decodes the file and measures M'. When no
 // trial retiles, this is not an error: the result then holds the failure of the first trial's L
 // and M' as far as that run got. Errors: kInvalidArgument from the retiler's options, kCancelled,
-// kUnsupported when the retiler is not built, kCorruptData when the file does not decode to M'.
+// kCorruptData when the file does not decode to M'.
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress);
 

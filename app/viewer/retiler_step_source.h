@@ -1,6 +1,5 @@
 // RetilerStepSource: the real retiler behind StepController (see step_controller.h). Restarting
 // creates a fresh Retiler on the same mesh and options, since the retiler only goes forward.
-// Only built with the retiler (SWW_HAVE_RETILER).
 #pragma once
 
 #include <memory>

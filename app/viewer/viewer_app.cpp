@@ -14,10 +14,7 @@
 #include <sstream>
 
 #include "palette.h"
-
-#ifdef SWW_HAVE_RETILER
 #include "retiler_step_source.h"
-#endif
 
 namespace sww::viewer {
 namespace {
@@ -111,7 +108,7 @@ Status ViewerApp::prepare_synchronously(bool retile) {
   if (!model) return model.status();
   on_model_loaded(std::move(*model));
   retile_job_.stop();  // on_model_loaded started one; retile here instead
-  if (retile && have_retiler()) {
+  if (retile) {
     const RetileSettings settings = current_settings();
     Result<RetiledModel> retiled =
         BackgroundJob<RetiledModel>::run_here([this, &settings](JobProgress& progress) {
@@ -130,7 +127,6 @@ Status ViewerApp::prepare_synchronously(bool retile) {
 }
 
 void ViewerApp::prepare_step_through_synchronously(size_t steps) {
-#ifdef SWW_HAVE_RETILER
   const RetileOptions options = step_through_options();
   Result<std::unique_ptr<RetilerStepSource>> source =
       RetilerStepSource::create(model_mesh_, options);
@@ -148,10 +144,6 @@ void ViewerApp::prepare_step_through_synchronously(size_t steps) {
                    1e-3f);
     camera_.update(1.0f);
   }
-#else
-  (void)steps;
-  add_message(true, "step-through: retiler not built");
-#endif
 }
 
 void ViewerApp::poll_jobs() {
@@ -208,11 +200,11 @@ void ViewerApp::on_model_loaded(LoadedModel model) {
        << model_->mesh.num_triangles() << " triangles, genus " << model_->report.topology.genus;
   add_message(false, text.str());
   for (const std::string& warning : model_->report.warnings) add_message(false, warning);
-  if (have_retiler()) start_retile();
+  start_retile();
 }
 
 void ViewerApp::start_retile() {
-  if (!model_ || !have_retiler()) return;
+  if (!model_) return;
   std::shared_ptr<const LoadedModel> model = model_;
   const RetileSettings settings = current_settings();
   retile_job_.start([model, settings](JobProgress& progress) {
@@ -266,7 +258,6 @@ void ViewerApp::on_retiled(RetiledModel retiled) {
 
 void ViewerApp::start_step_through() {
   if (!model_) return;
-#ifdef SWW_HAVE_RETILER
   const RetileOptions options = step_through_options();
   std::shared_ptr<const IndexedMesh> mesh = model_mesh_;
   stepper_.reset();
@@ -277,7 +268,6 @@ void ViewerApp::start_step_through() {
     if (!source) return source.status();
     return std::unique_ptr<StepSource>(std::move(*source));
   });
-#endif
 }
 
 void ViewerApp::stop_step_through() {
@@ -288,7 +278,6 @@ void ViewerApp::stop_step_through() {
 }
 
 void ViewerApp::refresh_step_display() {
-#ifdef SWW_HAVE_RETILER
   if (!stepper_) return;
   if (stepper_->steps_taken() == step_displayed_ && stepper_->status().is_ok()) return;
   step_displayed_ = stepper_->steps_taken();
@@ -319,7 +308,6 @@ void ViewerApp::refresh_step_display() {
   }
   upload_retile_display();
   upload_step_overlay();
-#endif
 }
 
 void ViewerApp::fly_to_failure(const RetileFailure& failure) {
@@ -584,10 +572,6 @@ std::string ViewerApp::summary() const {
   std::ostringstream out;
   if (!model_) return "no model";
   out << "model " << model_->mesh.num_triangles() << " triangles";
-  if (!have_retiler()) {
-    out << "; retiler: not built";
-    return out.str();
-  }
   if (stepper_) {
     out << "; step-through at step " << stepper_->steps_taken()
         << (stepper_->status() ? "" : " (failed)");

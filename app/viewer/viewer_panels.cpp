@@ -198,10 +198,6 @@ void ViewerApp::panel_retile() {
   } else if (model_) {
     ImGui::TextDisabled("L and k: chosen by the codec for the target size");
   }
-  if (!have_retiler()) {
-    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
-    return;
-  }
   if (changed) start_retile();
   if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
   job_row("retile", retile_job_);
@@ -209,10 +205,6 @@ void ViewerApp::panel_retile() {
 
 void ViewerApp::panel_step() {
   if (!ImGui::CollapsingHeader("Step-through")) return;
-  if (!have_retiler()) {
-    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
-    return;
-  }
   if (!stepper_) {
     if (!step_create_job_.active() && ImGui::Button("Start step-through")) start_step_through();
     job_row("stepcreate", step_create_job_);
@@ -342,7 +334,6 @@ void ViewerApp::panel_stats() {
       ImGui::PopStyleColor();
     }
   }
-  if (!have_retiler()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
   plot_rate_distortion();
 }
 
@@ -443,10 +434,8 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
   ImGui::Text("%s", view_name(view));
-  const bool needs_retiler = view == ViewKind::kPartition || view == ViewKind::kClers;
-  if (needs_retiler && !have_retiler()) {
-    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "retiler not built");
-  } else if (view == ViewKind::kClers) {
+  const bool retile_view = view == ViewKind::kPartition || view == ViewKind::kClers;
+  if (view == ViewKind::kClers) {
     size_t total = 0;
     for (size_t c : display_.histogram) total += c;
     for (int i = 0; i < kNumClersSymbols; ++i) {
@@ -478,7 +467,7 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
     ImGui::Text("%zu / %zu bytes, %zu triangles", stream_.bytes_received(), stream_.total_bytes(),
                 stream_.decoder().triangles().size());
   }
-  if (needs_retiler && shown_failure_) {
+  if (retile_view && shown_failure_) {
     ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "sampling failed at step %zu",
                        shown_failure_->step);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 320.0f);

@@ -44,7 +44,6 @@ TEST(ModelPipeline, CancelStopsLoading) {
 }
 
 TEST(ModelPipeline, CodesAnAssetNearTheTargetSize) {
-  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
   JobProgress progress;
   Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
   ASSERT_TRUE(model.is_ok());
@@ -90,7 +89,6 @@ TEST(ModelPipeline, CodesAnAssetNearTheTargetSize) {
 }
 
 TEST(ModelPipeline, ExplicitAngleBitsReachTheFile) {
-  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
   JobProgress progress;
   Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
   ASSERT_TRUE(model.is_ok());
@@ -105,7 +103,6 @@ TEST(ModelPipeline, ExplicitAngleBitsReachTheFile) {
 }
 
 TEST(ModelPipeline, HoleFacesAreNotShown) {
-  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
   JobProgress progress;
   Result<LoadedModel> model =
       load_model((test::assets_dir() / "sphere_3holes.obj").string(), progress);
@@ -124,7 +121,6 @@ TEST(ModelPipeline, HoleFacesAreNotShown) {
 }
 
 TEST(ModelPipeline, CancelStopsCoding) {
-  if (!have_retiler()) GTEST_SKIP() << "retiler not built";
   JobProgress progress;
   Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
   ASSERT_TRUE(model.is_ok());

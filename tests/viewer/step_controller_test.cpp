@@ -1,14 +1,11 @@
-// Step-through controller on a scripted source (and on the real retiler when it is built).
+// Step-through controller on a scripted source and on the real retiler.
 #include "step_controller.h"
 
 #include <gtest/gtest.h>
 
-#include "support/synthetic_meshes.h"
-
-#ifdef SWW_HAVE_RETILER
 #include "model_pipeline.h"
 #include "retiler_step_source.h"
-#endif
+#include "support/synthetic_meshes.h"
 
 namespace sww::viewer {
 namespace {
@@ -111,7 +108,6 @@ TEST(StepController, PlaysAtTheChosenSpeed) {
   EXPECT_EQ(c.steps_taken(), 11u);
 }
 
-#ifdef SWW_HAVE_RETILER
 TEST(StepController, DrivesTheRetiler) {
   auto mesh = std::make_shared<const IndexedMesh>(test::torus(48, 24));
   RetileOptions options;
@@ -129,7 +125,6 @@ TEST(StepController, DrivesTheRetiler) {
   c.update(0.0, 10.0);
   EXPECT_EQ(c.steps_taken(), 2u);
 }
-#endif
 
 }  // namespace
 }  // namespace sww::viewer

@@ -92,12 +92,8 @@ TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
   EXPECT_EQ(image->width, 1280);
   EXPECT_EQ(image->height, 800);
   const ImageStats stats = view_stats(*image);
-  const bool retile_view = view == "partition" || view == "clers";
-  if (retile_view && run.output.find("retiler: not built") != std::string::npos) {
-    GTEST_SKIP() << "retiler not built; the view says so";
-  }
   EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
-  if (view == "stream" && run.output.find("retiler: not built") == std::string::npos) {
+  if (view == "stream") {
     // The stream plays the SwingWrapper file of the retiling, not the lossless one.
     EXPECT_NE(run.output.find("stream plays the SwingWrapper .swg"), std::string::npos)
         << run.output;
@@ -116,9 +112,6 @@ TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   const RunResult run = run_viewer(std::string(kBunny) + " --screenshot '" + png.string() +
                                    "' --view clers --size 4000");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  if (run.output.find("retiler: not built") != std::string::npos) {
-    GTEST_SKIP() << "retiler not built";
-  }
   // "labels C=138 L=0 E=4 R=96 S=4 M=0"
   std::smatch m;
   const std::regex pattern("labels C=(\\d+) L=(\\d+) E=(\\d+) R=(\\d+) S=(\\d+) M=(\\d+)");
