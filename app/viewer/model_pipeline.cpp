@@ -142,17 +142,17 @@ Status show_failure(const LoadedModel& model, const RetileOptions& options, JobP
     status = (*retiler)->step();
   }
   if (!status && status.code() != StatusCode::kRetileFailure) return status;
-  if (const RetileFailure* failure = (*retiler)->failure()) {
-    out->failure = *failure;
-    out->failure_message = failure->message();
+  RetileSnapshot snapshot = (*retiler)->snapshot();
+  if (snapshot.failure) {
+    out->failure = snapshot.failure;
+    out->failure_message = snapshot.failure->message();
   }
-  out->mesh.positions = (*retiler)->positions();
-  out->mesh.triangles = (*retiler)->triangles();
-  out->labels = (*retiler)->face_labels();
-  drop_hole_faces((*retiler)->hole_faces(), &out->mesh, &out->labels);
-  out->partition = (*retiler)->partition_mesh();
-  out->partition_ids = (*retiler)->partition_ids();
-  out->paths = (*retiler)->paths();
+  out->mesh = std::move(snapshot.mesh);
+  out->labels = std::move(snapshot.labels);
+  drop_hole_faces(snapshot.hole_faces, &out->mesh, &out->labels);
+  out->partition = std::move(snapshot.partition);
+  out->partition_ids = std::move(snapshot.partition_ids);
+  out->paths = std::move(snapshot.paths);
   out->histogram = clers_histogram(out->labels);
   return Status::ok();
 }

@@ -29,4 +29,8 @@ size_t RetilerStepSource::steps_taken() const {
   return retiler_->steps_taken();
 }
 
+RetileSnapshot RetilerStepSource::snapshot() const {
+  return retiler_->snapshot();
+}
+
 }  // namespace sww::viewer

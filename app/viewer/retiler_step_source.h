@@ -20,8 +20,8 @@ class RetilerStepSource : public StepSource {
   Status step(RetileStep* info) override;
   bool finished() const override;
   size_t steps_taken() const override;
+  RetileSnapshot snapshot() const override;
 
-  const Retiler& retiler() const { return *retiler_; }
   const RetileOptions& options() const { return options_; }
 
  private:

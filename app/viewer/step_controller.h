@@ -4,7 +4,8 @@
 //
 // The controller never blocks the UI: update() takes as many steps toward the target as fit in
 // a time budget, and the rest happens in the next frames. It drives a StepSource, so tests can
-// run it on a scripted source; the viewer gives it the real retiler (RetilerStepSource).
+// run it on a scripted source; the viewer gives it the real retiler (RetilerStepSource). What
+// the views show comes from the source's snapshot(), whatever the source is.
 #pragma once
 
 #include <cstddef>
@@ -26,6 +27,9 @@ class StepSource {
   virtual Status step(RetileStep* info) = 0;
   virtual bool finished() const = 0;
   virtual size_t steps_taken() const = 0;
+  // The retiling so far (M', labels, hole faces, partition, paths, failure), as a copy the
+  // caller owns.
+  virtual RetileSnapshot snapshot() const = 0;
 };
 
 class StepController {
@@ -58,7 +62,8 @@ class StepController {
   const Status& status() const { return status_; }
   // The most recent step's record, if any step was taken since the last restart.
   const std::optional<RetileStep>& last_step() const { return last_; }
-  StepSource& source() { return *source_; }
+  // The source's retiling so far (StepSource::snapshot()).
+  RetileSnapshot snapshot() const { return source_->snapshot(); }
 
  private:
   std::unique_ptr<StepSource> source_;

@@ -281,23 +281,22 @@ void ViewerApp::refresh_step_display() {
   if (!stepper_) return;
   if (stepper_->steps_taken() == step_displayed_ && stepper_->status().is_ok()) return;
   step_displayed_ = stepper_->steps_taken();
-  const Retiler& retiler = static_cast<RetilerStepSource&>(stepper_->source()).retiler();
+  RetileSnapshot snapshot = stepper_->snapshot();
   display_ = RetileDisplay();
-  display_.mesh.positions = retiler.positions();
-  display_.mesh.triangles = retiler.triangles();
-  display_.labels = retiler.face_labels();
-  drop_hole_faces(retiler.hole_faces(), &display_.mesh, &display_.labels);
-  display_.partition = retiler.partition_mesh();
-  display_.partition_ids = retiler.partition_ids();
-  display_.paths = retiler.paths();
+  display_.mesh = std::move(snapshot.mesh);
+  display_.labels = std::move(snapshot.labels);
+  drop_hole_faces(snapshot.hole_faces, &display_.mesh, &display_.labels);
+  display_.partition = std::move(snapshot.partition);
+  display_.partition_ids = std::move(snapshot.partition_ids);
+  display_.paths = std::move(snapshot.paths);
   display_.histogram = clers_histogram(display_.labels);
   if (const auto& step = stepper_->last_step()) display_.highlight_triangloid = step->triangloid;
-  const RetileFailure* failure = retiler.failure();
-  if (failure != nullptr && (!shown_failure_ || shown_failure_->step != failure->step)) {
+  const std::optional<RetileFailure>& failure = snapshot.failure;
+  if (failure && (!shown_failure_ || shown_failure_->step != failure->step)) {
     shown_failure_ = *failure;
     add_message(true, "step-through: " + failure->message());
     fly_to_failure(*failure);
-  } else if (failure == nullptr) {
+  } else if (!failure) {
     shown_failure_.reset();
     failure_lines_buf_.clear();
   }
