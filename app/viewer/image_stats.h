@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/status.h"
-#include "edgebreaker/active_boundary.h"
+#include "edgebreaker/clers.h"
 
 namespace sww::viewer {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "edgebreaker/active_boundary.h"
+#include "edgebreaker/clers.h"
 
 namespace sww::viewer {
 

@@ -12,24 +12,6 @@ Status corrupt(const std::string& what) {
 
 }  // namespace
 
-char clers_char(Clers symbol) {
-  switch (symbol) {
-    case Clers::kC:
-      return 'C';
-    case Clers::kL:
-      return 'L';
-    case Clers::kE:
-      return 'E';
-    case Clers::kR:
-      return 'R';
-    case Clers::kS:
-      return 'S';
-    case Clers::kM:
-      return 'M';
-  }
-  return '?';
-}
-
 ActiveBoundary::ActiveBoundary(bool track_vertex_nodes) : track_vertex_nodes_(track_vertex_nodes) {}
 
 void ActiveBoundary::reserve(size_t faces, size_t vertices) {

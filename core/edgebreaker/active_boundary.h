@@ -28,15 +28,10 @@
 
 #include "common/ids.h"
 #include "common/status.h"
+#include "edgebreaker/clers.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
-
-enum class Clers : uint8_t { kC = 0, kL = 1, kE = 2, kR = 3, kS = 4, kM = 5 };
-
-constexpr int kNumClersSymbols = 6;
-
-char clers_char(Clers symbol);
 
 class ActiveBoundary {
  public:
