@@ -27,7 +27,7 @@ Status cancelled() {
 // two-sided surface distance.
 Status measure_against(const LoadedModel& model, const IndexedMesh& test,
                        std::vector<double>* vertex_distance, SurfaceDistance* distance) {
-  *vertex_distance = vertex_distances(test, *model.bvh);
+  *vertex_distance = vertex_distances(test, *model.surface_index);
   Result<SurfaceDistance> measured = measure_surface_distance(model.mesh, test);
   if (!measured) return measured.status();
   *distance = *measured;
@@ -86,11 +86,11 @@ Result<LoadedModel> load_model(const std::string& path, JobProgress& progress) {
   model.decoded = std::move(*decoded);
   if (progress.is_cancelled()) return cancelled();
 
-  // TriangleBvh::build and measure: distance of the decoded mesh to M.
+  // SurfaceIndex::build and measure: distance of the decoded mesh to M.
   progress.set(0.5f, "measuring (decoded vs M)");
-  Result<TriangleBvh> bvh = TriangleBvh::build(model.mesh);
-  if (!bvh) return bvh.status().with_context(path);
-  model.bvh = std::make_shared<const TriangleBvh>(std::move(*bvh));
+  Result<SurfaceIndex> index = SurfaceIndex::build(model.mesh);
+  if (!index) return index.status().with_context(path);
+  model.surface_index = std::make_shared<const SurfaceIndex>(std::move(*index));
   SWW_RETURN_IF_ERROR(
       measure_against(model, model.decoded, &model.decoded_distances, &model.decoded_distance));
   progress.set(1.0f, "done");

@@ -18,7 +18,6 @@
 #include "mesh/indexed_mesh.h"
 #include "mesh/mesh_validate.h"
 #include "metrics/surface_distance.h"
-#include "metrics/triangle_bvh.h"
 #include "retile/retiler.h"
 
 namespace sww::viewer {
@@ -29,7 +28,7 @@ struct LoadedModel {
   MeshReport report;
   MeshBounds bounds;
   double area = 0;
-  std::shared_ptr<const TriangleBvh> bvh;  // of M, shared with the retile jobs
+  std::shared_ptr<const SurfaceIndex> surface_index;  // of M, shared with the retile jobs
   // The lossless .swg of M: the stream demo plays it until a SwingWrapper file exists.
   std::shared_ptr<const std::vector<uint8_t>> swg;
   LosslessEncodeStats lossless;

@@ -11,6 +11,9 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <utility>
+
+#include "metrics/triangle_bvh.h"
 
 namespace sww {
 namespace {
@@ -249,6 +252,21 @@ Result<SurfaceDistance> measure_surface_distance(const IndexedMesh& ref, const I
   set_percentages(result.diagonal, &result.backward);
   set_percentages(result.diagonal, &result.symmetric);
   return result;
+}
+
+Result<SurfaceIndex> SurfaceIndex::build(const IndexedMesh& mesh) {
+  Result<TriangleBvh> bvh = TriangleBvh::build(mesh);
+  if (!bvh) return bvh.status();
+  return SurfaceIndex(std::make_unique<const TriangleBvh>(std::move(*bvh)));
+}
+
+SurfaceIndex::SurfaceIndex(std::unique_ptr<const TriangleBvh> bvh) : bvh_(std::move(bvh)) {}
+SurfaceIndex::SurfaceIndex(SurfaceIndex&&) noexcept = default;
+SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
+SurfaceIndex::~SurfaceIndex() = default;
+
+std::vector<double> vertex_distances(const IndexedMesh& from, const SurfaceIndex& to) {
+  return vertex_distances(from, to.bvh());
 }
 
 std::vector<double> vertex_distances(const IndexedMesh& from, const TriangleBvh& to) {

@@ -21,13 +21,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
-#include "metrics/triangle_bvh.h"
 
 namespace sww {
+
+class TriangleBvh;  // metrics/triangle_bvh.h
 
 constexpr uint64_t kDefaultMeasureSeed = 0x5357'5753'4d45'5452ULL;
 // The automatic sample count per direction: max(kMinAutoSamples, kAutoSamplesPerFace * faces
@@ -75,8 +77,28 @@ struct SurfaceDistance {
 Result<SurfaceDistance> measure_surface_distance(const IndexedMesh& ref, const IndexedMesh& test,
                                                  const MeasureOptions& options = {});
 
+// A surface prepared for many closest-point queries (a bounding volume hierarchy over its
+// triangles), for error maps against one reference: build it once, then measure each new mesh
+// with vertex_distances(). It copies what it needs and keeps no reference to the mesh; it is
+// immutable once built, so several threads may query it at once. Move-only.
+class SurfaceIndex {
+ public:
+  // kInvalidMesh when `mesh` has no triangles, an index out of range or a non-finite position.
+  static Result<SurfaceIndex> build(const IndexedMesh& mesh);
+  SurfaceIndex(SurfaceIndex&&) noexcept;
+  SurfaceIndex& operator=(SurfaceIndex&&) noexcept;
+  ~SurfaceIndex();
+
+  const TriangleBvh& bvh() const { return *bvh_; }
+
+ private:
+  explicit SurfaceIndex(std::unique_ptr<const TriangleBvh> bvh);
+  std::unique_ptr<const TriangleBvh> bvh_;
+};
+
 // The distance from each vertex of `from` to the surface in `to` (one entry per position, used
 // or not), for error maps. A non-finite position gets NaN.
+std::vector<double> vertex_distances(const IndexedMesh& from, const SurfaceIndex& to);
 std::vector<double> vertex_distances(const IndexedMesh& from, const TriangleBvh& to);
 
 }  // namespace sww

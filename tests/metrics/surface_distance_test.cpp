@@ -9,6 +9,7 @@
 #include <string>
 
 #include "metrics/test_meshes.h"
+#include "metrics/triangle_bvh.h"
 
 namespace sww {
 namespace {
@@ -204,6 +205,17 @@ TEST(VertexDistances, OnePerPosition) {
   ASSERT_EQ(d.size(), from.positions.size());
   for (size_t v = 0; v + 1 < d.size(); ++v) EXPECT_DOUBLE_EQ(d[v], 0.25);
   EXPECT_TRUE(std::isnan(d.back()));
+}
+
+TEST(VertexDistances, SurfaceIndexMeasuresAsItsHierarchy) {
+  const IndexedMesh a = test::make_square(0, 0, 1, 1, 0.0, 4);
+  const IndexedMesh b = test::make_square(0, 0, 1, 1, 0.25, 3);
+  Result<SurfaceIndex> index = SurfaceIndex::build(b);
+  ASSERT_TRUE(index.is_ok()) << index.status().message();
+  Result<TriangleBvh> bvh = TriangleBvh::build(b);
+  ASSERT_TRUE(bvh.is_ok());
+  EXPECT_EQ(vertex_distances(a, *index), vertex_distances(a, *bvh));
+  EXPECT_EQ(SurfaceIndex::build(IndexedMesh{}).status().code(), StatusCode::kInvalidMesh);
 }
 
 }  // namespace
