@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bitstream/byte_io.h"
 #include "bitstream/container.h"
 #include "cli_common.h"
+#include "codec/lossless_codec.h"
 #include "codec/stream_decoder.h"
 #include "codec/swingwrapper_codec.h"
 #include "command.h"
@@ -40,30 +40,6 @@ const char* prediction_name(SwAnglePrediction p) {
   return "unknown";
 }
 
-// The lossless payload header as lossless_codec.h documents it.
-Result<nlohmann::json> lossless_header(const uint8_t* data, size_t size) {
-  ByteReader reader(data, size);
-  const char* names[4] = {"vertices", "faces", "components", "holes"};
-  nlohmann::json j;
-  for (const char* name : names) {
-    Result<uint64_t> v = reader.get_varint(name);
-    if (!v) return v.status();
-    j[name] = *v;
-  }
-  Result<uint8_t> bits = reader.get_u8("quantization bits");
-  if (!bits) return bits.status();
-  j["quantization_bits"] = *bits;
-  double fields[4];
-  for (double& f : fields) {
-    Result<double> v = reader.get_f64("quantizer");
-    if (!v) return v.status();
-    f = *v;
-  }
-  j["quantization_step"] = fields[3];
-  j["header_bytes"] = reader.position();
-  return j;
-}
-
 void run_info(const InfoArgs& args) {
   const Stopwatch total;
   Result<std::vector<uint8_t>> file = read_file(args.input);
@@ -89,16 +65,16 @@ void run_info(const InfoArgs& args) {
     j["angle_prediction"] = prediction_name(h->angle_prediction);
     j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
   } else {
-    Result<nlohmann::json> h = lossless_header(view->payload, view->payload_size);
+    Result<LosslessHeader> h = read_lossless_header(view->payload, view->payload_size);
     if (!h) return fail(args.input + ": lossless header: " + h.status().message());
-    faces = (*h)["faces"].get<uint64_t>();
-    j["triangles"] = faces;  // with the hole fans' faces
-    j["vertices"] = (*h)["vertices"];
-    j["components"] = (*h)["components"];
-    j["holes"] = (*h)["holes"];
-    j["quantization_bits"] = (*h)["quantization_bits"];
-    j["quantization_step"] = (*h)["quantization_step"];
-    j["header_bytes"] = kContainerHeaderSize + (*h)["header_bytes"].get<size_t>();
+    faces = h->faces;
+    j["triangles"] = h->faces;  // with the hole fans' faces
+    j["vertices"] = h->vertices;
+    j["components"] = h->components;
+    j["holes"] = h->holes;
+    j["quantization_bits"] = h->quantization_bits;
+    j["quantization_step"] = h->quantization_step;
+    j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
   }
   j["bits_per_triangle"] = {
       {"total",

@@ -547,37 +547,47 @@ struct LosslessPayloadDecoder::State {
   void expose_triangles_of(uint32_t v);
 };
 
-Status LosslessPayloadDecoder::State::read_header() {
-  ByteReader reader(buffer.data(), buffer.size());
-  Result<uint64_t> v = reader.get_varint("vertex count");
-  Result<uint64_t> f = v.is_ok() ? reader.get_varint("face count") : v.status();
-  Result<uint64_t> c = f.is_ok() ? reader.get_varint("component count") : f.status();
-  Result<uint64_t> h = c.is_ok() ? reader.get_varint("hole count") : c.status();
-  Result<uint8_t> bits = h.is_ok() ? reader.get_u8("quantization bits") : h.status();
+Result<LosslessHeader> read_lossless_header(const uint8_t* payload, size_t size) {
+  ByteReader reader(payload, size);
+  LosslessHeader h;
+  uint64_t* const counts[4] = {&h.vertices, &h.faces, &h.components, &h.holes};
+  const char* const names[4] = {"vertex count", "face count", "component count", "hole count"};
+  for (int i = 0; i < 4; ++i) {
+    Result<uint64_t> value = reader.get_varint(names[i]);
+    if (!value.is_ok()) return value.status();
+    *counts[i] = *value;
+  }
+  Result<uint8_t> bits = reader.get_u8("quantization bits");
+  if (!bits.is_ok()) return bits.status();
+  h.quantization_bits = *bits;
   double fields[4] = {0, 0, 0, 0};
-  Status status = bits.status();
-  if (bits.is_ok()) {
-    status = Status::ok();
-    for (double& field : fields) {
-      Result<double> value = reader.get_f64("quantizer");
-      if (!value.is_ok()) {
-        status = value.status();
-        break;
-      }
-      field = *value;
+  for (double& field : fields) {
+    Result<double> value = reader.get_f64("quantizer");
+    if (!value.is_ok()) return value.status();
+    field = *value;
+  }
+  h.grid_min = {fields[0], fields[1], fields[2]};
+  h.quantization_step = fields[3];
+  h.header_bytes = reader.position();
+  return h;
+}
+
+Status LosslessPayloadDecoder::State::read_header() {
+  Result<LosslessHeader> h = read_lossless_header(buffer.data(), buffer.size());
+  if (!h.is_ok() && h.status().code() != StatusCode::kTruncated) {
+    return fail(h.status().with_context("lossless header"));
+  }
+  if (!h.is_ok()) {
+    if (last) {
+      return fail(Status(StatusCode::kTruncated, "lossless header: " + h.status().message()));
     }
-  }
-  if (!status.is_ok() && !bits.is_ok() && bits.status().code() != StatusCode::kTruncated) {
-    return fail(bits.status().with_context("lossless header"));
-  }
-  if (!status.is_ok()) {
-    if (last) return fail(Status(StatusCode::kTruncated, "lossless header: " + status.message()));
     return Status::ok();  // wait for more bytes
   }
-  num_vertices = *v;
-  num_faces = *f;
-  num_components = *c;
-  num_dummies = *h;
+  num_vertices = h->vertices;
+  num_faces = h->faces;
+  num_components = h->components;
+  num_dummies = h->holes;
+  const int bits = h->quantization_bits;
   const uint64_t max_faces = (payload_size + 16) * kMaxSymbolsPerPayloadByte;
   if (num_faces == 0 || num_faces > max_faces || num_faces >= kInvalidIndex / 3) {
     return fail(Status(StatusCode::kCorruptData,
@@ -596,14 +606,15 @@ Status LosslessPayloadDecoder::State::read_header() {
                            std::to_string(num_dummies) + " holes do not fit " +
                            std::to_string(num_faces) + " faces"));
   }
-  if (*bits < 1 || *bits > kMaxQuantizationBits) {
+  if (bits < 1 || bits > kMaxQuantizationBits) {
     return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: quantization bits " + std::to_string(*bits)));
+                       "lossless header: quantization bits " + std::to_string(bits)));
   }
-  quantizer.min = {fields[0], fields[1], fields[2]};
-  quantizer.step = fields[3];
-  quantizer.max_q = static_cast<int32_t>((1u << *bits) - 1);
+  quantizer.min = h->grid_min;
+  quantizer.step = h->quantization_step;
+  quantizer.max_q = static_cast<int32_t>((1u << bits) - 1);
   // Every grid point must dequantize to a finite coordinate: the far corner of the grid too.
+  const double fields[4] = {h->grid_min.x, h->grid_min.y, h->grid_min.z, h->quantization_step};
   bool finite = std::isfinite(fields[3]) && fields[3] > 0;
   for (int k = 0; k < 3 && finite; ++k) {
     finite = std::isfinite(fields[k]) && std::isfinite(fields[k] + quantizer.max_q * fields[3]);
@@ -615,7 +626,7 @@ Status LosslessPayloadDecoder::State::read_header() {
                            ", step " + std::to_string(fields[3]) +
                            ") does not map to finite coordinates"));
   }
-  body_offset = reader.position();
+  body_offset = h->header_bytes;
   // The declared counts are only bounded by the declared payload size, which a streamed file
   // may not live up to: reserve for what the bytes present can hold, grow with what decodes.
   clers.symbols.reserve(static_cast<size_t>(

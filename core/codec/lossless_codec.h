@@ -58,6 +58,23 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
                                              LosslessEncodeStats* stats = nullptr,
                                              std::vector<uint32_t>* vertex_order = nullptr);
 
+// The payload header, readable without decoding the body: the fields as stored.
+struct LosslessHeader {
+  uint64_t vertices = 0;  // with one dummy vertex per hole
+  uint64_t faces = 0;     // with the faces of the hole fans
+  uint64_t components = 0;
+  uint64_t holes = 0;  // dummy vertices
+  int quantization_bits = 0;
+  glm::dvec3 grid_min{0.0};      // the quantization grid's origin (bounding-box minimum)
+  double quantization_step = 0;  // its spacing
+  size_t header_bytes = 0;       // bytes of the payload header
+};
+
+// Reads the payload header from the first `size` bytes of a lossless payload (without the
+// container header). kTruncated when they end inside it, kCorruptData for an overlong varint;
+// the values are not checked against each other or the payload size (the decoder does that).
+Result<LosslessHeader> read_lossless_header(const uint8_t* payload, size_t size);
+
 // Decodes a lossless payload (without the container header) fed in chunks of any size.
 // After each feed(), triangles() holds the faces whose three vertices are decoded, in traversal
 // order, indexing positions(); their number never decreases. Errors are sticky.
