@@ -8,3 +8,5 @@ foreach(src ${bench_srcs})
   # tests/support: helpers shared with the test suites (heap accounting).
   target_include_directories(sww_${name} PRIVATE "${CMAKE_SOURCE_DIR}/tests")
 endforeach()
+# The lossless benchmark prints Draco's size for the same mesh.
+target_link_libraries(sww_lossless_bench PRIVATE sww_compare)

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "bench_support.h"
-#include "codec/compare.h"
 #include "codec/lossless_codec.h"
 #include "codec/stream_decoder.h"
+#include "compare/compare.h"
 #include "mesh/mesh_io.h"
 
 namespace {

@@ -37,10 +37,15 @@ sww_module(geometry DEPS sww_common glm::glm)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
 sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker OpenMeshCore)
 sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics sww_mesh)
-# The comparison baseline (codec/compare.cpp): OpenMesh's decimater and Draco, kept private.
-find_package(draco CONFIG REQUIRED)
-target_link_libraries(sww_codec PRIVATE draco::draco OpenMeshTools)
 
-# sww_core: the whole library, what app/ links against.
+# sww_core: the whole codec library, what app/ links against. It needs neither Draco nor
+# OpenMesh's tools.
 add_library(sww_core INTERFACE)
 target_link_libraries(sww_core INTERFACE sww_codec sww_mesh)
+
+# sww_compare: the comparison baseline (quadric decimation + Draco) and the measured
+# SwingWrapper side, for `swingwrapper compare` and the benchmarks. OpenMesh's decimater and
+# Draco stay private to compare.cpp.
+find_package(draco CONFIG REQUIRED)
+sww_module(compare DEPS sww_codec sww_metrics sww_mesh)
+target_link_libraries(sww_compare PRIVATE draco::draco OpenMeshTools)

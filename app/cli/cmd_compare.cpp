@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "cli_common.h"
-#include "codec/compare.h"
 #include "command.h"
 #include "common/file_io.h"
+#include "compare/compare.h"
 
 namespace sww::cli {
 namespace {

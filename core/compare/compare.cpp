@@ -1,5 +1,5 @@
 // Decimation + Draco baseline and the measured SwingWrapper side of the comparison (compare.h).
-#include "codec/compare.h"
+#include "compare/compare.h"
 
 // OpenMesh's properties push default-constructed (uninitialized) vectors; GCC warns inside its
 // templates (as in retile/surface.h).
