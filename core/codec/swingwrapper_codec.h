@@ -41,7 +41,7 @@
 #include <vector>
 
 #include "common/status.h"
-#include "edgebreaker/active_boundary.h"
+#include "edgebreaker/clers.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
