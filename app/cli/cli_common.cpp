@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <glm/geometric.hpp>
 
-#include "mesh/mesh_io.h"
+#include "sww.h"
 
 namespace sww::cli {
 

@@ -4,10 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "common/status.h"
-#include "mesh/indexed_mesh.h"
-#include "mesh/mesh_measures.h"
-#include "mesh/mesh_validate.h"
+#include "sww.h"
 
 namespace sww::cli {
 

@@ -14,8 +14,7 @@
 
 #include "cli_common.h"
 #include "command.h"
-#include "common/file_io.h"
-#include "compare/compare.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

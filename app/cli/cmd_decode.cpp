@@ -5,12 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bitstream/container.h"
 #include "cli_common.h"
-#include "codec/stream_decoder.h"
 #include "command.h"
-#include "common/file_io.h"
-#include "mesh/mesh_io.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

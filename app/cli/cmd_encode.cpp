@@ -7,11 +7,8 @@
 #include <string>
 
 #include "cli_common.h"
-#include "codec/lossless_codec.h"
-#include "codec/rate_control.h"
 #include "command.h"
-#include "common/file_io.h"
-#include "geometry/dihedral.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

@@ -6,13 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bitstream/container.h"
 #include "cli_common.h"
-#include "codec/lossless_codec.h"
-#include "codec/stream_decoder.h"
-#include "codec/swingwrapper_codec.h"
 #include "command.h"
-#include "common/file_io.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

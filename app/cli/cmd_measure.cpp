@@ -9,8 +9,7 @@
 #include <string>
 
 #include "command.h"
-#include "mesh/mesh_io.h"
-#include "metrics/surface_distance.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

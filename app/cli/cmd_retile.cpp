@@ -7,8 +7,7 @@
 
 #include "cli_common.h"
 #include "command.h"
-#include "mesh/mesh_io.h"
-#include "retile/retiler.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

@@ -15,7 +15,7 @@
 #include <thread>
 #include <utility>
 
-#include "common/status.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

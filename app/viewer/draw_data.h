@@ -9,8 +9,8 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "mesh/indexed_mesh.h"
 #include "palette.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

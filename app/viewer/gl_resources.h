@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "common/status.h"
 #include "draw_data.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

@@ -9,8 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/status.h"
-#include "edgebreaker/clers.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "codec/stream_decoder.h"
-#include "mesh/mesh_io.h"
 #include "palette.h"
+#include "sww.h"
 
 namespace sww::viewer {
 namespace {

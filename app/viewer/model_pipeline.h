@@ -12,13 +12,8 @@
 #include <vector>
 
 #include "background_job.h"
-#include "codec/lossless_codec.h"
-#include "codec/rate_control.h"
 #include "draw_data.h"
-#include "mesh/indexed_mesh.h"
-#include "mesh/mesh_validate.h"
-#include "metrics/surface_distance.h"
-#include "retile/retiler.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

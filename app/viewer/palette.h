@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "edgebreaker/clers.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

@@ -4,9 +4,8 @@
 
 #include <memory>
 
-#include "mesh/indexed_mesh.h"
-#include "retile/retiler.h"
 #include "step_controller.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "common/status.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

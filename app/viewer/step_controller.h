@@ -13,8 +13,7 @@
 #include <memory>
 #include <optional>
 
-#include "common/status.h"
-#include "retile/retiler.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

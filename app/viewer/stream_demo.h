@@ -9,8 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "codec/stream_decoder.h"
-#include "common/status.h"
+#include "sww.h"
 
 namespace sww::viewer {
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "geometry/dihedral.h"
+#include "sww.h"
 
 namespace sww::viewer {
 namespace {

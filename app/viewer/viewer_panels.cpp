@@ -8,11 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "codec/stream_decoder.h"
-#include "common/file_io.h"
-#include "geometry/dihedral.h"
-#include "mesh/mesh_io.h"
 #include "palette.h"
+#include "sww.h"
 #include "viewer_app.h"
 
 namespace sww::viewer {
