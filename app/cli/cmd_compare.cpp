@@ -13,9 +13,8 @@
 #include <vector>
 
 #include "cli_common.h"
-#include "codec/compare.h"
 #include "command.h"
-#include "common/file_io.h"
+#include "sww.h"
 
 namespace sww::cli {
 namespace {

@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "codec/stream_decoder.h"
-#include "mesh/mesh_io.h"
 #include "palette.h"
+#include "sww.h"
 
 namespace sww::viewer {
 namespace {
@@ -27,7 +26,7 @@ Status cancelled() {
 // two-sided surface distance.
 Status measure_against(const LoadedModel& model, const IndexedMesh& test,
                        std::vector<double>* vertex_distance, SurfaceDistance* distance) {
-  *vertex_distance = vertex_distances(test, *model.bvh);
+  *vertex_distance = vertex_distances(test, *model.surface_index);
   Result<SurfaceDistance> measured = measure_surface_distance(model.mesh, test);
   if (!measured) return measured.status();
   *distance = *measured;
@@ -86,11 +85,11 @@ Result<LoadedModel> load_model(const std::string& path, JobProgress& progress) {
   model.decoded = std::move(*decoded);
   if (progress.is_cancelled()) return cancelled();
 
-  // TriangleBvh::build and measure: distance of the decoded mesh to M.
+  // SurfaceIndex::build and measure: distance of the decoded mesh to M.
   progress.set(0.5f, "measuring (decoded vs M)");
-  Result<TriangleBvh> bvh = TriangleBvh::build(model.mesh);
-  if (!bvh) return bvh.status().with_context(path);
-  model.bvh = std::make_shared<const TriangleBvh>(std::move(*bvh));
+  Result<SurfaceIndex> index = SurfaceIndex::build(model.mesh);
+  if (!index) return index.status().with_context(path);
+  model.surface_index = std::make_shared<const SurfaceIndex>(std::move(*index));
   SWW_RETURN_IF_ERROR(
       measure_against(model, model.decoded, &model.decoded_distances, &model.decoded_distance));
   progress.set(1.0f, "done");
@@ -108,12 +107,6 @@ void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
   }
   mesh->triangles.resize(kept);
   labels->resize(std::min(labels->size(), kept));
-}
-
-#ifdef SWW_HAVE_RETILER
-
-bool have_retiler() {
-  return true;
 }
 
 namespace {
@@ -148,17 +141,17 @@ Status show_failure(const LoadedModel& model, const RetileOptions& options, JobP
     status = (*retiler)->step();
   }
   if (!status && status.code() != StatusCode::kRetileFailure) return status;
-  if (const RetileFailure* failure = (*retiler)->failure()) {
-    out->failure = *failure;
-    out->failure_message = failure->message();
+  RetileSnapshot snapshot = (*retiler)->snapshot();
+  if (snapshot.failure) {
+    out->failure = snapshot.failure;
+    out->failure_message = snapshot.failure->message();
   }
-  out->mesh.positions = (*retiler)->positions();
-  out->mesh.triangles = (*retiler)->triangles();
-  out->labels = (*retiler)->face_labels();
-  drop_hole_faces((*retiler)->hole_faces(), &out->mesh, &out->labels);
-  out->partition = (*retiler)->partition_mesh();
-  out->partition_ids = (*retiler)->partition_ids();
-  out->paths = (*retiler)->paths();
+  out->mesh = std::move(snapshot.mesh);
+  out->labels = std::move(snapshot.labels);
+  drop_hole_faces(snapshot.hole_faces, &out->mesh, &out->labels);
+  out->partition = std::move(snapshot.partition);
+  out->partition_ids = std::move(snapshot.partition_ids);
+  out->paths = std::move(snapshot.paths);
   out->histogram = clers_histogram(out->labels);
   return Status::ok();
 }
@@ -239,18 +232,5 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   progress.set(1.0f, "done");
   return out;
 }
-
-#else
-
-bool have_retiler() {
-  return false;
-}
-
-Result<RetiledModel> retile_model(const LoadedModel&, const RetileSettings&, JobProgress&) {
-  return Status(StatusCode::kUnsupported,
-                "retiler not built (core/retile/retiler.cpp was missing at configure time)");
-}
-
-#endif
 
 }  // namespace sww::viewer

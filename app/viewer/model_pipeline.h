@@ -12,14 +12,8 @@
 #include <vector>
 
 #include "background_job.h"
-#include "codec/lossless_codec.h"
-#include "codec/rate_control.h"
 #include "draw_data.h"
-#include "mesh/indexed_mesh.h"
-#include "mesh/mesh_validate.h"
-#include "metrics/surface_distance.h"
-#include "metrics/triangle_bvh.h"
-#include "retile/retiler.h"
+#include "sww.h"
 
 namespace sww::viewer {
 
@@ -29,7 +23,7 @@ struct LoadedModel {
   MeshReport report;
   MeshBounds bounds;
   double area = 0;
-  std::shared_ptr<const TriangleBvh> bvh;  // of M, shared with the retile jobs
+  std::shared_ptr<const SurfaceIndex> surface_index;  // of M, shared with the retile jobs
   // The lossless .swg of M: the stream demo plays it until a SwingWrapper file exists.
   std::shared_ptr<const std::vector<uint8_t>> swg;
   LosslessEncodeStats lossless;
@@ -81,9 +75,6 @@ struct RetiledModel {
   double measure_ms = 0;
 };
 
-// Whether this build has the retiler (core/retile/retiler.cpp existed at configure time).
-bool have_retiler();
-
 // Drops the faces flagged in `holes` (per face; shorter means the rest are kept) from `mesh`
 // and `labels` alike: the faces that close holes of M are not shown.
 void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
@@ -93,7 +84,7 @@ void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
 // step per trial, cancel checked between trials), decodes the file and measures M'. When no
 // trial retiles, this is not an error: the result then holds the failure of the first trial's L
 // and M' as far as that run got. Errors: kInvalidArgument from the retiler's options, kCancelled,
-// kUnsupported when the retiler is not built, kCorruptData when the file does not decode to M'.
+// kCorruptData when the file does not decode to M'.
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress);
 

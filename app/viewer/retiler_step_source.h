@@ -1,13 +1,11 @@
 // RetilerStepSource: the real retiler behind StepController (see step_controller.h). Restarting
 // creates a fresh Retiler on the same mesh and options, since the retiler only goes forward.
-// Only built with the retiler (SWW_HAVE_RETILER).
 #pragma once
 
 #include <memory>
 
-#include "mesh/indexed_mesh.h"
-#include "retile/retiler.h"
 #include "step_controller.h"
+#include "sww.h"
 
 namespace sww::viewer {
 
@@ -21,8 +19,8 @@ class RetilerStepSource : public StepSource {
   Status step(RetileStep* info) override;
   bool finished() const override;
   size_t steps_taken() const override;
+  RetileSnapshot snapshot() const override;
 
-  const Retiler& retiler() const { return *retiler_; }
   const RetileOptions& options() const { return options_; }
 
  private:
