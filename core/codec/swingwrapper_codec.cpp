@@ -16,6 +16,7 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "edgebreaker/active_boundary.h"
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
 #include "geometry/dihedral.h"

@@ -13,26 +13,10 @@
 
 #include "common/status.h"
 #include "edgebreaker/active_boundary.h"
+#include "edgebreaker/clers.h"
 #include "mesh/corner_table.h"
 
 namespace sww {
-
-struct MergeInfo {
-  uint32_t depth = 0;   // stacked loop, 0 = the next to be resumed
-  uint32_t offset = 0;  // tip position on it, from its gate node
-  uint32_t length = 0;  // its number of nodes
-};
-
-struct ClersString {
-  std::vector<Clers> symbols;              // one per face after each component's first
-  std::vector<uint32_t> component_starts;  // index of each component's first symbol
-  std::vector<MergeInfo> merges;           // one per M, in order
-  std::vector<uint32_t> s_offsets;         // one per S, in order (the decoder derives them)
-  // Symbols (indices into `symbols`, ascending) whose C creates a hole's dummy vertex (see
-  // ActiveBoundary::skip_dummy_gates). With dummies the S offsets are taken as given: the
-  // backward pass that derives them assumes the plain traversal.
-  std::vector<uint32_t> dummy_symbols;
-};
 
 struct ClersTraversal {
   ClersString clers;

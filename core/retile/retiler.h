@@ -28,9 +28,9 @@
 #include <string>
 #include <vector>
 
+#include "common/ids.h"
 #include "common/status.h"
-#include "edgebreaker/active_boundary.h"
-#include "edgebreaker/clers_traversal.h"
+#include "edgebreaker/clers.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
