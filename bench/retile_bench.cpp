@@ -9,7 +9,9 @@
 
 // OpenMesh's subdivider trips g++ 12's -Wmaybe-uninitialized at -O3 inside std::vector (a
 // false positive the viewer notes describe); only this file instantiates it.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 

@@ -78,6 +78,7 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
       std::sort(first, last, less);
       continue;
     }
+    if (last - first < 2) continue;  // also keeps `first + 1` off a null pointer (no edges)
     for (DirectedEdge* i = first + 1; i < last; ++i) {
       const DirectedEdge e = *i;
       DirectedEdge* j = i;
