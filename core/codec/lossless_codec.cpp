@@ -10,6 +10,7 @@
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
 #include "common/assert.h"
+#include "common/numeric.h"
 #include "edgebreaker/clers_decoder.h"
 #include "edgebreaker/clers_lengths.h"
 #include "edgebreaker/clers_traversal.h"
@@ -41,15 +42,6 @@ struct GeometryModels {
   AdaptiveSIntCoder residual[4][kActivityBuckets][3];
   AdaptiveUIntCoder hole_gap;
 };
-
-int bit_length(uint32_t value) {
-  int n = 0;
-  while (value != 0) {
-    ++n;
-    value >>= 1;
-  }
-  return n;
-}
 
 using QPoint = std::array<int32_t, 3>;
 

@@ -8,12 +8,11 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "common/numeric.h"
 #include "mesh/mesh_measures.h"
 
 namespace sww {
 namespace {
-
-constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
 std::string format_length(double value) {
   char text[32];

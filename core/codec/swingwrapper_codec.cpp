@@ -16,6 +16,7 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "common/numeric.h"
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
 #include "geometry/dihedral.h"
@@ -24,9 +25,6 @@
 
 namespace sww {
 namespace {
-
-// The same constant and expression as the retiler's height (retile/retiler.cpp): L·√3/2.
-constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
 // One face with its data, or one component start, never needs more input bytes than this:
 // a symbol (3 decisions) plus an M (two integers of 8 decisions and 4 direct bytes each), or
@@ -53,15 +51,6 @@ struct SwModels {
   AdaptiveSIntCoder residual[kResidualContexts];
   AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
 };
-
-int bit_length(uint32_t value) {
-  int n = 0;
-  while (value != 0) {
-    ++n;
-    value >>= 1;
-  }
-  return n;
-}
 
 double distance(const glm::dvec3& p, const glm::dvec3& q) {
   const glm::dvec3 d = p - q;
@@ -185,6 +174,7 @@ class SwTraversal {
     }
     if (components_ == 0) {
       edge_length_ = std::sqrt(glm::dot(p[1] - p[0], p[1] - p[0]));
+      // The same constant and expression as the retiler's height (retile/retiler.cpp).
       height_ = edge_length_ * kSqrt3 / 2;
       if (!(edge_length_ > 0) || !std::isfinite(height_)) {
         return corrupt("the first two vertices coincide (L = 0)");
