@@ -19,6 +19,7 @@ namespace {
 struct Encoded {
   std::vector<uint8_t> lossless_torus;  // assets/torus_g1.obj, default options
   std::vector<uint8_t> lossless_q16;    // a synthetic sphere, 16 bits
+  std::vector<uint8_t> lossless_holes;  // assets/sphere_3holes.obj: three boundary loops closed
 };
 
 Encoded encode_fixed_inputs() {
@@ -34,6 +35,13 @@ Encoded encode_fixed_inputs() {
   q16.quantization_bits = 16;
   Result<std::vector<uint8_t>> sphere = encode_lossless(test::sphere(3), q16);
   if (sphere.is_ok()) e.lossless_q16 = *sphere;
+  Result<IndexedMesh> holes =
+      load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), LoadOptions{}, nullptr);
+  EXPECT_TRUE(holes.is_ok()) << holes.status().message();
+  if (holes.is_ok()) {
+    Result<std::vector<uint8_t>> file = encode_lossless(*holes, {});
+    if (file.is_ok()) e.lossless_holes = *file;
+  }
   return e;
 }
 
@@ -47,6 +55,8 @@ constexpr size_t kTorusSize = 2299;
 constexpr uint32_t kTorusCrc = 0x488BA909u;
 constexpr size_t kSphereQ16Size = 1255;
 constexpr uint32_t kSphereQ16Crc = 0x32614AFEu;
+constexpr size_t kHolesSize = 3795;
+constexpr uint32_t kHolesCrc = 0x80323FB9u;
 constexpr size_t kSwingWrapperSize = 137;
 constexpr uint32_t kSwingWrapperCrc = 0xD6CD393Du;
 
@@ -55,6 +65,7 @@ TEST(Determinism, SameBytesOnEveryRun) {
   const Encoded second = encode_fixed_inputs();
   EXPECT_EQ(first.lossless_torus, second.lossless_torus);
   EXPECT_EQ(first.lossless_q16, second.lossless_q16);
+  EXPECT_EQ(first.lossless_holes, second.lossless_holes);
 }
 
 TEST(Determinism, SwingWrapperSameBytesOnEveryRun) {
@@ -68,6 +79,9 @@ TEST(Determinism, LosslessGoldenBytesInEveryBuild) {
   EXPECT_EQ(crc(e.lossless_torus), kTorusCrc);
   EXPECT_EQ(e.lossless_q16.size(), kSphereQ16Size);
   EXPECT_EQ(crc(e.lossless_q16), kSphereQ16Crc);
+  // The dummy vertices and fans that close the holes are part of the stream.
+  EXPECT_EQ(e.lossless_holes.size(), kHolesSize);
+  EXPECT_EQ(crc(e.lossless_holes), kHolesCrc);
 }
 
 TEST(Determinism, SwingWrapperGoldenBytesInEveryBuild) {
@@ -81,9 +95,10 @@ TEST(Determinism, SwingWrapperGoldenBytesInEveryBuild) {
 TEST(Determinism, DISABLED_PrintGolden) {
   const Encoded e = encode_fixed_inputs();
   const std::vector<uint8_t> sw = test::small_swingwrapper_file();
-  std::printf("torus %zu 0x%08X\nsphere_q16 %zu 0x%08X\nswingwrapper %zu 0x%08X\n",
-              e.lossless_torus.size(), crc(e.lossless_torus), e.lossless_q16.size(),
-              crc(e.lossless_q16), sw.size(), crc(sw));
+  std::printf(
+      "torus %zu 0x%08X\nsphere_q16 %zu 0x%08X\nholes %zu 0x%08X\nswingwrapper %zu 0x%08X\n",
+      e.lossless_torus.size(), crc(e.lossless_torus), e.lossless_q16.size(), crc(e.lossless_q16),
+      e.lossless_holes.size(), crc(e.lossless_holes), sw.size(), crc(sw));
 }
 
 }  // namespace
