@@ -17,6 +17,7 @@
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
 #include "mesh/corner_table.h"
+#include "mesh/topology.h"
 
 namespace sww {
 namespace {
@@ -288,27 +289,19 @@ struct ClosedMesh {
   uint32_t num_dummies = 0;
 };
 
-// Closes every boundary loop with a fan around a new dummy vertex.
+// Closes every boundary loop with a fan around a new dummy vertex. The order of the loops and of
+// the fan faces does not reach the stream: the traversal grows each component from its first
+// input face across shared edges, and renumbers the vertices in the order it meets them.
 ClosedMesh close_holes(const IndexedMesh& mesh, const CornerTable& table) {
   ClosedMesh closed;
   closed.triangles = mesh.triangles;
   closed.num_vertices = static_cast<uint32_t>(mesh.num_vertices());
-  // The boundary edge leaving each vertex (manifold vertices have at most one).
-  std::vector<uint32_t> out_corner(mesh.num_vertices(), kInvalidIndex);
-  for (uint32_t c = 0; c < table.num_corners(); ++c) {
-    if (table.is_boundary(c)) out_corner[table.vertex(CornerTable::next(c))] = c;
-  }
-  std::vector<uint8_t> done(table.num_corners(), 0);
-  for (uint32_t c = 0; c < table.num_corners(); ++c) {
-    if (!table.is_boundary(c) || done[c]) continue;
+  const TopologyInfo topology = compute_topology(table);
+  for (const std::vector<uint32_t>& loop : topology.boundary_loops) {
     const uint32_t dummy = closed.num_vertices++;
     ++closed.num_dummies;
-    uint32_t e = c;
-    while (e != kInvalidIndex && !done[e]) {
-      done[e] = 1;
-      const uint32_t u = table.vertex(CornerTable::next(e)), w = table.vertex(CornerTable::prev(e));
-      closed.triangles.push_back({w, u, dummy});
-      e = out_corner[w];
+    for (size_t i = 0; i < loop.size(); ++i) {
+      closed.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], dummy});
     }
   }
   return closed;
