@@ -9,9 +9,9 @@ namespace sww {
 namespace {
 
 struct DirectedEdge {
-  uint32_t lo, hi;   // vertex ids, lo < hi
-  uint32_t corner;   // the corner opposite the edge
-  bool forward;      // true when the face runs lo -> hi
+  uint32_t lo, hi;  // vertex ids, lo < hi
+  uint32_t corner;  // the corner opposite the edge
+  bool forward;     // true when the face runs lo -> hi
 };
 
 std::string edge_name(uint32_t a, uint32_t b) {
@@ -36,9 +36,9 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t v = triangles[f][k];
       if (v >= num_vertices) {
-        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) + " references vertex " +
-                                                    std::to_string(v) + " of " +
-                                                    std::to_string(num_vertices));
+        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) +
+                                                    " references vertex " + std::to_string(v) +
+                                                    " of " + std::to_string(num_vertices));
       }
       table.v_[3 * f + k] = v;
       if (table.vertex_corner_[v] == kInvalidIndex) table.vertex_corner_[v] = 3 * f + k;
