@@ -17,6 +17,7 @@
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
 #include "mesh/corner_table.h"
+#include "mesh/mesh_checks.h"
 #include "mesh/topology.h"
 
 namespace sww {
@@ -351,14 +352,7 @@ Status check_input(const IndexedMesh& mesh, const LosslessEncodeOptions& options
   if (mesh.positions.size() >= kInvalidIndex / 2) {
     return Status(StatusCode::kInvalidMesh, "too many vertices");
   }
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    const glm::dvec3& p = mesh.positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      return Status(StatusCode::kInvalidMesh,
-                    "vertex " + std::to_string(v) + " has a non-finite coordinate");
-    }
-  }
-  return Status::ok();
+  return check_finite_positions(mesh.positions);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include "mesh/mesh_checks.h"
+
 namespace sww {
 namespace {
 
@@ -35,11 +37,7 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
   for (uint32_t f = 0; f < triangles.size(); ++f) {
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t v = triangles[f][k];
-      if (v >= num_vertices) {
-        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) +
-                                                    " references vertex " + std::to_string(v) +
-                                                    " of " + std::to_string(num_vertices));
-      }
+      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, num_vertices));
       table.v_[3 * f + k] = v;
       if (table.vertex_corner_[v] == kInvalidIndex) table.vertex_corner_[v] = 3 * f + k;
     }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "common/file_io.h"
+#include "mesh/mesh_checks.h"
 #include "mesh/mesh_precheck.h"
 #include "mesh/openmesh_reader.h"
 #include "mesh/triangulate.h"
@@ -63,9 +64,7 @@ Result<bool> polygon_indices(const PolygonSoup& soup, size_t p, bool is_stl,
   polygon.clear();
   for (size_t i = begin; i < end; ++i) {
     const int64_t v = soup.corners[i];
-    if (v < 0 || static_cast<uint64_t>(v) >= n) {
-      return invalid("references vertex " + std::to_string(v) + " of " + str(n));
-    }
+    SWW_RETURN_IF_ERROR(check_vertex_index(p, v, n));
     polygon.push_back(static_cast<uint32_t>(v));
   }
   std::vector<uint32_t> sorted = polygon;

@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "mesh/mesh_checks.h"
+
 namespace sww {
 namespace {
 
@@ -103,10 +105,8 @@ Status check_face_indices(const std::vector<int64_t>& face, size_t face_number, 
                         " corners, at least 3 needed");
   }
   for (int64_t v : face) {
-    if (v < 0 || static_cast<uint64_t>(v) >= num_vertices) {
-      return invalid_mesh(where + "face " + str(face_number) + " references vertex " +
-                          std::to_string(v) + " of " + str(num_vertices));
-    }
+    const Status index = check_vertex_index(face_number, v, num_vertices);
+    if (!index.is_ok()) return invalid_mesh(where + index.message());
   }
   std::vector<int64_t> sorted = face;
   std::sort(sorted.begin(), sorted.end());
@@ -185,9 +185,9 @@ Result<DeclaredCounts> precheck_obj(std::string_view text) {
       ++counts.faces;
     }
   }
-  if (forward_index >= 0 && static_cast<uint64_t>(forward_index) >= counts.vertices) {
-    return invalid_mesh(forward_where + "face " + str(forward_face) + " references vertex " +
-                        std::to_string(forward_index) + " of " + str(counts.vertices));
+  if (forward_index >= 0) {
+    const Status index = check_vertex_index(forward_face, forward_index, counts.vertices);
+    if (!index.is_ok()) return invalid_mesh(forward_where + index.message());
   }
   return counts;
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "common/file_io.h"
+#include "mesh/mesh_checks.h"
 #include "mesh/mesh_io.h"
 
 namespace sww {
@@ -163,16 +164,10 @@ Status check_saveable(const IndexedMesh& mesh, const SaveOptions& options, bool 
   };
   const size_t n = mesh.num_vertices();
   if (n > static_cast<size_t>(INT32_MAX)) return bad("too many vertices for 32-bit indices");
-  for (size_t v = 0; v < n; ++v) {
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(mesh.positions[v][k])) {
-        return bad("vertex " + str(v) + " has a non-finite coordinate");
-      }
-    }
-  }
+  SWW_RETURN_IF_ERROR(check_finite_positions(mesh.positions, StatusCode::kInvalidArgument));
   for (size_t f = 0; f < mesh.num_triangles(); ++f) {
     for (uint32_t v : mesh.triangles[f]) {
-      if (v >= n) return bad("face " + str(f) + " references vertex " + str(v) + " of " + str(n));
+      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, n, StatusCode::kInvalidArgument));
     }
   }
   const bool extras = !options.face_ids.empty() || !options.face_colors.empty();

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mesh/corner_table.h"
+#include "mesh/mesh_checks.h"
 
 namespace sww {
 namespace {
@@ -106,11 +107,7 @@ Status check_indices(const IndexedMesh& mesh) {
   const size_t n = mesh.positions.size();
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
-    for (size_t k = 0; k < 3; ++k) {
-      if (t[k] >= n) {
-        return invalid("face " + str(f) + " references vertex " + str(t[k]) + " of " + str(n));
-      }
-    }
+    for (uint32_t v : t) SWW_RETURN_IF_ERROR(check_vertex_index(f, v, n));
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
       const uint32_t repeated = t[0] == t[1] || t[0] == t[2] ? t[0] : t[1];
       return invalid("face " + str(f) + " repeats vertex " + str(repeated));

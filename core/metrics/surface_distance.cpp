@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "mesh/mesh_checks.h"
+
 namespace sww {
 namespace {
 
@@ -43,10 +45,6 @@ struct Surface {
   glm::dvec3 hi{0.0};
 };
 
-bool is_finite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 Result<Surface> prepare_surface(const IndexedMesh& mesh) {
   if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "mesh has no triangles");
   Surface s;
@@ -54,11 +52,7 @@ Result<Surface> prepare_surface(const IndexedMesh& mesh) {
   std::vector<bool> used(mesh.positions.size(), false);
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (uint32_t v : mesh.triangles[f]) {
-      if (v >= mesh.positions.size()) {
-        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) +
-                                                    " references vertex " + std::to_string(v) +
-                                                    " of " + std::to_string(mesh.positions.size()));
-      }
+      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, mesh.positions.size()));
       used[v] = true;
     }
   }
@@ -67,10 +61,7 @@ Result<Surface> prepare_surface(const IndexedMesh& mesh) {
   for (uint32_t v = 0; v < used.size(); ++v) {
     if (!used[v]) continue;
     const glm::dvec3& p = mesh.positions[v];
-    if (!is_finite(p)) {
-      return Status(StatusCode::kInvalidMesh,
-                    "vertex " + std::to_string(v) + " has a non-finite coordinate");
-    }
+    SWW_RETURN_IF_ERROR(check_finite_vertex(v, p));
     s.used_vertices.push_back(v);
     s.lo = glm::min(s.lo, p);
     s.hi = glm::max(s.hi, p);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "common/assert.h"
+#include "mesh/mesh_checks.h"
 
 namespace sww {
 namespace {
@@ -202,16 +203,9 @@ Result<TriangleBvh> TriangleBvh::build(const IndexedMesh& mesh) {
   b.order.resize(num_faces);
   for (uint32_t f = 0; f < num_faces; ++f) {
     for (uint32_t v : mesh.triangles[f]) {
-      if (v >= mesh.positions.size()) {
-        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) +
-                                                    " references vertex " + std::to_string(v) +
-                                                    " of " + std::to_string(mesh.positions.size()));
-      }
+      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, mesh.positions.size()));
       const glm::dvec3& q = mesh.positions[v];
-      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
-        return Status(StatusCode::kInvalidMesh,
-                      "vertex " + std::to_string(v) + " has a non-finite coordinate");
-      }
+      SWW_RETURN_IF_ERROR(check_finite_vertex(v, q));
       b.boxes[f].grow(q);
     }
     b.centroids[f] = (b.boxes[f].lo + b.boxes[f].hi) * 0.5;
