@@ -10,6 +10,7 @@
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
 #include "common/assert.h"
+#include "common/checks.h"
 #include "common/numeric.h"
 #include "edgebreaker/clers_decoder.h"
 #include "edgebreaker/clers_lengths.h"
@@ -343,11 +344,8 @@ struct Quantizer {
 };
 
 Status check_input(const IndexedMesh& mesh, const LosslessEncodeOptions& options) {
-  if (options.quantization_bits < 1 || options.quantization_bits > kMaxQuantizationBits) {
-    return Status(StatusCode::kInvalidArgument,
-                  "quantization bits must be in 1.." + std::to_string(kMaxQuantizationBits) +
-                      ", got " + std::to_string(options.quantization_bits));
-  }
+  SWW_RETURN_IF_ERROR(
+      check_in_range(options.quantization_bits, 1, kMaxQuantizationBits, "quantization bits"));
   if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
   if (mesh.positions.size() >= kInvalidIndex / 2) {
     return Status(StatusCode::kInvalidMesh, "too many vertices");
@@ -575,9 +573,10 @@ Status LosslessPayloadDecoder::State::read_header() {
                            std::to_string(num_dummies) + " holes do not fit " +
                            std::to_string(num_faces) + " faces"));
   }
-  if (*bits < 1 || *bits > kMaxQuantizationBits) {
-    return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: quantization bits " + std::to_string(*bits)));
+  if (Status range = check_in_range(*bits, 1, kMaxQuantizationBits, "quantization bits",
+                                    StatusCode::kCorruptData);
+      !range.is_ok()) {
+    return fail(range.with_context("lossless header"));
   }
   quantizer.min = {fields[0], fields[1], fields[2]};
   quantizer.step = fields[3];

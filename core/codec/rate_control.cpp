@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "common/checks.h"
 #include "common/numeric.h"
 #include "mesh/mesh_measures.h"
 
@@ -119,9 +120,7 @@ Result<TargetSizeResult> encode_to_size(
     const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
     const TargetSizeOptions& options, const std::function<void(const SwingWrapperTrial&)>& progress,
     const std::function<bool()>& cancelled) {
-  if (options.target_bytes == 0) {
-    return Status(StatusCode::kInvalidArgument, "the target size must be positive");
-  }
+  SWW_RETURN_IF_ERROR(check_positive(static_cast<double>(options.target_bytes), "the target size"));
   const auto target = static_cast<double>(options.target_bytes);
   TargetSizeResult out;
   out.first_length = paper_edge_length(surface_area(mesh), options.target_bytes);

@@ -16,6 +16,7 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "common/checks.h"
 #include "common/numeric.h"
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
@@ -468,6 +469,18 @@ void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
   w.put_varint(h.components);
 }
 
+// The encoder's options, each within its range.
+Status check_options(const SwingWrapperEncodeOptions& options) {
+  SWW_RETURN_IF_ERROR(check_in_range(options.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits")
+                          .with_context("swingwrapper encode"));
+  SWW_RETURN_IF_ERROR(check_in_range(static_cast<uint8_t>(options.clers_context), 0,
+                                     kNumSwClersContexts - 1, "clers context")
+                          .with_context("swingwrapper encode"));
+  return check_in_range(static_cast<uint8_t>(options.angle_prediction), 0,
+                        kNumSwAnglePredictions - 1, "angle prediction")
+      .with_context("swingwrapper encode");
+}
+
 // Checks the retiling's own counts before encoding it.
 Status check_result(const RetileResult& r) {
   const ClersString& clers = r.clers;
@@ -502,11 +515,7 @@ Status check_result(const RetileResult& r) {
 Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
                                                  const SwingWrapperEncodeOptions& options,
                                                  SwingWrapperEncodeStats* stats) {
-  if (options.angle_bits < kMinAngleBits || options.angle_bits > kMaxAngleBits ||
-      static_cast<uint8_t>(options.clers_context) >= kNumSwClersContexts ||
-      static_cast<uint8_t>(options.angle_prediction) >= kNumSwAnglePredictions) {
-    return Status(StatusCode::kInvalidArgument, "swingwrapper encode: invalid options");
-  }
+  SWW_RETURN_IF_ERROR(check_options(options));
   SWW_RETURN_IF_ERROR(check_result(result));
   const ClersString& clers = result.clers;
   SwingWrapperHeader header;
@@ -651,10 +660,9 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   h.faces = *counts[1];
   h.components = *counts[2];
   h.header_bytes = reader.position();
-  if (h.angle_bits < kMinAngleBits || h.angle_bits > kMaxAngleBits) {
-    return corrupt("header: angle bits " + std::to_string(h.angle_bits) + " outside " +
-                   std::to_string(kMinAngleBits) + ".." + std::to_string(kMaxAngleBits));
-  }
+  SWW_RETURN_IF_ERROR(check_in_range(h.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits",
+                                     StatusCode::kCorruptData)
+                          .with_context("swingwrapper: header"));
   const uint64_t body = payload_size > h.header_bytes ? payload_size - h.header_bytes : 0;
   if (h.components == 0 || h.components * kFirstVertexBytes > body) {
     return corrupt("header: " + std::to_string(h.components) + " components need " +

@@ -187,6 +187,8 @@ TEST(LosslessCodec, RejectsBadInput) {
   options.quantization_bits = 31;
   EXPECT_EQ(encode_lossless(test::tetrahedron(), options).status().code(),
             StatusCode::kInvalidArgument);
+  EXPECT_EQ(encode_lossless(test::tetrahedron(), options).status().message(),
+            "quantization bits must be in 1..24, got 31");
 }
 
 }  // namespace

@@ -100,6 +100,23 @@ TEST(SwingWrapperCodec, GoldenBytes) {
   EXPECT_EQ(file, golden) << "the SwingWrapper format changed: bump the version byte";
 }
 
+TEST(SwingWrapperCodec, OptionsOutOfRangeAreRefusedByName) {
+  const RetileResult r = tetrahedron_retiling(100);
+  SwingWrapperEncodeOptions bits;
+  bits.angle_bits = kMaxAngleBits + 1;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(r, bits);
+  EXPECT_EQ(file.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(file.status().message(), "swingwrapper encode: angle bits must be in 2..16, got 17");
+  SwingWrapperEncodeOptions context;
+  context.clers_context = static_cast<SwClersContext>(kNumSwClersContexts);
+  EXPECT_EQ(encode_swingwrapper(r, context).status().message(),
+            "swingwrapper encode: clers context must be in 0..1, got 2");
+  SwingWrapperEncodeOptions prediction;
+  prediction.angle_prediction = static_cast<SwAnglePrediction>(7);
+  EXPECT_EQ(encode_swingwrapper(r, prediction).status().message(),
+            "swingwrapper encode: angle prediction must be in 0..2, got 7");
+}
+
 TEST(SwingWrapperCodec, WrongAngleBitsFailTheReplay) {
   SwingWrapperEncodeOptions options;
   options.angle_bits = 7;
@@ -296,6 +313,8 @@ TEST(SwingWrapperBadInput, HeaderChecks) {
     ASSERT_FALSE(decoded.is_ok()) << "edit " << i;
     EXPECT_EQ(decoded.status().code(), expected[i]) << decoded.status().message();
   }
+  EXPECT_EQ(decode_swg(rewrap(file, 1, 40)).status().message(),
+            "swingwrapper: header: angle bits must be in 2..16, got 40");
   // A header claiming billions of faces in a few bytes.
   std::vector<uint8_t> payload = {0x21, 8,    0x84, 0x80, 0x80, 0x80, 0x08,
                                   0x88, 0x80, 0x80, 0x80, 0x10, 1};
