@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "common/checks.h"
+
 namespace sww {
 namespace {
 
@@ -59,11 +61,9 @@ std::vector<uint8_t> ByteWriter::take() {
 }
 
 Status ByteReader::require(size_t num_bytes, const char* type, const char* what) const {
-  if (num_bytes <= remaining()) return Status::ok();
-  return Status(StatusCode::kTruncated, field_name(type, what) + " at offset " +
-                                            std::to_string(pos_) + " needs " +
-                                            std::to_string(num_bytes) + " bytes, " +
-                                            std::to_string(remaining()) + " remain");
+  if (num_bytes <= remaining()) return Status::ok();  // without building the name
+  return check_bytes_left(num_bytes, remaining(),
+                          field_name(type, what) + " at offset " + std::to_string(pos_));
 }
 
 uint64_t ByteReader::load_le(size_t num_bytes) {

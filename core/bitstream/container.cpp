@@ -10,6 +10,7 @@
 #include "bitstream/byte_io.h"
 #include "bitstream/crc32.h"
 #include "common/assert.h"
+#include "common/checks.h"
 
 namespace sww {
 namespace {
@@ -119,11 +120,7 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
 Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size) {
   if (data == nullptr) size = 0;
   SWW_RETURN_IF_ERROR(check_magic(data, size));
-  if (size < kContainerHeaderSize) {
-    return Status(StatusCode::kTruncated, "container header is " +
-                                              std::to_string(kContainerHeaderSize) + " bytes, " +
-                                              std::to_string(size) + " present");
-  }
+  SWW_RETURN_IF_ERROR(check_bytes_left(kContainerHeaderSize, size, "container header"));
   ByteReader reader(data + sizeof kContainerMagic, kContainerHeaderSize - sizeof kContainerMagic);
   // The reads cannot fail: the 12 bytes are there.
   ContainerHeader header;
@@ -160,10 +157,7 @@ Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size)
 }
 
 Status check_container_payload(const ContainerHeader& header, const uint8_t* payload, size_t size) {
-  if (size < header.payload_size) {
-    return Status(StatusCode::kTruncated, "payload is " + std::to_string(header.payload_size) +
-                                              " bytes, " + std::to_string(size) + " present");
-  }
+  SWW_RETURN_IF_ERROR(check_bytes_left(header.payload_size, size, "payload"));
   if (size > header.payload_size) {
     return Status(StatusCode::kCorruptData, std::to_string(size - header.payload_size) +
                                                 " trailing bytes after the payload of " +

@@ -64,7 +64,7 @@ TEST(Container, EveryTruncationFailsCleanly) {
   }
   const std::vector<uint8_t> prefix(file.begin(), file.begin() + 30);
   EXPECT_EQ(parse_container(prefix.data(), prefix.size()).status().message(),
-            "payload is 40 bytes, 14 present");
+            "payload needs 40 bytes, 14 remain");
   EXPECT_EQ(parse_container(nullptr, 0).status().code(), StatusCode::kTruncated);
 }
 
@@ -140,7 +140,7 @@ TEST(Container, HugeDeclaredPayload) {
   file[8] = file[9] = file[10] = file[11] = 0xFF;
   Result<ContainerView> view = parse_container(file.data(), file.size());
   EXPECT_EQ(view.status().code(), StatusCode::kTruncated);
-  EXPECT_EQ(view.status().message(), "payload is 4294967295 bytes, 4 present");
+  EXPECT_EQ(view.status().message(), "payload needs 4294967295 bytes, 4 remain");
   // The header alone still parses: a streaming decoder learns the size it must wait for.
   Result<ContainerHeader> header = parse_container_header(file.data(), file.size());
   ASSERT_TRUE(header.is_ok());

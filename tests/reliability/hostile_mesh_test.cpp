@@ -110,7 +110,7 @@ TEST(HostileMesh, CliDecodeOfDamagedSwg) {
   std::vector<uint8_t> flipped = file;
   flipped[5] ^= 1;  // lossless -> swingwrapper: a valid mode, caught by the CRC
   const Damage cases[] = {
-      {"cut.swg", std::vector<uint8_t>(file.begin(), file.begin() + 40), "bytes, 24 present"},
+      {"cut.swg", std::vector<uint8_t>(file.begin(), file.begin() + 40), "bytes, 24 remain"},
       {"mode.swg", flipped, "CRC mismatch"},
   };
   for (const Damage& d : cases) {
