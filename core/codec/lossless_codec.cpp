@@ -9,6 +9,7 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "codec/payload_feed.h"
 #include "common/assert.h"
 #include "common/checks.h"
 #include "common/numeric.h"
@@ -474,20 +475,14 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
 // ---------------------------------------------------------------------------------------------
 // Incremental decoder.
 
-struct LosslessPayloadDecoder::State {
+struct LosslessPayloadDecoder::State : PayloadFeed {
   enum class Phase { kHeader, kSymbols, kHoles, kGeometry, kDone, kFailed };
 
-  size_t payload_size = 0;
-  std::vector<uint8_t> buffer;
-  bool last = false;
   Phase phase = Phase::kHeader;
-  Status error;
 
   // Header.
   uint64_t num_vertices = 0, num_faces = 0, num_components = 0, num_dummies = 0;
   Quantizer quantizer;
-  size_t body_offset = 0;
-  std::optional<RangeDecoder> rd;
 
   // Connectivity.
   std::unique_ptr<ClersModels> clers_models = std::make_unique<ClersModels>();
@@ -511,11 +506,7 @@ struct LosslessPayloadDecoder::State {
     return error;
   }
 
-  // True when the next unit can be decoded without running past the bytes present.
-  bool unit_available() const {
-    return last || buffer.size() - body_offset >= rd->position() + kMaxUnitBytes;
-  }
-
+  Status decode_available();
   Status read_header();
   Status read_symbols();
   Status read_holes();
@@ -523,6 +514,14 @@ struct LosslessPayloadDecoder::State {
   Status finish_connectivity();
   void expose_triangles_of(uint32_t v);
 };
+
+Status LosslessPayloadDecoder::State::decode_available() {
+  if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
+  if (phase == Phase::kSymbols) SWW_RETURN_IF_ERROR(read_symbols());
+  if (phase == Phase::kHoles) SWW_RETURN_IF_ERROR(read_holes());
+  if (phase == Phase::kGeometry) SWW_RETURN_IF_ERROR(read_geometry());
+  return Status::ok();
+}
 
 Status LosslessPayloadDecoder::State::read_header() {
   ByteReader reader(buffer.data(), buffer.size());
@@ -603,15 +602,9 @@ Status LosslessPayloadDecoder::State::read_header() {
 }
 
 Status LosslessPayloadDecoder::State::read_symbols() {
-  // The range decoder loads its first bytes on construction: wait until they are all here.
-  if (!rd) {
-    if (!last && buffer.size() - body_offset < kRangeDecoderInitBytes + kMaxUnitBytes) {
-      return Status::ok();
-    }
-    rd.emplace(buffer.data() + body_offset, buffer.size() - body_offset);
-  }
+  if (!start_body(kMaxUnitBytes)) return Status::ok();
   const uint64_t expected = num_faces - num_components;
-  while (clers.symbols.size() < expected && unit_available()) {
+  while (clers.symbols.size() < expected && unit_available(kMaxUnitBytes)) {
     const uint32_t symbol = clers_models->by_context[prev2][prev1].decode(*rd);
     if (symbol >= kNumClersSymbols) {
       return fail(Status(
@@ -684,7 +677,7 @@ Status LosslessPayloadDecoder::State::finish_connectivity() {
 }
 
 Status LosslessPayloadDecoder::State::read_holes() {
-  while (dummies_read < num_dummies && unit_available()) {
+  while (dummies_read < num_dummies && unit_available(kMaxUnitBytes)) {
     const uint64_t gap = geometry_models->hole_gap.decode(*rd);
     const uint64_t id = uint64_t{previous_dummy} + gap;
     if ((dummies_read > 0 && gap == 0) || id >= num_vertices) {
@@ -708,7 +701,7 @@ Status LosslessPayloadDecoder::State::read_holes() {
 
 Status LosslessPayloadDecoder::State::read_geometry() {
   const uint64_t real_vertices = num_vertices - num_dummies;
-  while (positions.size() < real_vertices && unit_available()) {
+  while (positions.size() < real_vertices && unit_available(kMaxUnitBytes)) {
     const uint32_t v = pm.next_vertex();
     if (v == kInvalidIndex) break;
     if (!decode_vertex(*rd, *geometry_models, pm, v)) {
@@ -755,28 +748,7 @@ LosslessPayloadDecoder& LosslessPayloadDecoder::operator=(LosslessPayloadDecoder
     default;
 
 Status LosslessPayloadDecoder::feed(const uint8_t* data, size_t size) {
-  State& s = *state_;
-  if (s.phase == State::Phase::kFailed) return s.error;
-  if (s.phase == State::Phase::kDone) {
-    if (size > 0)
-      return s.fail(Status(StatusCode::kCorruptData, "bytes after the lossless payload"));
-    return Status::ok();
-  }
-  if (size > s.payload_size - s.buffer.size()) {
-    return s.fail(Status(StatusCode::kCorruptData, "bytes after the lossless payload"));
-  }
-  s.buffer.insert(s.buffer.end(), data, data + size);
-  s.last = s.buffer.size() == s.payload_size;
-  if (s.rd) s.rd->extend(s.buffer.data() + s.body_offset, s.buffer.size() - s.body_offset);
-  using Phase = State::Phase;
-  if (s.phase == Phase::kHeader) SWW_RETURN_IF_ERROR(s.read_header());
-  if (s.phase == Phase::kSymbols) SWW_RETURN_IF_ERROR(s.read_symbols());
-  if (s.phase == Phase::kHoles) SWW_RETURN_IF_ERROR(s.read_holes());
-  if (s.phase == Phase::kGeometry) SWW_RETURN_IF_ERROR(s.read_geometry());
-  if (s.last && s.phase != Phase::kDone && s.phase != Phase::kFailed) {
-    return s.fail(Status(StatusCode::kTruncated, "lossless payload ends early"));
-  }
-  return Status::ok();
+  return feed_payload(*state_, "lossless", data, size);
 }
 
 bool LosslessPayloadDecoder::done() const {

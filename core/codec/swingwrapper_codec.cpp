@@ -16,6 +16,7 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "codec/payload_feed.h"
 #include "common/checks.h"
 #include "common/numeric.h"
 #include "entropy/models.h"
@@ -684,16 +685,11 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
 // ---------------------------------------------------------------------------------------------
 // Incremental decoder.
 
-struct SwingWrapperPayloadDecoder::State {
+struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   enum class Phase { kHeader, kBody, kDone, kFailed };
 
-  size_t payload_size = 0;
-  std::vector<uint8_t> buffer;
-  bool last = false;
   Phase phase = Phase::kHeader;
-  Status error;
   SwingWrapperHeader header;
-  std::optional<RangeDecoder> rd;
   std::optional<SwTraversal> traversal;
 
   Status fail(Status status) {
@@ -701,12 +697,16 @@ struct SwingWrapperPayloadDecoder::State {
     error = std::move(status);
     return error;
   }
-  bool unit_available() const {
-    return last || buffer.size() - header.header_bytes >= rd->position() + kMaxUnitBytes;
-  }
+  Status decode_available();
   Status read_header();
   Status read_body();
 };
+
+Status SwingWrapperPayloadDecoder::State::decode_available() {
+  if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
+  if (phase == Phase::kBody) SWW_RETURN_IF_ERROR(read_body());
+  return Status::ok();
+}
 
 Status SwingWrapperPayloadDecoder::State::read_header() {
   Result<SwingWrapperHeader> h =
@@ -716,6 +716,7 @@ Status SwingWrapperPayloadDecoder::State::read_header() {
     return fail(h.status());
   }
   header = *h;
+  body_offset = header.header_bytes;
   traversal.emplace(header);
   // Counts are bounded by the payload, but a streamed header may promise a payload that never
   // comes: reserve only for what the bytes present can hold.
@@ -727,14 +728,10 @@ Status SwingWrapperPayloadDecoder::State::read_header() {
 }
 
 Status SwingWrapperPayloadDecoder::State::read_body() {
-  if (!rd) {
-    const size_t body = buffer.size() - header.header_bytes;
-    if (!last && body < kRangeDecoderInitBytes + kMaxUnitBytes) return Status::ok();
-    rd.emplace(buffer.data() + header.header_bytes, body);
-  }
+  if (!start_body(kMaxUnitBytes)) return Status::ok();
   DecodeIO io(&*rd);
   SwTraversal& t = *traversal;
-  while (t.num_faces() < header.faces && unit_available()) {
+  while (t.num_faces() < header.faces && unit_available(kMaxUnitBytes)) {
     Status status;
     if (t.needs_component()) {
       if (t.components() == header.components) {
@@ -789,26 +786,7 @@ SwingWrapperPayloadDecoder& SwingWrapperPayloadDecoder::operator=(
     SwingWrapperPayloadDecoder&&) noexcept = default;
 
 Status SwingWrapperPayloadDecoder::feed(const uint8_t* data, size_t size) {
-  State& s = *state_;
-  using Phase = State::Phase;
-  if (s.phase == Phase::kFailed) return s.error;
-  if (size > s.payload_size - s.buffer.size() || (s.phase == Phase::kDone && size > 0)) {
-    return s.fail(corrupt("bytes after the payload"));
-  }
-  if (size > 0) s.buffer.insert(s.buffer.end(), data, data + size);
-  s.last = s.buffer.size() == s.payload_size;
-  if (s.rd) {
-    s.rd->extend(s.buffer.data() + s.header.header_bytes, s.buffer.size() - s.header.header_bytes);
-  }
-  if (s.phase == Phase::kHeader) SWW_RETURN_IF_ERROR(s.read_header());
-  if (s.phase == Phase::kBody) {
-    Status status = s.read_body();
-    if (!status.is_ok()) return s.phase == Phase::kFailed ? status : s.fail(status);
-  }
-  if (s.last && s.phase != Phase::kDone && s.phase != Phase::kFailed) {
-    return s.fail(Status(StatusCode::kTruncated, "swingwrapper payload ends early"));
-  }
-  return Status::ok();
+  return feed_payload(*state_, "swingwrapper", data, size);
 }
 
 bool SwingWrapperPayloadDecoder::done() const {
