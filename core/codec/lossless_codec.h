@@ -27,6 +27,7 @@
 #include <memory>
 #include <vector>
 
+#include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "edgebreaker/active_boundary.h"
 #include "mesh/indexed_mesh.h"
@@ -61,23 +62,23 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
 // Decodes a lossless payload (without the container header) fed in chunks of any size.
 // After each feed(), triangles() holds the faces whose three vertices are decoded, in traversal
 // order, indexing positions(); their number never decreases. Errors are sticky.
-class LosslessPayloadDecoder {
+class LosslessPayloadDecoder final : public PayloadDecoder {
  public:
   // `payload_size` is the payload's declared size (from the container header): it bounds the
   // counts the header may claim, and the payload is complete once that many bytes are fed.
   explicit LosslessPayloadDecoder(size_t payload_size);
-  ~LosslessPayloadDecoder();
+  ~LosslessPayloadDecoder() override;
   LosslessPayloadDecoder(LosslessPayloadDecoder&&) noexcept;
   LosslessPayloadDecoder& operator=(LosslessPayloadDecoder&&) noexcept;
 
   // Appends bytes and decodes as far as they allow.
-  Status feed(const uint8_t* data, size_t size);
+  Status feed(const uint8_t* data, size_t size) override;
 
-  bool done() const;
-  const std::vector<glm::dvec3>& positions() const;
-  const std::vector<Triangle>& triangles() const;
+  bool done() const override;
+  const std::vector<glm::dvec3>& positions() const override;
+  const std::vector<Triangle>& triangles() const override;
   // The number of triangles of the finished mesh, once the holes are decoded (0 before).
-  size_t expected_triangles() const;
+  size_t expected_triangles() const override;
   size_t bytes_consumed() const;
 
  private:

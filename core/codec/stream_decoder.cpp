@@ -55,9 +55,9 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
     header_ = *header;
     have_header_ = true;
     if (header_.mode == ContainerMode::kLossless) {
-      lossless_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
+      payload_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
     } else if (header_.mode == ContainerMode::kSwingWrapper) {
-      swingwrapper_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size);
+      payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size);
     } else {
       return fail(Status(StatusCode::kUnsupported, std::string("mode ") +
                                                        container_mode_name(header_.mode) +
@@ -67,7 +67,7 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
   // Payload.
   if (size > 0) {
     crc_ = crc32_update(crc_, data, size);
-    Status status = lossless_ ? lossless_->feed(data, size) : swingwrapper_->feed(data, size);
+    Status status = payload_->feed(data, size);
     if (!status.is_ok()) return fail(status);
   }
   if (received_ == kContainerHeaderSize + header_.payload_size) {
@@ -76,8 +76,7 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
                                                        hex32(header_.payload_crc) + ", computed " +
                                                        hex32(crc_) + ")"));
     }
-    const bool finished = lossless_ ? lossless_->done() : swingwrapper_->done();
-    if (!finished) return fail(Status(StatusCode::kInternal, "payload not finished"));
+    if (!payload_->done()) return fail(Status(StatusCode::kInternal, "payload not finished"));
     done_ = true;
   }
   return Status::ok();
@@ -88,18 +87,15 @@ size_t StreamDecoder::total_bytes() const {
 }
 
 size_t StreamDecoder::expected_triangles() const {
-  if (lossless_) return lossless_->expected_triangles();
-  return swingwrapper_ ? swingwrapper_->expected_triangles() : 0;
+  return payload_ ? payload_->expected_triangles() : 0;
 }
 
 const std::vector<glm::dvec3>& StreamDecoder::positions() const {
-  if (lossless_) return lossless_->positions();
-  return swingwrapper_ ? swingwrapper_->positions() : kNoPositions;
+  return payload_ ? payload_->positions() : kNoPositions;
 }
 
 const std::vector<Triangle>& StreamDecoder::triangles() const {
-  if (lossless_) return lossless_->triangles();
-  return swingwrapper_ ? swingwrapper_->triangles() : kNoTriangles;
+  return payload_ ? payload_->triangles() : kNoTriangles;
 }
 
 IndexedMesh StreamDecoder::mesh() const {

@@ -12,13 +12,11 @@
 #include <vector>
 
 #include "bitstream/container.h"
+#include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
-
-class LosslessPayloadDecoder;
-class SwingWrapperPayloadDecoder;
 
 class StreamDecoder {
  public:
@@ -54,8 +52,7 @@ class StreamDecoder {
   size_t received_ = 0;
   uint32_t crc_ = 0;
   Status error_;
-  std::unique_ptr<LosslessPayloadDecoder> lossless_;
-  std::unique_ptr<SwingWrapperPayloadDecoder> swingwrapper_;
+  std::unique_ptr<PayloadDecoder> payload_;  // the decoder of the header's mode
 };
 
 // Decodes a complete .swg file.

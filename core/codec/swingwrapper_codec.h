@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "edgebreaker/active_boundary.h"
 #include "mesh/indexed_mesh.h"
@@ -121,20 +122,20 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
 // After each feed(), triangles() holds every face decoded so far (all three of its vertices are
 // known as soon as it is decoded), in traversal order; their number never decreases. Errors
 // are sticky.
-class SwingWrapperPayloadDecoder {
+class SwingWrapperPayloadDecoder final : public PayloadDecoder {
  public:
   explicit SwingWrapperPayloadDecoder(size_t payload_size);
-  ~SwingWrapperPayloadDecoder();
+  ~SwingWrapperPayloadDecoder() override;
   SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept;
   SwingWrapperPayloadDecoder& operator=(SwingWrapperPayloadDecoder&&) noexcept;
 
-  Status feed(const uint8_t* data, size_t size);
+  Status feed(const uint8_t* data, size_t size) override;
 
-  bool done() const;
-  const std::vector<glm::dvec3>& positions() const;
-  const std::vector<Triangle>& triangles() const;
+  bool done() const override;
+  const std::vector<glm::dvec3>& positions() const override;
+  const std::vector<Triangle>& triangles() const override;
   // The number of faces of the finished mesh, once the header is in (0 before).
-  size_t expected_triangles() const;
+  size_t expected_triangles() const override;
   // L as derived from the first component (0 before it is decoded).
   double edge_length() const;
 

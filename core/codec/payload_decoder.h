@@ -1,0 +1,36 @@
+// PayloadDecoder: what StreamDecoder asks of the incremental decoder of a container mode's
+// payload (LosslessPayloadDecoder, SwingWrapperPayloadDecoder), so that it holds one of either.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/status.h"
+#include "mesh/indexed_mesh.h"
+
+namespace sww {
+
+class PayloadDecoder {
+ public:
+  virtual ~PayloadDecoder() = default;
+
+  // Appends payload bytes (not the container header) and decodes as far as they allow. Errors
+  // are sticky: every later call returns the same Status.
+  virtual Status feed(const uint8_t* data, size_t size) = 0;
+  // True once the whole payload is decoded.
+  virtual bool done() const = 0;
+  // The decoded vertices, and the faces whose three vertices are decoded, in traversal order;
+  // their number never decreases.
+  virtual const std::vector<glm::dvec3>& positions() const = 0;
+  virtual const std::vector<Triangle>& triangles() const = 0;
+  // The number of triangles of the finished mesh, once known (0 before).
+  virtual size_t expected_triangles() const = 0;
+
+ protected:
+  PayloadDecoder() = default;
+  PayloadDecoder(PayloadDecoder&&) noexcept = default;
+  PayloadDecoder& operator=(PayloadDecoder&&) noexcept = default;
+};
+
+}  // namespace sww
