@@ -117,6 +117,15 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
   return writer.take();
 }
 
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload_header,
+                                    const std::vector<uint8_t>& body) {
+  std::vector<uint8_t> payload;
+  payload.reserve(payload_header.size() + body.size());
+  payload.insert(payload.end(), payload_header.begin(), payload_header.end());
+  payload.insert(payload.end(), body.begin(), body.end());
+  return wrap_container(mode, payload);
+}
+
 Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size) {
   if (data == nullptr) size = 0;
   SWW_RETURN_IF_ERROR(check_magic(data, size));

@@ -66,6 +66,9 @@ struct ContainerView {
 // Header plus payload. The payload must be smaller than 4 GiB (a u32 size field); that is the
 // caller's invariant (SWW_ASSERT), not a runtime error.
 std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload);
+// The same for a payload written as its own header followed by its body, as the coders do.
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload_header,
+                                    const std::vector<uint8_t>& body);
 
 // Checks the first kContainerHeaderSize bytes only, so that a streaming decoder can learn the
 // mode and payload size before the payload arrives. Fails with:

@@ -444,17 +444,13 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
     encode_vertex(encoder, *geometry_models, pm, v);
     geometry_order.push_back(v);
   }
-  std::vector<uint8_t> body = encoder.finish();
-
-  std::vector<uint8_t> payload = header.take();
-  const size_t payload_header_bytes = payload.size();
-  payload.insert(payload.end(), body.begin(), body.end());
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, payload);
+  const std::vector<uint8_t> body = encoder.finish();
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, header.bytes(), body);
 
   if (stats != nullptr) {
     *stats = LosslessEncodeStats{};
     stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + payload_header_bytes;
+    stats->header_bytes = kContainerHeaderSize + header.size();
     stats->connectivity_bytes = std::min(connectivity_bytes, body.size());
     stats->geometry_bytes = body.size() - stats->connectivity_bytes;
     stats->triangles = mesh.num_triangles();

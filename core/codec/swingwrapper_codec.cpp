@@ -598,16 +598,13 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
                         std::to_string(options.angle_bits) + "?)");
     }
   }
-  std::vector<uint8_t> body = io.encoder.finish();
-  std::vector<uint8_t> payload = writer.take();
-  const size_t payload_header_bytes = payload.size();
-  payload.insert(payload.end(), body.begin(), body.end());
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, payload);
+  const std::vector<uint8_t> body = io.encoder.finish();
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, writer.bytes(), body);
 
   if (stats != nullptr) {
     *stats = SwingWrapperEncodeStats{};
     stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + payload_header_bytes;
+    stats->header_bytes = kContainerHeaderSize + writer.size();
     stats->first_vertex_bytes = io.bytes[0];
     stats->connectivity_bytes = io.bytes[1];
     // The final flush belongs to the last symbols, mostly angles.

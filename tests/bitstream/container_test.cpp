@@ -31,6 +31,16 @@ TEST(Container, GoldenHeader) {
   EXPECT_EQ(crc32_update(crc32(file.data() + 4, 8), file.data() + 16, 3), 0xDEDE4680u);
 }
 
+TEST(Container, HeaderAndBodyWrapAsTheirConcatenation) {
+  const std::vector<uint8_t> header = {9, 8, 7}, body = sample_payload(50);
+  std::vector<uint8_t> payload = header;
+  payload.insert(payload.end(), body.begin(), body.end());
+  EXPECT_EQ(wrap_container(ContainerMode::kLossless, header, body),
+            wrap_container(ContainerMode::kLossless, payload));
+  EXPECT_EQ(wrap_container(ContainerMode::kSwingWrapper, {}, {1, 2, 3}),
+            wrap_container(ContainerMode::kSwingWrapper, {1, 2, 3}));
+}
+
 TEST(Container, RoundTrip) {
   for (ContainerMode mode : {ContainerMode::kLossless, ContainerMode::kSwingWrapper}) {
     for (size_t size : {size_t{0}, size_t{1}, size_t{1000}}) {
