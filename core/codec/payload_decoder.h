@@ -11,6 +11,10 @@
 
 namespace sww {
 
+// Empty lists, for a decoder that has none yet.
+inline const std::vector<glm::dvec3> kNoPositions;
+inline const std::vector<Triangle> kNoTriangles;
+
 class PayloadDecoder {
  public:
   virtual ~PayloadDecoder() = default;

@@ -12,9 +12,6 @@
 namespace sww {
 namespace {
 
-const std::vector<glm::dvec3> kNoPositions;
-const std::vector<Triangle> kNoTriangles;
-
 std::string hex32(uint32_t value) {
   char text[16];
   std::snprintf(text, sizeof(text), "0x%08x", value);

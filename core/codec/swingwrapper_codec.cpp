@@ -790,11 +790,6 @@ bool SwingWrapperPayloadDecoder::done() const {
   return state_->phase == State::Phase::kDone;
 }
 
-namespace {
-const std::vector<glm::dvec3> kNoPositions;
-const std::vector<Triangle> kNoTriangles;
-}  // namespace
-
 const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
   return state_->traversal ? state_->traversal->positions() : kNoPositions;
 }
