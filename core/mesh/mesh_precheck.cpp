@@ -393,6 +393,14 @@ size_t ply_record_size(const PlyElement& element, const uint8_t* p, const uint8_
   return size;
 }
 
+// Records the count `element` declares; true for "face", the last element OpenMesh reads.
+bool count_ply_element(const PlyElement& element, DeclaredCounts& counts) {
+  if (element.name == "vertex") counts.vertices = element.count;
+  if (element.name != "face") return false;
+  counts.faces = element.count;
+  return true;
+}
+
 Result<DeclaredCounts> walk_ply_binary(const PlyHeader& header, const std::vector<uint8_t>& bytes) {
   DeclaredCounts counts;
   const bool big_endian = header.encoding == PlyHeader::Encoding::kBigEndian;
@@ -417,11 +425,7 @@ Result<DeclaredCounts> walk_ply_binary(const PlyHeader& header, const std::vecto
     if (complete < element.count) {
       return parse_error(declares(element.count, complete, plural_name(element.name)));
     }
-    if (element.name == "vertex") counts.vertices = element.count;
-    if (element.name == "face") {
-      counts.faces = element.count;
-      break;
-    }
+    if (count_ply_element(element, counts)) break;
   }
   return counts;
 }
@@ -507,11 +511,7 @@ Result<DeclaredCounts> walk_ply_ascii(const PlyHeader& header, std::string_view 
         return parse_error(declares(element.count, record, plural_name(element.name)));
       }
     }
-    if (element.name == "vertex") counts.vertices = element.count;
-    if (element.name == "face") {
-      counts.faces = element.count;
-      break;
-    }
+    if (count_ply_element(element, counts)) break;
   }
   return counts;
 }
