@@ -653,8 +653,8 @@ Result<DeclaredCounts> precheck_stl_binary(const std::vector<uint8_t>& bytes) {
       float x = 0.0f;
       std::memcpy(&x, bytes.data() + kStlHeaderBytes + t * kStlTriangleBytes + 12 + 4 * k, 4);
       if (!std::isfinite(x)) {
-        return invalid_mesh("triangle " + str(t) + " has a " +
-                            (std::isnan(x) ? "NaN" : "infinite") + " coordinate");
+        return invalid_mesh("triangle " + str(t) + " has " +
+                            (std::isnan(x) ? "a NaN" : "an infinite") + " coordinate");
       }
     }
   }
