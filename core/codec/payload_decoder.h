@@ -28,7 +28,8 @@ class PayloadDecoder {
   // their number never decreases.
   virtual const std::vector<glm::dvec3>& positions() const = 0;
   virtual const std::vector<Triangle>& triangles() const = 0;
-  // The number of triangles of the finished mesh, once known (0 before).
+  // The number of triangles of the finished mesh, once known (0 before); an upper bound where
+  // the faces that close holes are only known one by one (SwingWrapper).
   virtual size_t expected_triangles() const = 0;
 
  protected:

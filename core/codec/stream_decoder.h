@@ -34,7 +34,9 @@ class StreamDecoder {
   // The file size from its header, 0 until the header is in.
   size_t total_bytes() const;
   ContainerMode mode() const { return header_.mode; }
-  // The number of triangles of the finished mesh, once known (0 before).
+  // The number of triangles of the finished mesh, once known (0 before). A SwingWrapper file
+  // with holes flags its faces one by one: until the end this counts the faces that close
+  // holes too (an upper bound).
   size_t expected_triangles() const;
 
   const std::vector<glm::dvec3>& positions() const;

@@ -134,7 +134,8 @@ class SwingWrapperPayloadDecoder final : public PayloadDecoder {
   bool done() const override;
   const std::vector<glm::dvec3>& positions() const override;
   const std::vector<Triangle>& triangles() const override;
-  // The number of faces of the finished mesh, once the header is in (0 before).
+  // The number of faces of M', once the header is in (0 before): with holes, the faces that
+  // close them too, so more than triangles() will hold.
   size_t expected_triangles() const override;
   // L as derived from the first component (0 before it is decoded).
   double edge_length() const;
