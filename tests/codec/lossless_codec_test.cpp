@@ -3,24 +3,17 @@
 #include "codec/lossless_codec.h"
 
 #include <cmath>
-#include <set>
 
 #include "codec/stream_decoder.h"
 #include "mesh/corner_table.h"
 #include "mesh/mesh_io.h"
 #include "mesh/topology.h"
+#include "support/face_sets.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
 namespace sww {
 namespace {
-
-using Face = std::array<uint32_t, 3>;
-
-Face canonical(Face f) {
-  while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
-  return f;
-}
 
 void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
   LosslessEncodeOptions options;
@@ -35,12 +28,7 @@ void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
   ASSERT_EQ(decoded->num_vertices(), mesh.num_vertices());
   ASSERT_EQ(decoded->num_triangles(), mesh.num_triangles());
   ASSERT_EQ(order.size(), mesh.num_vertices());
-  std::multiset<Face> input, output;
-  for (const Triangle& f : mesh.triangles) input.insert(canonical(f));
-  for (const Triangle& f : decoded->triangles) {
-    output.insert(canonical({order[f[0]], order[f[1]], order[f[2]]}));
-  }
-  EXPECT_EQ(input, output);
+  EXPECT_EQ(test::face_set(decoded->triangles, order), test::face_set(mesh.triangles));
   const double bound = stats.quantization_step * 0.5 * (1 + 1e-9);
   for (size_t v = 0; v < decoded->num_vertices(); ++v) {
     const glm::dvec3 d = decoded->positions[v] - mesh.positions[order[v]];

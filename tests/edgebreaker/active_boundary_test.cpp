@@ -7,22 +7,15 @@
 #include "edgebreaker/active_boundary.h"
 
 #include <algorithm>
-#include <set>
 #include <string>
 
 #include "edgebreaker/clers_traversal.h"
 #include "mesh/corner_table.h"
+#include "support/face_sets.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {
 namespace {
-
-using Face = std::array<uint32_t, 3>;
-
-Face canonical(Face f) {
-  while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
-  return f;
-}
 
 // The node `offset` steps after `node`.
 uint32_t walk(const ActiveBoundary& b, uint32_t node, uint32_t offset) {
@@ -273,13 +266,8 @@ TEST(ActiveBoundary, TorusBySplitsAndAMerge) {
   EXPECT_EQ(b.triangles(), traversal->triangles);
   expect_closed_with_table_opposites(b, 9);
   // Mapped back to the input vertices, the faces are the torus's.
-  std::multiset<Face> in, out;
-  for (const Triangle& f : torus.triangles) in.insert(canonical(f));
-  const std::vector<uint32_t>& order = traversal->vertex_order;
-  for (const Triangle& f : b.triangles()) {
-    out.insert(canonical({order[f[0]], order[f[1]], order[f[2]]}));
-  }
-  EXPECT_EQ(in, out);
+  EXPECT_EQ(test::face_set(b.triangles(), traversal->vertex_order),
+            test::face_set(torus.triangles));
 }
 
 // apply_tip_node() names each step by the tip's node alone, as the encoder and retiler use it.

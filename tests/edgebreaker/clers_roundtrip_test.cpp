@@ -1,23 +1,15 @@
 // Edgebreaker connectivity round trips on closed meshes of several topologies.
 #include <algorithm>
-#include <set>
 
 #include "edgebreaker/clers_decoder.h"
 #include "edgebreaker/clers_lengths.h"
 #include "edgebreaker/clers_traversal.h"
+#include "support/face_sets.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
 namespace sww {
 namespace {
-
-using Face = std::array<uint32_t, 3>;
-
-// A face with its smallest vertex first (rotation keeps orientation).
-Face canonical(Face f) {
-  while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
-  return f;
-}
 
 void expect_round_trip(const IndexedMesh& mesh, size_t expected_merges) {
   Result<CornerTable> table =
@@ -31,12 +23,7 @@ void expect_round_trip(const IndexedMesh& mesh, size_t expected_merges) {
   EXPECT_EQ(t.clers.merges.size(), expected_merges);
 
   // The traversal's own faces, mapped back, are the input faces.
-  std::multiset<Face> input, mapped;
-  for (const Triangle& f : mesh.triangles) input.insert(canonical(f));
-  for (const Triangle& f : t.triangles) {
-    mapped.insert(canonical({t.vertex_order[f[0]], t.vertex_order[f[1]], t.vertex_order[f[2]]}));
-  }
-  EXPECT_EQ(input, mapped);
+  EXPECT_EQ(test::face_set(t.triangles, t.vertex_order), test::face_set(mesh.triangles));
 
   // The string alone gives back the S offsets, components and the same faces.
   Result<std::vector<uint32_t>> offsets = compute_s_offsets(t.clers);
