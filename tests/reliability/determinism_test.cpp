@@ -22,26 +22,25 @@ struct Encoded {
   std::vector<uint8_t> lossless_holes;  // assets/sphere_3holes.obj: three boundary loops closed
 };
 
+// The asset `name` encoded losslessly with default options; empty, with a failure, if it cannot be.
+std::vector<uint8_t> lossless_asset(const char* name) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / name).string(), LoadOptions{}, nullptr);
+  EXPECT_TRUE(mesh.is_ok()) << name << ": " << mesh.status().message();
+  if (!mesh.is_ok()) return {};
+  Result<std::vector<uint8_t>> file = encode_lossless(*mesh, {});
+  EXPECT_TRUE(file.is_ok()) << name << ": " << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
+}
+
 Encoded encode_fixed_inputs() {
   Encoded e;
-  Result<IndexedMesh> torus =
-      load_mesh((test::assets_dir() / "torus_g1.obj").string(), LoadOptions{}, nullptr);
-  EXPECT_TRUE(torus.is_ok()) << torus.status().message();
-  if (torus.is_ok()) {
-    Result<std::vector<uint8_t>> file = encode_lossless(*torus, {});
-    if (file.is_ok()) e.lossless_torus = *file;
-  }
+  e.lossless_torus = lossless_asset("torus_g1.obj");
   LosslessEncodeOptions q16;
   q16.quantization_bits = 16;
   Result<std::vector<uint8_t>> sphere = encode_lossless(test::sphere(3), q16);
   if (sphere.is_ok()) e.lossless_q16 = *sphere;
-  Result<IndexedMesh> holes =
-      load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), LoadOptions{}, nullptr);
-  EXPECT_TRUE(holes.is_ok()) << holes.status().message();
-  if (holes.is_ok()) {
-    Result<std::vector<uint8_t>> file = encode_lossless(*holes, {});
-    if (file.is_ok()) e.lossless_holes = *file;
-  }
+  e.lossless_holes = lossless_asset("sphere_3holes.obj");
   return e;
 }
 
