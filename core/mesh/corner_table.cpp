@@ -37,7 +37,7 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
   for (uint32_t f = 0; f < triangles.size(); ++f) {
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t v = triangles[f][k];
-      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, num_vertices));
+      if (v >= num_vertices) return vertex_index_error(f, v, num_vertices);
       table.v_[3 * f + k] = v;
       if (table.vertex_corner_[v] == kInvalidIndex) table.vertex_corner_[v] = 3 * f + k;
     }

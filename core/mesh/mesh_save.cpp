@@ -167,7 +167,7 @@ Status check_saveable(const IndexedMesh& mesh, const SaveOptions& options, bool 
   SWW_RETURN_IF_ERROR(check_finite_positions(mesh.positions, StatusCode::kInvalidArgument));
   for (size_t f = 0; f < mesh.num_triangles(); ++f) {
     for (uint32_t v : mesh.triangles[f]) {
-      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, n, StatusCode::kInvalidArgument));
+      if (v >= n) return vertex_index_error(f, v, n, StatusCode::kInvalidArgument);
     }
   }
   const bool extras = !options.face_ids.empty() || !options.face_colors.empty();

@@ -107,7 +107,9 @@ Status check_indices(const IndexedMesh& mesh) {
   const size_t n = mesh.positions.size();
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
-    for (uint32_t v : t) SWW_RETURN_IF_ERROR(check_vertex_index(f, v, n));
+    for (uint32_t v : t) {
+      if (v >= n) return vertex_index_error(f, v, n);
+    }
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
       const uint32_t repeated = t[0] == t[1] || t[0] == t[2] ? t[0] : t[1];
       return invalid("face " + str(f) + " repeats vertex " + str(repeated));

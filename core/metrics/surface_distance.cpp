@@ -52,7 +52,7 @@ Result<Surface> prepare_surface(const IndexedMesh& mesh) {
   std::vector<bool> used(mesh.positions.size(), false);
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (uint32_t v : mesh.triangles[f]) {
-      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, mesh.positions.size()));
+      if (v >= mesh.positions.size()) return vertex_index_error(f, v, mesh.positions.size());
       used[v] = true;
     }
   }
@@ -61,7 +61,7 @@ Result<Surface> prepare_surface(const IndexedMesh& mesh) {
   for (uint32_t v = 0; v < used.size(); ++v) {
     if (!used[v]) continue;
     const glm::dvec3& p = mesh.positions[v];
-    SWW_RETURN_IF_ERROR(check_finite_vertex(v, p));
+    if (!is_finite(p)) return non_finite_vertex_error(v);
     s.used_vertices.push_back(v);
     s.lo = glm::min(s.lo, p);
     s.hi = glm::max(s.hi, p);

@@ -203,9 +203,9 @@ Result<TriangleBvh> TriangleBvh::build(const IndexedMesh& mesh) {
   b.order.resize(num_faces);
   for (uint32_t f = 0; f < num_faces; ++f) {
     for (uint32_t v : mesh.triangles[f]) {
-      SWW_RETURN_IF_ERROR(check_vertex_index(f, v, mesh.positions.size()));
+      if (v >= mesh.positions.size()) return vertex_index_error(f, v, mesh.positions.size());
       const glm::dvec3& q = mesh.positions[v];
-      SWW_RETURN_IF_ERROR(check_finite_vertex(v, q));
+      if (!is_finite(q)) return non_finite_vertex_error(v);
       b.boxes[f].grow(q);
     }
     b.centroids[f] = (b.boxes[f].lo + b.boxes[f].hi) * 0.5;
