@@ -9,13 +9,18 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "codec/payload_feed.h"
 #include "common/assert.h"
+#include "common/checks.h"
+#include "common/numeric.h"
 #include "edgebreaker/clers_decoder.h"
 #include "edgebreaker/clers_lengths.h"
 #include "edgebreaker/clers_traversal.h"
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
 #include "mesh/corner_table.h"
+#include "mesh/mesh_checks.h"
+#include "mesh/topology.h"
 
 namespace sww {
 namespace {
@@ -41,15 +46,6 @@ struct GeometryModels {
   AdaptiveSIntCoder residual[4][kActivityBuckets][3];
   AdaptiveUIntCoder hole_gap;
 };
-
-int bit_length(uint32_t value) {
-  int n = 0;
-  while (value != 0) {
-    ++n;
-    value >>= 1;
-  }
-  return n;
-}
 
 using QPoint = std::array<int32_t, 3>;
 
@@ -296,27 +292,19 @@ struct ClosedMesh {
   uint32_t num_dummies = 0;
 };
 
-// Closes every boundary loop with a fan around a new dummy vertex.
+// Closes every boundary loop with a fan around a new dummy vertex. The order of the loops and of
+// the fan faces does not reach the stream: the traversal grows each component from its first
+// input face across shared edges, and renumbers the vertices in the order it meets them.
 ClosedMesh close_holes(const IndexedMesh& mesh, const CornerTable& table) {
   ClosedMesh closed;
   closed.triangles = mesh.triangles;
   closed.num_vertices = static_cast<uint32_t>(mesh.num_vertices());
-  // The boundary edge leaving each vertex (manifold vertices have at most one).
-  std::vector<uint32_t> out_corner(mesh.num_vertices(), kInvalidIndex);
-  for (uint32_t c = 0; c < table.num_corners(); ++c) {
-    if (table.is_boundary(c)) out_corner[table.vertex(CornerTable::next(c))] = c;
-  }
-  std::vector<uint8_t> done(table.num_corners(), 0);
-  for (uint32_t c = 0; c < table.num_corners(); ++c) {
-    if (!table.is_boundary(c) || done[c]) continue;
+  const TopologyInfo topology = compute_topology(table);
+  for (const std::vector<uint32_t>& loop : topology.boundary_loops) {
     const uint32_t dummy = closed.num_vertices++;
     ++closed.num_dummies;
-    uint32_t e = c;
-    while (e != kInvalidIndex && !done[e]) {
-      done[e] = 1;
-      const uint32_t u = table.vertex(CornerTable::next(e)), w = table.vertex(CornerTable::prev(e));
-      closed.triangles.push_back({w, u, dummy});
-      e = out_corner[w];
+    for (size_t i = 0; i < loop.size(); ++i) {
+      closed.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], dummy});
     }
   }
   return closed;
@@ -357,23 +345,13 @@ struct Quantizer {
 };
 
 Status check_input(const IndexedMesh& mesh, const LosslessEncodeOptions& options) {
-  if (options.quantization_bits < 1 || options.quantization_bits > kMaxQuantizationBits) {
-    return Status(StatusCode::kInvalidArgument,
-                  "quantization bits must be in 1.." + std::to_string(kMaxQuantizationBits) +
-                      ", got " + std::to_string(options.quantization_bits));
-  }
+  SWW_RETURN_IF_ERROR(
+      check_in_range(options.quantization_bits, 1, kMaxQuantizationBits, "quantization bits"));
   if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
   if (mesh.positions.size() >= kInvalidIndex / 2) {
     return Status(StatusCode::kInvalidMesh, "too many vertices");
   }
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    const glm::dvec3& p = mesh.positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      return Status(StatusCode::kInvalidMesh,
-                    "vertex " + std::to_string(v) + " has a non-finite coordinate");
-    }
-  }
-  return Status::ok();
+  return check_finite_positions(mesh.positions);
 }
 
 }  // namespace
@@ -466,17 +444,13 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
     encode_vertex(encoder, *geometry_models, pm, v);
     geometry_order.push_back(v);
   }
-  std::vector<uint8_t> body = encoder.finish();
-
-  std::vector<uint8_t> payload = header.take();
-  const size_t payload_header_bytes = payload.size();
-  payload.insert(payload.end(), body.begin(), body.end());
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, payload);
+  const std::vector<uint8_t> body = encoder.finish();
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, header.bytes(), body);
 
   if (stats != nullptr) {
     *stats = LosslessEncodeStats{};
     stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + payload_header_bytes;
+    stats->header_bytes = kContainerHeaderSize + header.size();
     stats->connectivity_bytes = std::min(connectivity_bytes, body.size());
     stats->geometry_bytes = body.size() - stats->connectivity_bytes;
     stats->triangles = mesh.num_triangles();
@@ -497,20 +471,14 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
 // ---------------------------------------------------------------------------------------------
 // Incremental decoder.
 
-struct LosslessPayloadDecoder::State {
+struct LosslessPayloadDecoder::State : PayloadFeed {
   enum class Phase { kHeader, kSymbols, kHoles, kGeometry, kDone, kFailed };
 
-  size_t payload_size = 0;
-  std::vector<uint8_t> buffer;
-  bool last = false;
   Phase phase = Phase::kHeader;
-  Status error;
 
   // Header.
   uint64_t num_vertices = 0, num_faces = 0, num_components = 0, num_dummies = 0;
   Quantizer quantizer;
-  size_t body_offset = 0;
-  std::optional<RangeDecoder> rd;
 
   // Connectivity.
   std::unique_ptr<ClersModels> clers_models = std::make_unique<ClersModels>();
@@ -534,11 +502,7 @@ struct LosslessPayloadDecoder::State {
     return error;
   }
 
-  // True when the next unit can be decoded without running past the bytes present.
-  bool unit_available() const {
-    return last || buffer.size() - body_offset >= rd->position() + kMaxUnitBytes;
-  }
-
+  Status decode_available();
   Status read_header();
   Status read_symbols();
   Status read_holes();
@@ -546,6 +510,14 @@ struct LosslessPayloadDecoder::State {
   Status finish_connectivity();
   void expose_triangles_of(uint32_t v);
 };
+
+Status LosslessPayloadDecoder::State::decode_available() {
+  if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
+  if (phase == Phase::kSymbols) SWW_RETURN_IF_ERROR(read_symbols());
+  if (phase == Phase::kHoles) SWW_RETURN_IF_ERROR(read_holes());
+  if (phase == Phase::kGeometry) SWW_RETURN_IF_ERROR(read_geometry());
+  return Status::ok();
+}
 
 Result<LosslessHeader> read_lossless_header(const uint8_t* payload, size_t size) {
   ByteReader reader(payload, size);
@@ -606,9 +578,10 @@ Status LosslessPayloadDecoder::State::read_header() {
                            std::to_string(num_dummies) + " holes do not fit " +
                            std::to_string(num_faces) + " faces"));
   }
-  if (bits < 1 || bits > kMaxQuantizationBits) {
-    return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: quantization bits " + std::to_string(bits)));
+  if (Status range = check_in_range(bits, 1, kMaxQuantizationBits, "quantization bits",
+                                    StatusCode::kCorruptData);
+      !range.is_ok()) {
+    return fail(range.with_context("lossless header"));
   }
   quantizer.min = h->grid_min;
   quantizer.step = h->quantization_step;
@@ -636,15 +609,9 @@ Status LosslessPayloadDecoder::State::read_header() {
 }
 
 Status LosslessPayloadDecoder::State::read_symbols() {
-  // The range decoder loads its first bytes on construction: wait until they are all here.
-  if (!rd) {
-    if (!last && buffer.size() - body_offset < kRangeDecoderInitBytes + kMaxUnitBytes) {
-      return Status::ok();
-    }
-    rd.emplace(buffer.data() + body_offset, buffer.size() - body_offset);
-  }
+  if (!start_body(kMaxUnitBytes)) return Status::ok();
   const uint64_t expected = num_faces - num_components;
-  while (clers.symbols.size() < expected && unit_available()) {
+  while (clers.symbols.size() < expected && unit_available(kMaxUnitBytes)) {
     const uint32_t symbol = clers_models->by_context[prev2][prev1].decode(*rd);
     if (symbol >= kNumClersSymbols) {
       return fail(Status(
@@ -717,7 +684,7 @@ Status LosslessPayloadDecoder::State::finish_connectivity() {
 }
 
 Status LosslessPayloadDecoder::State::read_holes() {
-  while (dummies_read < num_dummies && unit_available()) {
+  while (dummies_read < num_dummies && unit_available(kMaxUnitBytes)) {
     const uint64_t gap = geometry_models->hole_gap.decode(*rd);
     const uint64_t id = uint64_t{previous_dummy} + gap;
     if ((dummies_read > 0 && gap == 0) || id >= num_vertices) {
@@ -741,7 +708,7 @@ Status LosslessPayloadDecoder::State::read_holes() {
 
 Status LosslessPayloadDecoder::State::read_geometry() {
   const uint64_t real_vertices = num_vertices - num_dummies;
-  while (positions.size() < real_vertices && unit_available()) {
+  while (positions.size() < real_vertices && unit_available(kMaxUnitBytes)) {
     const uint32_t v = pm.next_vertex();
     if (v == kInvalidIndex) break;
     if (!decode_vertex(*rd, *geometry_models, pm, v)) {
@@ -788,28 +755,7 @@ LosslessPayloadDecoder& LosslessPayloadDecoder::operator=(LosslessPayloadDecoder
     default;
 
 Status LosslessPayloadDecoder::feed(const uint8_t* data, size_t size) {
-  State& s = *state_;
-  if (s.phase == State::Phase::kFailed) return s.error;
-  if (s.phase == State::Phase::kDone) {
-    if (size > 0)
-      return s.fail(Status(StatusCode::kCorruptData, "bytes after the lossless payload"));
-    return Status::ok();
-  }
-  if (size > s.payload_size - s.buffer.size()) {
-    return s.fail(Status(StatusCode::kCorruptData, "bytes after the lossless payload"));
-  }
-  s.buffer.insert(s.buffer.end(), data, data + size);
-  s.last = s.buffer.size() == s.payload_size;
-  if (s.rd) s.rd->extend(s.buffer.data() + s.body_offset, s.buffer.size() - s.body_offset);
-  using Phase = State::Phase;
-  if (s.phase == Phase::kHeader) SWW_RETURN_IF_ERROR(s.read_header());
-  if (s.phase == Phase::kSymbols) SWW_RETURN_IF_ERROR(s.read_symbols());
-  if (s.phase == Phase::kHoles) SWW_RETURN_IF_ERROR(s.read_holes());
-  if (s.phase == Phase::kGeometry) SWW_RETURN_IF_ERROR(s.read_geometry());
-  if (s.last && s.phase != Phase::kDone && s.phase != Phase::kFailed) {
-    return s.fail(Status(StatusCode::kTruncated, "lossless payload ends early"));
-  }
-  return Status::ok();
+  return feed_payload(*state_, "lossless", data, size);
 }
 
 bool LosslessPayloadDecoder::done() const {

@@ -12,13 +12,11 @@
 #include <vector>
 
 #include "bitstream/container.h"
+#include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
-
-class LosslessPayloadDecoder;
-class SwingWrapperPayloadDecoder;
 
 class StreamDecoder {
  public:
@@ -36,7 +34,9 @@ class StreamDecoder {
   // The file size from its header, 0 until the header is in.
   size_t total_bytes() const;
   ContainerMode mode() const { return header_.mode; }
-  // The number of triangles of the finished mesh, once known (0 before).
+  // The number of triangles of the finished mesh, once known (0 before). A SwingWrapper file
+  // with holes flags its faces one by one: until the end this counts the faces that close
+  // holes too (an upper bound).
   size_t expected_triangles() const;
 
   const std::vector<glm::dvec3>& positions() const;
@@ -54,8 +54,7 @@ class StreamDecoder {
   size_t received_ = 0;
   uint32_t crc_ = 0;
   Status error_;
-  std::unique_ptr<LosslessPayloadDecoder> lossless_;
-  std::unique_ptr<SwingWrapperPayloadDecoder> swingwrapper_;
+  std::unique_ptr<PayloadDecoder> payload_;  // the decoder of the header's mode
 };
 
 // Decodes a complete .swg file.

@@ -16,6 +16,9 @@
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container.h"
+#include "codec/payload_feed.h"
+#include "common/checks.h"
+#include "common/numeric.h"
 #include "edgebreaker/active_boundary.h"
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
@@ -25,9 +28,6 @@
 
 namespace sww {
 namespace {
-
-// The same constant and expression as the retiler's height (retile/retiler.cpp): L·√3/2.
-constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
 // One face with its data, or one component start, never needs more input bytes than this:
 // a symbol (3 decisions) plus an M (two integers of 8 decisions and 4 direct bytes each), or
@@ -54,15 +54,6 @@ struct SwModels {
   AdaptiveSIntCoder residual[kResidualContexts];
   AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
 };
-
-int bit_length(uint32_t value) {
-  int n = 0;
-  while (value != 0) {
-    ++n;
-    value >>= 1;
-  }
-  return n;
-}
 
 double distance(const glm::dvec3& p, const glm::dvec3& q) {
   const glm::dvec3 d = p - q;
@@ -186,6 +177,7 @@ class SwTraversal {
     }
     if (components_ == 0) {
       edge_length_ = std::sqrt(glm::dot(p[1] - p[0], p[1] - p[0]));
+      // The same constant and expression as the retiler's height (retile/retiler.cpp).
       height_ = edge_length_ * kSqrt3 / 2;
       if (!(edge_length_ > 0) || !std::isfinite(height_)) {
         return corrupt("the first two vertices coincide (L = 0)");
@@ -479,6 +471,18 @@ void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
   w.put_varint(h.components);
 }
 
+// The encoder's options, each within its range.
+Status check_options(const SwingWrapperEncodeOptions& options) {
+  SWW_RETURN_IF_ERROR(check_in_range(options.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits")
+                          .with_context("swingwrapper encode"));
+  SWW_RETURN_IF_ERROR(check_in_range(static_cast<uint8_t>(options.clers_context), 0,
+                                     kNumSwClersContexts - 1, "clers context")
+                          .with_context("swingwrapper encode"));
+  return check_in_range(static_cast<uint8_t>(options.angle_prediction), 0,
+                        kNumSwAnglePredictions - 1, "angle prediction")
+      .with_context("swingwrapper encode");
+}
+
 // Checks the retiling's own counts before encoding it.
 Status check_result(const RetileResult& r) {
   const ClersString& clers = r.clers;
@@ -513,11 +517,7 @@ Status check_result(const RetileResult& r) {
 Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
                                                  const SwingWrapperEncodeOptions& options,
                                                  SwingWrapperEncodeStats* stats) {
-  if (options.angle_bits < kMinAngleBits || options.angle_bits > kMaxAngleBits ||
-      static_cast<uint8_t>(options.clers_context) >= kNumSwClersContexts ||
-      static_cast<uint8_t>(options.angle_prediction) >= kNumSwAnglePredictions) {
-    return Status(StatusCode::kInvalidArgument, "swingwrapper encode: invalid options");
-  }
+  SWW_RETURN_IF_ERROR(check_options(options));
   SWW_RETURN_IF_ERROR(check_result(result));
   const ClersString& clers = result.clers;
   SwingWrapperHeader header;
@@ -599,16 +599,13 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
                         std::to_string(options.angle_bits) + "?)");
     }
   }
-  std::vector<uint8_t> body = io.encoder.finish();
-  std::vector<uint8_t> payload = writer.take();
-  const size_t payload_header_bytes = payload.size();
-  payload.insert(payload.end(), body.begin(), body.end());
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, payload);
+  const std::vector<uint8_t> body = io.encoder.finish();
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, writer.bytes(), body);
 
   if (stats != nullptr) {
     *stats = SwingWrapperEncodeStats{};
     stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + payload_header_bytes;
+    stats->header_bytes = kContainerHeaderSize + writer.size();
     stats->first_vertex_bytes = io.bytes[0];
     stats->connectivity_bytes = io.bytes[1];
     // The final flush belongs to the last symbols, mostly angles.
@@ -662,10 +659,9 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   h.faces = *counts[1];
   h.components = *counts[2];
   h.header_bytes = reader.position();
-  if (h.angle_bits < kMinAngleBits || h.angle_bits > kMaxAngleBits) {
-    return corrupt("header: angle bits " + std::to_string(h.angle_bits) + " outside " +
-                   std::to_string(kMinAngleBits) + ".." + std::to_string(kMaxAngleBits));
-  }
+  SWW_RETURN_IF_ERROR(check_in_range(h.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits",
+                                     StatusCode::kCorruptData)
+                          .with_context("swingwrapper: header"));
   const uint64_t body = payload_size > h.header_bytes ? payload_size - h.header_bytes : 0;
   if (h.components == 0 || h.components * kFirstVertexBytes > body) {
     return corrupt("header: " + std::to_string(h.components) + " components need " +
@@ -687,16 +683,11 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
 // ---------------------------------------------------------------------------------------------
 // Incremental decoder.
 
-struct SwingWrapperPayloadDecoder::State {
+struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   enum class Phase { kHeader, kBody, kDone, kFailed };
 
-  size_t payload_size = 0;
-  std::vector<uint8_t> buffer;
-  bool last = false;
   Phase phase = Phase::kHeader;
-  Status error;
   SwingWrapperHeader header;
-  std::optional<RangeDecoder> rd;
   std::optional<SwTraversal> traversal;
 
   Status fail(Status status) {
@@ -704,12 +695,16 @@ struct SwingWrapperPayloadDecoder::State {
     error = std::move(status);
     return error;
   }
-  bool unit_available() const {
-    return last || buffer.size() - header.header_bytes >= rd->position() + kMaxUnitBytes;
-  }
+  Status decode_available();
   Status read_header();
   Status read_body();
 };
+
+Status SwingWrapperPayloadDecoder::State::decode_available() {
+  if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
+  if (phase == Phase::kBody) SWW_RETURN_IF_ERROR(read_body());
+  return Status::ok();
+}
 
 Status SwingWrapperPayloadDecoder::State::read_header() {
   Result<SwingWrapperHeader> h =
@@ -719,6 +714,7 @@ Status SwingWrapperPayloadDecoder::State::read_header() {
     return fail(h.status());
   }
   header = *h;
+  body_offset = header.header_bytes;
   traversal.emplace(header);
   // Counts are bounded by the payload, but a streamed header may promise a payload that never
   // comes: reserve only for what the bytes present can hold.
@@ -730,14 +726,10 @@ Status SwingWrapperPayloadDecoder::State::read_header() {
 }
 
 Status SwingWrapperPayloadDecoder::State::read_body() {
-  if (!rd) {
-    const size_t body = buffer.size() - header.header_bytes;
-    if (!last && body < kRangeDecoderInitBytes + kMaxUnitBytes) return Status::ok();
-    rd.emplace(buffer.data() + header.header_bytes, body);
-  }
+  if (!start_body(kMaxUnitBytes)) return Status::ok();
   DecodeIO io(&*rd);
   SwTraversal& t = *traversal;
-  while (t.num_faces() < header.faces && unit_available()) {
+  while (t.num_faces() < header.faces && unit_available(kMaxUnitBytes)) {
     Status status;
     if (t.needs_component()) {
       if (t.components() == header.components) {
@@ -792,36 +784,12 @@ SwingWrapperPayloadDecoder& SwingWrapperPayloadDecoder::operator=(
     SwingWrapperPayloadDecoder&&) noexcept = default;
 
 Status SwingWrapperPayloadDecoder::feed(const uint8_t* data, size_t size) {
-  State& s = *state_;
-  using Phase = State::Phase;
-  if (s.phase == Phase::kFailed) return s.error;
-  if (size > s.payload_size - s.buffer.size() || (s.phase == Phase::kDone && size > 0)) {
-    return s.fail(corrupt("bytes after the payload"));
-  }
-  if (size > 0) s.buffer.insert(s.buffer.end(), data, data + size);
-  s.last = s.buffer.size() == s.payload_size;
-  if (s.rd) {
-    s.rd->extend(s.buffer.data() + s.header.header_bytes, s.buffer.size() - s.header.header_bytes);
-  }
-  if (s.phase == Phase::kHeader) SWW_RETURN_IF_ERROR(s.read_header());
-  if (s.phase == Phase::kBody) {
-    Status status = s.read_body();
-    if (!status.is_ok()) return s.phase == Phase::kFailed ? status : s.fail(status);
-  }
-  if (s.last && s.phase != Phase::kDone && s.phase != Phase::kFailed) {
-    return s.fail(Status(StatusCode::kTruncated, "swingwrapper payload ends early"));
-  }
-  return Status::ok();
+  return feed_payload(*state_, "swingwrapper", data, size);
 }
 
 bool SwingWrapperPayloadDecoder::done() const {
   return state_->phase == State::Phase::kDone;
 }
-
-namespace {
-const std::vector<glm::dvec3> kNoPositions;
-const std::vector<Triangle> kNoTriangles;
-}  // namespace
 
 const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
   return state_->traversal ? state_->traversal->positions() : kNoPositions;

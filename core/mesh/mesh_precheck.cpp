@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "mesh/mesh_checks.h"
+
 namespace sww {
 namespace {
 
@@ -103,10 +105,8 @@ Status check_face_indices(const std::vector<int64_t>& face, size_t face_number, 
                         " corners, at least 3 needed");
   }
   for (int64_t v : face) {
-    if (v < 0 || static_cast<uint64_t>(v) >= num_vertices) {
-      return invalid_mesh(where + "face " + str(face_number) + " references vertex " +
-                          std::to_string(v) + " of " + str(num_vertices));
-    }
+    const Status index = check_vertex_index(face_number, v, num_vertices);
+    if (!index.is_ok()) return invalid_mesh(where + index.message());
   }
   std::vector<int64_t> sorted = face;
   std::sort(sorted.begin(), sorted.end());
@@ -185,9 +185,9 @@ Result<DeclaredCounts> precheck_obj(std::string_view text) {
       ++counts.faces;
     }
   }
-  if (forward_index >= 0 && static_cast<uint64_t>(forward_index) >= counts.vertices) {
-    return invalid_mesh(forward_where + "face " + str(forward_face) + " references vertex " +
-                        std::to_string(forward_index) + " of " + str(counts.vertices));
+  if (forward_index >= 0) {
+    const Status index = check_vertex_index(forward_face, forward_index, counts.vertices);
+    if (!index.is_ok()) return invalid_mesh(forward_where + index.message());
   }
   return counts;
 }
@@ -393,6 +393,14 @@ size_t ply_record_size(const PlyElement& element, const uint8_t* p, const uint8_
   return size;
 }
 
+// Records the count `element` declares; true for "face", the last element OpenMesh reads.
+bool count_ply_element(const PlyElement& element, DeclaredCounts& counts) {
+  if (element.name == "vertex") counts.vertices = element.count;
+  if (element.name != "face") return false;
+  counts.faces = element.count;
+  return true;
+}
+
 Result<DeclaredCounts> walk_ply_binary(const PlyHeader& header, const std::vector<uint8_t>& bytes) {
   DeclaredCounts counts;
   const bool big_endian = header.encoding == PlyHeader::Encoding::kBigEndian;
@@ -417,11 +425,7 @@ Result<DeclaredCounts> walk_ply_binary(const PlyHeader& header, const std::vecto
     if (complete < element.count) {
       return parse_error(declares(element.count, complete, plural_name(element.name)));
     }
-    if (element.name == "vertex") counts.vertices = element.count;
-    if (element.name == "face") {
-      counts.faces = element.count;
-      break;
-    }
+    if (count_ply_element(element, counts)) break;
   }
   return counts;
 }
@@ -507,11 +511,7 @@ Result<DeclaredCounts> walk_ply_ascii(const PlyHeader& header, std::string_view 
         return parse_error(declares(element.count, record, plural_name(element.name)));
       }
     }
-    if (element.name == "vertex") counts.vertices = element.count;
-    if (element.name == "face") {
-      counts.faces = element.count;
-      break;
-    }
+    if (count_ply_element(element, counts)) break;
   }
   return counts;
 }
@@ -653,8 +653,8 @@ Result<DeclaredCounts> precheck_stl_binary(const std::vector<uint8_t>& bytes) {
       float x = 0.0f;
       std::memcpy(&x, bytes.data() + kStlHeaderBytes + t * kStlTriangleBytes + 12 + 4 * k, 4);
       if (!std::isfinite(x)) {
-        return invalid_mesh("triangle " + str(t) + " has a " +
-                            (std::isnan(x) ? "NaN" : "infinite") + " coordinate");
+        return invalid_mesh("triangle " + str(t) + " has " +
+                            (std::isnan(x) ? "a NaN" : "an infinite") + " coordinate");
       }
     }
   }

@@ -31,6 +31,16 @@ TEST(Container, GoldenHeader) {
   EXPECT_EQ(crc32_update(crc32(file.data() + 4, 8), file.data() + 16, 3), 0xDEDE4680u);
 }
 
+TEST(Container, HeaderAndBodyWrapAsTheirConcatenation) {
+  const std::vector<uint8_t> header = {9, 8, 7}, body = sample_payload(50);
+  std::vector<uint8_t> payload = header;
+  payload.insert(payload.end(), body.begin(), body.end());
+  EXPECT_EQ(wrap_container(ContainerMode::kLossless, header, body),
+            wrap_container(ContainerMode::kLossless, payload));
+  EXPECT_EQ(wrap_container(ContainerMode::kSwingWrapper, {}, {1, 2, 3}),
+            wrap_container(ContainerMode::kSwingWrapper, {1, 2, 3}));
+}
+
 TEST(Container, RoundTrip) {
   for (ContainerMode mode : {ContainerMode::kLossless, ContainerMode::kSwingWrapper}) {
     for (size_t size : {size_t{0}, size_t{1}, size_t{1000}}) {
@@ -64,7 +74,7 @@ TEST(Container, EveryTruncationFailsCleanly) {
   }
   const std::vector<uint8_t> prefix(file.begin(), file.begin() + 30);
   EXPECT_EQ(parse_container(prefix.data(), prefix.size()).status().message(),
-            "payload is 40 bytes, 14 present");
+            "payload needs 40 bytes, 14 remain");
   EXPECT_EQ(parse_container(nullptr, 0).status().code(), StatusCode::kTruncated);
 }
 
@@ -140,7 +150,7 @@ TEST(Container, HugeDeclaredPayload) {
   file[8] = file[9] = file[10] = file[11] = 0xFF;
   Result<ContainerView> view = parse_container(file.data(), file.size());
   EXPECT_EQ(view.status().code(), StatusCode::kTruncated);
-  EXPECT_EQ(view.status().message(), "payload is 4294967295 bytes, 4 present");
+  EXPECT_EQ(view.status().message(), "payload needs 4294967295 bytes, 4 remain");
   // The header alone still parses: a streaming decoder learns the size it must wait for.
   Result<ContainerHeader> header = parse_container_header(file.data(), file.size());
   ASSERT_TRUE(header.is_ok());

@@ -19,21 +19,28 @@ namespace {
 struct Encoded {
   std::vector<uint8_t> lossless_torus;  // assets/torus_g1.obj, default options
   std::vector<uint8_t> lossless_q16;    // a synthetic sphere, 16 bits
+  std::vector<uint8_t> lossless_holes;  // assets/sphere_3holes.obj: three boundary loops closed
 };
+
+// The asset `name` encoded losslessly with default options; empty, with a failure, if it cannot be.
+std::vector<uint8_t> lossless_asset(const char* name) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / name).string(), LoadOptions{}, nullptr);
+  EXPECT_TRUE(mesh.is_ok()) << name << ": " << mesh.status().message();
+  if (!mesh.is_ok()) return {};
+  Result<std::vector<uint8_t>> file = encode_lossless(*mesh, {});
+  EXPECT_TRUE(file.is_ok()) << name << ": " << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
+}
 
 Encoded encode_fixed_inputs() {
   Encoded e;
-  Result<IndexedMesh> torus =
-      load_mesh((test::assets_dir() / "torus_g1.obj").string(), LoadOptions{}, nullptr);
-  EXPECT_TRUE(torus.is_ok()) << torus.status().message();
-  if (torus.is_ok()) {
-    Result<std::vector<uint8_t>> file = encode_lossless(*torus, {});
-    if (file.is_ok()) e.lossless_torus = *file;
-  }
+  e.lossless_torus = lossless_asset("torus_g1.obj");
   LosslessEncodeOptions q16;
   q16.quantization_bits = 16;
   Result<std::vector<uint8_t>> sphere = encode_lossless(test::sphere(3), q16);
   if (sphere.is_ok()) e.lossless_q16 = *sphere;
+  e.lossless_holes = lossless_asset("sphere_3holes.obj");
   return e;
 }
 
@@ -47,6 +54,8 @@ constexpr size_t kTorusSize = 2299;
 constexpr uint32_t kTorusCrc = 0x488BA909u;
 constexpr size_t kSphereQ16Size = 1255;
 constexpr uint32_t kSphereQ16Crc = 0x32614AFEu;
+constexpr size_t kHolesSize = 3795;
+constexpr uint32_t kHolesCrc = 0x80323FB9u;
 constexpr size_t kSwingWrapperSize = 137;
 constexpr uint32_t kSwingWrapperCrc = 0xD6CD393Du;
 
@@ -55,6 +64,7 @@ TEST(Determinism, SameBytesOnEveryRun) {
   const Encoded second = encode_fixed_inputs();
   EXPECT_EQ(first.lossless_torus, second.lossless_torus);
   EXPECT_EQ(first.lossless_q16, second.lossless_q16);
+  EXPECT_EQ(first.lossless_holes, second.lossless_holes);
 }
 
 TEST(Determinism, SwingWrapperSameBytesOnEveryRun) {
@@ -68,6 +78,9 @@ TEST(Determinism, LosslessGoldenBytesInEveryBuild) {
   EXPECT_EQ(crc(e.lossless_torus), kTorusCrc);
   EXPECT_EQ(e.lossless_q16.size(), kSphereQ16Size);
   EXPECT_EQ(crc(e.lossless_q16), kSphereQ16Crc);
+  // The dummy vertices and fans that close the holes are part of the stream.
+  EXPECT_EQ(e.lossless_holes.size(), kHolesSize);
+  EXPECT_EQ(crc(e.lossless_holes), kHolesCrc);
 }
 
 TEST(Determinism, SwingWrapperGoldenBytesInEveryBuild) {
@@ -81,9 +94,10 @@ TEST(Determinism, SwingWrapperGoldenBytesInEveryBuild) {
 TEST(Determinism, DISABLED_PrintGolden) {
   const Encoded e = encode_fixed_inputs();
   const std::vector<uint8_t> sw = test::small_swingwrapper_file();
-  std::printf("torus %zu 0x%08X\nsphere_q16 %zu 0x%08X\nswingwrapper %zu 0x%08X\n",
-              e.lossless_torus.size(), crc(e.lossless_torus), e.lossless_q16.size(),
-              crc(e.lossless_q16), sw.size(), crc(sw));
+  std::printf(
+      "torus %zu 0x%08X\nsphere_q16 %zu 0x%08X\nholes %zu 0x%08X\nswingwrapper %zu 0x%08X\n",
+      e.lossless_torus.size(), crc(e.lossless_torus), e.lossless_q16.size(), crc(e.lossless_q16),
+      e.lossless_holes.size(), crc(e.lossless_holes), sw.size(), crc(sw));
 }
 
 }  // namespace
