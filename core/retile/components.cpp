@@ -6,6 +6,7 @@
 #include <queue>
 #include <set>
 
+#include "common/numeric.h"
 #include "retile/growth.h"
 #include "retile/retile_types.h"
 #include "retile/triangloids.h"
@@ -125,8 +126,6 @@ Components find_components(const Surface& surface, uint32_t seed_vertex, size_t 
 }
 
 namespace {
-
-constexpr double kSqrt3 = 1.7320508075688772935274463415059;
 
 // The decoder receives the first vertices of each component as 32-bit floats.
 glm::dvec3 as_float(const glm::dvec3& p) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/checks.h"
 #include "mesh/corner_table.h"
 #include "retile/growth.h"
 #include "retile/hole_patches.h"
@@ -31,21 +32,14 @@ std::string RetileFailure::message() const {
 namespace {
 
 Status check_options(const RetileOptions& options, const IndexedMesh& mesh) {
-  if (!(options.edge_length > 0) || !std::isfinite(options.edge_length)) {
-    return Status(StatusCode::kInvalidArgument, "the edge length L must be positive");
-  }
+  SWW_RETURN_IF_ERROR(check_positive(options.edge_length, "the edge length L"));
   if (!(options.snap_threshold_rel >= 0) || options.snap_threshold_rel > 2) {
     return Status(StatusCode::kInvalidArgument,
                   "the snap threshold must be in [0, 2] (a fraction of L)");
   }
-  if (options.angle_bits < kMinAngleBits || options.angle_bits > kMaxAngleBits) {
-    return Status(StatusCode::kInvalidArgument, "angle bits must be in " +
-                                                    std::to_string(kMinAngleBits) + ".." +
-                                                    std::to_string(kMaxAngleBits));
-  }
-  if (options.path_iterations < 0 || options.path_iterations > 1000) {
-    return Status(StatusCode::kInvalidArgument, "path iterations must be in 0..1000");
-  }
+  SWW_RETURN_IF_ERROR(
+      check_in_range(options.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits"));
+  SWW_RETURN_IF_ERROR(check_in_range(options.path_iterations, 0, 1000, "path iterations"));
   if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
   if (options.seed_vertex != kInvalidIndex && options.seed_vertex >= mesh.num_vertices()) {
     return Status(StatusCode::kInvalidArgument,
