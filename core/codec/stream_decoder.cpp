@@ -8,7 +8,7 @@
 #include "bitstream/crc32.h"
 #include "codec/lossless_codec.h"
 #include "codec/swingwrapper_codec.h"
-#include "common/ids.h"
+#include "common/invalid_index.h"
 
 namespace sww {
 namespace {

@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/ids.h"
+#include "common/invalid_index.h"
 #include "common/status.h"
 #include "edgebreaker/clers.h"
 #include "mesh/indexed_mesh.h"

@@ -6,12 +6,12 @@
 // Hot loops use the flat arrays directly; the typed accessors are for everything else.
 #pragma once
 
-#include "common/ids.h"
-#include "common/status.h"
-#include "mesh/indexed_mesh.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "common/invalid_index.h"
+#include "common/status.h"
+#include "mesh/indexed_mesh.h"
 
 namespace sww {
 

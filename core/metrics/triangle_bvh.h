@@ -15,7 +15,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "common/ids.h"
+#include "common/invalid_index.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
 

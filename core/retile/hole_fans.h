@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/ids.h"
+#include "common/invalid_index.h"
 #include "edgebreaker/active_boundary.h"
 #include "mesh/corner_table.h"
 #include "retile/paths.h"

@@ -28,7 +28,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "common/ids.h"
+#include "common/invalid_index.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww::retiling {
