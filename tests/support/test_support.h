@@ -12,6 +12,21 @@
 
 namespace sww::test {
 
+// True in the sanitizer tree (ASan), where the slowest tests that only exercise code paths (the
+// viewer's captures, its frame benchmark) run on smaller inputs; goals are asserted in the
+// release tree.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 inline std::filesystem::path models_dir() {
   if (const char* env = std::getenv("SWW_MODELS_DIR"); env != nullptr && *env != '\0') {
     return env;

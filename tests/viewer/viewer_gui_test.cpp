@@ -39,6 +39,15 @@ fs::path viewer_binary() {
 }
 
 // Runs the viewer with `args` (already quoted) and an optional DISPLAY override.
+// The captures: the bunny at the README's 4,000 bytes; in the sanitizer tree a small generated
+// model at 1,500 bytes (the same code paths, a tenth of the work).
+std::string capture_model() {
+  return test::kSanitized ? (test::assets_dir() / "torus_g2.obj").string() : kBunny;
+}
+std::string capture_size() {
+  return test::kSanitized ? "1500" : "4000";
+}
+
 RunResult run_viewer(const std::string& args, bool unset_display = false) {
   static int counter = 0;
   const fs::path log = fs::temp_directory_path() / ("sww_viewer_test_" + std::to_string(getpid()) +
@@ -80,12 +89,12 @@ class ViewerScreenshot : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
   SWW_REQUIRE_DISPLAY();
-  if (!fs::exists(kBunny)) GTEST_SKIP() << kBunny << " missing (Debian glmark2-data)";
+  if (!fs::exists(capture_model())) GTEST_SKIP() << capture_model() << " missing";
   const std::string view = GetParam();
   const fs::path png = fs::temp_directory_path() / ("sww_view_" + view + ".png");
   fs::remove(png);
-  const RunResult run = run_viewer(std::string(kBunny) + " --screenshot '" + png.string() +
-                                   "' --view " + view + " --size 4000");
+  const RunResult run = run_viewer("'" + capture_model() + "' --screenshot '" + png.string() +
+                                   "' --view " + view + " --size " + capture_size());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   Result<RgbImage> image = read_image(png.string());
   ASSERT_TRUE(image.is_ok()) << image.status().message();
@@ -107,10 +116,10 @@ INSTANTIATE_TEST_SUITE_P(Views, ViewerScreenshot,
 
 TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   SWW_REQUIRE_DISPLAY();
-  if (!fs::exists(kBunny)) GTEST_SKIP() << kBunny << " missing (Debian glmark2-data)";
+  if (!fs::exists(capture_model())) GTEST_SKIP() << capture_model() << " missing";
   const fs::path png = fs::temp_directory_path() / "sww_view_clers_ratio.png";
-  const RunResult run = run_viewer(std::string(kBunny) + " --screenshot '" + png.string() +
-                                   "' --view clers --size 4000");
+  const RunResult run = run_viewer("'" + capture_model() + "' --screenshot '" + png.string() +
+                                   "' --view clers --size " + capture_size());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   // "labels C=138 L=0 E=4 R=96 S=4 M=0"
   std::smatch m;
@@ -183,7 +192,8 @@ TEST(ViewerGui, WithoutDisplayGlfwInitFailsCleanly) {
 // Writes a torus of about 100k triangles as OBJ.
 fs::path write_big_torus() {
   const fs::path path = fs::temp_directory_path() / "sww_viewer_bench_torus.obj";
-  const IndexedMesh mesh = test::torus(320, 157);  // 100,480 triangles
+  // 100,480 triangles (6,400 in the sanitizer tree, where only the code path is checked).
+  const IndexedMesh mesh = test::kSanitized ? test::torus(80, 40) : test::torus(320, 157);
   std::ofstream out(path);
   for (const glm::dvec3& p : mesh.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
   for (const Triangle& t : mesh.triangles) {
@@ -198,8 +208,9 @@ TEST(ViewerGui, BenchmarkFrameTime100kTriangles) {
   SWW_REQUIRE_DISPLAY();
   const fs::path model = write_big_torus();
   for (const char* view : {"original", "error"}) {
+    const std::string frames = test::kSanitized ? "5 --size 1500" : "60";
     const RunResult run =
-        run_viewer("'" + model.string() + "' --benchmark-frames 60 --view " + view);
+        run_viewer("'" + model.string() + "' --benchmark-frames " + frames + " --view " + view);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const size_t at = run.output.find("benchmark:");
     ASSERT_NE(at, std::string::npos) << run.output;
