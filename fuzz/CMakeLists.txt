@@ -1,10 +1,10 @@
-# libFuzzer targets for every decoder, built with clang (SWW_BUILD_FUZZERS=ON); scripts/test.sh
-# runs each for a bounded time on a copy of its seed corpus in tests/fuzz_corpus/<target>/.
+# libFuzzer targets for every decoder, built with clang (SWW_BUILD_FUZZERS=ON). The sanitizer
+# tree of scripts/test.sh (the `asan` preset) builds them beside the tests, from the same
+# instrumented core objects, and fuzz/run.sh runs each for a bounded time on a copy of its seed
+# corpus in tests/fuzz_corpus/<target>/:
 #
-#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DSWW_BUILD_FUZZERS=ON \
-#     -DSWW_BUILD_VIEWER=OFF -DSWW_BUILD_TESTS=OFF -DSWW_BUILD_BENCHMARKS=OFF \
-#     -DSWW_SANITIZE=address,undefined
-#   build-fuzz/bin/fuzz_lossless_payload -max_total_time=20 corpus/
+#   cmake --preset asan && cmake --build --preset asan
+#   fuzz/run.sh build-asan/bin 20
 #
 # sww_fuzz_corpus (a plain program) rewrites the seed corpus from synthetic meshes and assets.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what SwingWrapper needs on Debian 12 (as root or with sudo), then configures and
 # builds it. Usage: scripts/setup.sh [BUILD_DIR] [extra cmake arguments]
+#        scripts/setup.sh --packages-only
 set -euo pipefail
 
 packages=(
@@ -25,6 +26,8 @@ if ((${#missing[@]})); then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+if [ "${1:-}" = "--packages-only" ]; then exit 0; fi
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
