@@ -3,7 +3,8 @@
 add_library(sww_assets_lib STATIC
   generator/asset_files.cpp
   generator/asset_shapes.cpp
-  generator/asset_topology.cpp)
+  generator/asset_topology.cpp
+  generator/cad_shapes.cpp)
 target_include_directories(sww_assets_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/generator")
 target_link_libraries(sww_assets_lib PUBLIC sww_mesh)
 target_compile_options(sww_assets_lib PRIVATE -Wconversion -Wsign-conversion)

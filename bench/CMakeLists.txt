@@ -10,3 +10,5 @@ foreach(src ${bench_srcs})
 endforeach()
 # The lossless benchmark prints Draco's size for the same mesh.
 target_link_libraries(sww_lossless_bench PRIVATE sww_compare)
+# The hard-input sweep reads the generated CAD-like assets.
+target_compile_definitions(sww_hard_inputs_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")

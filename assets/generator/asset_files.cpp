@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "asset_shapes.h"
+#include "cad_shapes.h"
 
 namespace sww::assets {
 namespace {
@@ -140,6 +141,24 @@ std::string format_obj(const IndexedMesh& mesh, const std::vector<std::string>& 
   return format_obj(mesh.positions, faces, comment);
 }
 
+// `links` coarse tori (96 x 6 quads, CAD-like long faces) linked like a chain: each in the plane
+// perpendicular to the previous one's, through its hole.
+IndexedMesh torus_chain(uint32_t links) {
+  IndexedMesh chain;
+  for (uint32_t k = 0; k < links; ++k) {
+    IndexedMesh link = make_torus(1.0, 0.2, 96, 6);
+    for (glm::dvec3& p : link.positions) {
+      if (k % 2 == 1) p = {p.x, p.z, p.y};  // into the xz plane (the mirror keeps it closed)
+      p.x += 1.5 * k;
+    }
+    if (k % 2 == 1) {
+      for (Triangle& t : link.triangles) std::swap(t[1], t[2]);  // the swap mirrored it
+    }
+    chain = merge(chain, link);
+  }
+  return chain;
+}
+
 std::vector<AssetMesh> asset_meshes() {
   const double hole = 25.0 * kPi / 180.0;
   const double s = 1.0 / std::sqrt(3.0);
@@ -153,6 +172,12 @@ std::vector<AssetMesh> asset_meshes() {
        rounded(cut_holes(make_icosphere(4, 1.0, origin), origin, hole_directions, hole))},
       {"two_spheres.obj",
        rounded(merge(make_icosphere(3, 1.0, {-1.5, 0, 0}), make_icosphere(3, 0.7, {1.5, 0, 0})))},
+      // CAD-like inputs (cad_shapes.h): handles, thin walls, slivers, large flat faces.
+      {"cad/plate_g20.obj", rounded(make_holed_plate(5, 4, 16, 0.3, 0.15))},
+      {"cad/thin_plate_g12.obj", rounded(make_holed_plate(4, 3, 32, 0.4, 0.04))},
+      {"cad/fan_cylinder.obj", rounded(make_fan_cylinder(64, 2.0))},
+      {"cad/chamfered_box.obj", rounded(make_chamfered_box(0.1))},
+      {"cad/torus_chain.obj", rounded(torus_chain(3))},
       {"broken/nonmanifold_edge.obj", make_nonmanifold_edge()},
       {"broken/bowtie_vertex.obj", make_bowtie()},
       {"broken/moebius.obj", rounded(make_moebius(12, 0.3))},

@@ -42,7 +42,12 @@ TEST(AssetTopology, GeneratedMeshesHaveTheirTopology) {
                                {"torus_g2.obj", 2, 0, 1},
                                {"torus_g3.obj", 3, 0, 1},
                                {"sphere_3holes.obj", 0, 3, 1},
-                               {"two_spheres.obj", 0, 0, 2}};
+                               {"two_spheres.obj", 0, 0, 2},
+                               {"cad/plate_g20.obj", 20, 0, 1},
+                               {"cad/thin_plate_g12.obj", 12, 0, 1},
+                               {"cad/fan_cylinder.obj", 0, 0, 1},
+                               {"cad/chamfered_box.obj", 0, 0, 1},
+                               {"cad/torus_chain.obj", 3, 0, 3}};
   for (const Expected& e : expected) {
     Result<TopologySummary> t = summarize_topology(mesh_named(e.path));
     ASSERT_TRUE(t.is_ok()) << e.path << ": " << t.status().message();

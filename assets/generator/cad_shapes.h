@@ -1,0 +1,29 @@
+// CAD-like shapes for the hard-input tests: meshes triangulated the way CAD exporters write
+// them, with large flat faces made of a few triangles, long slivers, and fans at holes and caps
+// (the inputs on which sampling fails most: handles, thin walls, faces far larger than the new
+// triangles).
+#pragma once
+
+#include <cstdint>
+
+#include "mesh/indexed_mesh.h"
+
+namespace sww::assets {
+
+// A plate of nx x ny unit cells, `thickness` thick, with a round through-hole of radius
+// `hole_radius` (< 0.5) in the middle of every cell: a closed surface of genus nx * ny. Top and
+// bottom are one flat face each, triangulated by fans from the cell corners to the holes' rims
+// (4 + `hole_segments` triangles per cell); the hole walls and the outer walls are single strips
+// of long triangles.
+IndexedMesh make_holed_plate(uint32_t nx, uint32_t ny, uint32_t hole_segments, double hole_radius,
+                             double thickness);
+
+// A closed cylinder of radius 1 and height `height` around the z axis, `segments` around: the
+// caps are fans from their centres, the side one strip of long triangles.
+IndexedMesh make_fan_cylinder(uint32_t segments, double height);
+
+// The cube [-1, 1]^3 with every edge chamfered by `chamfer`: six flat squares of two triangles,
+// twelve thin chamfer strips of two triangles and eight corner triangles (44 triangles).
+IndexedMesh make_chamfered_box(double chamfer);
+
+}  // namespace sww::assets

@@ -1,0 +1,92 @@
+// The hard-input sweep: every generated CAD-like asset (assets/cad/: handles, thin walls,
+// slivers, large flat faces) retiled at five sizes, each case in a child process with a time
+// limit, so that a case that runs away is reported as such instead of stalling the sweep.
+// Prints per case: the outcome (retiled with its triangle count and genus check, a retiling
+// failure with its report, or over the limit), the time, and the success rate.
+//
+// Usage: sww_hard_inputs_bench [SECONDS_PER_CASE]   (default 30)
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sww.h"
+
+namespace {
+
+constexpr const char* kAssets[] = {"plate_g20", "thin_plate_g12", "fan_cylinder", "chamfered_box",
+                                   "torus_chain"};
+constexpr double kTriangles[] = {300, 1000, 3000, 8000, 20000};
+
+// Runs one retiling in this (child) process and writes a one-line outcome to `fd`.
+int run_case(const std::string& path, double triangles, int fd) {
+  auto say = [&](const std::string& line) {
+    if (write(fd, line.data(), line.size()) < 0) return 2;
+    return 0;
+  };
+  sww::Result<sww::IndexedMesh> mesh = sww::load_mesh(path, {}, nullptr);
+  if (!mesh.is_ok()) return say("error " + mesh.status().message());
+  sww::RetileOptions options;
+  options.edge_length = sww::edge_length_for_triangles(*mesh, triangles);
+  sww::RetileFailure failure;
+  sww::Result<sww::RetileResult> r = sww::retile(*mesh, options, &failure);
+  if (!r.is_ok()) return say("failed " + r.status().message().substr(0, 100));
+  return say("retiled " + std::to_string(sww::without_holes(*r).num_triangles()) + " triangles");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double limit = argc > 1 ? std::atof(argv[1]) : 30.0;
+  const std::string dir = std::string(SWW_ASSETS_DIR) + "/cad/";
+  int retiled = 0, failed = 0, timed_out = 0;
+  for (const char* name : kAssets) {
+    for (double triangles : kTriangles) {
+      int fds[2];
+      if (pipe(fds) != 0) return 1;
+      const auto start = std::chrono::steady_clock::now();
+      const pid_t child = fork();
+      if (child == 0) {
+        close(fds[0]);
+        _exit(run_case(dir + name + ".obj", triangles, fds[1]));
+      }
+      close(fds[1]);
+      int status = 0;
+      double seconds = 0;
+      bool over = false;
+      while (waitpid(child, &status, WNOHANG) == 0) {
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (seconds > limit) {
+          kill(child, SIGKILL);
+          waitpid(child, &status, 0);
+          over = true;
+          break;
+        }
+        usleep(10000);
+      }
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      char line[256] = {0};
+      const ssize_t n = read(fds[0], line, sizeof(line) - 1);
+      close(fds[0]);
+      std::string outcome = over ? "over the limit" : n > 0 ? std::string(line, size_t(n)) : "?";
+      if (over) {
+        ++timed_out;
+      } else if (outcome.rfind("retiled", 0) == 0) {
+        ++retiled;
+      } else {
+        ++failed;
+      }
+      std::printf("%-16s %6.0f  %7.2f s  %s\n", name, triangles, seconds, outcome.c_str());
+      std::fflush(stdout);
+    }
+  }
+  const int total = retiled + failed + timed_out;
+  std::printf("retiled %d of %d, failed with a report %d, over the %.0f s limit %d\n", retiled,
+              total, failed, limit, timed_out);
+  return 0;
+}
