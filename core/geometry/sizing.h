@@ -1,0 +1,127 @@
+// The adaptive edge length L_g of a C triangle (issue 12): a sizing field that the retiler and
+// the SwingWrapper decoder both derive, gate by gate, from what is already decoded, so that it
+// costs no side information beyond a few header bytes.
+//
+// Based on the adaptive-remeshing oracle in design/adaptive-notes.md: the local edge length
+// h ∝ κ^(-1/3) (the exponent that minimises the L2 chordal error for a fixed triangle count),
+// graded (h changes by a bounded factor from one vertex to the next) and clamped to a range of
+// about 2. The SwingWrapper paper (section 3) keeps L uniform and names the side information an
+// adaptive L would cost as its drawback; a field derived from decoded data has none.
+//
+// The curvature at a gate comes from the dihedral angles of the decoded edges at the gate's
+// vertices (and, by default, at the tip of the triangle behind the gate): every edge whose two
+// faces are decoded adds θ² ≈ 2 (1 - n1·n2) and its squared length ℓ² to both of its ends, and
+// x = L² Σθ² / Σℓ² is (κ L)² up to a constant, which the reference curvature in the header
+// cancels. Vertices with few decoded edges weigh little because they add few terms.
+//
+// Encoder and decoder must see the same faces in the same order (every committed face but those
+// touching a hole's dummy vertex) and the same C vertex lengths. Everything is plain IEEE double
+// arithmetic with sqrt as the only function (cube roots by Newton's iteration), with FP
+// contraction off, so the field is bit-identical on every platform.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <unordered_map>
+#include <vector>
+
+#include "common/status.h"
+
+namespace sww {
+
+// The field's parameters as the stream carries them, one byte each.
+struct SizingParams {
+  uint8_t strength = 0;   // s = strength / 100 in 0..1; 0: uniform L, no header bytes
+  uint8_t range = 20;     // r = range / 10 = h_max / h_min, kMinSizingRange..kMaxSizingRange
+  uint8_t reference = 0;  // x_ref = 2^((reference - 160) / 8), 1..255
+  uint8_t grading = 16;   // g = 1 + grading / 64: L_g within a factor g of its gate's lengths
+  uint8_t rule = 0;       // bits 0-1 the exponent (SizingExponent), bits 2-3 SizingEstimator
+  bool enabled() const { return strength != 0; }
+};
+
+constexpr uint8_t kMaxSizingStrength = 100;
+constexpr uint8_t kMinSizingRange = 11, kMaxSizingRange = 80;
+constexpr uint8_t kMinSizingGrading = 1, kMaxSizingGrading = 64;
+
+// h ∝ κ^-e.
+enum class SizingExponent : uint8_t { kThird = 0, kHalf = 1, kSixth = 2 };
+// Whose decoded edges measure the curvature at gate (a, b).
+enum class SizingEstimator : uint8_t {
+  kGateAndBehind = 0,  // a, b and the tip of the triangle behind the gate
+  kGate = 1,           // a and b
+  // a, b and behind as kGateAndBehind, averaged with what a and b inherited: each C vertex
+  // keeps the estimate of the gate that made it, so the field is smoothed along the growth.
+  kSmoothed = 2,
+};
+
+// kCorruptData (or `code`) naming the first field out of range; strength 0 is always valid.
+Status check_sizing_params(const SizingParams& params, StatusCode code = StatusCode::kCorruptData);
+
+// The options' values as header codes (rounded; strength in 1/100, range in 1/10, the
+// reference curvature κ_ref in 1/model units on the log scale of SizingParams::reference for
+// an edge length `edge_length`). kInvalidArgument for values out of range.
+struct SizingOptions {
+  double strength = 0;             // 0..1
+  double range = 2;                // 1.1..8
+  double grading = 1.25;           // 1.016..2
+  double reference_curvature = 0;  // > 0
+  SizingExponent exponent = SizingExponent::kThird;
+  SizingEstimator estimator = SizingEstimator::kGateAndBehind;
+};
+Result<SizingParams> sizing_params(const SizingOptions& options, double edge_length);
+
+// The header code of the dimensionless (κ L)² estimate `x` (nearest on the log scale).
+uint8_t sizing_reference_code(double x);
+// x_ref of a code (1..255).
+double sizing_reference_value(uint8_t code);
+// The cube root of c > 0 by Newton's iteration (exact IEEE steps, no libm beyond sqrt).
+double newton_cbrt(double c);
+
+class SizingField {
+ public:
+  // Uniform until reset() with the decoded L.
+  SizingField() = default;
+  SizingField(const SizingParams& params, double edge_length) { reset(params, edge_length); }
+  void reset(const SizingParams& params, double edge_length);
+
+  const SizingParams& params() const { return params_; }
+  double edge_length() const { return edge_length_; }
+
+  // A committed face with its decoded positions (never one with a dummy vertex).
+  void add_face(uint32_t v0, uint32_t v1, uint32_t v2, const glm::dvec3& p0, const glm::dvec3& p1,
+                const glm::dvec3& p2);
+  // The length a vertex was made with (L_g of its gate; L for a component's first vertices).
+  void set_vertex_length(uint32_t v, double length);
+  double vertex_length(uint32_t v) const {
+    return v < length_.size() && length_[v] > 0 ? length_[v] : edge_length_;
+  }
+
+  // The estimate x = (κ L)² at gate (a, b) with `behind` the tip of the triangle behind it;
+  // negative when no decoded edge there has both faces yet.
+  double estimate(uint32_t a, uint32_t b, uint32_t behind) const;
+  // L_g at the gate: L when not enabled, else the graded, clamped field. Keeps the gate's
+  // estimate for the next set_vertex_length() (kSmoothed).
+  double gate_length(uint32_t a, uint32_t b, uint32_t behind);
+  // L_g as the C tip's height, the expression both sides use.
+  static double height_of(double length);
+
+ private:
+  struct Edge {
+    glm::dvec3 normal{0.0};
+    bool valid = false;
+  };
+  void add_edge(uint32_t u, uint32_t v, const glm::dvec3& pu, const glm::dvec3& pv,
+                const glm::dvec3& normal, bool valid);
+  void grow(uint32_t v);
+
+  SizingParams params_;
+  double edge_length_ = 0;
+  double strength_ = 0, lo_ = 1, hi_ = 1, grading_ = 1, reference_ = 1;
+  std::vector<double> theta2_, len2_, length_;  // per vertex
+  std::vector<double> inherited_;  // per vertex: the estimate of the gate that made it, or -1
+  std::vector<uint32_t> edges_;    // per vertex: decoded edges with both faces
+  double last_estimate_ = -1;
+  std::unordered_map<uint64_t, Edge> open_edges_;  // edges with one decoded face
+};
+
+}  // namespace sww
