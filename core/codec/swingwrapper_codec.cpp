@@ -182,6 +182,7 @@ class SwTraversal {
       if (!(edge_length_ > 0) || !std::isfinite(height_)) {
         return corrupt("the first two vertices coincide (L = 0)");
       }
+      sizing_.reset(header_.sizing, edge_length_);
     }
     const auto v = static_cast<uint32_t>(positions_.size());
     positions_.insert(positions_.end(), p.begin(), p.end());
@@ -189,7 +190,20 @@ class SwTraversal {
     ++components_;
     prev1_ = prev2_ = kNoSymbol;
     code_hole(io, 2, hole);
+    sync_sizing();
     return Status::ok();
+  }
+
+  // Feeds the faces added since the last call to the sizing field, in order, as the retiler
+  // does (retile/growth.cpp): all but those touching a hole's dummy vertex.
+  void sync_sizing() {
+    const std::vector<Triangle>& tris = boundary_.triangles();
+    for (; sized_faces_ < tris.size(); ++sized_faces_) {
+      const Triangle& t = tris[sized_faces_];
+      if (boundary_.is_dummy(t[0]) || boundary_.is_dummy(t[1]) || boundary_.is_dummy(t[2]))
+        continue;
+      sizing_.add_face(t[0], t[1], t[2], positions_[t[0]], positions_[t[1]], positions_[t[2]]);
+    }
   }
 
   // The hole flag of the face just added (with_holes streams only); context: the flag of the
@@ -217,6 +231,13 @@ class SwTraversal {
   template <class IO>
   Status code_face(IO& io, FaceValues& values) {
     const ActiveBoundary::Gate gate = boundary_.gate();
+    if (header_.sizing.enabled()) {
+      gate_length_ = sizing_.gate_length(gate.a, gate.b, gate.behind);
+      gate_height_ = SizingField::height_of(gate_length_);
+    } else {
+      gate_length_ = edge_length_;
+      gate_height_ = height_;
+    }
     const Prediction p = predict(gate);
     uint32_t symbol = static_cast<uint32_t>(values.symbol);
     const bool dummies = header_.has_dummies;
@@ -248,9 +269,11 @@ class SwTraversal {
         }
         SWW_RETURN_IF_ERROR(code_angle(io, p, values));
         if (dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
-        positions_.push_back(quantizer_.place_tip(p.frame, tip_height(height_, values.height_code),
+        positions_.push_back(quantizer_.place_tip(p.frame,
+                                                  tip_height(gate_height_, values.height_code),
                                                   values.angle_code) +
-                             tip_lateral(height_, values.lateral_code) * p.frame.e);
+                             tip_lateral(gate_height_, values.lateral_code) * p.frame.e);
+        sizing_.set_vertex_length(v, gate_length_);
         face = boundary_.apply_c(v);
         break;
       }
@@ -289,6 +312,7 @@ class SwTraversal {
     } else {
       code_hole(io, holes_[gate.face], values.hole);
     }
+    sync_sizing();
     prev2_ = prev1_;
     prev1_ = symbol;
     return Status::ok();
@@ -316,7 +340,7 @@ class SwTraversal {
         p.code = neighbour_prediction(gate, &p.neighbours);
         break;
     }
-    p.tip = quantizer_.place_tip(p.frame, height_, p.code);
+    p.tip = quantizer_.place_tip(p.frame, gate_height_, p.code);
     return p;
   }
 
@@ -346,7 +370,7 @@ class SwTraversal {
     if (header_.clers_context == SwClersContext::kOrder2) return prev2_ * 7 + prev1_;
     const uint32_t left = boundary_.left_tip_node(), right = boundary_.right_tip_node();
     const auto bucket = [&](uint32_t node) {
-      const double d = distance(p.tip, positions_[boundary_.node_vertex(node)]) / edge_length_;
+      const double d = distance(p.tip, positions_[boundary_.node_vertex(node)]) / gate_length_;
       return d < 0.25 ? 0u : d < 0.5 ? 1u : d < 0.75 ? 2u : d < 1.0 ? 3u : 4u;
     };
     (void)gate;
@@ -454,6 +478,9 @@ class SwTraversal {
   std::vector<glm::dvec3> positions_;
   std::vector<std::pair<double, uint32_t>> candidates_;
   double edge_length_ = 0, height_ = 0;
+  double gate_length_ = 0, gate_height_ = 0;  // L_g at the current gate (L when uniform)
+  SizingField sizing_;
+  size_t sized_faces_ = 0;
   size_t components_ = 0;
   uint32_t prev1_ = kNoSymbol, prev2_ = kNoSymbol;
   int32_t prev_residual_ = 0;
@@ -462,10 +489,15 @@ class SwTraversal {
 };
 
 void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
-  w.put_u8(static_cast<uint8_t>(static_cast<uint8_t>(h.clers_context) |
-                                (static_cast<uint8_t>(h.angle_prediction) << 4) |
-                                (h.has_dummies ? 0x40 : 0) | (h.has_holes ? 0x80 : 0)));
+  w.put_u8(static_cast<uint8_t>(
+      static_cast<uint8_t>(h.clers_context) | (static_cast<uint8_t>(h.angle_prediction) << 4) |
+      (h.sizing.enabled() ? 0x08 : 0) | (h.has_dummies ? 0x40 : 0) | (h.has_holes ? 0x80 : 0)));
   w.put_u8(static_cast<uint8_t>(h.angle_bits));
+  if (h.sizing.enabled()) {
+    for (uint8_t b :
+         {h.sizing.strength, h.sizing.range, h.sizing.reference, h.sizing.grading, h.sizing.rule})
+      w.put_u8(b);
+  }
   w.put_varint(h.vertices);
   w.put_varint(h.faces);
   w.put_varint(h.components);
@@ -524,6 +556,9 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
   header.clers_context = options.clers_context;
   header.angle_prediction = options.angle_prediction;
   header.angle_bits = options.angle_bits;
+  header.sizing = result.sizing;
+  SWW_RETURN_IF_ERROR(check_sizing_params(header.sizing, StatusCode::kInvalidArgument)
+                          .with_context("swingwrapper encode"));
   header.vertices = result.mesh.num_vertices();
   header.faces = result.mesh.num_triangles();
   header.components = result.clers.component_starts.size();
@@ -632,6 +667,16 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   if (!format.is_ok()) return format.status().with_context("swingwrapper header");
   Result<uint8_t> bits = reader.get_u8("angle bits");
   if (!bits.is_ok()) return bits.status().with_context("swingwrapper header");
+  SizingParams sizing;
+  if ((*format & 0x08) != 0) {
+    uint8_t* fields[5] = {&sizing.strength, &sizing.range, &sizing.reference, &sizing.grading,
+                          &sizing.rule};
+    for (uint8_t* field : fields) {
+      Result<uint8_t> b = reader.get_u8("sizing parameters");
+      if (!b.is_ok()) return b.status().with_context("swingwrapper header");
+      *field = *b;
+    }
+  }
   Result<uint64_t> counts[3] = {reader.get_varint("vertex count"), 0u, 0u};
   if (counts[0].is_ok()) counts[1] = reader.get_varint("face count");
   if (counts[0].is_ok() && counts[1].is_ok()) counts[2] = reader.get_varint("component count");
@@ -639,7 +684,7 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
     if (!count.is_ok()) return count.status().with_context("swingwrapper header");
   }
   SwingWrapperHeader h;
-  const uint8_t clers_context = *format & 0x0f;
+  const uint8_t clers_context = *format & 0x07;
   const auto prediction = static_cast<uint8_t>((*format >> 4) & 0x03);
   h.has_holes = (*format & 0x80) != 0;
   h.has_dummies = (*format & 0x40) != 0;
@@ -652,9 +697,14 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
     return Status(StatusCode::kUnsupported,
                   "swingwrapper header: unknown format byte " + std::to_string(*format));
   }
+  if ((*format & 0x08) != 0 && sizing.strength == 0) {
+    return corrupt("header: the adaptive edge length flag is set with strength 0");
+  }
+  SWW_RETURN_IF_ERROR(check_sizing_params(sizing).with_context("swingwrapper: header"));
   h.clers_context = static_cast<SwClersContext>(clers_context);
   h.angle_prediction = static_cast<SwAnglePrediction>(prediction);
   h.angle_bits = *bits;
+  h.sizing = sizing;
   h.vertices = *counts[0];
   h.faces = *counts[1];
   h.components = *counts[2];

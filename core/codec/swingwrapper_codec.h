@@ -15,7 +15,9 @@
 // prefix decodes:
 //   u8      format: clers context (low nibble, SwClersContext), angle prediction (high nibble,
 //           SwAnglePrediction)
+//           and bit 3: an adaptive edge length (geometry/sizing.h) whose five bytes follow
 //   u8      angle bits k (kMinAngleBits..kMaxAngleBits)
+//   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
 //   varint  vertices, faces, components of M'
 //   range-coded body, per component:
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
@@ -43,6 +45,7 @@
 #include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "edgebreaker/clers.h"
+#include "geometry/sizing.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
@@ -109,6 +112,9 @@ struct SwingWrapperHeader {
   // comes before its symbol, a hole face's C creates a dummy vertex without an angle, and every
   // other C carries a tip height code (geometry/dihedral.h, tip_height()).
   bool has_dummies = false;
+  // The adaptive edge length (format byte bit 3): each C tip's height is L_g·√3/2 with L_g
+  // from this field; strength 0 (no bit, no bytes) keeps L uniform.
+  SizingParams sizing;
   uint64_t vertices = 0, faces = 0, components = 0;
   size_t header_bytes = 0;  // bytes of the payload header
 };

@@ -36,6 +36,9 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
       components_(find_components(surface_, options.seed_vertex, real_faces, real_vertices, fans,
                                   options.edge_length)) {
   if (fans) fans_.init_loops(table, real_vertices);
+  // Retiler::create checked the options; a field it could not build stays uniform.
+  const Result<SizingParams> params = sizing_params(options.adapt, options.edge_length);
+  if (params.is_ok()) sizing_params_ = *params;
 }
 
 Status Growth::step(RetileStep* info) {
@@ -49,7 +52,13 @@ Status Growth::step(RetileStep* info) {
     if (components_.next >= components_.faces.size()) {
       progress_.finished = true;
     } else {
+      // A component starts at the uniform L, as the decoder derives it.
+      if (uniform_.edge_length > 0) scale_ = uniform_;
       status = start_component(&work);
+      if (work.done && uniform_.edge_length == 0) {
+        uniform_ = scale_;
+        sizing_.reset(sizing_params_, uniform_.edge_length);
+      }
     }
   } else if (fans_.is_hole_gate(surface_, paths_, boundary_, boundary_.gate().a,
                                 boundary_.gate().b)) {
@@ -70,6 +79,7 @@ Status Growth::step(RetileStep* info) {
     }
   }
   if (work.done && status.is_ok()) {
+    sync_sizing();
     ++progress_.steps;
     ++progress_.stats.labels[static_cast<size_t>(grown_.labels.back())];
     if (!boundary_.has_gate() && components_.next >= components_.faces.size())
@@ -126,6 +136,27 @@ RetileStats Growth::stats() const {
   return stats;
 }
 
+void Growth::sync_sizing() {
+  const std::vector<Triangle>& tris = boundary_.triangles();
+  const std::vector<glm::dvec3>& p = grown_.positions;
+  for (; sized_faces_ < tris.size(); ++sized_faces_) {
+    const Triangle& t = tris[sized_faces_];
+    if (boundary_.is_dummy(t[0]) || boundary_.is_dummy(t[1]) || boundary_.is_dummy(t[2])) continue;
+    sizing_.add_face(t[0], t[1], t[2], p[t[0]], p[t[1]], p[t[2]]);
+  }
+}
+
+void Growth::size_gate(const ActiveBoundary::Gate& gate) {
+  const double x = sizing_.estimate(gate.a, gate.b, gate.behind);
+  if (x >= 0) grown_.estimates.push_back(x);
+  scale_ = uniform_;
+  if (!sizing_.params().enabled()) return;
+  const double l = sizing_.gate_length(gate.a, gate.b, gate.behind);
+  scale_.edge_length = l;
+  scale_.height = SizingField::height_of(l);
+  scale_.snap_radius = options_.snap_threshold_rel * l;
+}
+
 bool Growth::trace_path(VH a, VH b, std::vector<VH>* out, Rejection* why) {
   if (!tracer_.trace(a, b, out, why)) return false;
   flag_path(surface_, *out, +1);
@@ -138,6 +169,7 @@ bool Growth::trace_path(VH a, VH b, std::vector<VH>* out, Rejection* why) {
 Status Growth::grow(StepWork* work) {
   const ActiveBoundary::Gate gate = boundary_.gate();
   const uint32_t a = gate.a, b = gate.b;
+  size_gate(gate);
   const std::vector<glm::dvec3>& p = grown_.positions;
   const GateFrame frame = gate_frame(p[a], p[b], p[gate.behind]);
   const glm::dvec3 gate_point =
@@ -339,6 +371,8 @@ bool Growth::try_new_vertex(const GateFrame& frame, const Candidate& chosen, Ste
   }
   work->done = true;
   work->tip = t;
+  sizing_.set_vertex_length(t, scale_.edge_length);
+  grown_.c_lengths.push_back(scale_.edge_length);
   grown_.angle_codes.push_back(code);
   grown_.height_codes.push_back(static_cast<uint8_t>(height_code));
   grown_.lateral_codes.push_back(static_cast<int8_t>(lateral_code));

@@ -28,6 +28,7 @@
 #include "edgebreaker/active_boundary.h"
 #include "edgebreaker/clers_traversal.h"
 #include "geometry/dihedral.h"
+#include "geometry/sizing.h"
 #include "retile/components.h"
 #include "retile/corner_closing.h"
 #include "retile/hole_fans.h"
@@ -50,6 +51,10 @@ struct GrownMesh {
   std::vector<uint8_t> height_codes;  // per C vertex, aligned with angle_codes
   std::vector<int8_t> lateral_codes;
   std::vector<std::array<glm::dvec3, 3>> first_vertices;  // per component, as decoded
+  std::vector<double> c_lengths;  // per C vertex (not dummies): the L_g it was placed with
+  // Per gate grown (not a component's first face, not a hole's): the sizing field's curvature
+  // estimate (κ L)², where it had one; retile() centres the field on their median.
+  std::vector<double> estimates;
 };
 
 // The tip of an attempted triangle: a new vertex of M', or a snap onto a border vertex through
@@ -106,7 +111,10 @@ class Growth {
   const ActiveBoundary& boundary() const { return boundary_; }
   const Surface& surface() const { return surface_; }
   const EdgePaths& paths() const { return paths_; }
-  const Scale& scale() const { return scale_; }
+  // The uniform L (the first component's); grow() works with the gate's L_g in scale_.
+  const Scale& scale() const { return uniform_; }
+  const SizingParams& sizing() const { return sizing_.params(); }
+  const RetileOptions& options() const { return options_; }
   size_t real_faces() const { return real_faces_; }
   // Per face of M' so far: 1 where it closes a hole of M.
   std::vector<uint8_t> hole_faces() const;
@@ -117,6 +125,10 @@ class Growth {
   Status start_component(StepWork* work);  // components.cpp
   Status hole_face(StepWork* work);        // hole_fans.cpp
   Status grow(StepWork* work);
+  // The gate's L_g into scale_ (the uniform L when the field is off), as the decoder derives it.
+  void size_gate(const ActiveBoundary::Gate& gate);
+  // Feeds the faces committed since the last call to the sizing field, in order.
+  void sync_sizing();
 
   // grow's steps.
   const Candidate* choose_sample(const GateFrame& frame, StepWork* work, Candidate* moved,
@@ -149,7 +161,11 @@ class Growth {
   size_t real_vertices_;  // vertices of M; the others are the patches' own
   Surface surface_;
   SearchScratch scratch_;
-  Scale scale_;
+  Scale scale_;    // the current gate's lengths, read by the pieces
+  Scale uniform_;  // the uniform L, once the first component has fixed it
+  SizingParams sizing_params_;
+  SizingField sizing_;
+  size_t sized_faces_ = 0;
   AngleQuantizer quantizer_;
   ActiveBoundary boundary_;
   EdgePaths paths_;

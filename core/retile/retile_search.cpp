@@ -71,8 +71,41 @@ uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int
   return static_cast<uint32_t>((first + static_cast<uint64_t>(attempt) * step) % n);
 }
 
+namespace {
+
+Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& options,
+                                 RetileFailure* failure);
+
+// The reference curvature that centres the field: the median of the estimates (κ L)² a
+// uniform retiling at the same L makes, as κ in model units. 0 when there were none.
+double median_curvature(const RetileResult& uniform) {
+  std::vector<double> x = uniform.sizing_estimates;
+  if (x.empty() || !(uniform.edge_length > 0)) return 0;
+  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+  return std::sqrt(x[x.size() / 2]) / uniform.edge_length;
+}
+
+}  // namespace
+
 Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
                             RetileFailure* failure) {
+  if (options.adapt.strength == 0 || options.adapt.reference_curvature > 0)
+    return retile_with(mesh, options, failure);
+  // Centre the field first: a uniform run at the same L.
+  RetileOptions uniform = options;
+  uniform.adapt = SizingOptions{};
+  Result<RetileResult> first = retile_with(mesh, uniform, failure);
+  if (!first.is_ok()) return first;
+  RetileOptions adaptive = options;
+  adaptive.adapt.reference_curvature = median_curvature(*first);
+  if (!(adaptive.adapt.reference_curvature > 0)) return first;  // flat: nothing to adapt to
+  return retile_with(mesh, adaptive, failure);
+}
+
+namespace {
+
+Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& options,
+                                 RetileFailure* failure) {
   Status first_error;
   const int attempts = std::max(1, options.attempts);
   // kAuto runs as kDummyFans first (Retiler::create); the patches only when every seed failed
@@ -106,5 +139,7 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
   if (!table.is_ok() || !table->has_boundary()) return result;
   return with_seeds(HoleMode::kPatches);
 }
+
+}  // namespace
 
 }  // namespace sww

@@ -46,6 +46,10 @@ Status check_options(const RetileOptions& options, const IndexedMesh& mesh) {
   if (options.path_iterations < 0 || options.path_iterations > 1000) {
     return Status(StatusCode::kInvalidArgument, "path iterations must be in 0..1000");
   }
+  if (options.adapt.strength != 0) {
+    const Result<SizingParams> sizing = sizing_params(options.adapt, options.edge_length);
+    if (!sizing.is_ok()) return sizing.status();
+  }
   if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
   if (options.seed_vertex != kInvalidIndex && options.seed_vertex >= mesh.num_vertices()) {
     return Status(StatusCode::kInvalidArgument,
@@ -218,6 +222,10 @@ Result<RetileResult> Retiler::result() const {
   }
   r.first_vertices = grown.first_vertices;
   r.edge_length = growth_->scale().edge_length;
+  r.sizing = growth_->sizing();
+  if (r.sizing.enabled()) r.reference_curvature = growth_->options().adapt.reference_curvature;
+  r.c_lengths = grown.c_lengths;
+  r.sizing_estimates = grown.estimates;
   r.partition = partition_mesh();
   r.partition_ids = partition_ids();
   r.hole_faces = hole_faces();

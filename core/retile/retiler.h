@@ -31,6 +31,7 @@
 #include "common/ids.h"
 #include "common/status.h"
 #include "edgebreaker/clers.h"
+#include "geometry/sizing.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
@@ -66,6 +67,12 @@ struct RetileOptions {
   // narrow enough. Raises the share of valence-6 vertices from about 76 % to 86 % at the same
   // or lower error per triangle; false keeps the paper's rule alone. The decoder does not care.
   bool close_corners = true;
+  // The adaptive edge length (geometry/sizing.h): strength 0 keeps L uniform (the paper's).
+  // With a strength, each C triangle's L_g follows the decoded curvature, h ∝ κ^(-1/3), graded
+  // and clamped to adapt.range around L; the decoder derives the same field from the header's
+  // parameters. retile() picks adapt.reference_curvature when it is 0 (the median estimate of
+  // a uniform run at the same L, which costs that run); Retiler::create needs it set.
+  SizingOptions adapt;
 };
 
 // Why and where retiling stopped.
@@ -132,6 +139,13 @@ struct RetileResult {
   IndexedMesh partition;               // M split along the triangloid boundaries
   std::vector<int32_t> partition_ids;  // per face of `partition`: its triangloid (face of M')
   RetileStats stats;
+  // The sizing field's parameters as the stream carries them (strength 0: uniform), the
+  // reference curvature they were made from, and per C vertex (not dummies) in order its L_g.
+  SizingParams sizing;
+  double reference_curvature = 0;
+  std::vector<double> c_lengths;
+  // Per gate grown: the field's curvature estimate (κ L)² where it had one (see sizing.h).
+  std::vector<double> sizing_estimates;
 };
 
 // The retiling so far, as an observer (the viewer's step-through) sees it: filled in one place,
