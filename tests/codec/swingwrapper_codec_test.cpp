@@ -3,6 +3,7 @@
 // header; golden bytes pin the format.
 #include "codec/swingwrapper_codec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
@@ -328,6 +329,90 @@ TEST(SwingWrapperBadInput, HeaderChecks) {
   decoded = decode_swg(future);
   ASSERT_FALSE(decoded.is_ok());
   EXPECT_EQ(decoded.status().code(), StatusCode::kUnsupported);
+}
+
+// The adaptive edge length (issue 12): the retiler and the decoder derive the same L_g at every
+// gate, so adaptive retilings round-trip bit for bit (the encoder's replay checks each
+// coordinate), whole and byte by byte, with dummy-vertex holes too; the header carries the
+// field's parameters and rejects bad ones.
+RetileOptions adaptive_options(const IndexedMesh& mesh, double triangles) {
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, triangles);
+  options.attempts = 2;
+  options.adapt.strength = 1;
+  options.adapt.range = 2;
+  options.adapt.grading = 1.25;
+  return options;
+}
+
+TEST(SwingWrapperAdaptive, RoundTripsBitForBit) {
+  for (const IndexedMesh& mesh : {test::sphere(4), test::torus(40, 20, 1.0, 0.2)}) {
+    Result<RetileResult> r = retile(mesh, adaptive_options(mesh, 1500));
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    ASSERT_TRUE(r->sizing.enabled());
+    ASSERT_GT(r->reference_curvature, 0);
+    double lo = HUGE_VAL, hi = 0;
+    for (double l : r->c_lengths) {
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    EXPECT_GE(lo, r->edge_length / std::sqrt(2.0) * (1 - 1e-9));
+    EXPECT_LE(hi, r->edge_length * std::sqrt(2.0) * (1 + 1e-9));
+    EXPECT_LT(lo, hi);  // the field does vary
+    expect_round_trip(*r);
+    const std::vector<uint8_t> file = encode_or_die(*r);
+    ASSERT_GT(file.size(), kContainerHeaderSize + 7);
+    EXPECT_EQ(file[kContainerHeaderSize] & 0x08, 0x08);
+    EXPECT_EQ(file[kContainerHeaderSize + 2], r->sizing.strength);
+    expect_streams_byte_by_byte(file);
+  }
+}
+
+TEST(SwingWrapperAdaptive, HolesAsDummyVertexFans) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  RetileOptions options = adaptive_options(*mesh, 1500);
+  options.holes = HoleMode::kDummyFans;
+  Result<RetileResult> r = retile(*mesh, options);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_FALSE(r->dummy_vertices.empty());
+  expect_round_trip(*r);
+  expect_streams_byte_by_byte(encode_or_die(*r));
+}
+
+TEST(SwingWrapperAdaptive, StrengthZeroIsTodaysStream) {
+  const IndexedMesh mesh = test::sphere(4);
+  RetileOptions options = adaptive_options(mesh, 600);
+  options.adapt.strength = 0;
+  Result<RetileResult> off = retile(mesh, options);
+  options.adapt = SizingOptions{};
+  Result<RetileResult> plain = retile(mesh, options);
+  ASSERT_TRUE(off.is_ok() && plain.is_ok());
+  EXPECT_FALSE(off->sizing.enabled());
+  EXPECT_EQ(encode_or_die(*off), encode_or_die(*plain));
+}
+
+TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {
+  const IndexedMesh mesh = test::sphere(3);
+  Result<RetileResult> r = retile(mesh, adaptive_options(mesh, 300));
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const std::vector<uint8_t> file = encode_or_die(*r);
+  ASSERT_TRUE(decode_swg(file).is_ok());
+  // Payload bytes 2..6: strength, range, reference, grading, rule.
+  const std::vector<std::pair<size_t, uint8_t>> edits = {{2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0},
+                                                         {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}};
+  for (const auto& [at, value] : edits) {
+    Result<IndexedMesh> decoded = decode_swg(rewrap(file, at, value));
+    ASSERT_FALSE(decoded.is_ok()) << "byte " << at << " = " << int{value};
+    EXPECT_EQ(decoded.status().code(), StatusCode::kCorruptData) << decoded.status().message();
+  }
+  EXPECT_EQ(decode_swg(rewrap(file, 3, 5)).status().message(),
+            "swingwrapper: header: sizing range must be in 11..80, got 5");
+  // A retiling whose parameters are out of range is refused by the encoder.
+  RetileResult bad = *r;
+  bad.sizing.range = 200;
+  EXPECT_EQ(encode_swingwrapper(bad, {}).status().code(), StatusCode::kInvalidArgument);
 }
 
 }  // namespace
