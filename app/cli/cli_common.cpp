@@ -1,8 +1,11 @@
 // Shared subcommand helpers (see cli_common.h).
 #include "cli_common.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "sww.h"
 
@@ -21,6 +24,38 @@ Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
     }
   }
   return mesh;
+}
+
+void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
+  cmd->add_option("--adapt", adapt->strength,
+                  "Adaptive edge length: strength 0 (uniform L, default) to 1 (L_g follows the "
+                  "decoded curvature as k^(-1/3), graded and clamped)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--adapt-range", adapt->range, "With --adapt: L_g max / min (around L)")
+      ->check(CLI::Range(1.1, 8.0))
+      ->capture_default_str();
+  cmd->add_option("--adapt-grading", adapt->grading,
+                  "With --adapt: the largest factor between L_g and its gate's lengths")
+      ->check(CLI::Range(1.016, 2.0))
+      ->capture_default_str();
+}
+
+nlohmann::json adapt_json(const RetileResult& r) {
+  std::vector<double> l = r.c_lengths;
+  if (l.empty()) l.push_back(r.edge_length);
+  std::sort(l.begin(), l.end());
+  const double median = l[l.size() / 2];
+  const double unit = r.edge_length > 0 ? r.edge_length : 1;
+  return {{"strength", r.sizing.strength / 100.0},
+          {"range", r.sizing.enabled() ? r.sizing.range / 10.0 : 1.0},
+          {"grading", 1 + r.sizing.grading / 64.0},
+          {"reference_curvature", r.reference_curvature},
+          {"length_min", l.front()},
+          {"length_max", l.back()},
+          {"length_median", median},
+          {"ratio_min", l.front() / unit},
+          {"ratio_max", l.back() / unit},
+          {"ratio_median", median / unit}};
 }
 
 }  // namespace sww::cli

@@ -1,7 +1,9 @@
 // Helpers shared by the subcommands: loading input meshes with their warnings, timing.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <chrono>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "sww.h"
@@ -12,6 +14,14 @@ namespace sww::cli {
 // `quiet`. The report, when given, receives the counts.
 Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
                                MeshReport* report = nullptr);
+
+// --adapt STRENGTH, --adapt-range R and --adapt-grading G (RetileOptions::adapt) for the
+// commands that retile; the reference curvature is left to retile().
+void add_adapt_options(CLI::App* cmd, SizingOptions* adapt);
+
+// The sizing field of a retiling for --json: its parameters and L_g (min, max, median over the
+// C vertices), in model units and as a ratio to L.
+nlohmann::json adapt_json(const RetileResult& result);
 
 class Stopwatch {
  public:

@@ -26,6 +26,7 @@ struct EncodeArgs {
   bool corners = true;
   bool json = false;
   bool repair = false;
+  SizingOptions adapt;
 };
 
 nlohmann::json bits_json(size_t connectivity_bytes, size_t geometry_bytes, size_t total_bytes,
@@ -101,6 +102,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
   settings.retile.edge_length = args.length;
   settings.retile.snap_threshold_rel = args.snap;
   settings.retile.close_corners = args.corners;
+  settings.retile.adapt = args.adapt;
   if (args.seed_vertex >= 0) settings.retile.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
   settings.auto_angle_bits = args.angle_bits == 0;
   settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
@@ -160,6 +162,12 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
                         {"input_triangles", mesh.num_triangles()},
                         {"labels", labels_json(s.labels)},
                         {"valence6_fraction", rs.valence6_fraction},
+                        {"adapt", adapt_json(encoding.retiled)},
+                        {"bytes_per_stream",
+                         {{"header", s.header_bytes},
+                          {"first_vertices", s.first_vertex_bytes},
+                          {"connectivity", s.connectivity_bytes},
+                          {"geometry", s.geometry_bytes}}},
                         {"bits_per_triangle", bits_json(s.connectivity_bytes, s.geometry_bytes,
                                                         s.total_bytes, s.triangles)},
                         {"timings",
@@ -226,6 +234,7 @@ void setup_encode(CLI::App& app) {
       ->check(CLI::Range(kMinAngleBits, kMaxAngleBits));
   cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
   add_corners_option(cmd, &args->corners);
+  add_adapt_options(cmd, &args->adapt);
   cmd->add_flag("--paper", args->paper,
                 "The paper's coder: 180-degree prediction, clers contexts by previous symbols");
   cmd->add_flag("--json", args->json, "Print one JSON object");

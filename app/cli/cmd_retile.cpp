@@ -26,6 +26,7 @@ struct RetileArgs {
   bool json = false;
   bool repair = false;
   bool largest = false;
+  SizingOptions adapt;
 };
 
 // A distinct color per triangloid (golden-ratio hue steps).
@@ -102,6 +103,7 @@ void run_retile(const RetileArgs& args) {
                   : args.holes == "patches" ? HoleMode::kPatches
                                             : HoleMode::kAuto;
   options.close_corners = args.corners;
+  options.adapt = args.adapt;
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
 
   RetileFailure failure;
@@ -160,6 +162,7 @@ void run_retile(const RetileArgs& args) {
                 {"input_triangles", mesh->num_triangles()},
                 {"labels", labels_json(s.labels)},
                 {"valence6_fraction", s.valence6_fraction},
+                {"adapt", adapt_json(*result)},
                 {"paths", {{"plane", s.plane_paths}, {"fallback", s.fallback_paths}}},
                 {"timings",
                  {{"load_seconds", load_seconds},
@@ -201,6 +204,7 @@ void setup_retile(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "fans", "patches"}))
       ->capture_default_str();
   add_corners_option(cmd, &args->corners);
+  add_adapt_options(cmd, &args->adapt);
   cmd->add_option("--partition", args->partition, "Also write M split into triangloids (PLY)");
   cmd->add_flag(
       "--largest", args->largest,

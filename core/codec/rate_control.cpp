@@ -146,6 +146,12 @@ Result<TargetSizeResult> encode_to_size(
     trial.requested_length = length;
     trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (encoded.is_ok()) {
+      // The adaptive field's strength, range and grading stay the caller's: only L is
+      // searched. Its reference curvature (κ in model units, so it holds at any L) comes from
+      // the first trial's uniform run, and later trials reuse it instead of running their own.
+      if (run.retile.adapt.strength > 0 && !(run.retile.adapt.reference_curvature > 0)) {
+        run.retile.adapt.reference_curvature = encoded->retiled.reference_curvature;
+      }
       trial.ok = true;
       trial.bytes = encoded->file.size();
       trial.angle_bits = encoded->stats.angle_bits;
