@@ -73,10 +73,11 @@ struct TargetSizeResult {
 };
 
 // Searches L for a file of about options.target_bytes. With an adaptive edge length
-// (settings.retile.adapt) the strength is fixed and L alone is searched. Fails with kRetileFailure when no trial
-// retiles at all (the size is too small for any retiling of this shape), kInvalidArgument for a
-// zero target. `progress`, when given, sees every trial. `cancelled`, when given, is asked before
-// each trial (a trial itself runs to its end); true stops the search with kCancelled.
+// (settings.retile.adapt) the strength is fixed and L alone is searched. Fails with kRetileFailure
+// when no trial retiles at all (the size is too small for any retiling of this shape),
+// kInvalidArgument for a zero target. `progress`, when given, sees every trial. `cancelled`, when
+// given, is asked before each trial (a trial itself runs to its end); true stops the search with
+// kCancelled.
 Result<TargetSizeResult> encode_to_size(
     const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
     const TargetSizeOptions& options,
