@@ -1,0 +1,179 @@
+// The lossless encoder: closes the holes of the input with dummy fans, traverses it with
+// Edgebreaker, then writes the payload header, the clers string with its merges, the dummy
+// vertices and the predicted positions (the layout is in lossless_codec.h; the prediction,
+// which the decoder repeats, in lossless_prediction.h).
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "bitstream/byte_io.h"
+#include "bitstream/container.h"
+#include "codec/lossless_codec.h"
+#include "codec/lossless_models.h"
+#include "codec/lossless_prediction.h"
+#include "common/checks.h"
+#include "edgebreaker/clers_traversal.h"
+#include "entropy/range_coder.h"
+#include "mesh/corner_table.h"
+#include "mesh/mesh_checks.h"
+#include "mesh/topology.h"
+
+namespace sww {
+using lossless::ClersModels;
+using lossless::encode_vertex;
+using lossless::GeometryModels;
+using lossless::kNoSymbol;
+using lossless::PredictionMesh;
+using lossless::Quantizer;
+
+namespace {
+
+struct ClosedMesh {
+  std::vector<Triangle> triangles;
+  uint32_t num_vertices = 0;
+  uint32_t num_dummies = 0;
+};
+
+// Closes every boundary loop with a fan around a new dummy vertex. The order of the loops and of
+// the fan faces does not reach the stream: the traversal grows each component from its first
+// input face across shared edges, and renumbers the vertices in the order it meets them.
+ClosedMesh close_holes(const IndexedMesh& mesh, const CornerTable& table) {
+  ClosedMesh closed;
+  closed.triangles = mesh.triangles;
+  closed.num_vertices = static_cast<uint32_t>(mesh.num_vertices());
+  const TopologyInfo topology = compute_topology(table);
+  for (const std::vector<uint32_t>& loop : topology.boundary_loops) {
+    const uint32_t dummy = closed.num_vertices++;
+    ++closed.num_dummies;
+    for (size_t i = 0; i < loop.size(); ++i) {
+      closed.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], dummy});
+    }
+  }
+  return closed;
+}
+
+Status check_input(const IndexedMesh& mesh, const LosslessEncodeOptions& options) {
+  SWW_RETURN_IF_ERROR(
+      check_in_range(options.quantization_bits, 1, kMaxQuantizationBits, "quantization bits"));
+  if (mesh.triangles.empty()) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
+  if (mesh.positions.size() >= kInvalidIndex / 2) {
+    return Status(StatusCode::kInvalidMesh, "too many vertices");
+  }
+  return check_finite_positions(mesh.positions);
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
+                                             const LosslessEncodeOptions& options,
+                                             LosslessEncodeStats* stats,
+                                             std::vector<uint32_t>* vertex_order) {
+  SWW_RETURN_IF_ERROR(check_input(mesh, options));
+  const auto num_vertices = static_cast<uint32_t>(mesh.num_vertices());
+  Result<CornerTable> table = CornerTable::build(mesh.triangles, num_vertices);
+  if (!table.is_ok()) return table.status();
+  if (const std::vector<uint32_t> bad = table->non_manifold_vertices(); !bad.empty()) {
+    return Status(StatusCode::kInvalidMesh, std::to_string(bad.size()) +
+                                                " non-manifold vertices, e.g. vertex " +
+                                                std::to_string(bad[0]));
+  }
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    if (table->corner_of_vertex(v) == kInvalidIndex) {
+      return Status(StatusCode::kInvalidMesh,
+                    "vertex " + std::to_string(v) + " is not used by any face");
+    }
+  }
+
+  // Close the holes and traverse.
+  const ClosedMesh closed = close_holes(mesh, *table);
+  Result<CornerTable> closed_table = CornerTable::build(closed.triangles, closed.num_vertices);
+  if (!closed_table.is_ok()) return closed_table.status().with_context("closing holes");
+  Result<ClersTraversal> traversal = traverse_clers(*closed_table);
+  if (!traversal.is_ok()) return traversal.status();
+  const ClersTraversal& t = *traversal;
+
+  // Quantize, in decode order.
+  const Quantizer quantizer = Quantizer::fit(mesh.positions, options.quantization_bits);
+  PredictionMesh pm;
+  pm.init(t.triangles, t.opposites, closed.num_vertices);
+  pm.max_q = quantizer.max_q;
+  std::vector<uint32_t> dummies;
+  for (uint32_t i = 0; i < closed.num_vertices; ++i) {
+    const uint32_t input = t.vertex_order[i];
+    if (input >= num_vertices) {
+      pm.is_dummy[i] = 1;
+      dummies.push_back(i);
+    } else {
+      pm.q[i] = quantizer.quantize(mesh.positions[input]);
+    }
+  }
+
+  // Payload header.
+  ByteWriter header;
+  header.put_varint(closed.num_vertices);
+  header.put_varint(t.triangles.size());
+  header.put_varint(t.clers.component_starts.size());
+  header.put_varint(closed.num_dummies);
+  header.put_u8(static_cast<uint8_t>(options.quantization_bits));
+  header.put_f64(quantizer.min.x);
+  header.put_f64(quantizer.min.y);
+  header.put_f64(quantizer.min.z);
+  header.put_f64(quantizer.step);
+
+  // Connectivity.
+  RangeEncoder encoder;
+  auto clers_models = std::make_unique<ClersModels>();
+  uint32_t prev1 = kNoSymbol, prev2 = kNoSymbol;
+  size_t merge = 0;
+  for (size_t k = 0; k < t.clers.symbols.size(); ++k) {
+    const auto symbol = static_cast<uint32_t>(t.clers.symbols[k]);
+    clers_models->by_context[prev2][prev1].encode(encoder, symbol);
+    if (t.clers.symbols[k] == Clers::kM) {
+      const MergeInfo& info = t.clers.merges[merge++];
+      clers_models->merge_depth.encode(encoder, info.depth);
+      clers_models->merge_offset.encode(encoder, info.offset);
+      clers_models->merge_length.encode(encoder, info.length);
+    }
+    prev2 = prev1;
+    prev1 = symbol;
+  }
+  auto geometry_models = std::make_unique<GeometryModels>();
+  uint32_t previous_dummy = 0;
+  for (uint32_t d : dummies) {
+    geometry_models->hole_gap.encode(encoder, d - previous_dummy);
+    previous_dummy = d;
+  }
+  const size_t connectivity_bytes = encoder.size();
+
+  // Geometry.
+  std::vector<uint32_t> geometry_order;
+  geometry_order.reserve(closed.num_vertices);
+  for (uint32_t v = pm.next_vertex(); v != kInvalidIndex; v = pm.next_vertex()) {
+    encode_vertex(encoder, *geometry_models, pm, v);
+    geometry_order.push_back(v);
+  }
+  const std::vector<uint8_t> body = encoder.finish();
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, header.bytes(), body);
+
+  if (stats != nullptr) {
+    *stats = LosslessEncodeStats{};
+    stats->total_bytes = file.size();
+    stats->header_bytes = kContainerHeaderSize + header.size();
+    stats->connectivity_bytes = std::min(connectivity_bytes, body.size());
+    stats->geometry_bytes = body.size() - stats->connectivity_bytes;
+    stats->triangles = mesh.num_triangles();
+    stats->vertices = mesh.num_vertices();
+    stats->components = t.clers.component_starts.size();
+    stats->holes = closed.num_dummies;
+    stats->handles = t.clers.merges.size();
+    for (Clers s : t.clers.symbols) ++stats->labels[static_cast<size_t>(s)];
+    stats->quantization_step = quantizer.step;
+  }
+  if (vertex_order != nullptr) {
+    vertex_order->clear();
+    for (uint32_t v : geometry_order) vertex_order->push_back(t.vertex_order[v]);
+  }
+  return file;
+}
+
+}  // namespace sww
