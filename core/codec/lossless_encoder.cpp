@@ -62,13 +62,9 @@ Status check_input(const IndexedMesh& mesh, const LosslessEncodeOptions& options
   return check_finite_positions(mesh.positions);
 }
 
-}  // namespace
-
-Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
-                                             const LosslessEncodeOptions& options,
-                                             LosslessEncodeStats* stats,
-                                             std::vector<uint32_t>* vertex_order) {
-  SWW_RETURN_IF_ERROR(check_input(mesh, options));
+// The input's corner table; kInvalidMesh for a non-manifold vertex or one that no face uses,
+// which the traversal could not code.
+Result<CornerTable> build_input_table(const IndexedMesh& mesh) {
   const auto num_vertices = static_cast<uint32_t>(mesh.num_vertices());
   Result<CornerTable> table = CornerTable::build(mesh.triangles, num_vertices);
   if (!table.is_ok()) return table.status();
@@ -83,91 +79,151 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
                     "vertex " + std::to_string(v) + " is not used by any face");
     }
   }
+  return table;
+}
 
-  // Close the holes and traverse.
-  const ClosedMesh closed = close_holes(mesh, *table);
-  Result<CornerTable> closed_table = CornerTable::build(closed.triangles, closed.num_vertices);
-  if (!closed_table.is_ok()) return closed_table.status().with_context("closing holes");
-  Result<ClersTraversal> traversal = traverse_clers(*closed_table);
-  if (!traversal.is_ok()) return traversal.status();
-  const ClersTraversal& t = *traversal;
+Result<ClersTraversal> traverse_closed(const ClosedMesh& closed) {
+  Result<CornerTable> table = CornerTable::build(closed.triangles, closed.num_vertices);
+  if (!table.is_ok()) return table.status().with_context("closing holes");
+  return traverse_clers(*table);
+}
 
-  // Quantize, in decode order.
-  const Quantizer quantizer = Quantizer::fit(mesh.positions, options.quantization_bits);
+// The prediction state with every input position quantized at its decode index, and the
+// dummies (decode indices of no input vertex) flagged.
+PredictionMesh quantize_in_decode_order(const IndexedMesh& mesh, const ClersTraversal& t,
+                                        const Quantizer& quantizer) {
+  const auto num_closed = static_cast<uint32_t>(t.vertex_order.size());
   PredictionMesh pm;
-  pm.init(t.triangles, t.opposites, closed.num_vertices);
+  pm.init(t.triangles, t.opposites, num_closed);
   pm.max_q = quantizer.max_q;
-  std::vector<uint32_t> dummies;
-  for (uint32_t i = 0; i < closed.num_vertices; ++i) {
+  for (uint32_t i = 0; i < num_closed; ++i) {
     const uint32_t input = t.vertex_order[i];
-    if (input >= num_vertices) {
+    if (input >= mesh.num_vertices()) {
       pm.is_dummy[i] = 1;
-      dummies.push_back(i);
     } else {
       pm.q[i] = quantizer.quantize(mesh.positions[input]);
     }
   }
+  return pm;
+}
 
-  // Payload header.
+ByteWriter write_payload_header(const ClosedMesh& closed, const ClersTraversal& t,
+                                int quantization_bits, const Quantizer& quantizer) {
   ByteWriter header;
   header.put_varint(closed.num_vertices);
   header.put_varint(t.triangles.size());
   header.put_varint(t.clers.component_starts.size());
   header.put_varint(closed.num_dummies);
-  header.put_u8(static_cast<uint8_t>(options.quantization_bits));
+  header.put_u8(static_cast<uint8_t>(quantization_bits));
   header.put_f64(quantizer.min.x);
   header.put_f64(quantizer.min.y);
   header.put_f64(quantizer.min.z);
   header.put_f64(quantizer.step);
+  return header;
+}
 
-  // Connectivity.
-  RangeEncoder encoder;
-  auto clers_models = std::make_unique<ClersModels>();
+// Each symbol with the two previous ones as context, an M followed by its merge data.
+void encode_clers(const ClersString& clers, RangeEncoder& encoder) {
+  auto models = std::make_unique<ClersModels>();
   uint32_t prev1 = kNoSymbol, prev2 = kNoSymbol;
   size_t merge = 0;
-  for (size_t k = 0; k < t.clers.symbols.size(); ++k) {
-    const auto symbol = static_cast<uint32_t>(t.clers.symbols[k]);
-    clers_models->by_context[prev2][prev1].encode(encoder, symbol);
-    if (t.clers.symbols[k] == Clers::kM) {
-      const MergeInfo& info = t.clers.merges[merge++];
-      clers_models->merge_depth.encode(encoder, info.depth);
-      clers_models->merge_offset.encode(encoder, info.offset);
-      clers_models->merge_length.encode(encoder, info.length);
+  for (size_t k = 0; k < clers.symbols.size(); ++k) {
+    const auto symbol = static_cast<uint32_t>(clers.symbols[k]);
+    models->by_context[prev2][prev1].encode(encoder, symbol);
+    if (clers.symbols[k] == Clers::kM) {
+      const MergeInfo& info = clers.merges[merge++];
+      models->merge_depth.encode(encoder, info.depth);
+      models->merge_offset.encode(encoder, info.offset);
+      models->merge_length.encode(encoder, info.length);
     }
     prev2 = prev1;
     prev1 = symbol;
   }
-  auto geometry_models = std::make_unique<GeometryModels>();
+}
+
+// The dummy vertices' decode indices, as increasing gaps.
+void encode_holes(const PredictionMesh& pm, AdaptiveUIntCoder& hole_gap, RangeEncoder& encoder) {
   uint32_t previous_dummy = 0;
-  for (uint32_t d : dummies) {
-    geometry_models->hole_gap.encode(encoder, d - previous_dummy);
+  for (uint32_t d = 0; d < pm.is_dummy.size(); ++d) {
+    if (!pm.is_dummy[d]) continue;
+    hole_gap.encode(encoder, d - previous_dummy);
     previous_dummy = d;
   }
+}
+
+// Every real vertex in prediction-degree order; returns their decode indices in that order.
+std::vector<uint32_t> encode_geometry(GeometryModels& models, PredictionMesh& pm,
+                                      RangeEncoder& encoder) {
+  std::vector<uint32_t> geometry_order;
+  geometry_order.reserve(pm.decoded.size());
+  for (uint32_t v = pm.next_vertex(); v != kInvalidIndex; v = pm.next_vertex()) {
+    encode_vertex(encoder, models, pm, v);
+    geometry_order.push_back(v);
+  }
+  return geometry_order;
+}
+
+// Sizes of the parts of the encoded file.
+struct PartBytes {
+  size_t file = 0, payload_header = 0, connectivity = 0, body = 0;
+};
+
+LosslessEncodeStats encode_stats(const IndexedMesh& mesh, const ClosedMesh& closed,
+                                 const ClersTraversal& t, const Quantizer& quantizer,
+                                 const PartBytes& bytes) {
+  LosslessEncodeStats stats;
+  stats.total_bytes = bytes.file;
+  stats.header_bytes = kContainerHeaderSize + bytes.payload_header;
+  stats.connectivity_bytes = std::min(bytes.connectivity, bytes.body);
+  stats.geometry_bytes = bytes.body - stats.connectivity_bytes;
+  stats.triangles = mesh.num_triangles();
+  stats.vertices = mesh.num_vertices();
+  stats.components = t.clers.component_starts.size();
+  stats.holes = closed.num_dummies;
+  stats.handles = t.clers.merges.size();
+  for (Clers s : t.clers.symbols) ++stats.labels[static_cast<size_t>(s)];
+  stats.quantization_step = quantizer.step;
+  return stats;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
+                                             const LosslessEncodeOptions& options,
+                                             LosslessEncodeStats* stats,
+                                             std::vector<uint32_t>* vertex_order) {
+  SWW_RETURN_IF_ERROR(check_input(mesh, options));
+  Result<CornerTable> table = build_input_table(mesh);
+  if (!table.is_ok()) return table.status();
+
+  // Close the holes and traverse.
+  const ClosedMesh closed = close_holes(mesh, *table);
+  Result<ClersTraversal> traversal = traverse_closed(closed);
+  if (!traversal.is_ok()) return traversal.status();
+  const ClersTraversal& t = *traversal;
+
+  // Quantize, in decode order.
+  const Quantizer quantizer = Quantizer::fit(mesh.positions, options.quantization_bits);
+  PredictionMesh pm = quantize_in_decode_order(mesh, t, quantizer);
+
+  // Payload header.
+  const ByteWriter header = write_payload_header(closed, t, options.quantization_bits, quantizer);
+
+  // Connectivity: the clers string, then the holes.
+  RangeEncoder encoder;
+  encode_clers(t.clers, encoder);
+  auto geometry_models = std::make_unique<GeometryModels>();
+  encode_holes(pm, geometry_models->hole_gap, encoder);
   const size_t connectivity_bytes = encoder.size();
 
   // Geometry.
-  std::vector<uint32_t> geometry_order;
-  geometry_order.reserve(closed.num_vertices);
-  for (uint32_t v = pm.next_vertex(); v != kInvalidIndex; v = pm.next_vertex()) {
-    encode_vertex(encoder, *geometry_models, pm, v);
-    geometry_order.push_back(v);
-  }
+  const std::vector<uint32_t> geometry_order = encode_geometry(*geometry_models, pm, encoder);
   const std::vector<uint8_t> body = encoder.finish();
   std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, header.bytes(), body);
 
   if (stats != nullptr) {
-    *stats = LosslessEncodeStats{};
-    stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + header.size();
-    stats->connectivity_bytes = std::min(connectivity_bytes, body.size());
-    stats->geometry_bytes = body.size() - stats->connectivity_bytes;
-    stats->triangles = mesh.num_triangles();
-    stats->vertices = mesh.num_vertices();
-    stats->components = t.clers.component_starts.size();
-    stats->holes = closed.num_dummies;
-    stats->handles = t.clers.merges.size();
-    for (Clers s : t.clers.symbols) ++stats->labels[static_cast<size_t>(s)];
-    stats->quantization_step = quantizer.step;
+    *stats = encode_stats(mesh, closed, t, quantizer,
+                          {file.size(), header.size(), connectivity_bytes, body.size()});
   }
   if (vertex_order != nullptr) {
     vertex_order->clear();
