@@ -110,6 +110,53 @@ Result<LosslessHeader> read_lossless_header(const uint8_t* payload, size_t size)
   return h;
 }
 
+namespace {
+
+// The header's counts against each other and against the payload size that must hold them.
+Status check_header_counts(const LosslessHeader& h, size_t payload_size) {
+  const uint64_t max_faces = (payload_size + 16) * kMaxSymbolsPerPayloadByte;
+  if (h.faces == 0 || h.faces > max_faces || h.faces >= kInvalidIndex / 3) {
+    return Status(StatusCode::kCorruptData, std::to_string(h.faces) + " faces cannot fit in " +
+                                                std::to_string(payload_size) + " payload bytes");
+  }
+  if (h.components == 0 || h.components * 4 > h.faces) {
+    return Status(StatusCode::kCorruptData, std::to_string(h.components) + " components for " +
+                                                std::to_string(h.faces) + " faces");
+  }
+  if (h.vertices < 4 || h.vertices > h.faces / 2 + 2 * h.components || h.holes >= h.vertices) {
+    return Status(StatusCode::kCorruptData, std::to_string(h.vertices) + " vertices and " +
+                                                std::to_string(h.holes) + " holes do not fit " +
+                                                std::to_string(h.faces) + " faces");
+  }
+  return Status::ok();
+}
+
+// The quantization grid of the header; kCorruptData unless every grid point dequantizes to a
+// finite coordinate, the far corner of the grid too.
+Result<Quantizer> header_quantizer(const LosslessHeader& h) {
+  const int bits = h.quantization_bits;
+  SWW_RETURN_IF_ERROR(
+      check_in_range(bits, 1, kMaxQuantizationBits, "quantization bits", StatusCode::kCorruptData));
+  Quantizer quantizer;
+  quantizer.min = h.grid_min;
+  quantizer.step = h.quantization_step;
+  quantizer.max_q = static_cast<int32_t>((1u << bits) - 1);
+  const double fields[4] = {h.grid_min.x, h.grid_min.y, h.grid_min.z, h.quantization_step};
+  bool finite = std::isfinite(fields[3]) && fields[3] > 0;
+  for (int k = 0; k < 3 && finite; ++k) {
+    finite = std::isfinite(fields[k]) && std::isfinite(fields[k] + quantizer.max_q * fields[3]);
+  }
+  if (!finite) {
+    return Status(StatusCode::kCorruptData,
+                  "the quantization grid (min " + std::to_string(fields[0]) + ", " +
+                      std::to_string(fields[1]) + ", " + std::to_string(fields[2]) + ", step " +
+                      std::to_string(fields[3]) + ") does not map to finite coordinates");
+  }
+  return quantizer;
+}
+
+}  // namespace
+
 Status LosslessPayloadDecoder::State::read_header() {
   Result<LosslessHeader> h = read_lossless_header(buffer.data(), buffer.size());
   if (!h.is_ok() && h.status().code() != StatusCode::kTruncated) {
@@ -121,50 +168,16 @@ Status LosslessPayloadDecoder::State::read_header() {
     }
     return Status::ok();  // wait for more bytes
   }
+  if (Status counts = check_header_counts(*h, payload_size); !counts.is_ok()) {
+    return fail(counts.with_context("lossless header"));
+  }
+  Result<Quantizer> grid = header_quantizer(*h);
+  if (!grid.is_ok()) return fail(grid.status().with_context("lossless header"));
   num_vertices = h->vertices;
   num_faces = h->faces;
   num_components = h->components;
   num_dummies = h->holes;
-  const int bits = h->quantization_bits;
-  const uint64_t max_faces = (payload_size + 16) * kMaxSymbolsPerPayloadByte;
-  if (num_faces == 0 || num_faces > max_faces || num_faces >= kInvalidIndex / 3) {
-    return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: " + std::to_string(num_faces) + " faces cannot fit in " +
-                           std::to_string(payload_size) + " payload bytes"));
-  }
-  if (num_components == 0 || num_components * 4 > num_faces) {
-    return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: " + std::to_string(num_components) + " components for " +
-                           std::to_string(num_faces) + " faces"));
-  }
-  if (num_vertices < 4 || num_vertices > num_faces / 2 + 2 * num_components ||
-      num_dummies >= num_vertices) {
-    return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: " + std::to_string(num_vertices) + " vertices and " +
-                           std::to_string(num_dummies) + " holes do not fit " +
-                           std::to_string(num_faces) + " faces"));
-  }
-  if (Status range = check_in_range(bits, 1, kMaxQuantizationBits, "quantization bits",
-                                    StatusCode::kCorruptData);
-      !range.is_ok()) {
-    return fail(range.with_context("lossless header"));
-  }
-  quantizer.min = h->grid_min;
-  quantizer.step = h->quantization_step;
-  quantizer.max_q = static_cast<int32_t>((1u << bits) - 1);
-  // Every grid point must dequantize to a finite coordinate: the far corner of the grid too.
-  const double fields[4] = {h->grid_min.x, h->grid_min.y, h->grid_min.z, h->quantization_step};
-  bool finite = std::isfinite(fields[3]) && fields[3] > 0;
-  for (int k = 0; k < 3 && finite; ++k) {
-    finite = std::isfinite(fields[k]) && std::isfinite(fields[k] + quantizer.max_q * fields[3]);
-  }
-  if (!finite) {
-    return fail(Status(StatusCode::kCorruptData,
-                       "lossless header: the quantization grid (min " + std::to_string(fields[0]) +
-                           ", " + std::to_string(fields[1]) + ", " + std::to_string(fields[2]) +
-                           ", step " + std::to_string(fields[3]) +
-                           ") does not map to finite coordinates"));
-  }
+  quantizer = *grid;
   body_offset = h->header_bytes;
   // The declared counts are only bounded by the declared payload size, which a streamed file
   // may not live up to: reserve for what the bytes present can hold, grow with what decodes.
