@@ -20,33 +20,37 @@ std::string edge_name(uint32_t a, uint32_t b) {
   return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
 }
 
-}  // namespace
-
-Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
-                                       uint32_t num_vertices) {
-  if (triangles.size() > (kInvalidIndex - 1) / 3) {
-    return Status(StatusCode::kInvalidMesh, "too many triangles for 32-bit corner ids");
-  }
-  CornerTable table;
-  table.num_vertices_ = num_vertices;
-  const auto num_corners = static_cast<uint32_t>(triangles.size() * 3);
-  table.v_.resize(num_corners);
-  table.o_.assign(num_corners, kInvalidIndex);
-  table.vertex_corner_.assign(num_vertices, kInvalidIndex);
-
+// The V array and a first corner of each vertex; kInvalidMesh for an index out of range.
+Status fill_corners(const std::vector<Triangle>& triangles, uint32_t num_vertices,
+                    std::vector<uint32_t>& v_array, std::vector<uint32_t>& vertex_corner) {
   for (uint32_t f = 0; f < triangles.size(); ++f) {
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t v = triangles[f][k];
       if (v >= num_vertices) return vertex_index_error(f, v, num_vertices);
-      table.v_[3 * f + k] = v;
-      if (table.vertex_corner_[v] == kInvalidIndex) table.vertex_corner_[v] = 3 * f + k;
+      v_array[3 * f + k] = v;
+      if (vertex_corner[v] == kInvalidIndex) vertex_corner[v] = 3 * f + k;
     }
   }
-  // Bucket the edges by their lower vertex (counting sort, stable in corner order).
-  std::vector<uint32_t> bucket_start(size_t{num_vertices} + 1, 0);
+  return Status::ok();
+}
+
+// The edge opposite each corner, grouped by lower vertex: bucket v is
+// edges[start[v] .. start[v + 1]).
+struct EdgeBuckets {
+  std::vector<DirectedEdge> edges;
+  std::vector<uint32_t> start;
+};
+
+// Buckets the edges by their lower vertex (counting sort, stable in corner order); kInvalidMesh
+// for a face that repeats a vertex.
+Result<EdgeBuckets> bucket_edges(const std::vector<uint32_t>& v_array, uint32_t num_vertices) {
+  const auto num_corners = static_cast<uint32_t>(v_array.size());
+  EdgeBuckets buckets;
+  std::vector<uint32_t>& bucket_start = buckets.start;
+  bucket_start.assign(size_t{num_vertices} + 1, 0);
   for (uint32_t c = 0; c < num_corners; ++c) {
-    const uint32_t a = table.v_[next(c)];
-    const uint32_t b = table.v_[prev(c)];
+    const uint32_t a = v_array[CornerTable::next(c)];
+    const uint32_t b = v_array[CornerTable::prev(c)];
     if (a == b) {
       return Status(StatusCode::kInvalidMesh,
                     "face " + std::to_string(c / 3) + " repeats vertex " + std::to_string(a));
@@ -54,24 +58,26 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
     ++bucket_start[std::min(a, b) + 1];
   }
   for (uint32_t v = 0; v < num_vertices; ++v) bucket_start[v + 1] += bucket_start[v];
-  std::vector<DirectedEdge> edges(num_corners);
-  {
-    std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-    for (uint32_t c = 0; c < num_corners; ++c) {
-      const uint32_t a = table.v_[next(c)];
-      const uint32_t b = table.v_[prev(c)];
-      edges[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), c, a < b};
-    }
+  buckets.edges.resize(num_corners);
+  std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+  for (uint32_t c = 0; c < num_corners; ++c) {
+    const uint32_t a = v_array[CornerTable::next(c)];
+    const uint32_t b = v_array[CornerTable::prev(c)];
+    buckets.edges[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), c, a < b};
   }
-  // Within a bucket, order by the higher vertex; corners are already increasing, so a stable
-  // insertion sort gives the (lo, hi, corner) order. Large buckets (high valence) use std::sort.
+  return buckets;
+}
+
+// Within a bucket, order by the higher vertex; corners are already increasing, so a stable
+// insertion sort gives the (lo, hi, corner) order. Large buckets (high valence) use std::sort.
+void sort_buckets(EdgeBuckets& buckets) {
   const auto less = [](const DirectedEdge& x, const DirectedEdge& y) {
     if (x.hi != y.hi) return x.hi < y.hi;
     return x.corner < y.corner;
   };
-  for (uint32_t v = 0; v < num_vertices; ++v) {
-    DirectedEdge* first = edges.data() + bucket_start[v];
-    DirectedEdge* last = edges.data() + bucket_start[v + 1];
+  for (size_t v = 0; v + 1 < buckets.start.size(); ++v) {
+    DirectedEdge* first = buckets.edges.data() + buckets.start[v];
+    DirectedEdge* last = buckets.edges.data() + buckets.start[v + 1];
     if (last - first > 32) {
       std::sort(first, last, less);
       continue;
@@ -84,6 +90,11 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
       *j = e;
     }
   }
+}
+
+// Pairs the two corners of each interior edge in `o` (the edges sorted by lo, hi, corner);
+// kInvalidMesh for an edge of more than two faces or two faces that use it in one direction.
+Status match_edges(const std::vector<DirectedEdge>& edges, std::vector<uint32_t>& o) {
   for (size_t i = 0; i < edges.size();) {
     size_t j = i + 1;
     while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
@@ -99,11 +110,35 @@ Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
                           " (faces " + std::to_string(edges[i].corner / 3) + " and " +
                           std::to_string(edges[i + 1].corner / 3) + ")");
       }
-      table.o_[edges[i].corner] = edges[i + 1].corner;
-      table.o_[edges[i + 1].corner] = edges[i].corner;
+      o[edges[i].corner] = edges[i + 1].corner;
+      o[edges[i + 1].corner] = edges[i].corner;
     }
     i = j;
   }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<CornerTable> CornerTable::build(const std::vector<Triangle>& triangles,
+                                       uint32_t num_vertices) {
+  if (triangles.size() > (kInvalidIndex - 1) / 3) {
+    return Status(StatusCode::kInvalidMesh, "too many triangles for 32-bit corner ids");
+  }
+  CornerTable table;
+  table.num_vertices_ = num_vertices;
+  const auto num_corners = static_cast<uint32_t>(triangles.size() * 3);
+  table.v_.resize(num_corners);
+  table.o_.assign(num_corners, kInvalidIndex);
+  table.vertex_corner_.assign(num_vertices, kInvalidIndex);
+  SWW_RETURN_IF_ERROR(fill_corners(triangles, num_vertices, table.v_, table.vertex_corner_));
+
+  // Sort the directed edges by (lower vertex, higher vertex, corner) and glue the pairs.
+  Result<EdgeBuckets> buckets = bucket_edges(table.v_, num_vertices);
+  if (!buckets.is_ok()) return buckets.status();
+  sort_buckets(*buckets);
+  SWW_RETURN_IF_ERROR(match_edges(buckets->edges, table.o_));
+
   // Start each vertex's fan at a boundary corner when it has one, so that swinging right from
   // corner_of_vertex() visits the whole fan.
   for (uint32_t c = 0; c < num_corners; ++c) {
