@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "common/status.h"
@@ -29,5 +30,16 @@ struct DeclaredCounts {
 // other than the face's vertex indices, coordinates outside single-precision range).
 // Bounded by the file size whatever the header claims; allocates nothing proportional to it.
 Result<DeclaredCounts> precheck_mesh_file(MeshFormat format, const std::vector<uint8_t>& bytes);
+
+namespace scan {
+
+// The walkers precheck_mesh_file() dispatches to, one file each (precheck_obj.cpp, ...).
+Result<DeclaredCounts> precheck_obj(std::string_view text);
+Result<DeclaredCounts> precheck_ply(const std::vector<uint8_t>& bytes);
+Result<DeclaredCounts> precheck_off(std::string_view text);
+// ASCII or binary, told apart as OpenMesh does.
+Result<DeclaredCounts> precheck_stl(const std::vector<uint8_t>& bytes);
+
+}  // namespace scan
 
 }  // namespace sww

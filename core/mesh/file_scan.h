@@ -1,0 +1,161 @@
+// What the pre-check of mesh files (mesh_precheck.h) and our own readers share (internal to
+// mesh/): tokens, lines and numbers of text files, little- and big-endian integers of binary
+// ones, and the checks of coordinates and face indices with their messages, which name the
+// line ("line 12: vertex 7 has a NaN coordinate"). Header-only: these run per token.
+#pragma once
+
+#include <algorithm>
+#include <cfloat>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/status.h"
+#include "mesh/mesh_checks.h"
+
+namespace sww::scan {
+
+inline std::string str(uint64_t n) {
+  return std::to_string(n);
+}
+
+inline Status parse_error(const std::string& message) {
+  return Status(StatusCode::kParseError, message);
+}
+inline Status invalid_mesh(const std::string& message) {
+  return Status(StatusCode::kInvalidMesh, message);
+}
+inline Status unsupported(const std::string& message) {
+  return Status(StatusCode::kUnsupported, message);
+}
+
+inline std::string at_line(size_t line) {
+  return "line " + str(line) + ": ";
+}
+
+inline bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Splits off the next whitespace-separated token of `rest`; empty at the end.
+inline std::string_view next_token(std::string_view& rest) {
+  size_t i = 0;
+  while (i < rest.size() && (is_space(rest[i]) || rest[i] == '\n')) ++i;
+  size_t j = i;
+  while (j < rest.size() && !is_space(rest[j]) && rest[j] != '\n') ++j;
+  const std::string_view token = rest.substr(i, j - i);
+  rest.remove_prefix(j);
+  return token;
+}
+
+// Iterates over the lines of a buffer, counting them from 1.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : rest_(text) {}
+  bool next(std::string_view& line) {
+    if (rest_.empty()) return false;
+    const size_t end = rest_.find('\n');
+    line = rest_.substr(0, end);
+    rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+    ++number_;
+    return true;
+  }
+  size_t number() const { return number_; }
+
+ private:
+  std::string_view rest_;
+  size_t number_ = 0;
+};
+
+inline bool parse_int(std::string_view token, int64_t& value) {
+  if (!token.empty() && token[0] == '+') token.remove_prefix(1);
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), value);
+  return r.ec == std::errc() && r.ptr == token.data() + token.size();
+}
+
+inline bool parse_double(std::string_view token, double& value) {
+  if (!token.empty() && token[0] == '+') token.remove_prefix(1);
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), value);
+  return r.ec == std::errc() && r.ptr == token.data() + token.size() && !token.empty();
+}
+
+// A vertex coordinate as OpenMesh will read it: a finite number within float range.
+inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where) {
+  double x = 0.0;
+  if (!parse_double(token, x)) {
+    return parse_error(where + "vertex " + str(vertex) + ": '" + std::string(token) +
+                       "' is not a number");
+  }
+  if (std::isnan(x)) return invalid_mesh(where + "vertex " + str(vertex) + " has a NaN coordinate");
+  if (std::isinf(x)) {
+    return invalid_mesh(where + "vertex " + str(vertex) + " has an infinite coordinate");
+  }
+  if (std::fabs(x) > static_cast<double>(FLT_MAX)) {
+    return unsupported(where + "vertex " + str(vertex) + ": coordinate " + std::string(token) +
+                       " is outside single-precision range (OpenMesh reads floats)");
+  }
+  return Status::ok();
+}
+
+// A face's corner indices: in range and pairwise distinct (OpenMesh would drop repeats).
+inline Status check_face_indices(const std::vector<int64_t>& face, size_t face_number,
+                                 size_t num_vertices, const std::string& where) {
+  if (face.size() < 3) {
+    return invalid_mesh(where + "face " + str(face_number) + " has " + str(face.size()) +
+                        " corners, at least 3 needed");
+  }
+  for (int64_t v : face) {
+    const Status index = check_vertex_index(face_number, v, num_vertices);
+    if (!index.is_ok()) return invalid_mesh(where + index.message());
+  }
+  std::vector<int64_t> sorted = face;
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+  if (repeat != sorted.end()) {
+    return invalid_mesh(where + "face " + str(face_number) + " repeats vertex " +
+                        std::to_string(*repeat));
+  }
+  return Status::ok();
+}
+
+inline std::string declares(uint64_t declared, uint64_t found, const std::string& element) {
+  return "header declares " + str(declared) + " " + element + ", file ends after " + str(found);
+}
+
+// Tokens of the ASCII body, with the line each one is on.
+class TokenReader {
+ public:
+  TokenReader(std::string_view text, size_t first_line) : rest_(text), line_(first_line) {}
+  bool next(std::string_view& token) {
+    while (!rest_.empty() && (is_space(rest_[0]) || rest_[0] == '\n')) {
+      if (rest_[0] == '\n') ++line_;
+      rest_.remove_prefix(1);
+    }
+    if (rest_.empty()) return false;
+    size_t j = 0;
+    while (j < rest_.size() && !is_space(rest_[j]) && rest_[j] != '\n') ++j;
+    token = rest_.substr(0, j);
+    rest_.remove_prefix(j);
+    return true;
+  }
+  size_t line() const { return line_; }
+
+ private:
+  std::string_view rest_;
+  size_t line_;
+};
+
+inline uint64_t read_uint(const uint8_t* p, size_t size, bool big_endian) {
+  uint64_t value = 0;
+  for (size_t i = 0; i < size; ++i) {
+    const size_t k = big_endian ? i : size - 1 - i;
+    value = (value << 8) | p[k];
+  }
+  return value;
+}
+
+}  // namespace sww::scan

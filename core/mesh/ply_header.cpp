@@ -1,0 +1,84 @@
+// PLY header parsing: "ply", then format, element, property, comment and obj_info lines up to
+// end_header.
+#include "mesh/ply_header.h"
+
+namespace sww::scan {
+namespace {
+
+Status parse_ply_property(std::string_view line, const std::string& where, PlyHeader& header) {
+  if (header.elements.empty()) return parse_error(where + "property before any element");
+  PlyProperty property;
+  std::string_view type = next_token(line);
+  if (type == "list") {
+    property.is_list = true;
+    property.count_type = ply_type(next_token(line));
+    type = next_token(line);
+    if (property.count_type == PlyType::kBad || is_float(property.count_type)) {
+      return parse_error(where + "list property needs an integer count type");
+    }
+  }
+  property.type = ply_type(type);
+  property.name = std::string(next_token(line));
+  if (property.type == PlyType::kBad || property.name.empty()) {
+    return parse_error(where + "cannot read property type '" + std::string(type) + "'");
+  }
+  header.elements.back().properties.push_back(property);
+  return Status::ok();
+}
+
+Status parse_ply_header_line(std::string_view line, const std::string& where, PlyHeader& header) {
+  const std::string_view keyword = next_token(line);
+  if (keyword.empty() || keyword == "comment" || keyword == "obj_info") return Status::ok();
+  if (keyword == "format") {
+    const std::string_view encoding = next_token(line);
+    if (encoding == "ascii")
+      header.encoding = PlyHeader::Encoding::kAscii;
+    else if (encoding == "binary_little_endian")
+      header.encoding = PlyHeader::Encoding::kLittleEndian;
+    else if (encoding == "binary_big_endian")
+      header.encoding = PlyHeader::Encoding::kBigEndian;
+    else
+      return unsupported(where + "unknown PLY format '" + std::string(encoding) + "'");
+    return Status::ok();
+  }
+  if (keyword == "element") {
+    PlyElement element;
+    element.name = std::string(next_token(line));
+    int64_t count = -1;
+    if (element.name.empty() || !parse_int(next_token(line), count) || count < 0) {
+      return parse_error(where + "cannot read the element count");
+    }
+    element.count = static_cast<uint64_t>(count);
+    header.elements.push_back(element);
+    return Status::ok();
+  }
+  if (keyword == "property") return parse_ply_property(line, where, header);
+  return parse_error(where + "unknown PLY header keyword '" + std::string(keyword) + "'");
+}
+
+}  // namespace
+
+Result<PlyHeader> parse_ply_header(std::string_view text) {
+  LineReader lines(text);
+  std::string_view line;
+  if (!lines.next(line) || next_token(line) != "ply") {
+    return parse_error("not a PLY file (no 'ply' magic)");
+  }
+  PlyHeader header;
+  size_t consumed = text.size();
+  while (lines.next(line)) {
+    const std::string where = at_line(lines.number());
+    std::string_view probe = line;
+    if (next_token(probe) == "end_header") {
+      consumed = static_cast<size_t>(line.data() + line.size() - text.data());
+      if (consumed < text.size()) ++consumed;  // the newline ending the header
+      header.body_offset = consumed;
+      header.body_first_line = lines.number() + 1;
+      return header;
+    }
+    SWW_RETURN_IF_ERROR(parse_ply_header_line(line, where, header));
+  }
+  return parse_error("the PLY header has no end_header line");
+}
+
+}  // namespace sww::scan
