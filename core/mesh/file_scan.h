@@ -83,8 +83,10 @@ inline bool parse_double(std::string_view token, double& value) {
   return r.ec == std::errc() && r.ptr == token.data() + token.size() && !token.empty();
 }
 
-// A vertex coordinate as OpenMesh will read it: a finite number within float range.
-inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where) {
+// A vertex coordinate as it will be read: a finite number within float range. `reader` says
+// who reads it in single precision, for the message.
+inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where,
+                               std::string_view reader = "OpenMesh reads floats") {
   double x = 0.0;
   if (!parse_double(token, x)) {
     return parse_error(where + "vertex " + str(vertex) + ": '" + std::string(token) +
@@ -96,7 +98,7 @@ inline Status check_coordinate(std::string_view token, size_t vertex, const std:
   }
   if (std::fabs(x) > static_cast<double>(FLT_MAX)) {
     return unsupported(where + "vertex " + str(vertex) + ": coordinate " + std::string(token) +
-                       " is outside single-precision range (OpenMesh reads floats)");
+                       " is outside single-precision range (" + std::string(reader) + ")");
   }
   return Status::ok();
 }
@@ -143,6 +145,7 @@ class TokenReader {
     return true;
   }
   size_t line() const { return line_; }
+  size_t bytes_left() const { return rest_.size(); }
 
  private:
   std::string_view rest_;

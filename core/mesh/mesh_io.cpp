@@ -1,5 +1,6 @@
-// load_mesh: extension -> pre-check -> OpenMesh reader -> count comparison -> triangulation ->
-// validation. save_mesh: our own OBJ, PLY and OFF writers, written atomically.
+// load_mesh: extension -> pre-check -> OpenMesh's reader and count comparison (or, for the PLY
+// files it would misread, our own reader) -> triangulation -> validation. save_mesh: our own OBJ,
+// PLY and OFF writers, written atomically.
 #include "mesh/mesh_io.h"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "mesh/mesh_checks.h"
 #include "mesh/mesh_precheck.h"
 #include "mesh/openmesh_reader.h"
+#include "mesh/ply_reader.h"
 #include "mesh/triangulate.h"
 
 namespace sww {
@@ -106,6 +108,16 @@ Result<IndexedMesh> triangulate_soup(PolygonSoup soup, bool is_stl, MeshReport& 
   return mesh;
 }
 
+// The file's polygons, from OpenMesh's reader or, for the PLY files it would misread, ours.
+Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t>& bytes,
+                              const DeclaredCounts& declared) {
+  if (declared.own_ply_reader) return scan::read_ply(bytes);
+  Result<PolygonSoup> soup = read_with_openmesh(path);
+  if (!soup) return soup.status();
+  SWW_RETURN_IF_ERROR(compare_counts(declared, *soup));
+  return soup;
+}
+
 Result<IndexedMesh> load_mesh_in_context(const std::string& path, const LoadOptions& options,
                                          MeshReport& report) {
   Result<MeshFormat> format = load_format(path);
@@ -115,9 +127,8 @@ Result<IndexedMesh> load_mesh_in_context(const std::string& path, const LoadOpti
   if (bytes->empty()) return Status(StatusCode::kParseError, "the file is empty");
   Result<DeclaredCounts> declared = precheck_mesh_file(*format, *bytes);
   if (!declared) return declared.status();
-  Result<PolygonSoup> soup = read_with_openmesh(path);
+  Result<PolygonSoup> soup = read_soup(path, *bytes, *declared);
   if (!soup) return soup.status();
-  SWW_RETURN_IF_ERROR(compare_counts(*declared, *soup));
   report.input_vertices = soup->positions.size();
   report.input_faces = soup->num_polygons();
   if (report.input_faces == 0) return Status(StatusCode::kInvalidMesh, "the file has no faces");

@@ -3,8 +3,10 @@
 //
 // Loading: a structural pre-check of the file (ours), OpenMesh's reader into a raw polygon soup
 // (no OpenMesh topology, so that non-manifold input reaches our validation), triangulation of
-// polygons, then validate_mesh() (mesh_validate.h). OpenMesh's readers work in single precision:
-// loaded coordinates are floats widened to double. Saving uses our own writers.
+// polygons, then validate_mesh() (mesh_validate.h). PLY files that OpenMesh's reader would refuse
+// or misread (triangle strips, per-face lists such as texture coordinates, ...) are read by our
+// own reader instead (ply_reader.h). OpenMesh's readers work in single precision, and ours
+// rounds alike: loaded coordinates are floats widened to double. Saving uses our own writers.
 #pragma once
 
 #include <array>
@@ -26,7 +28,7 @@ struct LoadOptions {
 
 // Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, any
 // case). Every message starts with `path: `. Fails with
-//   kUnsupported   unknown extension, binary OFF, PLY lists other than the face's vertex indices;
+//   kUnsupported   unknown extension, binary OFF, coordinates beyond single-precision range;
 //   kIoError       missing or unreadable file;
 //   kParseError    empty, malformed or truncated file ("header declares 34835 vertices, file ends
 //                  after 1200"), or OpenMesh reading fewer elements than the file declares;

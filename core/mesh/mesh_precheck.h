@@ -21,14 +21,19 @@ struct DeclaredCounts {
   size_t vertices = 0;
   size_t faces = 0;
   bool vertices_known = true;  // false for STL, whose reader merges corners by position
+  // A PLY file that OpenMesh's reader would refuse or misread (triangle strips, list properties
+  // other than the face's vertex indices, ...): read it with read_ply() (ply_reader.h), which
+  // checks its body as it reads. Only the header is checked here then, and `faces` is the face
+  // element's count (0 for triangle strips alone).
+  bool own_ply_reader = false;
 };
 
 // Checks `bytes` (the whole file) as `format`. Errors, naming the line or record:
 // kParseError for malformed or truncated files ("header declares 34835 vertices, file ends
 // after 1200"), kInvalidMesh for NaN or infinite coordinates and bad OBJ/OFF/PLY-ASCII face
-// indices, kUnsupported for variants OpenMesh would misread (binary OFF, PLY list properties
-// other than the face's vertex indices, coordinates outside single-precision range).
-// Bounded by the file size whatever the header claims; allocates nothing proportional to it.
+// indices, kUnsupported for variants OpenMesh would misread (binary OFF, coordinates outside
+// single-precision range). Bounded by the file size whatever the header claims; allocates
+// nothing proportional to it.
 Result<DeclaredCounts> precheck_mesh_file(MeshFormat format, const std::vector<uint8_t>& bytes);
 
 namespace scan {

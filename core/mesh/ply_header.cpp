@@ -11,7 +11,8 @@ Status parse_ply_property(std::string_view line, const std::string& where, PlyHe
   std::string_view type = next_token(line);
   if (type == "list") {
     property.is_list = true;
-    property.count_type = ply_type(next_token(line));
+    property.count_type_name = std::string(next_token(line));
+    property.count_type = ply_type(property.count_type_name);
     type = next_token(line);
     if (property.count_type == PlyType::kBad || is_float(property.count_type)) {
       return parse_error(where + "list property needs an integer count type");
@@ -79,6 +80,37 @@ Result<PlyHeader> parse_ply_header(std::string_view text) {
     SWW_RETURN_IF_ERROR(parse_ply_header_line(line, where, header));
   }
   return parse_error("the PLY header has no end_header line");
+}
+
+size_t last_mesh_element(const PlyHeader& header) {
+  size_t last = 0;
+  for (size_t e = 0; e < header.elements.size(); ++e) {
+    if (header.elements[e].name == "vertex" || is_face_element(header.elements[e])) last = e;
+  }
+  return last;
+}
+
+Status check_ply_elements(const PlyHeader& header) {
+  bool has_vertex = false, has_face = false;
+  const size_t last = last_mesh_element(header);
+  for (size_t e = 0; e < header.elements.size() && e <= last; ++e) {
+    const PlyElement& element = header.elements[e];
+    if (element.count > 0 && element.properties.empty()) {
+      return parse_error("element '" + element.name + "' has records but no properties");
+    }
+    for (const PlyProperty& p : element.properties) {
+      if (!is_face_element(element) || !is_index_property(p)) continue;
+      if (!p.is_list) {
+        return unsupported("property '" + p.name + "' of element '" + element.name +
+                           "' must be a list");
+      }
+      if (is_float(p.type)) return parse_error(element.name + " vertex indices must be integers");
+    }
+    has_vertex = has_vertex || element.name == "vertex";
+    has_face = has_face || is_face_element(element);
+  }
+  if (!has_vertex || !has_face) return parse_error("a PLY mesh needs a vertex and a face element");
+  return Status::ok();
 }
 
 }  // namespace sww::scan

@@ -55,6 +55,7 @@ struct PlyProperty {
   std::string name;
   bool is_list = false;
   PlyType count_type = PlyType::kBad;
+  std::string count_type_name;  // as the header spells it ("uchar", "uint8", ...)
   PlyType type = PlyType::kBad;
 };
 
@@ -74,8 +75,28 @@ struct PlyHeader {
 inline std::string plural_name(const std::string& element) {
   if (element == "vertex") return "vertices";
   if (element == "face") return "faces";
+  if (element == "tristrips") return "triangle strips";
   return "'" + element + "' records";
 }
+
+// Whether the index list `p` of a face or tristrips element holds vertex indices.
+inline bool is_index_property(const PlyProperty& p) {
+  return p.name == "vertex_indices" || p.name == "vertex_index";
+}
+
+// Whether `element` holds faces: polygons ("face") or triangle strips ("tristrips").
+inline bool is_face_element(const PlyElement& element) {
+  return element.name == "face" || element.name == "tristrips";
+}
+
+// The index of the last vertex, face or tristrips element (0 when there is none): no reader
+// looks at the elements after it.
+size_t last_mesh_element(const PlyHeader& header);
+
+// Refuses, up to last_mesh_element(), what no reader can read: an element with records but no
+// properties, vertex indices that are not a list (kUnsupported) or not integers, no vertex or
+// no face or tristrips element (kParseError).
+Status check_ply_elements(const PlyHeader& header);
 
 // Parses the header lines up to end_header. kParseError naming the line for a malformed one,
 // kUnsupported for an unknown format.

@@ -1,5 +1,6 @@
-// Pre-check of PLY files (ASCII and binary): the header, then a walk over the records of every
-// element up to and including "face", the last one OpenMesh reads.
+// Pre-check of PLY files (ASCII and binary): the header, then, for the files OpenMesh's reader
+// reads, a walk over the records of every element up to and including "face", the last one it
+// reads. The other files are left to read_ply() (ply_reader.h), which checks as it reads.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -13,35 +14,48 @@
 namespace sww::scan {
 namespace {
 
-// Refuses what OpenMesh's PLY reader would silently misread.
-Status check_ply_properties(const PlyHeader& header) {
+// The list count types OpenMesh's PLY reader (9.0) takes, by name: it fails on the others,
+// "int32" and "ushort" among them although it takes "int" and "uint16".
+bool openmesh_count_type(const std::string& name) {
+  return name == "uchar" || name == "uint8" || name == "uint16" || name == "int";
+}
+
+// Whether OpenMesh's PLY reader reads the file as its header describes it. It cannot skip list
+// properties (so neither triangle strips nor per-face texture coordinates), expects the face's
+// index list first and the vertex element before the face element, takes only some list count
+// types, and misreads integer coordinates, normals and texture coordinates. read_ply() reads
+// all of those.
+bool openmesh_reads_ply(const PlyHeader& header) {
   static const char* const kFloatOnly[] = {"x", "y", "z", "nx", "ny", "nz", "u", "v", "s", "t"};
-  bool has_vertex = false, has_face = false;
+  bool has_vertex = false;
   for (const PlyElement& element : header.elements) {
-    if (element.count > 0 && element.properties.empty()) {
-      return parse_error("element '" + element.name + "' has records but no properties");
-    }
-    for (const PlyProperty& p : element.properties) {
-      const bool indices =
-          element.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
-      if (p.is_list != indices) {
-        return unsupported(
-            "property '" + p.name + "' of element '" + element.name +
-            (p.is_list ? "' is a list, which OpenMesh's reader cannot skip" : "' must be a list"));
-      }
+    if (element.name == "face" && !has_vertex) return false;
+    for (size_t k = 0; k < element.properties.size(); ++k) {
+      const PlyProperty& p = element.properties[k];
+      const bool indices = element.name == "face" && p.is_list && is_index_property(p);
+      if (p.is_list && !indices) return false;
+      if (indices && (k != 0 || !openmesh_count_type(p.count_type_name))) return false;
       if (element.name == "vertex" &&
           std::find(std::begin(kFloatOnly), std::end(kFloatOnly), p.name) != std::end(kFloatOnly) &&
           !is_float(p.type)) {
-        return unsupported("vertex property '" + p.name + "' must be float or double");
+        return false;
       }
-      if (indices && is_float(p.type)) return parse_error("face vertex indices must be integers");
     }
     has_vertex = has_vertex || element.name == "vertex";
-    has_face = has_face || element.name == "face";
     if (element.name == "face") break;
   }
-  if (!has_vertex || !has_face) return parse_error("a PLY mesh needs a vertex and a face element");
-  return Status::ok();
+  return true;
+}
+
+// The declared counts of a file for read_ply(), which walks the body itself.
+DeclaredCounts own_reader_counts(const PlyHeader& header) {
+  DeclaredCounts counts;
+  for (const PlyElement& element : header.elements) {
+    if (element.name == "vertex") counts.vertices = element.count;
+    if (element.name == "face") counts.faces = element.count;
+  }
+  counts.own_ply_reader = true;
+  return counts;
 }
 
 // Records the count `element` declares; true for "face", the last element OpenMesh reads.
@@ -150,7 +164,8 @@ Result<DeclaredCounts> precheck_ply(const std::vector<uint8_t>& bytes) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   Result<PlyHeader> header = parse_ply_header(text);
   if (!header) return header.status();
-  SWW_RETURN_IF_ERROR(check_ply_properties(*header));
+  SWW_RETURN_IF_ERROR(check_ply_elements(*header));
+  if (!openmesh_reads_ply(*header)) return own_reader_counts(*header);
   if (header->encoding == PlyHeader::Encoding::kAscii) return walk_ply_ascii(*header, text);
   return walk_ply_binary(*header, bytes);
 }

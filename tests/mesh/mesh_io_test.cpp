@@ -314,12 +314,13 @@ TEST(MeshIo, RefusesEmptyUnknownAndMissingFiles) {
                     "no 'ply' magic");
   expect_load_error(dir.write("binary.off", "OFF BINARY\n"), StatusCode::kUnsupported,
                     "binary OFF");
+  // A face list OpenMesh cannot skip goes to our own reader, which finds the body missing.
   expect_load_error(
       dir.write("list.ply",
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                 "property list uchar float texcoord\nend_header\n"),
-      StatusCode::kUnsupported, "property 'texcoord' of element 'face' is a list");
+      StatusCode::kParseError, "list.ply: header declares 3 vertices, file ends after 0");
 }
 
 TEST(MeshIo, SaveFailureLeavesTheOldFileIntact) {

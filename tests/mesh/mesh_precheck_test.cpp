@@ -138,6 +138,30 @@ TEST(MeshPrecheckPly, AsciiRefusals) {
                  StatusCode::kParseError, "line 14: bad vertex index 'one' in face 0");
 }
 
+TEST(MeshPrecheckPly, WhatOpenMeshWouldMisreadGoesToOurReader) {
+  // Integer coordinates, lists it cannot skip (triangle strips among them), a property before
+  // the face list, a count type it does not take, the faces first: read_ply() reads them.
+  const std::string v = "ply\nformat ascii 1.0\nelement vertex 0\n";
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 0\nproperty list uchar int vertex_indices\n";
+  for (const std::string& header :
+       {v + "property int x\nproperty int y\nproperty int z\n" + face,
+        v + xyz + "property list uchar float tags\n" + face,
+        v + xyz + "element tristrips 0\nproperty list int int vertex_indices\n",
+        v + xyz + face + "property list uchar float texcoord\n",
+        v + xyz + "element face 0\nproperty uchar flags\nproperty list uchar int vertex_indices\n",
+        v + xyz + "element face 0\nproperty list int32 int vertex_indices\n",
+        "ply\nformat ascii 1.0\n" + face + "element vertex 0\n" + xyz}) {
+    Result<DeclaredCounts> counts = check(MeshFormat::kPly, header + "end_header\n");
+    ASSERT_TRUE(counts.is_ok()) << header << counts.status().message();
+    EXPECT_TRUE(counts->own_ply_reader) << header;
+  }
+  // What OpenMesh reads stays with OpenMesh.
+  Result<DeclaredCounts> plain = check(MeshFormat::kPly, v + xyz + face + "end_header\n");
+  ASSERT_TRUE(plain.is_ok()) << plain.status().message();
+  EXPECT_FALSE(plain->own_ply_reader);
+}
+
 TEST(MeshPrecheckPly, HeaderRefusals) {
   expect_refused(MeshFormat::kPly, "plx\n", StatusCode::kParseError,
                  "not a PLY file (no 'ply' magic)");
@@ -154,14 +178,7 @@ TEST(MeshPrecheckPly, HeaderRefusals) {
                  StatusCode::kParseError, "line 4: cannot read property type 'quad'");
   expect_refused(MeshFormat::kPly, "ply\nformat ascii 1.0\nwhatever 1\nend_header\n",
                  StatusCode::kParseError, "line 3: unknown PLY header keyword 'whatever'");
-  // What OpenMesh's reader would misread.
   const std::string v = "ply\nformat ascii 1.0\nelement vertex 0\n";
-  expect_refused(MeshFormat::kPly, v + "property int x\nend_header\n", StatusCode::kUnsupported,
-                 "vertex property 'x' must be float or double");
-  expect_refused(MeshFormat::kPly, v + "property list uchar float tags\nend_header\n",
-                 StatusCode::kUnsupported,
-                 "property 'tags' of element 'vertex' is a list, which OpenMesh's reader "
-                 "cannot skip");
   expect_refused(MeshFormat::kPly,
                  v + "property float x\nelement face 0\nproperty int vertex_indices\nend_header\n",
                  StatusCode::kUnsupported,

@@ -1,13 +1,17 @@
 // Memory bounds, measured by replacing operator new / delete for this test program: hostile
 // headers cannot make a decoder allocate beyond what the bytes can hold (a 40-byte file cannot
 // ask for gigabytes, whether it arrives whole or streamed behind a header that promises 4 GiB),
-// encoding stays under 300 bytes per input triangle, and repeated encodes do not grow the heap.
+// PLY triangle-strip files claiming billions of records load nothing of that size, encoding
+// stays under 300 bytes per input triangle, and repeated encodes do not grow the heap.
 #include <gtest/gtest.h>
 #include <malloc.h>
 
 #include <atomic>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <new>
+#include <string>
 #include <vector>
 
 #include "bitstream/byte_io.h"
@@ -103,6 +107,36 @@ TEST(MemoryBounds, StreamedSwingWrapperHeaderPromisingGigabytes) {
   const std::vector<uint8_t> file =
       file_claiming(ContainerMode::kSwingWrapper, 0xFFFFFFF0u, payload);
   EXPECT_LT(streamed_peak(file), kHostileLimitBytes);
+}
+
+// PLY files for our own reader (triangle strips): billions of vertices, strips or strip
+// entries claimed in a few bytes. It reserves for what the bytes can hold, not for the claims.
+TEST(MemoryBounds, TriangleStripFilesWithHugeCounts) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex %V\nproperty float x\n"
+      "property float y\nproperty float z\nelement tristrips %S\n"
+      "property list int int vertex_indices\nend_header\n";
+  const auto file = [&](const std::string& vertices, const std::string& strips, uint32_t entries) {
+    std::string text = header;
+    text.replace(text.find("%V"), 2, vertices);
+    text.replace(text.find("%S"), 2, strips);
+    std::string body(36, '\0');  // three vertices at the origin
+    for (uint32_t value : {entries, 0u, 1u, 2u}) {
+      for (int i = 0; i < 4; ++i) body.push_back(static_cast<char>(value >> (8 * i)));
+    }
+    return text + body;
+  };
+  const std::filesystem::path dir = test::scratch_dir("strip_counts");
+  const std::string cases[] = {file("4000000000", "1", 3), file("3", "3000000000", 3),
+                               file("3", "1", 2000000000u)};
+  for (const std::string& bytes : cases) {
+    const std::filesystem::path path = dir / "huge.ply";
+    std::ofstream(path, std::ios::binary) << bytes;
+    Result<IndexedMesh> mesh = Status::ok();
+    const size_t peak = peak_of([&] { mesh = load_mesh(path.string(), {}, nullptr); });
+    EXPECT_FALSE(mesh.is_ok());
+    EXPECT_LT(peak, size_t{64} << 10) << mesh.status().message();
+  }
 }
 
 TEST(MemoryBounds, EncodeStaysUnder300BytesPerTriangle) {
