@@ -214,6 +214,46 @@ TEST(MeshIo, TriangulatesQuadsAndNonConvexPolygons) {
   EXPECT_EQ(report.topology.boundary_loops[0].size(), 6u);
 }
 
+TEST(MeshIo, ObjVariantsInTheWildLoadTheTetrahedron) {
+  // Texture and normal references, relative indices (vertices interleaved with faces too),
+  // colour and w after the coordinates, groups and materials, tabs and CRLF line ends.
+  TempDir dir;
+  const std::string v = "v 0 0 0\nv 1.5 0 0\nv 0 1.25 0\nv 0 0 0.375\n";
+  const std::string vt = "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n";
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {"v/vt/vn", v + vt +
+                      "vn 0 0 1\nf 1/1/1 3/3/1 2/2/1\nf 1/1/1 2/2/1 4/4/1\n"
+                      "f 2/2/1 3/3/1 4/4/1\nf 1/1/1 4/4/1 3/3/1\n"},
+      {"v//vn", v + "vn 0 0 1\nf 1//1 3//1 2//1\nf 1//1 2//1 4//1\nf 2//1 3//1 4//1\n"
+                    "f 1//1 4//1 3//1\n"},
+      {"v/vt", v + vt + "f 1/1 3/3 2/2\nf 1/1 2/2 4/4\nf 2/2 3/3 4/4\nf 1/1 4/4 3/3\n"},
+      {"relative v/vt/vn", v + vt +
+                               "vn 0 0 1\nf -4/-4/-1 -2/-2/-1 -3/-3/-1\n"
+                               "f -4/-4/-1 -3/-3/-1 -1/-1/-1\nf -3/-3/-1 -2/-2/-1 -1/-1/-1\n"
+                               "f -4/-4/-1 -1/-1/-1 -2/-2/-1\n"},
+      {"interleaved relative",
+       "v 0 0 0\nv 1.5 0 0\nv 0 1.25 0\nf -3 -1 -2\nv 0 0 0.375\nf -4 -3 -1\nf -3 -2 -1\n"
+       "f -4 -1 -2\n"},
+      {"colour and w",
+       "v 0 0 0 1 0 0\nv 1.5 0 0 0 1 0\nv 0 1.25 0 0 0 1\nv 0 0 0.375 1.0\n"
+       "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"},
+      {"groups", "mtllib t.mtl\no tetra\n" + v +
+                     "g side\nusemtl red\ns 1\nf 1 3 2\nf 1 2 4\n"
+                     "s off\nf 2 3 4\nf 1 4 3\n"},
+      {"tabs and CRLF",
+       "v\t0 0 0\r\nv 1.5\t0 0\r\nv 0 1.25 0\r\nv 0 0 0.375\r\n"
+       "f 1 3 2\r\nf\t1 2 4\r\nf 2 3 4\r\nf 1 4 3\r\n"},
+  };
+  for (const auto& [what, text] : variants) {
+    MeshReport report;
+    Result<IndexedMesh> mesh = load(dir.write("variant.obj", text), &report);
+    ASSERT_TRUE(mesh) << what << ": " << mesh.status().message();
+    EXPECT_EQ(mesh->positions, tetrahedron().positions) << what;
+    EXPECT_EQ(mesh->triangles, tetrahedron().triangles) << what;
+    EXPECT_TRUE(report.warnings.empty()) << what;
+  }
+}
+
 TEST(MeshIo, RefusesNaNAndInfinity) {
   TempDir dir;
   expect_load_error(dir.write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n"),
