@@ -2,7 +2,8 @@
 // and the command-line tool each name the problem and where it is; the tool exits non-zero.
 //
 // Files come from assets/broken/ (see assets/README.md) or are written here for the cases the
-// assets do not cover (infinite coordinate, duplicate face, isolated vertex, a cut OBJ).
+// assets do not cover (infinite coordinate, duplicate face, isolated vertex, a cut OBJ, a cut
+// PLY triangle strip).
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -47,6 +48,11 @@ const BrokenCase kCases[] = {
     {"huge_exponent.obj",
      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 -1e400\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
      "not a number", "line 4: vertex 3"},
+    {"cut_strip.ply",
+     "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+     "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+     "0 0 0\n1 0 0\n0 1 0\n0 0 1\n6 0 2 1 3\n",
+     "declares 6 entries, the file ends after 4", "line 14: tristrips 0"},
     {"negative_index.obj",
      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 -9\n",
      "relative index -9", "line 8: face 3"},
