@@ -83,10 +83,11 @@ inline bool parse_double(std::string_view token, double& value) {
   return r.ec == std::errc() && r.ptr == token.data() + token.size() && !token.empty();
 }
 
-// A vertex coordinate as it will be read: a finite number within float range. `reader` says
-// who reads it in single precision, for the message.
-inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where,
-                               std::string_view reader = "OpenMesh reads floats") {
+// Why check_coordinate() refuses `token`. Out of line and cold: the check runs per coordinate.
+__attribute__((noinline, cold)) inline Status coordinate_error(std::string_view token,
+                                                               size_t vertex,
+                                                               const std::string& where,
+                                                               std::string_view reader) {
   double x = 0.0;
   if (!parse_double(token, x)) {
     return parse_error(where + "vertex " + str(vertex) + ": '" + std::string(token) +
@@ -96,11 +97,17 @@ inline Status check_coordinate(std::string_view token, size_t vertex, const std:
   if (std::isinf(x)) {
     return invalid_mesh(where + "vertex " + str(vertex) + " has an infinite coordinate");
   }
-  if (std::fabs(x) > static_cast<double>(FLT_MAX)) {
-    return unsupported(where + "vertex " + str(vertex) + ": coordinate " + std::string(token) +
-                       " is outside single-precision range (" + std::string(reader) + ")");
-  }
-  return Status::ok();
+  return unsupported(where + "vertex " + str(vertex) + ": coordinate " + std::string(token) +
+                     " is outside single-precision range (" + std::string(reader) + ")");
+}
+
+// A vertex coordinate as it will be read: a finite number within float range. `reader` says
+// who reads it in single precision, for the message.
+inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where,
+                               std::string_view reader = "OpenMesh reads floats") {
+  double x = 0.0;
+  if (parse_double(token, x) && std::fabs(x) <= static_cast<double>(FLT_MAX)) return Status::ok();
+  return coordinate_error(token, vertex, where, reader);
 }
 
 // A face's corner indices: in range and pairwise distinct (OpenMesh would drop repeats).
