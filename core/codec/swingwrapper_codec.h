@@ -50,6 +50,7 @@
 
 namespace sww {
 
+class ByteWriter;
 struct RetileResult;
 
 // Contexts of the clers symbols.
@@ -123,6 +124,10 @@ struct SwingWrapperHeader {
 // kCorruptData; a short buffer is kTruncated).
 Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, size_t size,
                                                      size_t payload_size);
+
+// Appends the payload header to w (the encoder's side of parse_swingwrapper_header()); h's
+// fields must be in range, header_bytes is not read.
+void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h);
 
 // Decodes a SwingWrapper payload (without the container header) fed in chunks of any size.
 // After each feed(), triangles() holds every face decoded so far (all three of its vertices are

@@ -1,41 +1,35 @@
-// SwingWrapper encoder and incremental decoder (see swingwrapper_codec.h).
+// SwTraversal: the decoded mesh while it grows, shared by the SwingWrapper encoder
+// (swingwrapper_encoder.cpp) and decoder (swingwrapper_decoder.cpp), with its two I/O policies.
+// Internal to the codec module: include it from those two files only.
 //
 // Encoder and decoder run one and the same traversal, SwTraversal::code_face(), templated on
 // an I/O policy: the encoder's writes the values it is given, the decoder's reads them. Every
 // context, prediction and candidate list is computed from the decoded state only, so the two
 // sides cannot drift apart.
-#include "codec/swingwrapper_codec.h"
+#pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
-#include <optional>
+#include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
-#include "bitstream/byte_io.h"
-#include "bitstream/container.h"
-#include "codec/payload_feed.h"
-#include "common/checks.h"
+#include "codec/swingwrapper_codec.h"
 #include "common/numeric.h"
 #include "edgebreaker/active_boundary.h"
 #include "entropy/models.h"
 #include "entropy/range_coder.h"
 #include "geometry/dihedral.h"
+#include "geometry/sizing.h"
 #include "mesh/corner_table.h"
-#include "retile/retiler.h"
 
 namespace sww {
-namespace {
+namespace swingwrapper_internal {
 
-// One face with its data, or one component start, never needs more input bytes than this:
-// a symbol (3 decisions) plus an M (two integers of 8 decisions and 4 direct bytes each), or
-// 36 bytes of first vertices (see kMaxBytesPerDecision).
-constexpr size_t kMaxUnitBytes = 128;
-// An adaptive decision costs at least about 0.0032 bits, a symbol three of them.
-constexpr uint64_t kMaxSymbolsPerPayloadByte = 1000;
-constexpr size_t kFirstVertexBytes = 36;
 constexpr uint32_t kNoSymbol = kNumClersSymbols;
 constexpr uint32_t kSymbolContexts = 30 * (kNumClersSymbols + 1);
 constexpr uint32_t kResidualContexts = 5 * 3;
@@ -55,19 +49,19 @@ struct SwModels {
   AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
 };
 
-double distance(const glm::dvec3& p, const glm::dvec3& q) {
+inline double distance(const glm::dvec3& p, const glm::dvec3& q) {
   const glm::dvec3 d = p - q;
   return std::sqrt(glm::dot(d, d));
 }
 
-uint32_t float_bits(double value) {
+inline uint32_t float_bits(double value) {
   const auto f = static_cast<float>(value);
   uint32_t bits = 0;
   std::memcpy(&bits, &f, sizeof(bits));
   return bits;
 }
 
-double from_float_bits(uint32_t bits) {
+inline double from_float_bits(uint32_t bits) {
   float f = 0;
   std::memcpy(&f, &bits, sizeof(f));
   return static_cast<double>(f);
@@ -138,7 +132,7 @@ class DecodeIO {
   RangeDecoder* decoder;
 };
 
-Status corrupt(const std::string& message) {
+inline Status corrupt(const std::string& message) {
   return Status(StatusCode::kCorruptData, "swingwrapper: " + message);
 }
 
@@ -488,370 +482,5 @@ class SwTraversal {
   size_t zero_residuals_ = 0;
 };
 
-void write_header(ByteWriter& w, const SwingWrapperHeader& h) {
-  w.put_u8(static_cast<uint8_t>(
-      static_cast<uint8_t>(h.clers_context) | (static_cast<uint8_t>(h.angle_prediction) << 4) |
-      (h.sizing.enabled() ? 0x08 : 0) | (h.has_dummies ? 0x40 : 0) | (h.has_holes ? 0x80 : 0)));
-  w.put_u8(static_cast<uint8_t>(h.angle_bits));
-  if (h.sizing.enabled()) {
-    for (uint8_t b :
-         {h.sizing.strength, h.sizing.range, h.sizing.reference, h.sizing.grading, h.sizing.rule})
-      w.put_u8(b);
-  }
-  w.put_varint(h.vertices);
-  w.put_varint(h.faces);
-  w.put_varint(h.components);
-}
-
-// The encoder's options, each within its range.
-Status check_options(const SwingWrapperEncodeOptions& options) {
-  SWW_RETURN_IF_ERROR(check_in_range(options.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits")
-                          .with_context("swingwrapper encode"));
-  SWW_RETURN_IF_ERROR(check_in_range(static_cast<uint8_t>(options.clers_context), 0,
-                                     kNumSwClersContexts - 1, "clers context")
-                          .with_context("swingwrapper encode"));
-  return check_in_range(static_cast<uint8_t>(options.angle_prediction), 0,
-                        kNumSwAnglePredictions - 1, "angle prediction")
-      .with_context("swingwrapper encode");
-}
-
-// Checks the retiling's own counts before encoding it.
-Status check_result(const RetileResult& r) {
-  const ClersString& clers = r.clers;
-  const size_t components = clers.component_starts.size();
-  if (components == 0 || r.first_vertices.size() != components) {
-    return Status(StatusCode::kInvalidArgument, "retiling: no components or first vertices");
-  }
-  if (clers.symbols.size() + components != r.mesh.num_triangles()) {
-    return Status(StatusCode::kInvalidArgument, "retiling: symbol and face counts differ");
-  }
-  size_t c = 0, s = 0, m = 0;
-  for (Clers symbol : clers.symbols) {
-    c += symbol == Clers::kC ? 1 : 0;
-    s += symbol == Clers::kS ? 1 : 0;
-    m += symbol == Clers::kM ? 1 : 0;
-  }
-  if (c != r.angle_codes.size() + clers.dummy_symbols.size() || s != clers.s_offsets.size() ||
-      m != clers.merges.size() ||
-      (!r.height_codes.empty() && (r.height_codes.size() != r.angle_codes.size() ||
-                                   r.lateral_codes.size() != r.angle_codes.size()))) {
-    return Status(StatusCode::kInvalidArgument,
-                  "retiling: angle codes, S offsets or merges do not match the symbols");
-  }
-  return Status::ok();
-}
-
-}  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// Encoder.
-
-Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
-                                                 const SwingWrapperEncodeOptions& options,
-                                                 SwingWrapperEncodeStats* stats) {
-  SWW_RETURN_IF_ERROR(check_options(options));
-  SWW_RETURN_IF_ERROR(check_result(result));
-  const ClersString& clers = result.clers;
-  SwingWrapperHeader header;
-  header.clers_context = options.clers_context;
-  header.angle_prediction = options.angle_prediction;
-  header.angle_bits = options.angle_bits;
-  header.sizing = result.sizing;
-  SWW_RETURN_IF_ERROR(check_sizing_params(header.sizing, StatusCode::kInvalidArgument)
-                          .with_context("swingwrapper encode"));
-  header.vertices = result.mesh.num_vertices();
-  header.faces = result.mesh.num_triangles();
-  header.components = result.clers.component_starts.size();
-  for (uint8_t hole : result.hole_faces) header.has_holes = header.has_holes || hole != 0;
-  header.has_dummies = header.has_holes && !clers.dummy_symbols.empty();
-  if (header.has_holes && result.hole_faces.size() != result.mesh.num_triangles()) {
-    return Status(StatusCode::kInvalidArgument,
-                  "swingwrapper encode: hole flags do not match the faces");
-  }
-  ByteWriter writer;
-  write_header(writer, header);
-
-  // Replay the decoder, writing each step's values.
-  SwTraversal traversal(header);
-  traversal.reserve(result.mesh.num_triangles(), result.mesh.num_vertices());
-  EncodeIO io;
-  size_t symbol = 0, code = 0, s = 0, m = 0, dummies = 0;
-  for (size_t c = 0; c < header.components; ++c) {
-    if (symbol != clers.component_starts[c]) {
-      return Status(StatusCode::kInvalidArgument,
-                    "swingwrapper encode: component " + std::to_string(c) + " starts at symbol " +
-                        std::to_string(clers.component_starts[c]) + ", traversal is at " +
-                        std::to_string(symbol));
-    }
-    std::array<uint32_t, 9> first{};
-    for (size_t k = 0; k < 9; ++k) {
-      first[k] = float_bits(result.first_vertices[c][k / 3][static_cast<glm::length_t>(k % 3)]);
-    }
-    uint32_t first_hole = header.has_holes ? result.hole_faces[traversal.num_faces()] : 0;
-    SWW_RETURN_IF_ERROR(traversal.code_component_start(io, first, first_hole));
-    while (!traversal.needs_component()) {
-      if (symbol >= clers.symbols.size()) {
-        return Status(StatusCode::kInvalidArgument, "swingwrapper encode: symbols run out");
-      }
-      FaceValues values;
-      const bool dummy =
-          dummies < clers.dummy_symbols.size() && clers.dummy_symbols[dummies] == symbol;
-      if (dummy) ++dummies;
-      values.symbol = clers.symbols[symbol++];
-      if (values.symbol == Clers::kC && !dummy) {
-        if (!result.height_codes.empty()) {
-          values.height_code = result.height_codes[code];
-          values.lateral_code = result.lateral_codes[code];
-        }
-        values.angle_code = result.angle_codes[code++];
-      }
-      if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[s++];
-      if (values.symbol == Clers::kM) values.merge = clers.merges[m++];
-      if (header.has_holes) values.hole = result.hole_faces[traversal.num_faces()];
-      Status status = traversal.code_face(io, values);
-      if (!status.is_ok()) {
-        return Status(
-            StatusCode::kInvalidArgument,
-            "swingwrapper encode, symbol " + std::to_string(symbol - 1) + ": " + status.message());
-      }
-    }
-  }
-  if (traversal.edge_length() != result.edge_length) {
-    return Status(StatusCode::kInvalidArgument,
-                  "swingwrapper encode: L from the first vertices differs from the retiler's");
-  }
-  if (traversal.positions().size() != result.mesh.num_vertices() ||
-      traversal.triangles() != result.mesh.triangles) {
-    return Status(StatusCode::kInvalidArgument,
-                  "swingwrapper encode: the replayed connectivity differs from the retiling");
-  }
-  for (size_t v = 0; v < result.mesh.num_vertices(); ++v) {
-    if (std::memcmp(&traversal.positions()[v], &result.mesh.positions[v], sizeof(glm::dvec3)) !=
-        0) {
-      return Status(StatusCode::kInvalidArgument,
-                    "swingwrapper encode: decoded vertex " + std::to_string(v) +
-                        " differs from the retiler's (were the angle bits " +
-                        std::to_string(options.angle_bits) + "?)");
-    }
-  }
-  const std::vector<uint8_t> body = io.encoder.finish();
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, writer.bytes(), body);
-
-  if (stats != nullptr) {
-    *stats = SwingWrapperEncodeStats{};
-    stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + writer.size();
-    stats->first_vertex_bytes = io.bytes[0];
-    stats->connectivity_bytes = io.bytes[1];
-    // The final flush belongs to the last symbols, mostly angles.
-    stats->geometry_bytes = body.size() - std::min(body.size(), io.bytes[0] + io.bytes[1]);
-    stats->triangles = result.mesh.num_triangles();
-    stats->vertices = result.mesh.num_vertices();
-    stats->components = header.components;
-    stats->handles = clers.merges.size();
-    for (Clers sym : clers.symbols) ++stats->labels[static_cast<size_t>(sym)];
-    stats->zero_residuals = traversal.zero_residuals();
-    stats->edge_length = traversal.edge_length();
-    stats->angle_bits = options.angle_bits;
-  }
-  return file;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Header.
-
-Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, size_t size,
-                                                     size_t payload_size) {
-  ByteReader reader(payload, size);
-  Result<uint8_t> format = reader.get_u8("format");
-  if (!format.is_ok()) return format.status().with_context("swingwrapper header");
-  Result<uint8_t> bits = reader.get_u8("angle bits");
-  if (!bits.is_ok()) return bits.status().with_context("swingwrapper header");
-  SizingParams sizing;
-  if ((*format & 0x08) != 0) {
-    uint8_t* fields[5] = {&sizing.strength, &sizing.range, &sizing.reference, &sizing.grading,
-                          &sizing.rule};
-    for (uint8_t* field : fields) {
-      Result<uint8_t> b = reader.get_u8("sizing parameters");
-      if (!b.is_ok()) return b.status().with_context("swingwrapper header");
-      *field = *b;
-    }
-  }
-  Result<uint64_t> counts[3] = {reader.get_varint("vertex count"), 0u, 0u};
-  if (counts[0].is_ok()) counts[1] = reader.get_varint("face count");
-  if (counts[0].is_ok() && counts[1].is_ok()) counts[2] = reader.get_varint("component count");
-  for (const Result<uint64_t>& count : counts) {
-    if (!count.is_ok()) return count.status().with_context("swingwrapper header");
-  }
-  SwingWrapperHeader h;
-  const uint8_t clers_context = *format & 0x07;
-  const auto prediction = static_cast<uint8_t>((*format >> 4) & 0x03);
-  h.has_holes = (*format & 0x80) != 0;
-  h.has_dummies = (*format & 0x40) != 0;
-  if (h.has_dummies && !h.has_holes) {
-    return Status(StatusCode::kUnsupported,
-                  "swingwrapper header: dummy-vertex holes without hole flags (format byte " +
-                      std::to_string(*format) + ")");
-  }
-  if (clers_context >= kNumSwClersContexts || prediction >= kNumSwAnglePredictions) {
-    return Status(StatusCode::kUnsupported,
-                  "swingwrapper header: unknown format byte " + std::to_string(*format));
-  }
-  if ((*format & 0x08) != 0 && sizing.strength == 0) {
-    return corrupt("header: the adaptive edge length flag is set with strength 0");
-  }
-  SWW_RETURN_IF_ERROR(check_sizing_params(sizing).with_context("swingwrapper: header"));
-  h.clers_context = static_cast<SwClersContext>(clers_context);
-  h.angle_prediction = static_cast<SwAnglePrediction>(prediction);
-  h.angle_bits = *bits;
-  h.sizing = sizing;
-  h.vertices = *counts[0];
-  h.faces = *counts[1];
-  h.components = *counts[2];
-  h.header_bytes = reader.position();
-  SWW_RETURN_IF_ERROR(check_in_range(h.angle_bits, kMinAngleBits, kMaxAngleBits, "angle bits",
-                                     StatusCode::kCorruptData)
-                          .with_context("swingwrapper: header"));
-  const uint64_t body = payload_size > h.header_bytes ? payload_size - h.header_bytes : 0;
-  if (h.components == 0 || h.components * kFirstVertexBytes > body) {
-    return corrupt("header: " + std::to_string(h.components) + " components need " +
-                   std::to_string(kFirstVertexBytes) + " bytes each, " + std::to_string(body) +
-                   " body bytes remain");
-  }
-  if (h.faces < 4 * h.components || h.faces > (body + 16) * kMaxSymbolsPerPayloadByte ||
-      h.faces >= kInvalidIndex / 3) {
-    return corrupt("header: " + std::to_string(h.faces) + " faces cannot fit in " +
-                   std::to_string(body) + " body bytes");
-  }
-  if (h.vertices < 4 * h.components || h.vertices > h.faces / 2 + 2 * h.components) {
-    return corrupt("header: " + std::to_string(h.vertices) + " vertices do not fit " +
-                   std::to_string(h.faces) + " faces");
-  }
-  return h;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Incremental decoder.
-
-struct SwingWrapperPayloadDecoder::State : PayloadFeed {
-  enum class Phase { kHeader, kBody, kDone, kFailed };
-
-  Phase phase = Phase::kHeader;
-  SwingWrapperHeader header;
-  std::optional<SwTraversal> traversal;
-
-  Status fail(Status status) {
-    phase = Phase::kFailed;
-    error = std::move(status);
-    return error;
-  }
-  Status decode_available();
-  Status read_header();
-  Status read_body();
-};
-
-Status SwingWrapperPayloadDecoder::State::decode_available() {
-  if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
-  if (phase == Phase::kBody) SWW_RETURN_IF_ERROR(read_body());
-  return Status::ok();
-}
-
-Status SwingWrapperPayloadDecoder::State::read_header() {
-  Result<SwingWrapperHeader> h =
-      parse_swingwrapper_header(buffer.data(), buffer.size(), payload_size);
-  if (!h.is_ok()) {
-    if (h.status().code() == StatusCode::kTruncated && !last) return Status::ok();
-    return fail(h.status());
-  }
-  header = *h;
-  body_offset = header.header_bytes;
-  traversal.emplace(header);
-  // Counts are bounded by the payload, but a streamed header may promise a payload that never
-  // comes: reserve only for what the bytes present can hold.
-  const size_t cap = buffer.size() * 64 + 1024;
-  traversal->reserve(std::min<size_t>(static_cast<size_t>(header.faces), cap),
-                     std::min<size_t>(static_cast<size_t>(header.vertices), cap));
-  phase = Phase::kBody;
-  return Status::ok();
-}
-
-Status SwingWrapperPayloadDecoder::State::read_body() {
-  if (!start_body(kMaxUnitBytes)) return Status::ok();
-  DecodeIO io(&*rd);
-  SwTraversal& t = *traversal;
-  while (t.num_faces() < header.faces && unit_available(kMaxUnitBytes)) {
-    Status status;
-    if (t.needs_component()) {
-      if (t.components() == header.components) {
-        return fail(
-            corrupt("more components than the header's " + std::to_string(header.components)));
-      }
-      std::array<uint32_t, 9> first{};
-      uint32_t hole = 0;
-      status = t.code_component_start(io, first, hole);
-    } else {
-      FaceValues values;
-      status = t.code_face(io, values);
-      if (status.is_ok() && t.positions().size() > header.vertices) {
-        status = corrupt("more vertices than the header's " + std::to_string(header.vertices));
-      }
-    }
-    if (status.is_ok() && rd->overrun() && last) status = rd->check("swingwrapper body");
-    if (!status.is_ok()) {
-      if (status.code() == StatusCode::kCorruptData && rd->overrun()) {
-        status = rd->check("swingwrapper body");
-      }
-      return fail(status.with_context("face " + std::to_string(t.num_faces())));
-    }
-  }
-  if (t.num_faces() < header.faces) return Status::ok();
-  if (Status status = rd->check("swingwrapper body"); !status.is_ok()) return fail(status);
-  if (!t.needs_component() || t.components() != header.components ||
-      t.positions().size() != header.vertices) {
-    return fail(corrupt("the body ends with " + std::to_string(t.components()) +
-                        " components and " + std::to_string(t.positions().size()) +
-                        " vertices, the header says " + std::to_string(header.components) +
-                        " and " + std::to_string(header.vertices)));
-  }
-  // The range coder reads exactly the bytes its encoder wrote: anything left is not ours.
-  const size_t used = header.header_bytes + rd->position();
-  if (used != payload_size) {
-    return fail(corrupt("the body ends after " + std::to_string(used) + " of the payload's " +
-                        std::to_string(payload_size) + " bytes"));
-  }
-  phase = Phase::kDone;
-  return Status::ok();
-}
-
-SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(size_t payload_size)
-    : state_(std::make_unique<State>()) {
-  state_->payload_size = payload_size;
-}
-SwingWrapperPayloadDecoder::~SwingWrapperPayloadDecoder() = default;
-SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept =
-    default;
-SwingWrapperPayloadDecoder& SwingWrapperPayloadDecoder::operator=(
-    SwingWrapperPayloadDecoder&&) noexcept = default;
-
-Status SwingWrapperPayloadDecoder::feed(const uint8_t* data, size_t size) {
-  return feed_payload(*state_, "swingwrapper", data, size);
-}
-
-bool SwingWrapperPayloadDecoder::done() const {
-  return state_->phase == State::Phase::kDone;
-}
-
-const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
-  return state_->traversal ? state_->traversal->positions() : kNoPositions;
-}
-const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
-  return state_->traversal ? state_->traversal->visible_triangles() : kNoTriangles;
-}
-size_t SwingWrapperPayloadDecoder::expected_triangles() const {
-  return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);
-}
-double SwingWrapperPayloadDecoder::edge_length() const {
-  return state_->traversal ? state_->traversal->edge_length() : 0;
-}
-
+}  // namespace swingwrapper_internal
 }  // namespace sww

@@ -1,0 +1,146 @@
+// The incremental SwingWrapper decoder (SwingWrapperPayloadDecoder): it parses the payload
+// header, then decodes faces with the shared traversal (swingwrapper_traversal.h) while a whole
+// unit of input is at hand, and checks the body's counts and length at its end.
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "codec/payload_feed.h"
+#include "codec/swingwrapper_codec.h"
+#include "codec/swingwrapper_traversal.h"
+
+namespace sww {
+namespace {
+
+// One face with its data, or one component start, never needs more input bytes than this:
+// a symbol (3 decisions) plus an M (two integers of 8 decisions and 4 direct bytes each), or
+// 36 bytes of first vertices (see kMaxBytesPerDecision).
+constexpr size_t kMaxUnitBytes = 128;
+
+}  // namespace
+
+using namespace swingwrapper_internal;
+
+struct SwingWrapperPayloadDecoder::State : PayloadFeed {
+  enum class Phase { kHeader, kBody, kDone, kFailed };
+
+  Phase phase = Phase::kHeader;
+  SwingWrapperHeader header;
+  std::optional<SwTraversal> traversal;
+
+  Status fail(Status status) {
+    phase = Phase::kFailed;
+    error = std::move(status);
+    return error;
+  }
+  Status decode_available();
+  Status read_header();
+  Status read_body();
+};
+
+Status SwingWrapperPayloadDecoder::State::decode_available() {
+  if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
+  if (phase == Phase::kBody) SWW_RETURN_IF_ERROR(read_body());
+  return Status::ok();
+}
+
+Status SwingWrapperPayloadDecoder::State::read_header() {
+  Result<SwingWrapperHeader> h =
+      parse_swingwrapper_header(buffer.data(), buffer.size(), payload_size);
+  if (!h.is_ok()) {
+    if (h.status().code() == StatusCode::kTruncated && !last) return Status::ok();
+    return fail(h.status());
+  }
+  header = *h;
+  body_offset = header.header_bytes;
+  traversal.emplace(header);
+  // Counts are bounded by the payload, but a streamed header may promise a payload that never
+  // comes: reserve only for what the bytes present can hold.
+  const size_t cap = buffer.size() * 64 + 1024;
+  traversal->reserve(std::min<size_t>(static_cast<size_t>(header.faces), cap),
+                     std::min<size_t>(static_cast<size_t>(header.vertices), cap));
+  phase = Phase::kBody;
+  return Status::ok();
+}
+
+Status SwingWrapperPayloadDecoder::State::read_body() {
+  if (!start_body(kMaxUnitBytes)) return Status::ok();
+  DecodeIO io(&*rd);
+  SwTraversal& t = *traversal;
+  while (t.num_faces() < header.faces && unit_available(kMaxUnitBytes)) {
+    Status status;
+    if (t.needs_component()) {
+      if (t.components() == header.components) {
+        return fail(
+            corrupt("more components than the header's " + std::to_string(header.components)));
+      }
+      std::array<uint32_t, 9> first{};
+      uint32_t hole = 0;
+      status = t.code_component_start(io, first, hole);
+    } else {
+      FaceValues values;
+      status = t.code_face(io, values);
+      if (status.is_ok() && t.positions().size() > header.vertices) {
+        status = corrupt("more vertices than the header's " + std::to_string(header.vertices));
+      }
+    }
+    if (status.is_ok() && rd->overrun() && last) status = rd->check("swingwrapper body");
+    if (!status.is_ok()) {
+      if (status.code() == StatusCode::kCorruptData && rd->overrun()) {
+        status = rd->check("swingwrapper body");
+      }
+      return fail(status.with_context("face " + std::to_string(t.num_faces())));
+    }
+  }
+  if (t.num_faces() < header.faces) return Status::ok();
+  if (Status status = rd->check("swingwrapper body"); !status.is_ok()) return fail(status);
+  if (!t.needs_component() || t.components() != header.components ||
+      t.positions().size() != header.vertices) {
+    return fail(corrupt("the body ends with " + std::to_string(t.components()) +
+                        " components and " + std::to_string(t.positions().size()) +
+                        " vertices, the header says " + std::to_string(header.components) +
+                        " and " + std::to_string(header.vertices)));
+  }
+  // The range coder reads exactly the bytes its encoder wrote: anything left is not ours.
+  const size_t used = header.header_bytes + rd->position();
+  if (used != payload_size) {
+    return fail(corrupt("the body ends after " + std::to_string(used) + " of the payload's " +
+                        std::to_string(payload_size) + " bytes"));
+  }
+  phase = Phase::kDone;
+  return Status::ok();
+}
+
+SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(size_t payload_size)
+    : state_(std::make_unique<State>()) {
+  state_->payload_size = payload_size;
+}
+SwingWrapperPayloadDecoder::~SwingWrapperPayloadDecoder() = default;
+SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept =
+    default;
+SwingWrapperPayloadDecoder& SwingWrapperPayloadDecoder::operator=(
+    SwingWrapperPayloadDecoder&&) noexcept = default;
+
+Status SwingWrapperPayloadDecoder::feed(const uint8_t* data, size_t size) {
+  return feed_payload(*state_, "swingwrapper", data, size);
+}
+
+bool SwingWrapperPayloadDecoder::done() const {
+  return state_->phase == State::Phase::kDone;
+}
+
+const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
+  return state_->traversal ? state_->traversal->positions() : kNoPositions;
+}
+const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
+  return state_->traversal ? state_->traversal->visible_triangles() : kNoTriangles;
+}
+size_t SwingWrapperPayloadDecoder::expected_triangles() const {
+  return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);
+}
+double SwingWrapperPayloadDecoder::edge_length() const {
+  return state_->traversal ? state_->traversal->edge_length() : 0;
+}
+
+}  // namespace sww
