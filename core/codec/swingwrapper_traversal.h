@@ -221,10 +221,36 @@ class SwTraversal {
   const std::vector<Triangle>& visible_triangles() const { return visible_; }
   const std::vector<uint8_t>& hole_flags() const { return holes_; }
 
-  // One face across the current gate.
+  // One face across the current gate: its symbol, then what the symbol carries, then the
+  // hole bookkeeping.
   template <class IO>
   Status code_face(IO& io, FaceValues& values) {
     const ActiveBoundary::Gate gate = boundary_.gate();
+    set_gate_length(gate);
+    const Prediction p = predict(gate);
+    uint32_t symbol = static_cast<uint32_t>(values.symbol);
+    const bool hole_first = code_symbol(io, gate, p, values, symbol);
+    if (symbol >= kNumClersSymbols) return corrupt("invalid clers symbol");
+    values.symbol = static_cast<Clers>(symbol);
+    const Result<uint32_t> face = apply_symbol(io, gate, p, hole_first, values);
+    if (!face.is_ok()) return face.status();
+    SWW_RETURN_IF_ERROR(code_face_hole(io, gate, values));
+    sync_sizing();
+    prev2_ = prev1_;
+    prev1_ = symbol;
+    return Status::ok();
+  }
+
+ private:
+  struct Prediction {
+    GateFrame frame;
+    uint32_t code = 0;
+    int neighbours = 0;  // dihedral angles the prediction averaged
+    glm::dvec3 tip{0.0};
+  };
+
+  // L_g and its height at the gate (L when uniform).
+  void set_gate_length(const ActiveBoundary::Gate& gate) {
     if (header_.sizing.enabled()) {
       gate_length_ = sizing_.gate_length(gate.a, gate.b, gate.behind);
       gate_height_ = SizingField::height_of(gate_length_);
@@ -232,8 +258,13 @@ class SwTraversal {
       gate_length_ = edge_length_;
       gate_height_ = height_;
     }
-    const Prediction p = predict(gate);
-    uint32_t symbol = static_cast<uint32_t>(values.symbol);
+  }
+
+  // The face's symbol, after its hole flag with dummy-vertex holes. Returns whether the face
+  // closes a hole with its flag coded first (its symbol then has the hole contexts).
+  template <class IO>
+  bool code_symbol(IO& io, const ActiveBoundary::Gate& gate, const Prediction& p,
+                   FaceValues& values, uint32_t& symbol) {
     const bool dummies = header_.has_dummies;
     uint32_t dummy_context = 0;
     if (dummies) {
@@ -248,42 +279,25 @@ class SwTraversal {
     } else {
       io.tree(models_->symbol[symbol_context(gate, p)], symbol, Part::kConnectivity);
     }
-    if (symbol >= kNumClersSymbols) return corrupt("invalid clers symbol");
-    values.symbol = static_cast<Clers>(symbol);
-    Result<uint32_t> face = 0u;
+    return hole_first;
+  }
+
+  // Codes what the symbol carries and adds its face; returns the face.
+  template <class IO>
+  Result<uint32_t> apply_symbol(IO& io, const ActiveBoundary::Gate& gate, const Prediction& p,
+                                bool hole_first, FaceValues& values) {
     switch (values.symbol) {
-      case Clers::kC: {
-        const auto v = static_cast<uint32_t>(positions_.size());
-        if (hole_first) {
-          // A hole's dummy vertex: no geometry, kept at the gate's midpoint.
-          positions_.push_back(p.frame.mid);
-          boundary_.mark_dummy(v);
-          face = boundary_.apply_c(v);
-          break;
-        }
-        SWW_RETURN_IF_ERROR(code_angle(io, p, values));
-        if (dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
-        positions_.push_back(quantizer_.place_tip(p.frame,
-                                                  tip_height(gate_height_, values.height_code),
-                                                  values.angle_code) +
-                             tip_lateral(gate_height_, values.lateral_code) * p.frame.e);
-        sizing_.set_vertex_length(v, gate_length_);
-        face = boundary_.apply_c(v);
-        break;
-      }
+      case Clers::kC:
+        return apply_c(io, gate, p, hole_first, values);
       case Clers::kL:
-        face = boundary_.apply_l();
-        break;
+        return boundary_.apply_l();
       case Clers::kR:
-        face = boundary_.apply_r();
-        break;
+        return boundary_.apply_r();
       case Clers::kE:
-        face = boundary_.apply_e();
-        break;
+        return boundary_.apply_e();
       case Clers::kS:
         SWW_RETURN_IF_ERROR(code_s_tip(io, gate, p, hole_first, values));
-        face = boundary_.apply_s(values.s_offset);
-        break;
+        return boundary_.apply_s(values.s_offset);
       case Clers::kM:
         io.uint(models_->merge_depth, values.merge.depth, Part::kConnectivity);
         io.uint(models_->merge_offset, values.merge.offset, Part::kConnectivity);
@@ -291,34 +305,48 @@ class SwTraversal {
           return corrupt("M names stacked loop " + std::to_string(values.merge.depth) + " of " +
                          std::to_string(boundary_.stack_size()));
         }
-        face = boundary_.apply_m(values.merge.depth, values.merge.offset);
-        break;
+        return boundary_.apply_m(values.merge.depth, values.merge.offset);
     }
-    if (!face.is_ok()) return face.status();
-    if (dummies) {
-      record_hole(values.hole);
-      if (values.hole != 0) {
-        if (near_hole_.size() < positions_.size()) near_hole_.resize(positions_.size(), 0);
-        near_hole_[gate.a] = near_hole_[gate.b] = 1;
-      }
-      if (Status skipped = boundary_.skip_dummy_gates(); !skipped.is_ok())
-        return corrupt(skipped.message());
-    } else {
-      code_hole(io, holes_[gate.face], values.hole);
-    }
-    sync_sizing();
-    prev2_ = prev1_;
-    prev1_ = symbol;
-    return Status::ok();
+    return 0u;
   }
 
- private:
-  struct Prediction {
-    GateFrame frame;
-    uint32_t code = 0;
-    int neighbours = 0;  // dihedral angles the prediction averaged
-    glm::dvec3 tip{0.0};
-  };
+  // A C face: its new tip, from the angle (and height) codes or, for a hole, a dummy vertex.
+  template <class IO>
+  Result<uint32_t> apply_c(IO& io, const ActiveBoundary::Gate& gate, const Prediction& p,
+                           bool hole_first, FaceValues& values) {
+    const auto v = static_cast<uint32_t>(positions_.size());
+    if (hole_first) {
+      // A hole's dummy vertex: no geometry, kept at the gate's midpoint.
+      positions_.push_back(p.frame.mid);
+      boundary_.mark_dummy(v);
+      return boundary_.apply_c(v);
+    }
+    SWW_RETURN_IF_ERROR(code_angle(io, p, values));
+    if (header_.has_dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
+    positions_.push_back(quantizer_.place_tip(p.frame, tip_height(gate_height_, values.height_code),
+                                              values.angle_code) +
+                         tip_lateral(gate_height_, values.lateral_code) * p.frame.e);
+    sizing_.set_vertex_length(v, gate_length_);
+    return boundary_.apply_c(v);
+  }
+
+  // After the face is added: its hole flag (coded here unless it came before the symbol), and
+  // with dummy-vertex holes the marks near holes and the skip past gates of hole faces.
+  template <class IO>
+  Status code_face_hole(IO& io, const ActiveBoundary::Gate& gate, FaceValues& values) {
+    if (!header_.has_dummies) {
+      code_hole(io, holes_[gate.face], values.hole);
+      return Status::ok();
+    }
+    record_hole(values.hole);
+    if (values.hole != 0) {
+      if (near_hole_.size() < positions_.size()) near_hole_.resize(positions_.size(), 0);
+      near_hole_[gate.a] = near_hole_[gate.b] = 1;
+    }
+    if (Status skipped = boundary_.skip_dummy_gates(); !skipped.is_ok())
+      return corrupt(skipped.message());
+    return Status::ok();
+  }
 
   // The predicted C tip at the gate.
   Prediction predict(const ActiveBoundary::Gate& gate) const {
