@@ -59,14 +59,9 @@ Status check_result(const RetileResult& r) {
   return Status::ok();
 }
 
-}  // namespace
-
-Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
-                                                 const SwingWrapperEncodeOptions& options,
-                                                 SwingWrapperEncodeStats* stats) {
-  SWW_RETURN_IF_ERROR(check_options(options));
-  SWW_RETURN_IF_ERROR(check_result(result));
-  const ClersString& clers = result.clers;
+// The payload header for the retiling, from the options and the retiling's counts.
+Result<SwingWrapperHeader> make_header(const RetileResult& result,
+                                       const SwingWrapperEncodeOptions& options) {
   SwingWrapperHeader header;
   header.clers_context = options.clers_context;
   header.angle_prediction = options.angle_prediction;
@@ -78,59 +73,75 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
   header.faces = result.mesh.num_triangles();
   header.components = result.clers.component_starts.size();
   for (uint8_t hole : result.hole_faces) header.has_holes = header.has_holes || hole != 0;
-  header.has_dummies = header.has_holes && !clers.dummy_symbols.empty();
+  header.has_dummies = header.has_holes && !result.clers.dummy_symbols.empty();
   if (header.has_holes && result.hole_faces.size() != result.mesh.num_triangles()) {
     return Status(StatusCode::kInvalidArgument,
                   "swingwrapper encode: hole flags do not match the faces");
   }
-  ByteWriter writer;
-  write_swingwrapper_header(writer, header);
+  return header;
+}
 
-  // Replay the decoder, writing each step's values.
-  SwTraversal traversal(header);
-  traversal.reserve(result.mesh.num_triangles(), result.mesh.num_vertices());
-  EncodeIO io;
+// How far the replay has read each of the retiling's lists.
+struct ReplayCursor {
   size_t symbol = 0, code = 0, s = 0, m = 0, dummies = 0;
-  for (size_t c = 0; c < header.components; ++c) {
-    if (symbol != clers.component_starts[c]) {
-      return Status(StatusCode::kInvalidArgument,
-                    "swingwrapper encode: component " + std::to_string(c) + " starts at symbol " +
-                        std::to_string(clers.component_starts[c]) + ", traversal is at " +
-                        std::to_string(symbol));
+};
+
+// The values of the next face of the retiling, at the traversal's next face.
+FaceValues next_face_values(const RetileResult& result, const SwingWrapperHeader& header,
+                            size_t face, ReplayCursor& at) {
+  const ClersString& clers = result.clers;
+  FaceValues values;
+  const bool dummy =
+      at.dummies < clers.dummy_symbols.size() && clers.dummy_symbols[at.dummies] == at.symbol;
+  if (dummy) ++at.dummies;
+  values.symbol = clers.symbols[at.symbol++];
+  if (values.symbol == Clers::kC && !dummy) {
+    if (!result.height_codes.empty()) {
+      values.height_code = result.height_codes[at.code];
+      values.lateral_code = result.lateral_codes[at.code];
     }
-    std::array<uint32_t, 9> first{};
-    for (size_t k = 0; k < 9; ++k) {
-      first[k] = float_bits(result.first_vertices[c][k / 3][static_cast<glm::length_t>(k % 3)]);
+    values.angle_code = result.angle_codes[at.code++];
+  }
+  if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[at.s++];
+  if (values.symbol == Clers::kM) values.merge = clers.merges[at.m++];
+  if (header.has_holes) values.hole = result.hole_faces[face];
+  return values;
+}
+
+// One component: its first vertices, then its faces until the traversal closes it.
+Status replay_component(const RetileResult& result, const SwingWrapperHeader& header, size_t c,
+                        SwTraversal& traversal, EncodeIO& io, ReplayCursor& at) {
+  const ClersString& clers = result.clers;
+  if (at.symbol != clers.component_starts[c]) {
+    return Status(StatusCode::kInvalidArgument,
+                  "swingwrapper encode: component " + std::to_string(c) + " starts at symbol " +
+                      std::to_string(clers.component_starts[c]) + ", traversal is at " +
+                      std::to_string(at.symbol));
+  }
+  std::array<uint32_t, 9> first{};
+  for (size_t k = 0; k < 9; ++k) {
+    first[k] = float_bits(result.first_vertices[c][k / 3][static_cast<glm::length_t>(k % 3)]);
+  }
+  uint32_t first_hole = header.has_holes ? result.hole_faces[traversal.num_faces()] : 0;
+  SWW_RETURN_IF_ERROR(traversal.code_component_start(io, first, first_hole));
+  while (!traversal.needs_component()) {
+    if (at.symbol >= clers.symbols.size()) {
+      return Status(StatusCode::kInvalidArgument, "swingwrapper encode: symbols run out");
     }
-    uint32_t first_hole = header.has_holes ? result.hole_faces[traversal.num_faces()] : 0;
-    SWW_RETURN_IF_ERROR(traversal.code_component_start(io, first, first_hole));
-    while (!traversal.needs_component()) {
-      if (symbol >= clers.symbols.size()) {
-        return Status(StatusCode::kInvalidArgument, "swingwrapper encode: symbols run out");
-      }
-      FaceValues values;
-      const bool dummy =
-          dummies < clers.dummy_symbols.size() && clers.dummy_symbols[dummies] == symbol;
-      if (dummy) ++dummies;
-      values.symbol = clers.symbols[symbol++];
-      if (values.symbol == Clers::kC && !dummy) {
-        if (!result.height_codes.empty()) {
-          values.height_code = result.height_codes[code];
-          values.lateral_code = result.lateral_codes[code];
-        }
-        values.angle_code = result.angle_codes[code++];
-      }
-      if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[s++];
-      if (values.symbol == Clers::kM) values.merge = clers.merges[m++];
-      if (header.has_holes) values.hole = result.hole_faces[traversal.num_faces()];
-      Status status = traversal.code_face(io, values);
-      if (!status.is_ok()) {
-        return Status(
-            StatusCode::kInvalidArgument,
-            "swingwrapper encode, symbol " + std::to_string(symbol - 1) + ": " + status.message());
-      }
+    FaceValues values = next_face_values(result, header, traversal.num_faces(), at);
+    Status status = traversal.code_face(io, values);
+    if (!status.is_ok()) {
+      return Status(
+          StatusCode::kInvalidArgument,
+          "swingwrapper encode, symbol " + std::to_string(at.symbol - 1) + ": " + status.message());
     }
   }
+  return Status::ok();
+}
+
+// Whether the replay rebuilt the retiling: L, connectivity and every position bit for bit.
+Status check_replay(const RetileResult& result, const SwingWrapperEncodeOptions& options,
+                    const SwTraversal& traversal) {
   if (traversal.edge_length() != result.edge_length) {
     return Status(StatusCode::kInvalidArgument,
                   "swingwrapper encode: L from the first vertices differs from the retiler's");
@@ -149,25 +160,62 @@ Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
                         std::to_string(options.angle_bits) + "?)");
     }
   }
+  return Status::ok();
+}
+
+// Sizes and counts of the finished file.
+SwingWrapperEncodeStats encode_stats(const RetileResult& result,
+                                     const SwingWrapperEncodeOptions& options,
+                                     const SwingWrapperHeader& header, const SwTraversal& traversal,
+                                     const EncodeIO& io, size_t header_bytes, size_t body_bytes,
+                                     size_t file_bytes) {
+  SwingWrapperEncodeStats stats;
+  stats.total_bytes = file_bytes;
+  stats.header_bytes = kContainerHeaderSize + header_bytes;
+  stats.first_vertex_bytes = io.bytes[0];
+  stats.connectivity_bytes = io.bytes[1];
+  // The final flush belongs to the last symbols, mostly angles.
+  stats.geometry_bytes = body_bytes - std::min(body_bytes, io.bytes[0] + io.bytes[1]);
+  stats.triangles = result.mesh.num_triangles();
+  stats.vertices = result.mesh.num_vertices();
+  stats.components = header.components;
+  stats.handles = result.clers.merges.size();
+  for (Clers sym : result.clers.symbols) ++stats.labels[static_cast<size_t>(sym)];
+  stats.zero_residuals = traversal.zero_residuals();
+  stats.edge_length = traversal.edge_length();
+  stats.angle_bits = options.angle_bits;
+  return stats;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
+                                                 const SwingWrapperEncodeOptions& options,
+                                                 SwingWrapperEncodeStats* stats) {
+  // Check the options and the retiling's counts.
+  SWW_RETURN_IF_ERROR(check_options(options));
+  SWW_RETURN_IF_ERROR(check_result(result));
+  // Write the payload header.
+  Result<SwingWrapperHeader> header = make_header(result, options);
+  if (!header.is_ok()) return header.status();
+  ByteWriter writer;
+  write_swingwrapper_header(writer, *header);
+  // Replay the decoder, writing each step's values.
+  SwTraversal traversal(*header);
+  traversal.reserve(result.mesh.num_triangles(), result.mesh.num_vertices());
+  EncodeIO io;
+  ReplayCursor at;
+  for (size_t c = 0; c < header->components; ++c) {
+    SWW_RETURN_IF_ERROR(replay_component(result, *header, c, traversal, io, at));
+  }
+  // Check that the decoder will rebuild the retiling.
+  SWW_RETURN_IF_ERROR(check_replay(result, options, traversal));
+  // Wrap the body in the container.
   const std::vector<uint8_t> body = io.encoder.finish();
   std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, writer.bytes(), body);
-
   if (stats != nullptr) {
-    *stats = SwingWrapperEncodeStats{};
-    stats->total_bytes = file.size();
-    stats->header_bytes = kContainerHeaderSize + writer.size();
-    stats->first_vertex_bytes = io.bytes[0];
-    stats->connectivity_bytes = io.bytes[1];
-    // The final flush belongs to the last symbols, mostly angles.
-    stats->geometry_bytes = body.size() - std::min(body.size(), io.bytes[0] + io.bytes[1]);
-    stats->triangles = result.mesh.num_triangles();
-    stats->vertices = result.mesh.num_vertices();
-    stats->components = header.components;
-    stats->handles = clers.merges.size();
-    for (Clers sym : clers.symbols) ++stats->labels[static_cast<size_t>(sym)];
-    stats->zero_residuals = traversal.zero_residuals();
-    stats->edge_length = traversal.edge_length();
-    stats->angle_bits = options.angle_bits;
+    *stats = encode_stats(result, options, *header, traversal, io, writer.size(), body.size(),
+                          file.size());
   }
   return file;
 }
