@@ -116,6 +116,96 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
   return out;
 }
 
+namespace {
+
+// The settings of every trial. k is matched to the first guess and then kept: a k that changed
+// between trials would make the size jump by a sixth at the switch and the search could not
+// settle near it.
+SwingWrapperEncodeSettings trial_settings(const IndexedMesh& mesh,
+                                          const SwingWrapperEncodeSettings& settings,
+                                          double first_length) {
+  SwingWrapperEncodeSettings run = settings;
+  if (settings.auto_angle_bits) {
+    run.auto_angle_bits = false;
+    run.retile.angle_bits = auto_angle_bits(first_length, bounding_box_diagonal(mesh));
+  }
+  return run;
+}
+
+// What the search keeps besides its result.
+struct SizeSearch {
+  double best_error = HUGE_VAL;  // |log(bytes / target)| of out.best
+  Status first_failure;
+};
+
+// One trial at L = length, kept in out.best when it comes closest so far. A retiling failure is
+// a trial that failed; any other error ends the search.
+Result<SwingWrapperTrial> run_trial(const IndexedMesh& mesh, SwingWrapperEncodeSettings& run,
+                                    double length, double target, TargetSizeResult& out,
+                                    SizeSearch& search) {
+  run.retile.edge_length = length;
+  const auto start = std::chrono::steady_clock::now();
+  Result<SwingWrapperEncoding> encoded = encode_mesh_swingwrapper(mesh, run);
+  SwingWrapperTrial trial;
+  trial.requested_length = length;
+  trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!encoded.is_ok()) {
+    if (encoded.status().code() != StatusCode::kRetileFailure) return encoded.status();
+    if (search.first_failure.is_ok()) search.first_failure = encoded.status();
+    trial.failure = encoded.status().message();
+    out.smallest_failed_length =
+        out.smallest_failed_length == 0 ? length : std::min(out.smallest_failed_length, length);
+    return trial;
+  }
+  // The adaptive field's strength, range and grading stay the caller's: only L is searched. Its
+  // reference curvature (κ in model units, so it holds at any L) comes from the first trial's
+  // uniform run, and later trials reuse it instead of running their own.
+  if (run.retile.adapt.strength > 0 && !(run.retile.adapt.reference_curvature > 0)) {
+    run.retile.adapt.reference_curvature = encoded->retiled.reference_curvature;
+  }
+  trial.ok = true;
+  trial.bytes = encoded->file.size();
+  trial.angle_bits = encoded->stats.angle_bits;
+  out.largest_workable_length = std::max(out.largest_workable_length, length);
+  const double error = std::abs(std::log(static_cast<double>(trial.bytes) / target));
+  if (error < search.best_error) {
+    search.best_error = error;
+    out.best = std::move(*encoded);
+  }
+  return trial;
+}
+
+// The error when no trial retiled: the range of L tried and the first failure.
+Status no_retiling(const TargetSizeResult& out, const TargetSizeOptions& options,
+                   const Status& first_failure) {
+  double lo = HUGE_VAL, hi = 0;
+  for (const SwingWrapperTrial& t : out.trials) {
+    lo = std::min(lo, t.requested_length);
+    hi = std::max(hi, t.requested_length);
+  }
+  return Status(StatusCode::kRetileFailure,
+                "no retiling succeeded for " + std::to_string(options.target_bytes) +
+                    " bytes at any L tried (" + format_length(lo) + " to " + format_length(hi) +
+                    (hi <= out.first_length ? "; the size may be too small for this shape" : "") +
+                    "): " + first_failure.message());
+}
+
+// Why the best trial missed the tolerance: the shape's largest workable L, or the trials ran out.
+std::string size_note(const TargetSizeResult& out, const TargetSizeOptions& options) {
+  const size_t got = out.best.file.size();
+  if (got > options.target_bytes && out.smallest_failed_length > 0) {
+    return "the requested size needs a larger L than the shape can take: retiling fails at "
+           "L = " +
+           format_length(out.smallest_failed_length) + "; the largest workable L found is " +
+           format_length(out.largest_workable_length) + ", giving " + std::to_string(got) +
+           " bytes";
+  }
+  return "closest size reached in " + std::to_string(out.trials.size()) + " trials is " +
+         std::to_string(got) + " bytes (L = " + format_length(out.best.requested_length) + ")";
+}
+
+}  // namespace
+
 Result<TargetSizeResult> encode_to_size(
     const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
     const TargetSizeOptions& options, const std::function<void(const SwingWrapperTrial&)>& progress,
@@ -124,53 +214,21 @@ Result<TargetSizeResult> encode_to_size(
   const auto target = static_cast<double>(options.target_bytes);
   TargetSizeResult out;
   out.first_length = paper_edge_length(surface_area(mesh), options.target_bytes);
+  SwingWrapperEncodeSettings run = trial_settings(mesh, settings, out.first_length);
+  SizeSearch search;
+  // Trials from the paper's L, each L from the sizes so far, until one is within tolerance.
   double length = out.first_length;
-  double best_error = HUGE_VAL;
-  Status first_failure;
-  // k is matched to the first guess and then kept: a k that changed between trials would make
-  // the size jump by a sixth at the switch and the search could not settle near it.
-  SwingWrapperEncodeSettings run = settings;
-  if (settings.auto_angle_bits) {
-    run.auto_angle_bits = false;
-    run.retile.angle_bits = auto_angle_bits(out.first_length, bounding_box_diagonal(mesh));
-  }
   for (int t = 0; t < options.max_trials; ++t) {
     if (cancelled && cancelled()) {
       return Status(StatusCode::kCancelled,
                     "encode_to_size: cancelled after " + std::to_string(t) + " trials");
     }
-    run.retile.edge_length = length;
-    const auto start = std::chrono::steady_clock::now();
-    Result<SwingWrapperEncoding> encoded = encode_mesh_swingwrapper(mesh, run);
-    SwingWrapperTrial trial;
-    trial.requested_length = length;
-    trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (encoded.is_ok()) {
-      // The adaptive field's strength, range and grading stay the caller's: only L is
-      // searched. Its reference curvature (κ in model units, so it holds at any L) comes from
-      // the first trial's uniform run, and later trials reuse it instead of running their own.
-      if (run.retile.adapt.strength > 0 && !(run.retile.adapt.reference_curvature > 0)) {
-        run.retile.adapt.reference_curvature = encoded->retiled.reference_curvature;
-      }
-      trial.ok = true;
-      trial.bytes = encoded->file.size();
-      trial.angle_bits = encoded->stats.angle_bits;
-      out.largest_workable_length = std::max(out.largest_workable_length, length);
-      const double error = std::abs(std::log(static_cast<double>(trial.bytes) / target));
-      if (error < best_error) {
-        best_error = error;
-        out.best = std::move(*encoded);
-      }
-    } else {
-      if (encoded.status().code() != StatusCode::kRetileFailure) return encoded.status();
-      if (first_failure.is_ok()) first_failure = encoded.status();
-      trial.failure = encoded.status().message();
-      out.smallest_failed_length =
-          out.smallest_failed_length == 0 ? length : std::min(out.smallest_failed_length, length);
-    }
-    out.trials.push_back(trial);
-    if (progress) progress(trial);
-    if (trial.ok && std::abs(static_cast<double>(trial.bytes) / target - 1) <= options.tolerance) {
+    Result<SwingWrapperTrial> trial = run_trial(mesh, run, length, target, out, search);
+    if (!trial.is_ok()) return trial.status();
+    out.trials.push_back(*trial);
+    if (progress) progress(*trial);
+    if (trial->ok &&
+        std::abs(static_cast<double>(trial->bytes) / target - 1) <= options.tolerance) {
       out.within_tolerance = true;
       break;
     }
@@ -178,32 +236,9 @@ Result<TargetSizeResult> encode_to_size(
     if (std::abs(next / length - 1) < 1e-4) break;  // no progress left
     length = next;
   }
-  if (out.best.file.empty()) {
-    double lo = HUGE_VAL, hi = 0;
-    for (const SwingWrapperTrial& t : out.trials) {
-      lo = std::min(lo, t.requested_length);
-      hi = std::max(hi, t.requested_length);
-    }
-    return Status(StatusCode::kRetileFailure,
-                  "no retiling succeeded for " + std::to_string(options.target_bytes) +
-                      " bytes at any L tried (" + format_length(lo) + " to " + format_length(hi) +
-                      (hi <= out.first_length ? "; the size may be too small for this shape" : "") +
-                      "): " + first_failure.message());
-  }
-  if (!out.within_tolerance) {
-    const size_t got = out.best.file.size();
-    if (got > options.target_bytes && out.smallest_failed_length > 0) {
-      out.note =
-          "the requested size needs a larger L than the shape can take: retiling fails at "
-          "L = " +
-          format_length(out.smallest_failed_length) + "; the largest workable L found is " +
-          format_length(out.largest_workable_length) + ", giving " + std::to_string(got) + " bytes";
-    } else {
-      out.note = "closest size reached in " + std::to_string(out.trials.size()) + " trials is " +
-                 std::to_string(got) + " bytes (L = " + format_length(out.best.requested_length) +
-                 ")";
-    }
-  }
+  // The closest trial, or why there is none.
+  if (out.best.file.empty()) return no_retiling(out, options, search.first_failure);
+  if (!out.within_tolerance) out.note = size_note(out, options);
   return out;
 }
 
