@@ -112,6 +112,9 @@ Result<IndexedMesh> triangulate_soup(PolygonSoup soup, bool is_stl, MeshReport& 
 Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t>& bytes,
                               const DeclaredCounts& declared) {
   if (declared.own_ply_reader) return scan::read_ply(bytes);
+  // Nothing to read: OpenMesh's OFF reader misreads some such headers and allocates without
+  // bound (found by fuzz_mesh_readers), so it is not asked.
+  if (declared.faces == 0) return PolygonSoup{};
   Result<PolygonSoup> soup = read_with_openmesh(path);
   if (!soup) return soup.status();
   SWW_RETURN_IF_ERROR(compare_counts(declared, *soup));

@@ -40,6 +40,12 @@ Status parse_ply_header_line(std::string_view line, const std::string& where, Pl
       header.encoding = PlyHeader::Encoding::kBigEndian;
     else
       return unsupported(where + "unknown PLY format '" + std::string(encoding) + "'");
+    // Only version 1.0 exists; OpenMesh's reader loops forever on some other version strings.
+    const std::string_view version = next_token(line);
+    if (version != "1.0" && version != "1") {
+      return unsupported(where + "unsupported PLY version '" + std::string(version) +
+                         "' (only 1.0 exists)");
+    }
     return Status::ok();
   }
   if (keyword == "element") {

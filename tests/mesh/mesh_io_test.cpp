@@ -361,6 +361,10 @@ TEST(MeshIo, RefusesEmptyUnknownAndMissingFiles) {
                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                 "property list uchar float texcoord\nend_header\n"),
       StatusCode::kParseError, "list.ply: header declares 3 vertices, file ends after 0");
+  // Declaring no faces: refused before OpenMesh's OFF reader, which misreads this header and
+  // allocates without bound (found by fuzz_mesh_readers).
+  expect_load_error(dir.write("none.off", "OFF 0 0\v12  krma"), StatusCode::kInvalidMesh,
+                    "none.off: the file has no faces");
 }
 
 TEST(MeshIo, SaveFailureLeavesTheOldFileIntact) {

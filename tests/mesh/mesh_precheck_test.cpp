@@ -169,6 +169,10 @@ TEST(MeshPrecheckPly, HeaderRefusals) {
                  StatusCode::kParseError, "the PLY header has no end_header line");
   expect_refused(MeshFormat::kPly, "ply\nformat binary_middle_endian 1.0\nend_header\n",
                  StatusCode::kUnsupported, "line 2: unknown PLY format 'binary_middle_endian'");
+  // OpenMesh's reader loops forever on this one (found by fuzz_mesh_readers).
+  expect_refused(MeshFormat::kPly, "ply\nformat binary_little_endian &1.0\nend_header\n",
+                 StatusCode::kUnsupported,
+                 "line 2: unsupported PLY version '&1.0' (only 1.0 exists)");
   expect_refused(MeshFormat::kPly, "ply\nformat ascii 1.0\nelement vertex many\nend_header\n",
                  StatusCode::kParseError, "line 3: cannot read the element count");
   expect_refused(MeshFormat::kPly, "ply\nformat ascii 1.0\nproperty float x\nend_header\n",
