@@ -36,7 +36,7 @@ for corpus in "$here"/tests/fuzz_corpus/*/; do
     tail -n 60 "$work/$target.log"
     failed+=("$target")
   else
-    grep -E "^stat::(number_of_executed_units|peak_rss_mb)|cov: " "$work/$target.log" | tail -n 3 || true
+    grep -a -E "^stat::(number_of_executed_units|peak_rss_mb)|cov: " "$work/$target.log" | tail -n 3 || true
   fi
 done
 if ((${#failed[@]})); then
