@@ -8,6 +8,7 @@
 
 #include "common/checks.h"
 #include "mesh/corner_table.h"
+#include "mesh/mesh_checks.h"
 #include "retile/growth.h"
 #include "retile/hole_patches.h"
 
@@ -55,13 +56,7 @@ Status check_options(const RetileOptions& options, const IndexedMesh& mesh) {
 
 // A manifold mesh with faces and finite coordinates: its corner table.
 Result<CornerTable> check_mesh(const IndexedMesh& mesh) {
-  for (size_t v = 0; v < mesh.num_vertices(); ++v) {
-    const glm::dvec3& p = mesh.positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      return Status(StatusCode::kInvalidMesh,
-                    "vertex " + std::to_string(v) + " has a non-finite coordinate");
-    }
-  }
+  SWW_RETURN_IF_ERROR(check_finite_positions(mesh.positions));
   Result<CornerTable> table =
       CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
   if (!table.is_ok()) return table.status();
