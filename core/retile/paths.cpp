@@ -3,10 +3,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <utility>
 
+#include "retile/steiner_search.h"
+
 namespace sww::retiling {
+
+PathTracer::PathTracer(Surface& surface, SearchScratch& scratch, const Scale& scale, int iterations,
+                       bool boundary_arcs)
+    : surface_(surface),
+      scratch_(scratch),
+      scale_(scale),
+      iterations_(iterations),
+      boundary_arcs_(boundary_arcs) {
+  double area = 0;
+  for (FH f : surface.mesh().faces()) area += surface.face_area(f);
+  const auto faces = static_cast<double>(surface.mesh().n_faces());
+  input_faces_per_area_ = area > 0 ? faces / area : 0;
+}
 
 void flag_path(Surface& surface, const std::vector<VH>& path, int delta) {
   SurfaceMesh& m = surface.mesh();
@@ -78,7 +92,9 @@ bool PathTracer::trace(VH a, VH b, std::vector<VH>* out, Rejection* why) {
     }
   }
   why->stage = "path";
-  why->reason = "no path between the two vertices through the unmarked part of M";
+  why->reason = over_budget_ ? "the path search ran out of its budget: the unmarked part of M is "
+                               "crowded with split faces here"
+                             : "no path between the two vertices through the unmarked part of M";
   return false;
 }
 
@@ -197,166 +213,30 @@ void PathTracer::shorten(VH a, VH b, std::vector<PathNode>* nodes) const {
   }
 }
 
-namespace {
-
-// The fallback's graph: the vertices of M and Steiner points on its edges, about `spacing`
-// apart (at least each edge's midpoint, at most kPointsPerEdge - 1 of them). Node ids: a
-// vertex's index, or nv + edge * kPointsPerEdge + point.
-class SteinerGraph {
- public:
-  static constexpr int64_t kPointsPerEdge = 32;
-
-  SteinerGraph(const Surface& surface, double spacing)
-      : surface_(surface),
-        m_(surface.mesh()),
-        nv_(static_cast<int64_t>(surface.mesh().n_vertices())),
-        spacing_(spacing) {}
-
-  bool is_vertex(int64_t id) const { return id < nv_; }
-  int64_t first_point(EH e) const { return nv_ + static_cast<int64_t>(e.idx()) * kPointsPerEdge; }
-  int64_t points_on(EH e) const {
-    const HH h = m_.halfedge_handle(e, 0);
-    const double len =
-        length(surface_.point(m_.to_vertex_handle(h)) - surface_.point(m_.from_vertex_handle(h)));
-    const double k = spacing_ > 0 ? std::ceil(len / spacing_) - 1 : 1;
-    return static_cast<int64_t>(std::clamp(k, 1.0, static_cast<double>(kPointsPerEdge - 1)));
-  }
-  EH node_edge(int64_t id) const { return EH(static_cast<int>((id - nv_) / kPointsPerEdge)); }
-  double edge_t(int64_t id, EH e) const {
-    const int64_t j = (id - nv_) % kPointsPerEdge;
-    return static_cast<double>(j + 1) / static_cast<double>(points_on(e) + 1);
-  }
-  glm::dvec3 node_point(int64_t id) const {
-    if (is_vertex(id)) return surface_.point(VH(static_cast<int>(id)));
-    const EH e = node_edge(id);
-    const HH h = m_.halfedge_handle(e, 0);
-    const glm::dvec3 p0 = surface_.point(m_.from_vertex_handle(h));
-    return p0 + edge_t(id, e) * (surface_.point(m_.to_vertex_handle(h)) - p0);
-  }
-  PathNode path_node(int64_t id) const {
-    PathNode node;
-    if (is_vertex(id)) {
-      node.vertex = VH(static_cast<int>(id));
-    } else {
-      node.edge = node_edge(id);
-      node.t = edge_t(id, node.edge);
-    }
-    return node;
-  }
-
- private:
-  const Surface& surface_;
-  const SurfaceMesh& m_;
-  int64_t nv_;
-  double spacing_;
-};
-
-// Dijkstra over a SteinerGraph, restricted to the unmarked part of M.
-class SteinerSearch {
- public:
-  SteinerSearch(const PathTracer& tracer, const Surface& surface, const SteinerGraph& graph,
-                VH target)
-      : tracer_(tracer), surface_(surface), m_(surface.mesh()), graph_(graph), target_(target) {}
-
-  void start(int64_t id) {
-    best_[id] = {0.0, -1};
-    queue_.emplace(0.0, id);
-  }
-  bool empty() const { return queue_.empty(); }
-  // The nearest node not yet settled, and its distance (possibly stale: see stale()).
-  std::pair<double, int64_t> pop() {
-    const auto item = queue_.top();
-    queue_.pop();
-    return item;
-  }
-  bool stale(int64_t id, double d) { return best_[id].first < d; }
-  int64_t parent(int64_t id) { return best_[id].second; }
-
-  // Every node reachable inside one unmarked face from node `from` at distance d.
-  void face_moves(FH f, int64_t from, double d) {
-    if (!f.is_valid() || surface_.triangloid(f) >= 0) return;
-    const glm::dvec3 from_point = graph_.node_point(from);
-    for (HH h : m_.fh_range(f)) {
-      const VH v = m_.to_vertex_handle(h);
-      if (v.idx() != from && (v == target_ || tracer_.vertex_free(v)))
-        relax(from, from_point, d, v.idx());
-      const EH e = m_.edge_handle(h);
-      if (!edge_ok(e)) continue;
-      const int64_t first = graph_.first_point(e);
-      for (int64_t j = 0, k = graph_.points_on(e); j < k; ++j) {
-        if (first + j != from) relax(from, from_point, d, first + j);
-      }
-    }
-  }
-
- private:
-  bool edge_ok(EH e) const {
-    if (surface_.is_path(e) || m_.is_boundary(e)) return false;
-    const FH f = m_.face_handle(m_.halfedge_handle(e, 0));
-    return surface_.triangloid(f) < 0;
-  }
-  void relax(int64_t from, const glm::dvec3& from_point, double d, int64_t to) {
-    const double nd = d + length(graph_.node_point(to) - from_point);
-    auto it = best_.find(to);
-    if (it == best_.end() || nd < it->second.first) {
-      best_[to] = {nd, from};
-      queue_.emplace(nd, to);
-    }
-  }
-
-  const PathTracer& tracer_;
-  const Surface& surface_;
-  const SurfaceMesh& m_;
-  const SteinerGraph& graph_;
-  VH target_;
-  std::unordered_map<int64_t, std::pair<double, int64_t>> best_;  // node -> (distance, parent)
-  using Item = std::pair<double, int64_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue_;
-};
-
-}  // namespace
-
-// The fallback: a shortest path through the unmarked part of M over a graph of the vertices and
-// Steiner points on the edges of its faces (moves stay inside one face), so that it can leave a
-// vertex through a wedge of a single face and approximates geodesics far better than mesh
-// edges. Each edge carries points about L/4 apart (at least its midpoint), so that the graph
-// stays fine where M's faces are much larger than the new triangles (CAD models, or retiling
-// finer than the input).
+// The fallback (steiner_search.h), with a budget of moves proportional to the graph the search
+// ellipse would hold on an evenly split M: kMovesPerNode moves per node, the nodes being the
+// Steiner points at the spacing and those of M's own faces (as dense as on average), and never
+// less than kMinMoves. Only a region crowded far beyond that (fans of long slivers, split again
+// and again) exhausts it.
 bool PathTracer::graph_path(VH a, VH b, std::vector<PathNode>* out) {
-  const SurfaceMesh& m = surface_.mesh();
-  const uint32_t s = scratch_.next(m);
-  const SteinerGraph graph(surface_, 0.25 * scale_.edge_length);
-  SteinerSearch search(*this, surface_, graph, b);
-  const double limit = 4 * length(surface_.point(b) - surface_.point(a)) + 2 * scale_.edge_length;
-  search.start(a.idx());
-  bool reached = false;
-  std::unordered_map<int64_t, uint32_t> expanded_points;
-  while (!search.empty()) {
-    const auto [d, id] = search.pop();
-    if (search.stale(id, d)) continue;
-    if (id == b.idx()) {
-      reached = true;
-      break;
-    }
-    if (d > limit) break;
-    if (graph.is_vertex(id)) {
-      const auto v = static_cast<size_t>(id);
-      if (scratch_.vertex_stamp[v] == s) continue;
-      scratch_.vertex_stamp[v] = s;
-      for (FH f : m.vf_range(VH(static_cast<int>(id)))) search.face_moves(f, id, d);
-    } else {
-      if (!expanded_points.emplace(id, 1).second) continue;
-      const EH e = graph.node_edge(id);
-      for (int k = 0; k < 2; ++k)
-        search.face_moves(m.face_handle(m.halfedge_handle(e, static_cast<unsigned>(k))), id, d);
-    }
-  }
-  if (!reached) return false;
-  out->clear();
-  for (int64_t id = search.parent(b.idx()); id != a.idx(); id = search.parent(id))
-    out->push_back(graph.path_node(id));
-  std::reverse(out->begin(), out->end());
-  return true;
+  constexpr double kMovesPerNode = 256;
+  constexpr double kMinMoves = 1 << 16;
+  SteinerQuery query;
+  query.from = a;
+  query.to = b;
+  query.spacing = 0.25 * scale_.edge_length;
+  const double gap = length(surface_.point(b) - surface_.point(a));
+  query.limit = 4 * gap + 2 * scale_.edge_length;
+  // The ellipse of paths no longer than the limit, and the nodes it holds.
+  const double major = 0.5 * query.limit;
+  const double minor = std::sqrt(std::max(0.0, major * major - 0.25 * gap * gap));
+  const double area = 3.14159265358979323846 * major * minor;
+  const double nodes = area * (2 / (query.spacing * query.spacing) + 2 * input_faces_per_area_);
+  query.max_moves = static_cast<size_t>(std::max(kMinMoves, kMovesPerNode * nodes));
+  over_budget_ = false;
+  const SteinerOutcome outcome = steiner_path(surface_, scratch_, *this, &query, out);
+  over_budget_ = outcome == SteinerOutcome::kOverBudget;
+  return outcome == SteinerOutcome::kFound;
 }
 
 // Splits the crossed edges in order; every path becomes a chain of mesh edges. False when the

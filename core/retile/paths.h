@@ -5,7 +5,8 @@
 // by splitting the crossed edges, so that every path becomes a chain of mesh edges:
 //   1. the plane through A and B parallel to n_A + n_B, walked on M from A towards B;
 //   2. where that walk is blocked, a shortest path over a graph of M's vertices and Steiner
-//      points on its edges (about L/4 apart), moving inside one face at a time;
+//      points on its edges (about L/4 apart), moving inside one face at a time, with a budget
+//      of work (steiner_search.h);
 //   3. with dummy-vertex holes, two samples on the same boundary loop of M take the arc of the
 //      loop between them.
 // Crossings slide along their edges to shorten the path (the paper's local snaps); a crossing
@@ -54,12 +55,7 @@ class PathTracer {
  public:
   // `boundary_arcs`: with dummy-vertex holes, arcs of M's boundary are paths too.
   PathTracer(Surface& surface, SearchScratch& scratch, const Scale& scale, int iterations,
-             bool boundary_arcs)
-      : surface_(surface),
-        scratch_(scratch),
-        scale_(scale),
-        iterations_(iterations),
-        boundary_arcs_(boundary_arcs) {}
+             bool boundary_arcs);
 
   // The path from a to b, committed to M (not yet flagged: see flag_path). False, with `why`
   // filled, when none of the three ways finds one.
@@ -83,6 +79,8 @@ class PathTracer {
   const Scale& scale_;
   int iterations_;
   bool boundary_arcs_;
+  double input_faces_per_area_ = 0;  // of M as given, for the fallback's budget
+  bool over_budget_ = false;         // the last fallback search ran out of its budget
   size_t plane_paths_ = 0, fallback_paths_ = 0;
 };
 
