@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh/corner_table.h"
+#include "mesh/topology.h"
 #include "sww.h"
 
 namespace {
@@ -23,7 +25,18 @@ constexpr const char* kAssets[] = {"plate_g20", "thin_plate_g12", "fan_cylinder"
                                    "torus_chain"};
 constexpr double kTriangles[] = {300, 1000, 3000, 8000, 20000};
 
-// Runs one retiling in this (child) process and writes a one-line outcome to `fd`.
+// The genus of `mesh` and whether it is closed; false when it is not a manifold.
+bool closed_genus(const sww::IndexedMesh& mesh, int64_t* genus) {
+  sww::Result<sww::CornerTable> table =
+      sww::CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  if (!table.is_ok()) return false;
+  const sww::TopologyInfo topology = sww::compute_topology(*table);
+  *genus = topology.genus;
+  return topology.num_boundary_loops == 0;
+}
+
+// Runs one retiling in this (child) process and writes a one-line outcome to `fd`: "retiled"
+// only when M' is closed and of the input's genus.
 int run_case(const std::string& path, double triangles, int fd) {
   auto say = [&](const std::string& line) {
     if (write(fd, line.data(), line.size()) < 0) return 2;
@@ -36,7 +49,15 @@ int run_case(const std::string& path, double triangles, int fd) {
   sww::RetileFailure failure;
   sww::Result<sww::RetileResult> r = sww::retile(*mesh, options, &failure);
   if (!r.is_ok()) return say("failed " + r.status().message().substr(0, 100));
-  return say("retiled " + std::to_string(sww::without_holes(*r).num_triangles()) + " triangles");
+  const sww::IndexedMesh retiled = sww::without_holes(*r);
+  int64_t genus_in = -1, genus_out = -1;
+  const bool closed_in = closed_genus(*mesh, &genus_in);
+  const bool closed_out = closed_genus(retiled, &genus_out);
+  const std::string shape = std::to_string(retiled.num_triangles()) + " triangles, genus " +
+                            std::to_string(genus_out) + (closed_out ? ", closed" : ", open");
+  if (closed_in != closed_out || genus_in != genus_out)
+    return say("wrong " + shape + " (the input: genus " + std::to_string(genus_in) + ")");
+  return say("retiled " + shape);
 }
 
 }  // namespace
@@ -44,7 +65,9 @@ int run_case(const std::string& path, double triangles, int fd) {
 int main(int argc, char** argv) {
   const double limit = argc > 1 ? std::atof(argv[1]) : 30.0;
   const std::string dir = std::string(SWW_ASSETS_DIR) + "/cad/";
-  int retiled = 0, failed = 0, timed_out = 0;
+  int retiled = 0, failed = 0, wrong = 0, timed_out = 0;
+  double slowest = 0, total_seconds = 0;
+  std::string slowest_case;
   for (const char* name : kAssets) {
     for (double triangles : kTriangles) {
       int fds[2];
@@ -78,15 +101,26 @@ int main(int argc, char** argv) {
         ++timed_out;
       } else if (outcome.rfind("retiled", 0) == 0) {
         ++retiled;
+      } else if (outcome.rfind("wrong", 0) == 0) {
+        ++wrong;
       } else {
         ++failed;
+      }
+      total_seconds += seconds;
+      if (seconds > slowest) {
+        slowest = seconds;
+        slowest_case = std::string(name) + " at " + std::to_string(int(triangles));
       }
       std::printf("%-16s %6.0f  %7.2f s  %s\n", name, triangles, seconds, outcome.c_str());
       std::fflush(stdout);
     }
   }
-  const int total = retiled + failed + timed_out;
-  std::printf("retiled %d of %d, failed with a report %d, over the %.0f s limit %d\n", retiled,
-              total, failed, limit, timed_out);
+  const int total = retiled + failed + wrong + timed_out;
+  std::printf(
+      "retiled %d of %d (%.0f %%), failed with a report %d, retiled with the wrong topology %d, "
+      "over the %.0f s limit %d\n",
+      retiled, total, total > 0 ? 100.0 * retiled / total : 0.0, failed, wrong, limit, timed_out);
+  std::printf("time: %.2f s in all, slowest case %.2f s (%s)\n", total_seconds, slowest,
+              slowest_case.c_str());
   return 0;
 }
