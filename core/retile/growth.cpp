@@ -16,6 +16,17 @@ constexpr double kBoundarySnap = 0.35;
 // "farther from its tip" then says little about which side is ahead.
 constexpr double kFlatBehind = 0.3;
 
+// M's edges longer than this many L are split before the growth starts (Surface::
+// refine_long_edges): far finer than M's faces, the retiler would otherwise work on fans of
+// ever longer slivers.
+constexpr double kMaxEdgeLengths = 6;
+
+Surface refined(const IndexedMesh& mesh, double max_edge_length) {
+  Surface surface(mesh);
+  surface.refine_long_edges(max_edge_length);
+  return surface;
+}
+
 }  // namespace
 
 Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_vertices,
@@ -24,7 +35,7 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
     : options_(options),
       real_faces_(real_faces),
       real_vertices_(real_vertices),
-      surface_(surface_mesh),
+      surface_(refined(surface_mesh, kMaxEdgeLengths * options.edge_length)),
       scale_{options.edge_length, 0, 0, 0},
       quantizer_(options.angle_bits),
       boundary_(true),

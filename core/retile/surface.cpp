@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <queue>
 
 #include "retile/retile_types.h"
 
@@ -102,6 +103,32 @@ VH Surface::split_edge_at(EH e, double t, double snap_t) {
     }
   }
   return v;
+}
+
+void Surface::refine_long_edges(double max_length) {
+  if (!(max_length > 0)) return;
+  auto edge_length = [&](EH e) {
+    const HH h = mesh_.halfedge_handle(e, 0);
+    return length(point(mesh_.to_vertex_handle(h)) - point(mesh_.from_vertex_handle(h)));
+  };
+  // Longest first: then the edges a split adds (medians of the split edge's faces) are at most
+  // 0.87 times as long as the split edge, and the loop ends.
+  std::priority_queue<std::pair<double, int>> queue;
+  for (EH e : mesh_.edges()) {
+    const double len = edge_length(e);
+    if (len > max_length) queue.emplace(len, e.idx());
+  }
+  while (!queue.empty()) {
+    const auto [len, ei] = queue.top();
+    queue.pop();
+    const EH e(ei);
+    if (std::abs(edge_length(e) - len) > 1e-12 * len) continue;  // split since it was queued
+    const VH v = split_edge_at(e, 0.5);
+    for (EH ne : mesh_.ve_range(v)) {
+      const double ne_len = edge_length(ne);
+      if (ne_len > max_length) queue.emplace(ne_len, ne.idx());
+    }
+  }
 }
 
 VH Surface::insert_point(const glm::dvec3& p, EH edge, FH face) {

@@ -88,6 +88,13 @@ class Surface {
   // within `snap_t` of 0 or 1.
   VH split_edge_at(EH e, double t, double snap_t = 1e-7);
 
+  // Splits every edge longer than `max_length` until none is, the longest first, each at its
+  // midpoint (the new vertices lie on M's faces: the shape does not change). Retiling much
+  // finer than M's faces otherwise fills each large face with fans of long slivers, one per
+  // later split, on which every search slows down. O(splits log splits); the number of splits
+  // is about area(M) / max_length^2.
+  void refine_long_edges(double max_length);
+
   // Walks the intersection of M with the plane {x : dot(x - origin, normal) = 0} from point
   // `start` on edge `start_edge` into face `into`. `visit(entry, exit, face)` is called for each
   // crossed face with the segment's two ends; it returns false to stop. Stops at a boundary or

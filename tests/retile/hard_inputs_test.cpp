@@ -1,0 +1,100 @@
+// The generated CAD-like inputs (assets/cad/: handles, thin walls, slivers, large flat faces):
+// at each size every retiling either is closed and of the input's genus, or fails with a report
+// that says where (a gate or a face of M, and a point next to M). The cases that retile today are
+// pinned as such, so that a change that loses one is seen. Times are the bench's
+// (bench/hard_inputs_bench.cpp), not asserted here.
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <string>
+
+#include "mesh/corner_table.h"
+#include "mesh/mesh_io.h"
+#include "mesh/topology.h"
+#include "retile/retiler.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+struct Shape {
+  bool closed = false;
+  int64_t genus = -1;
+};
+
+Shape shape_of(const IndexedMesh& mesh) {
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  EXPECT_TRUE(table.is_ok());
+  if (!table.is_ok()) return {};
+  const TopologyInfo topology = compute_topology(*table);
+  EXPECT_TRUE(table->non_manifold_vertices().empty());
+  return {topology.num_boundary_loops == 0, topology.genus};
+}
+
+IndexedMesh cad(const std::string& name) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "cad" / (name + ".obj")).string(), {}, nullptr);
+  EXPECT_TRUE(mesh.is_ok()) << mesh.status().message();
+  return mesh.is_ok() ? *mesh : IndexedMesh{};
+}
+
+struct HardCase {
+  const char* name;
+  double triangles;
+  bool must_retile;  // retiles today: a failure is a regression
+};
+
+void PrintTo(const HardCase& c, std::ostream* out) {
+  *out << c.name << " at " << c.triangles << " triangles";
+}
+
+class HardInputs : public testing::TestWithParam<HardCase> {};
+
+TEST_P(HardInputs, RetilesClosedWithItsGenusOrReportsWhere) {
+  const HardCase& c = GetParam();
+  const IndexedMesh mesh = cad(c.name);
+  ASSERT_FALSE(mesh.triangles.empty());
+  const Shape input = shape_of(mesh);
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, c.triangles);
+  RetileFailure failure;
+  Result<RetileResult> r = retile(mesh, options, &failure);
+  if (r.is_ok()) {
+    const Shape output = shape_of(without_holes(*r));
+    EXPECT_TRUE(output.closed);
+    EXPECT_EQ(output.genus, input.genus);
+    return;
+  }
+  EXPECT_FALSE(c.must_retile) << r.status().message();
+  ASSERT_EQ(r.status().code(), StatusCode::kRetileFailure) << r.status().message();
+  EXPECT_FALSE(failure.stage.empty());
+  EXPECT_FALSE(failure.reason.empty());
+  // It says where: a gate of M' or a face of M (the first triangle has neither), and a point
+  // next to M.
+  if (failure.step > 0) {
+    EXPECT_TRUE(failure.gate_a != kInvalidIndex || failure.original_face != kInvalidIndex)
+        << failure.message();
+  }
+  double nearest = 1e300;
+  for (const glm::dvec3& p : mesh.positions)
+    nearest = std::min(nearest, glm::length(p - failure.point));
+  EXPECT_LT(nearest, 4 * options.edge_length) << failure.message();
+  std::printf("report: %s\n", failure.message().c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cad, HardInputs,
+    testing::Values(HardCase{"plate_g20", 1000, false}, HardCase{"plate_g20", 3000, false},
+                    HardCase{"plate_g20", 8000, true}, HardCase{"thin_plate_g12", 1000, false},
+                    HardCase{"thin_plate_g12", 8000, false}, HardCase{"fan_cylinder", 1000, true},
+                    HardCase{"fan_cylinder", 8000, true}, HardCase{"chamfered_box", 1000, true},
+                    HardCase{"chamfered_box", 8000, true},  // ran for minutes once
+                    HardCase{"chamfered_box", 20000, true}, HardCase{"torus_chain", 1000, true},
+                    HardCase{"torus_chain", 3000, true}),
+    [](const testing::TestParamInfo<HardCase>& param) {
+      return std::string(param.param.name) + "_" +
+             std::to_string(static_cast<int>(param.param.triangles));
+    });
+
+}  // namespace
+}  // namespace sww
