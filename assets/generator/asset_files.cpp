@@ -141,12 +141,12 @@ std::string format_obj(const IndexedMesh& mesh, const std::vector<std::string>& 
   return format_obj(mesh.positions, faces, comment);
 }
 
-// `links` coarse tori (96 x 6 quads, CAD-like long faces) linked like a chain: each in the plane
-// perpendicular to the previous one's, through its hole.
-IndexedMesh torus_chain(uint32_t links) {
+// `links` coarse tori (`around` x 6 quads, CAD-like long faces) linked like a chain: each in the
+// plane perpendicular to the previous one's, through its hole.
+IndexedMesh torus_chain(uint32_t links, uint32_t around = 96) {
   IndexedMesh chain;
   for (uint32_t k = 0; k < links; ++k) {
-    IndexedMesh link = make_torus(1.0, 0.2, 96, 6);
+    IndexedMesh link = make_torus(1.0, 0.2, around, 6);
     for (glm::dvec3& p : link.positions) {
       if (k % 2 == 1) p = {p.x, p.z, p.y};  // into the xz plane (the mirror keeps it closed)
       p.x += 1.5 * k;
@@ -178,6 +178,9 @@ std::vector<AssetMesh> asset_meshes() {
       {"cad/fan_cylinder.obj", rounded(make_fan_cylinder(64, 2.0))},
       {"cad/chamfered_box.obj", rounded(make_chamfered_box(0.1))},
       {"cad/torus_chain.obj", rounded(torus_chain(3))},
+      {"cad/torus_chain_g10.obj", rounded(torus_chain(10, 64))},
+      {"cad/lattice_g16.obj", rounded(make_holed_plate(4, 4, 24, 0.3, 0.6))},
+      {"cad/sliver_slab.obj", rounded(make_sliver_slab(96, 0.2))},
       {"broken/nonmanifold_edge.obj", make_nonmanifold_edge()},
       {"broken/bowtie_vertex.obj", make_bowtie()},
       {"broken/moebius.obj", rounded(make_moebius(12, 0.3))},

@@ -159,4 +159,33 @@ IndexedMesh make_chamfered_box(double chamfer) {
   return mesh;
 }
 
+IndexedMesh make_sliver_slab(uint32_t segments, double thickness) {
+  // The outline counter-clockwise from the fan's corner: (-1, -1), the arc from (0, -1) round
+  // to (0, 1), then (-1, 1).
+  std::vector<glm::dvec2> outline{{-1.0, -1.0}};
+  for (uint32_t k = 0; k <= segments; ++k) {
+    const double a = -0.5 * kPi + kPi * k / segments;
+    outline.emplace_back(std::cos(a), std::sin(a));
+  }
+  outline.emplace_back(-1.0, 1.0);
+  IndexedMesh mesh;
+  std::vector<uint32_t> top, bottom;
+  for (const glm::dvec2& p : outline) {
+    top.push_back(add(&mesh, {p.x, p.y, 0.5 * thickness}));
+    bottom.push_back(add(&mesh, {p.x, p.y, -0.5 * thickness}));
+  }
+  const size_t n = outline.size();
+  for (size_t i = 1; i + 1 < n; ++i) {
+    mesh.triangles.push_back({top[0], top[i], top[i + 1]});
+    mesh.triangles.push_back({bottom[0], bottom[i + 1], bottom[i]});
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    mesh.triangles.push_back({bottom[i], bottom[j], top[j]});
+    mesh.triangles.push_back({bottom[i], top[j], top[i]});
+  }
+  orient_outwards(&mesh);
+  return mesh;
+}
+
 }  // namespace sww::assets

@@ -26,4 +26,10 @@ IndexedMesh make_fan_cylinder(uint32_t segments, double height);
 // twelve thin chamfer strips of two triangles and eight corner triangles (44 triangles).
 IndexedMesh make_chamfered_box(double chamfer);
 
+// A slab of thickness `thickness` shaped like a D: the square [-1, 0] x [-1, 1] joined to the
+// half disc of radius 1 right of it, the arc in `segments` pieces. Both flat caps are fans from
+// the corner (-1, -1), the way CAD exporters write a planar face: long slivers towards the arc,
+// and a few large triangles; the side is one strip. Genus 0, 4 * segments + 8 triangles.
+IndexedMesh make_sliver_slab(uint32_t segments, double thickness);
+
 }  // namespace sww::assets

@@ -90,7 +90,11 @@ INSTANTIATE_TEST_SUITE_P(
                     HardCase{"fan_cylinder", 8000, true}, HardCase{"chamfered_box", 1000, true},
                     HardCase{"chamfered_box", 8000, true},  // ran for minutes once
                     HardCase{"chamfered_box", 20000, true}, HardCase{"torus_chain", 1000, true},
-                    HardCase{"torus_chain", 3000, true}),
+                    HardCase{"torus_chain", 3000, true},
+                    // Genus 10 at a third of its triangles.
+                    HardCase{"torus_chain_g10", 2560, true}, HardCase{"lattice_g16", 565, false},
+                    HardCase{"lattice_g16", 1500, true}, HardCase{"lattice_g16", 3000, true},
+                    HardCase{"sliver_slab", 1000, true}, HardCase{"sliver_slab", 8000, true}),
     [](const testing::TestParamInfo<HardCase>& param) {
       return std::string(param.param.name) + "_" +
              std::to_string(static_cast<int>(param.param.triangles));
