@@ -14,6 +14,7 @@
 //                               ContainerMode, container_mode_name(), kContainerHeaderSize
 //   edgebreaker/clers.h         Clers, kNumClersSymbols, clers_char()
 //   geometry/dihedral.h         kMinAngleBits, kMaxAngleBits: the range of angle bits
+//   geometry/lift.h             the decoder's lift: apply_lift(), lift_strength(), kLiftSteps
 //   codec/lossless_codec.h      encode_lossless(), LosslessEncodeOptions and Stats,
 //                               read_lossless_header(), kMaxQuantizationBits
 //   codec/swingwrapper_codec.h  encode_swingwrapper(), SwingWrapperEncodeOptions and Stats,
@@ -44,6 +45,7 @@
 #include "compare/compare.h"
 #include "edgebreaker/clers.h"
 #include "geometry/dihedral.h"
+#include "geometry/lift.h"
 #include "mesh/indexed_mesh.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"

@@ -57,10 +57,12 @@ bool add_lossless(const fs::path& out, const std::string& name, const IndexedMes
   return add_file(out, name, *file);
 }
 
+// `adapt`: the adaptive edge length's strength (0: uniform L); `lift`: the lift code (0: none).
 bool add_swingwrapper(const fs::path& out, const std::string& name, const IndexedMesh& mesh,
-                      double edge_length) {
+                      double edge_length, double adapt = 0, uint8_t lift = 0) {
   RetileOptions options;
   options.edge_length = edge_length;
+  options.adapt.strength = adapt;
   Result<RetileResult> retiled = retile(mesh, options);
   if (!retiled.is_ok()) {
     std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
@@ -69,6 +71,7 @@ bool add_swingwrapper(const fs::path& out, const std::string& name, const Indexe
   }
   SwingWrapperEncodeOptions encode;
   encode.angle_bits = options.angle_bits;
+  encode.lift = lift;
   Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, encode);
   if (!file.is_ok()) {
     std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
@@ -108,5 +111,7 @@ int main(int argc, char** argv) {
                      test::merged(test::sphere(1), test::torus(6, 4), {3, 0, 0}), 5);
   ok &= add_swingwrapper(out, "sphere3_L04.swg", test::sphere(3), 0.4);
   ok &= add_swingwrapper(out, "torus_L03.swg", test::torus(30, 14), 0.3);
+  ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, 1.0);
+  ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, 0, 80);
   return ok ? 0 : 1;
 }

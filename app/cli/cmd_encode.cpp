@@ -1,6 +1,8 @@
 // swingwrapper encode IN -o OUT.swg: the SwingWrapper coder (retiling at L, or at the L that
 // meets --size BYTES, core/codec/rate_control.h) or, with --lossless, the input's own
 // connectivity with quantized geometry (core/codec/lossless_codec.h).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -27,7 +29,31 @@ struct EncodeArgs {
   bool json = false;
   bool repair = false;
   SizingOptions adapt;
+  std::string lift = "auto";  // auto, off, or a strength in (0, 1)
 };
+
+CLI::Validator lift_validator() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value == "auto" || value == "off") return {};
+        try {
+          size_t used = 0;
+          const double c = std::stod(value, &used);
+          if (used == value.size() && c > 0 && c < 1) return {};
+        } catch (const std::exception&) {
+        }
+        return "--lift: expected auto, off or a strength in (0, 1), got '" + value + "'";
+      },
+      "auto|off|(0,1)");
+}
+
+// --lift as settings: fitted, none, or a fixed strength (checked by the option's validator).
+void set_lift(const std::string& lift, SwingWrapperEncodeSettings* settings) {
+  settings->auto_lift = lift == "auto";
+  if (lift == "auto" || lift == "off") return;
+  const double code = std::round(std::stod(lift) * kLiftSteps);
+  settings->codec.lift = static_cast<uint8_t>(std::clamp(code, 1.0, kLiftSteps - 1.0));
+}
 
 nlohmann::json bits_json(size_t connectivity_bytes, size_t geometry_bytes, size_t total_bytes,
                          size_t triangles) {
@@ -106,6 +132,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
   if (args.seed_vertex >= 0) settings.retile.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
   settings.auto_angle_bits = args.angle_bits == 0;
   settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
+  set_lift(args.paper ? "off" : args.lift, &settings);
   if (args.paper) {
     settings.codec.clers_context = SwClersContext::kOrder2;
     settings.codec.angle_prediction = SwAnglePrediction::kZero;
@@ -155,6 +182,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
                         {"length", s.edge_length},
                         {"requested_length", encoding.requested_length},
                         {"angle_bits", s.angle_bits},
+                        {"lift", lift_strength(s.lift)},
                         {"triangles", s.triangles},
                         {"vertices", s.vertices},
                         {"components", s.components},
@@ -235,8 +263,15 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
   add_corners_option(cmd, &args->corners);
   add_adapt_options(cmd, &args->adapt);
+  cmd->add_option("--lift", args->lift,
+                  "The decoder's last step, vertices moved off M along their normals by the "
+                  "umbrella's depth times a strength: auto (fitted to the input, default), off, "
+                  "or a strength in (0, 1)")
+      ->check(lift_validator())
+      ->capture_default_str();
   cmd->add_flag("--paper", args->paper,
-                "The paper's coder: 180-degree prediction, clers contexts by previous symbols");
+                "The paper's coder: 180-degree prediction, clers contexts by previous symbols, "
+                "no lift");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
   cmd->callback([args]() {

@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "codec/lift_fit.h"
 #include "common/checks.h"
 #include "common/numeric.h"
 #include "mesh/mesh_measures.h"
@@ -108,6 +109,11 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
   SwingWrapperEncoding out;
   SwingWrapperEncodeOptions codec = settings.codec;
   codec.angle_bits = options.angle_bits;
+  if (settings.auto_lift) {
+    Result<uint8_t> lift = fit_lift(mesh, *retiled);
+    if (!lift.is_ok()) return lift.status();
+    codec.lift = *lift;
+  }
   Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, codec, &out.stats);
   if (!file.is_ok()) return file.status();
   out.file = std::move(*file);
@@ -125,6 +131,12 @@ SwingWrapperEncodeSettings trial_settings(const IndexedMesh& mesh,
                                           const SwingWrapperEncodeSettings& settings,
                                           double first_length) {
   SwingWrapperEncodeSettings run = settings;
+  // The lift is fitted once, to the chosen trial; the trials carry a placeholder strength so
+  // that their sizes count its header byte.
+  if (settings.auto_lift) {
+    run.auto_lift = false;
+    run.codec.lift = 1;
+  }
   if (settings.auto_angle_bits) {
     run.auto_angle_bits = false;
     run.retile.angle_bits = auto_angle_bits(first_length, bounding_box_diagonal(mesh));
@@ -173,6 +185,20 @@ Result<SwingWrapperTrial> run_trial(const IndexedMesh& mesh, SwingWrapperEncodeS
     out.best = std::move(*encoded);
   }
   return trial;
+}
+
+// Fits the lift to the chosen trial and encodes it again with that strength.
+Status fit_best_lift(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
+                     SwingWrapperEncoding& best) {
+  Result<uint8_t> lift = fit_lift(mesh, best.retiled);
+  if (!lift.is_ok()) return lift.status();
+  SwingWrapperEncodeOptions codec = run.codec;
+  codec.angle_bits = best.stats.angle_bits;
+  codec.lift = *lift;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(best.retiled, codec, &best.stats);
+  if (!file.is_ok()) return file.status();
+  best.file = std::move(*file);
+  return Status::ok();
 }
 
 // The error when no trial retiled: the range of L tried and the first failure.
@@ -238,6 +264,7 @@ Result<TargetSizeResult> encode_to_size(
   }
   // The closest trial, or why there is none.
   if (out.best.file.empty()) return no_retiling(out, options, search.first_failure);
+  if (settings.auto_lift) SWW_RETURN_IF_ERROR(fit_best_lift(mesh, run, out.best));
   if (!out.within_tolerance) out.note = size_note(out, options);
   return out;
 }

@@ -32,6 +32,8 @@ struct SwingWrapperEncodeSettings {
   RetileOptions retile;             // edge_length and angle_bits are set per trial when automatic
   bool auto_angle_bits = true;      // k from auto_angle_bits(); false: retile.angle_bits
   SwingWrapperEncodeOptions codec;  // its angle_bits is set from the retiling's
+  // Fit the lift strength to the input (codec/lift_fit.h); false: codec.lift as given.
+  bool auto_lift = true;
 };
 
 // One retiling plus encoding at a given L.

@@ -78,6 +78,8 @@ struct SwingWrapperEncodeOptions {
   // The constant measured best on the bunny (bench/swingwrapper_bench.cpp): the retiled
   // dihedral angles vary too much from one triangle to the next for a neighbour to predict them.
   SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
+  // The lift strength code for the header (geometry/lift.h), 0: none.
+  uint8_t lift = 0;
 };
 
 struct SwingWrapperEncodeStats {
@@ -93,6 +95,7 @@ struct SwingWrapperEncodeStats {
   size_t zero_residuals = 0;                      // C vertices whose prediction was exact
   double edge_length = 0;
   int angle_bits = 0;
+  uint8_t lift = 0;  // the lift strength code in the header
 };
 
 // Encodes a finished retiling into a whole .swg file. Replays the decoder while encoding and
@@ -116,6 +119,9 @@ struct SwingWrapperHeader {
   // The adaptive edge length (format byte bit 3): each C tip's height is L_g·√3/2 with L_g
   // from this field; strength 0 (no bit, no bytes) keeps L uniform.
   SizingParams sizing;
+  // The lift strength code (geometry/lift.h; bit 7 of the angle-bits byte, then one byte after
+  // the sizing parameters): the decoder's last step; 0 (no bit, no byte) keeps M' as decoded.
+  uint8_t lift = 0;
   uint64_t vertices = 0, faces = 0, components = 0;
   size_t header_bytes = 0;  // bytes of the payload header
 };

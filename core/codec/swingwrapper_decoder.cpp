@@ -1,6 +1,7 @@
 // The incremental SwingWrapper decoder (SwingWrapperPayloadDecoder): it parses the payload
 // header, then decodes faces with the shared traversal (swingwrapper_traversal.h) while a whole
-// unit of input is at hand, and checks the body's counts and length at its end.
+// unit of input is at hand, and checks the body's counts and length at its end; with a lift in
+// the header, positions() are the lifted ones once the last face is in.
 #include <algorithm>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 #include "codec/payload_feed.h"
 #include "codec/swingwrapper_codec.h"
 #include "codec/swingwrapper_traversal.h"
+#include "geometry/lift.h"
 
 namespace sww {
 namespace {
@@ -28,6 +30,7 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   Phase phase = Phase::kHeader;
   SwingWrapperHeader header;
   std::optional<SwTraversal> traversal;
+  std::vector<glm::dvec3> lifted;  // the positions after the lift, once done (with a lift)
 
   Status fail(Status status) {
     phase = Phase::kFailed;
@@ -108,6 +111,10 @@ Status SwingWrapperPayloadDecoder::State::read_body() {
     return fail(corrupt("the body ends after " + std::to_string(used) + " of the payload's " +
                         std::to_string(payload_size) + " bytes"));
   }
+  if (header.lift != 0) {
+    lifted = t.positions();
+    apply_lift(lifted, t.visible_triangles(), header.lift);
+  }
   phase = Phase::kDone;
   return Status::ok();
 }
@@ -131,6 +138,7 @@ bool SwingWrapperPayloadDecoder::done() const {
 }
 
 const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
+  if (state_->phase == State::Phase::kDone && state_->header.lift != 0) return state_->lifted;
   return state_->traversal ? state_->traversal->positions() : kNoPositions;
 }
 const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {

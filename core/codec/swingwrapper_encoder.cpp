@@ -67,6 +67,7 @@ Result<SwingWrapperHeader> make_header(const RetileResult& result,
   header.angle_prediction = options.angle_prediction;
   header.angle_bits = options.angle_bits;
   header.sizing = result.sizing;
+  header.lift = options.lift;
   SWW_RETURN_IF_ERROR(check_sizing_params(header.sizing, StatusCode::kInvalidArgument)
                           .with_context("swingwrapper encode"));
   header.vertices = result.mesh.num_vertices();
@@ -182,6 +183,7 @@ SwingWrapperEncodeStats encode_stats(const RetileResult& result,
   stats.handles = result.clers.merges.size();
   for (Clers sym : result.clers.symbols) ++stats.labels[static_cast<size_t>(sym)];
   stats.zero_residuals = traversal.zero_residuals();
+  stats.lift = options.lift;
   stats.edge_length = traversal.edge_length();
   stats.angle_bits = options.angle_bits;
   return stats;

@@ -143,6 +143,30 @@ TEST_F(Cli, TargetSize) {
   }
 }
 
+// --lift: fitted by default, off, or a given strength; info reports it; bad values are named.
+TEST_F(Cli, LiftStrength) {
+  const std::string in = asset("torus_g1.obj");
+  const std::pair<const char*, double> cases[] = {{"off", 0.0}, {"0.25", 0.25}, {"auto", -1}};
+  for (const auto& [value, expected] : cases) {
+    CliRun enc =
+        run("encode " + in + " -o " + tmp("t.swg") + " --length 0.1 --json --lift " + value);
+    ASSERT_EQ(enc.exit_code, 0) << enc.err;
+    const double lift = nlohmann::json::parse(enc.out)["lift"].get<double>();
+    if (expected >= 0) {
+      EXPECT_EQ(lift, expected) << value;
+    } else {
+      EXPECT_GT(lift, 0.05) << "a torus is curved everywhere: the fitted lift is not zero";
+      EXPECT_LT(lift, 0.6);
+    }
+    CliRun info = run("info " + tmp("t.swg") + " --json");
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    EXPECT_EQ(nlohmann::json::parse(info.out)["lift"].get<double>(), lift);
+  }
+  CliRun bad = run("encode " + in + " -o " + tmp("t.swg") + " --length 0.1 --lift 1.5");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--lift"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, HelpExitsZero) {
   for (const char* cmd : {"encode", "decode", "info", "compare"}) {
     CliRun r = run(std::string(cmd) + " --help");

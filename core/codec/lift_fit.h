@@ -1,0 +1,26 @@
+// The encoder's choice of the lift strength (geometry/lift.h): the c that minimises the squared
+// distance from M' to M after the lift, by two Gauss-Newton steps on area-weighted samples of
+// M' (the centroid and three inner points of each triangle), each measured along the normal of
+// M's closest face.
+#pragma once
+
+#include <cstdint>
+
+#include "common/status.h"
+#include "mesh/indexed_mesh.h"
+
+namespace sww {
+
+class TriangleBvh;
+struct RetileResult;
+
+// The lift code (1..255, or 0 when lifting does not help) for the decoded mesh `decoded`
+// (visible faces only) of the original `original`, whose closest-point hierarchy is `bvh`.
+uint8_t fit_lift_code(const IndexedMesh& original, const TriangleBvh& bvh,
+                      const IndexedMesh& decoded);
+
+// The same for a retiling of `original` (its hole faces left out), building the hierarchy;
+// kInvalidMesh when `original` cannot be indexed (no triangles, non-finite positions).
+Result<uint8_t> fit_lift(const IndexedMesh& original, const RetileResult& retiled);
+
+}  // namespace sww
