@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -38,6 +39,15 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
                   "With --adapt: the largest factor between L_g and its gate's lengths")
       ->check(CLI::Range(1.016, 2.0))
       ->capture_default_str();
+  cmd->add_option("--adapt-signal", adapt->signal,
+                  "With --adapt: where L_g comes from: derived (from the decoded curvature, no "
+                  "side information) or codes (the encoder sends one code per vertex, -1, 0 or "
+                  "+1 grading steps, chosen from the input's own curvature)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, SizingSignal>{{"derived", SizingSignal::kDerived},
+                                              {"codes", SizingSignal::kCodes}},
+          CLI::ignore_case))
+      ->capture_default_str();
 }
 
 nlohmann::json adapt_json(const RetileResult& r) {
@@ -47,6 +57,7 @@ nlohmann::json adapt_json(const RetileResult& r) {
   const double median = l[l.size() / 2];
   const double unit = r.edge_length > 0 ? r.edge_length : 1;
   return {{"strength", r.sizing.strength / 100.0},
+          {"signal", r.sizing.signalled() ? "codes" : "derived"},
           {"range", r.sizing.enabled() ? r.sizing.range / 10.0 : 1.0},
           {"grading", 1 + r.sizing.grading / 64.0},
           {"reference_curvature", r.reference_curvature},

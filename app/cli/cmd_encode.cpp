@@ -63,6 +63,14 @@ nlohmann::json bits_json(size_t connectivity_bytes, size_t geometry_bytes, size_
           {"total", 8.0 * static_cast<double>(total_bytes) / t}};
 }
 
+// The SwingWrapper split: connectivity, angles (geometry) and the sizing field's codes.
+nlohmann::json sw_bits_json(const SwingWrapperEncodeStats& s) {
+  nlohmann::json j = bits_json(s.connectivity_bytes, s.geometry_bytes, s.total_bytes, s.triangles);
+  const double t = s.triangles > 0 ? static_cast<double>(s.triangles) : 1;
+  j["sizing"] = 8.0 * static_cast<double>(s.sizing_bytes) / t;
+  return j;
+}
+
 void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
                   double load_seconds) {
   const Stopwatch watch;
@@ -195,9 +203,9 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
                          {{"header", s.header_bytes},
                           {"first_vertices", s.first_vertex_bytes},
                           {"connectivity", s.connectivity_bytes},
-                          {"geometry", s.geometry_bytes}}},
-                        {"bits_per_triangle", bits_json(s.connectivity_bytes, s.geometry_bytes,
-                                                        s.total_bytes, s.triangles)},
+                          {"geometry", s.geometry_bytes},
+                          {"sizing", s.sizing_bytes}}},
+                        {"bits_per_triangle", sw_bits_json(s)},
                         {"timings",
                          {{"load_seconds", load_seconds},
                           {"retile_seconds", rs.seconds},

@@ -16,14 +16,18 @@
 //   u8      format: clers context (low nibble, SwClersContext), angle prediction (high nibble,
 //           SwAnglePrediction)
 //           and bit 3: an adaptive edge length (geometry/sizing.h) whose five bytes follow
-//   u8      angle bits k (kMinAngleBits..kMaxAngleBits)
+//   u8      angle bits k (kMinAngleBits..kMaxAngleBits), and bit 7: a lift strength follows
 //   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
+//   [u8 with angle-bits bit 7: the lift strength code 1..255 (geometry/lift.h), applied to
+//           the decoded positions once the last face is in]
 //   varint  vertices, faces, components of M'
 //   range-coded body, per component:
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
 //                      first vertices (the retiler rounded them to float)
 //     per further face the clers symbol (a 3-bit tree per context), then
-//       C   the angle code's residual against the prediction, modulo 2^k, as a signed integer
+//       C   with a signalled sizing field (SizingSignal::kCodes), its code first (0..2 for
+//           -1..1, context: the previous code), which sets L_g and the tip's height; then
+//           the angle code's residual against the prediction, modulo 2^k, as a signed integer
 //           (zero flag = "the prediction is within tolerance", sign, magnitude), contexts by
 //           the previous residual's size and by how many neighbours the prediction used;
 //       S   the rank of the tip among the current loop's candidate nodes, sorted by distance to
@@ -90,6 +94,7 @@ struct SwingWrapperEncodeStats {
   size_t first_vertex_bytes = 0;  // 36 per component
   size_t connectivity_bytes = 0;  // symbols, S ranks, merges
   size_t geometry_bytes = 0;      // angle residuals
+  size_t sizing_bytes = 0;        // a signalled sizing field's codes
   size_t triangles = 0, vertices = 0, components = 0, handles = 0;
   std::array<size_t, kNumClersSymbols> labels{};  // C, L, E, R, S, M (first faces not counted)
   size_t zero_residuals = 0;                      // C vertices whose prediction was exact

@@ -52,7 +52,8 @@ Status check_result(const RetileResult& r) {
   if (c != r.angle_codes.size() + clers.dummy_symbols.size() || s != clers.s_offsets.size() ||
       m != clers.merges.size() ||
       (!r.height_codes.empty() && (r.height_codes.size() != r.angle_codes.size() ||
-                                   r.lateral_codes.size() != r.angle_codes.size()))) {
+                                   r.lateral_codes.size() != r.angle_codes.size())) ||
+      (r.sizing.signalled() && r.sizing_codes.size() != r.angle_codes.size())) {
     return Status(StatusCode::kInvalidArgument,
                   "retiling: angle codes, S offsets or merges do not match the symbols");
   }
@@ -101,6 +102,7 @@ FaceValues next_face_values(const RetileResult& result, const SwingWrapperHeader
       values.height_code = result.height_codes[at.code];
       values.lateral_code = result.lateral_codes[at.code];
     }
+    if (header.sizing.signalled()) values.sizing_code = result.sizing_codes[at.code];
     values.angle_code = result.angle_codes[at.code++];
   }
   if (values.symbol == Clers::kS) values.s_offset = clers.s_offsets[at.s++];
@@ -176,7 +178,8 @@ SwingWrapperEncodeStats encode_stats(const RetileResult& result,
   stats.first_vertex_bytes = io.bytes[0];
   stats.connectivity_bytes = io.bytes[1];
   // The final flush belongs to the last symbols, mostly angles.
-  stats.geometry_bytes = body_bytes - std::min(body_bytes, io.bytes[0] + io.bytes[1]);
+  stats.sizing_bytes = io.bytes[3];
+  stats.geometry_bytes = body_bytes - std::min(body_bytes, io.bytes[0] + io.bytes[1] + io.bytes[3]);
   stats.triangles = result.mesh.num_triangles();
   stats.vertices = result.mesh.num_vertices();
   stats.components = header.components;

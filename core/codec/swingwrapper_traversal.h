@@ -47,6 +47,8 @@ struct SwModels {
   BitTreeModel<3> symbol[kSymbolContexts];
   AdaptiveSIntCoder residual[kResidualContexts];
   AdaptiveUIntCoder s_rank, merge_depth, merge_offset;
+  // A signalled field's code per C vertex (0, 1, 2 for -1, 0, +1); context: the previous code.
+  BitTreeModel<2> sizing_code[3];
 };
 
 inline double distance(const glm::dvec3& p, const glm::dvec3& q) {
@@ -74,12 +76,13 @@ struct FaceValues {
   uint32_t angle_code = 0;
   uint32_t height_code = 0;  // dummy-vertex holes: the C tip's tip_height() code
   int32_t lateral_code = 0;  // and its tip_lateral() code
+  int32_t sizing_code = 0;   // a signalled sizing field's code, -1..1
   uint32_t s_offset = 0;
   MergeInfo merge;
 };
 
 // Byte attribution of the encoder's output (see SwingWrapperEncodeStats).
-enum class Part { kFirstVertices, kConnectivity, kGeometry };
+enum class Part { kFirstVertices, kConnectivity, kGeometry, kSizing };
 
 class EncodeIO {
  public:
@@ -108,7 +111,7 @@ class EncodeIO {
   }
 
   RangeEncoder encoder;
-  size_t bytes[3] = {0, 0, 0};
+  size_t bytes[4] = {0, 0, 0, 0};
 
  private:
   void account(Part part, size_t before) {
@@ -321,6 +324,7 @@ class SwTraversal {
       boundary_.mark_dummy(v);
       return boundary_.apply_c(v);
     }
+    if (header_.sizing.signalled()) SWW_RETURN_IF_ERROR(code_sizing(io, gate, values));
     SWW_RETURN_IF_ERROR(code_angle(io, p, values));
     if (header_.has_dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
     positions_.push_back(quantizer_.place_tip(p.frame, tip_height(gate_height_, values.height_code),
@@ -405,6 +409,19 @@ class SwTraversal {
     const auto size = static_cast<uint32_t>(
         std::min(bit_length(static_cast<uint32_t>(std::abs(prev_residual_))), 4));
     return size * 3 + static_cast<uint32_t>(std::min(p.neighbours, 2));
+  }
+
+  // A signalled field's code, which sets L_g (and the tip's height) for this C vertex.
+  template <class IO>
+  Status code_sizing(IO& io, const ActiveBoundary::Gate& gate, FaceValues& values) {
+    uint32_t symbol = static_cast<uint32_t>(values.sizing_code + 1);
+    io.tree(models_->sizing_code[last_sizing_symbol_], symbol, Part::kSizing);
+    if (symbol > 2) return corrupt("sizing code " + std::to_string(symbol) + " is not 0..2");
+    values.sizing_code = static_cast<int32_t>(symbol) - 1;
+    last_sizing_symbol_ = symbol;
+    gate_length_ = sizing_.coded_length(gate.a, gate.b, values.sizing_code);
+    gate_height_ = SizingField::height_of(gate_length_);
+    return Status::ok();
   }
 
   template <class IO>
@@ -494,9 +511,10 @@ class SwTraversal {
   AngleQuantizer quantizer_;
   ActiveBoundary boundary_;
   std::unique_ptr<SwModels> models_;
-  std::vector<uint8_t> holes_;      // per face
-  std::vector<uint8_t> near_hole_;  // per vertex: on a hole face (dummy-vertex holes)
-  std::vector<Triangle> visible_;   // the faces that are not holes, in order
+  uint32_t last_sizing_symbol_ = 1;  // the previous sizing code's symbol (1: code 0)
+  std::vector<uint8_t> holes_;       // per face
+  std::vector<uint8_t> near_hole_;   // per vertex: on a hole face (dummy-vertex holes)
+  std::vector<Triangle> visible_;    // the faces that are not holes, in order
   std::vector<glm::dvec3> positions_;
   std::vector<std::pair<double, uint32_t>> candidates_;
   double edge_length_ = 0, height_ = 0;

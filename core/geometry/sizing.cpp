@@ -25,6 +25,9 @@ constexpr int kReferenceZero = 160;
 // The estimate's ratio to the reference is clamped here before its root is taken, far beyond
 // any range the field can have (8^6), so that Newton's iteration has a bounded start.
 constexpr double kMaxRatio = 1e6;
+// kCodes: a code moves L_g only when the target is this many grading steps away (measured on
+// the bunny: 0.5 steps cost 0.9 bits per code, 0.8 steps 0.4, for about the same error).
+constexpr double kCodeDeadZone = 0.8;
 // kSmoothed: what a gate vertex inherited weighs as much as this many decoded edges.
 constexpr double kInheritedWeight = 4;
 
@@ -57,7 +60,7 @@ Status check_sizing_params(const SizingParams& p, StatusCode code) {
   SWW_RETURN_IF_ERROR(
       check_in_range(p.grading, kMinSizingGrading, kMaxSizingGrading, "sizing grading", code));
   const int exponent = p.rule & 3, estimator = (p.rule >> 2) & 3;
-  if (exponent > 2 || estimator > 2 || (p.rule >> 4) != 0) {
+  if (exponent > 2 || estimator > 2 || (p.rule >> 4) > 1) {
     return Status(code, "sizing rule " + std::to_string(p.rule) + " is unknown");
   }
   return Status::ok();
@@ -109,7 +112,8 @@ Result<SizingParams> sizing_params(const SizingOptions& o, double edge_length) {
   const double kl = o.reference_curvature * edge_length;
   p.reference = sizing_reference_code(kl * kl);
   p.rule = static_cast<uint8_t>(static_cast<uint8_t>(o.exponent) |
-                                (static_cast<uint8_t>(o.estimator) << 2));
+                                (static_cast<uint8_t>(o.estimator) << 2) |
+                                (static_cast<uint8_t>(o.signal) << 4));
   SWW_RETURN_IF_ERROR(check_sizing_params(p, StatusCode::kInvalidArgument));
   return p;
 }
@@ -212,20 +216,43 @@ double SizingField::estimate(uint32_t a, uint32_t b, uint32_t behind) const {
   return weight > 0 ? sum / weight : -1;
 }
 
+double SizingField::target_length(double x) const {
+  const double y = std::clamp(x / reference_, 1 / kMaxRatio, kMaxRatio);
+  const double ratio = field_ratio(y, static_cast<SizingExponent>(params_.rule & 3));
+  return edge_length_ * (1 + strength_ * (ratio - 1));
+}
+
 double SizingField::gate_length(uint32_t a, uint32_t b, uint32_t behind) {
   if (!params_.enabled()) return edge_length_;
+  if (params_.signalled()) return base_length(a, b);
   // The neighbours' lengths: the field moves from them by at most the grading factor.
   const double base = (vertex_length(a) + vertex_length(b)) / 2;
   double length = base;
   const double x = estimate(a, b, behind);
   last_estimate_ = x;
-  if (x >= 0) {
-    const double y = std::clamp(x / reference_, 1 / kMaxRatio, kMaxRatio);
-    const double ratio = field_ratio(y, static_cast<SizingExponent>(params_.rule & 3));
-    const double target = edge_length_ * (1 + strength_ * (ratio - 1));
-    length = std::clamp(target, base / grading_, base * grading_);
-  }
+  if (x >= 0) length = std::clamp(target_length(x), base / grading_, base * grading_);
   return std::clamp(length, edge_length_ * lo_, edge_length_ * hi_);
+}
+
+double SizingField::base_length(uint32_t a, uint32_t b) const {
+  const double base = (vertex_length(a) + vertex_length(b)) / 2;
+  return std::clamp(base, edge_length_ * lo_, edge_length_ * hi_);
+}
+
+double SizingField::coded_length(uint32_t a, uint32_t b, int code) const {
+  const double base = (vertex_length(a) + vertex_length(b)) / 2;
+  const double length = code > 0 ? base * grading_ : code < 0 ? base / grading_ : base;
+  return std::clamp(length, edge_length_ * lo_, edge_length_ * hi_);
+}
+
+int SizingField::code_for(uint32_t a, uint32_t b, double target) const {
+  // Past the range's ends a code would move nothing: aim at the nearest end.
+  const double reachable = std::clamp(target, edge_length_ * lo_, edge_length_ * hi_);
+  const double base = base_length(a, b);
+  const double off = std::log(reachable / base) / std::log(grading_);
+  if (off > kCodeDeadZone) return 1;
+  if (off < -kCodeDeadZone) return -1;
+  return 0;
 }
 
 double SizingField::height_of(double length) {

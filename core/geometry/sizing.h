@@ -35,8 +35,10 @@ struct SizingParams {
   uint8_t range = 20;     // r = range / 10 = h_max / h_min, kMinSizingRange..kMaxSizingRange
   uint8_t reference = 0;  // x_ref = 2^((reference - 160) / 8), 1..255
   uint8_t grading = 16;   // g = 1 + grading / 64: L_g within a factor g of its gate's lengths
-  uint8_t rule = 0;       // bits 0-1 the exponent (SizingExponent), bits 2-3 SizingEstimator
+  uint8_t rule =
+      0;  // bits 0-1 the exponent (SizingExponent), 2-3 SizingEstimator, 4-5 SizingSignal
   bool enabled() const { return strength != 0; }
+  bool signalled() const { return enabled() && ((rule >> 4) & 3) == 1; }
 };
 
 constexpr uint8_t kMaxSizingStrength = 100;
@@ -54,6 +56,16 @@ enum class SizingEstimator : uint8_t {
   kSmoothed = 2,
 };
 
+// Where L_g comes from.
+enum class SizingSignal : uint8_t {
+  kDerived = 0,  // the decoded curvature estimate, graded and clamped (no side information)
+  // A code per C vertex: L_g = (the gate vertices' mean length) · g^code for code -1, 0 or +1,
+  // clamped to the range. The encoder picks each code from M's own curvature at scale L
+  // (retile/surface_curvature.h) towards the field h ∝ κ^-e; the decoder reads it before the
+  // angle. The rule's exponent applies; its estimator is not used.
+  kCodes = 1,
+};
+
 // kCorruptData (or `code`) naming the first field out of range; strength 0 is always valid.
 Status check_sizing_params(const SizingParams& params, StatusCode code = StatusCode::kCorruptData);
 
@@ -67,6 +79,7 @@ struct SizingOptions {
   double reference_curvature = 0;  // > 0
   SizingExponent exponent = SizingExponent::kThird;
   SizingEstimator estimator = SizingEstimator::kGateAndBehind;
+  SizingSignal signal = SizingSignal::kDerived;
 };
 Result<SizingParams> sizing_params(const SizingOptions& options, double edge_length);
 
@@ -102,6 +115,16 @@ class SizingField {
   // L_g at the gate: L when not enabled, else the graded, clamped field. Keeps the gate's
   // estimate for the next set_vertex_length() (kSmoothed).
   double gate_length(uint32_t a, uint32_t b, uint32_t behind);
+  // The field's target for an estimate x = (κ L)²: L (1 + s ((x / x_ref)^(-e/2) - 1)), before
+  // grading and clamping.
+  double target_length(double x) const;
+  // kCodes: the gate vertices' mean length, clamped to the range (L_g for code 0), and L_g for
+  // a code in -1..1. gate_length() is base_length() with kCodes.
+  double base_length(uint32_t a, uint32_t b) const;
+  double coded_length(uint32_t a, uint32_t b, int code) const;
+  // The code for a target length: ±1 when the target is more than 0.8 grading steps above or
+  // below the base length, else 0 (the encoder's choice; the decoder only reads codes).
+  int code_for(uint32_t a, uint32_t b, double target) const;
   // L_g as the C tip's height, the expression both sides use.
   static double height_of(double length);
 

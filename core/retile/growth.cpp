@@ -39,6 +39,10 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
   // Retiler::create checked the options; a field it could not build stays uniform.
   const Result<SizingParams> params = sizing_params(options.adapt, options.edge_length);
   if (params.is_ok()) sizing_params_ = *params;
+  if (sizing_params_.signalled()) {
+    curvature_ = std::make_unique<SurfaceCurvature>(surface_mesh, real_vertices,
+                                                    options.edge_length, options.edge_length);
+  }
 }
 
 Status Growth::step(RetileStep* info) {
@@ -151,7 +155,13 @@ void Growth::size_gate(const ActiveBoundary::Gate& gate) {
   if (x >= 0) grown_.estimates.push_back(x);
   scale_ = uniform_;
   if (!sizing_.params().enabled()) return;
-  const double l = sizing_.gate_length(gate.a, gate.b, gate.behind);
+  double l = sizing_.gate_length(gate.a, gate.b, gate.behind);
+  if (curvature_) {
+    // The signalled field: the code towards M's own curvature at the gate's midpoint.
+    const double at = curvature_->at((grown_.positions[gate.a] + grown_.positions[gate.b]) / 2.0);
+    pending_code_ = at >= 0 ? sizing_.code_for(gate.a, gate.b, sizing_.target_length(at)) : 0;
+    l = sizing_.coded_length(gate.a, gate.b, pending_code_);
+  }
   scale_.edge_length = l;
   scale_.height = SizingField::height_of(l);
   scale_.snap_radius = options_.snap_threshold_rel * l;
@@ -373,6 +383,7 @@ bool Growth::try_new_vertex(const GateFrame& frame, const Candidate& chosen, Ste
   work->tip = t;
   sizing_.set_vertex_length(t, scale_.edge_length);
   grown_.c_lengths.push_back(scale_.edge_length);
+  if (curvature_) grown_.sizing_codes.push_back(static_cast<int8_t>(pending_code_));
   grown_.angle_codes.push_back(code);
   grown_.height_codes.push_back(static_cast<uint8_t>(height_code));
   grown_.lateral_codes.push_back(static_cast<int8_t>(lateral_code));

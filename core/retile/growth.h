@@ -22,6 +22,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -37,6 +38,7 @@
 #include "retile/sampling.h"
 #include "retile/search_scratch.h"
 #include "retile/surface.h"
+#include "retile/surface_curvature.h"
 
 namespace sww::retiling {
 
@@ -51,7 +53,8 @@ struct GrownMesh {
   std::vector<uint8_t> height_codes;  // per C vertex, aligned with angle_codes
   std::vector<int8_t> lateral_codes;
   std::vector<std::array<glm::dvec3, 3>> first_vertices;  // per component, as decoded
-  std::vector<double> c_lengths;  // per C vertex (not dummies): the L_g it was placed with
+  std::vector<double> c_lengths;     // per C vertex (not dummies): the L_g it was placed with
+  std::vector<int8_t> sizing_codes;  // per C vertex, with a signalled field: its code -1..1
   // Per gate grown (not a component's first face, not a hole's): the sizing field's curvature
   // estimate (κ L)², where it had one; retile() centres the field on their median.
   std::vector<double> estimates;
@@ -160,6 +163,9 @@ class Growth {
   size_t real_faces_;     // faces of M; the others close its holes
   size_t real_vertices_;  // vertices of M; the others are the patches' own
   Surface surface_;
+  // The signalled sizing field: M's curvature at scale L, and the code of the current gate.
+  std::unique_ptr<SurfaceCurvature> curvature_;
+  int pending_code_ = 0;
   SearchScratch scratch_;
   Scale scale_;    // the current gate's lengths, read by the pieces
   Scale uniform_;  // the uniform L, once the first component has fixed it

@@ -5,6 +5,7 @@
 #include "mesh/corner_table.h"
 #include "mesh/mesh_measures.h"
 #include "retile/retiler.h"
+#include "retile/surface_curvature.h"
 
 namespace sww {
 
@@ -91,6 +92,14 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
                             RetileFailure* failure) {
   if (options.adapt.strength == 0 || options.adapt.reference_curvature > 0)
     return retile_with(mesh, options, failure);
+  if (options.adapt.signal == SizingSignal::kCodes) {
+    // The signalled field is centred on M's own curvature; flat M: nothing to adapt to.
+    RetileOptions adaptive = options;
+    adaptive.adapt.reference_curvature =
+        retiling::median_surface_curvature(mesh, options.edge_length);
+    if (!(adaptive.adapt.reference_curvature > 0)) adaptive.adapt = SizingOptions{};
+    return retile_with(mesh, adaptive, failure);
+  }
   // Centre the field first: a uniform run at the same L.
   RetileOptions uniform = options;
   uniform.adapt = SizingOptions{};

@@ -214,6 +214,7 @@ Result<RetileResult> Retiler::result() const {
   r.sizing = growth_->sizing();
   if (r.sizing.enabled()) r.reference_curvature = growth_->options().adapt.reference_curvature;
   r.c_lengths = grown.c_lengths;
+  r.sizing_codes = grown.sizing_codes;
   r.sizing_estimates = grown.estimates;
   r.partition = partition_mesh();
   r.partition_ids = partition_ids();

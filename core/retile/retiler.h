@@ -144,6 +144,8 @@ struct RetileResult {
   SizingParams sizing;
   double reference_curvature = 0;
   std::vector<double> c_lengths;
+  // With a signalled field (SizingSignal::kCodes): each C vertex's code -1..1, as c_lengths.
+  std::vector<int8_t> sizing_codes;
   // Per gate grown: the field's curvature estimate (κ L)² where it had one (see sizing.h).
   std::vector<double> sizing_estimates;
 };

@@ -14,6 +14,7 @@
 #include "geometry/dihedral.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"
+#include "metrics/surface_distance.h"
 #include "retile/retiler.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
@@ -393,6 +394,68 @@ TEST(SwingWrapperAdaptive, StrengthZeroIsTodaysStream) {
   EXPECT_EQ(encode_or_die(*off), encode_or_die(*plain));
 }
 
+// The signalled variant: one code per C vertex, chosen from M's curvature, read by the decoder.
+TEST(SwingWrapperAdaptive, SignalledCodesRoundTripBitForBit) {
+  IndexedMesh ellipsoid = test::sphere(5);
+  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
+  // A torus's curvature hardly varies at this scale: no code moves the field there.
+  struct Case {
+    IndexedMesh mesh;
+    bool varies;
+  };
+  for (const Case& c : {Case{ellipsoid, true}, Case{test::torus(60, 30, 1.0, 0.25), false}}) {
+    const IndexedMesh& mesh = c.mesh;
+    RetileOptions options = adaptive_options(mesh, 1500);
+    options.adapt.signal = SizingSignal::kCodes;
+    Result<RetileResult> r = retile(mesh, options);
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    ASSERT_TRUE(r->sizing.signalled());
+    ASSERT_EQ(r->sizing_codes.size(), r->angle_codes.size());
+    size_t moves = 0;
+    for (int8_t code : r->sizing_codes) {
+      EXPECT_GE(code, -1);
+      EXPECT_LE(code, 1);
+      moves += code != 0 ? 1 : 0;
+    }
+    if (c.varies) {
+      EXPECT_GT(moves, 10u) << "the curvature varies: the field should move";
+      EXPECT_LT(moves, r->sizing_codes.size() / 4) << "most codes keep the length";
+    } else {
+      EXPECT_EQ(moves, 0u);
+    }
+    expect_round_trip(*r);
+    SwingWrapperEncodeStats stats;
+    const std::vector<uint8_t> file = encode_or_die(*r, {}, &stats);
+    EXPECT_GT(stats.sizing_bytes, 0u);
+    EXPECT_LT(stats.sizing_bytes, stats.geometry_bytes / 2);
+    expect_streams_byte_by_byte(file);
+  }
+}
+
+// At the same triangle count the signalled field places them better (L2 x triangles, which
+// corrects the small difference in count linearly).
+TEST(SwingWrapperAdaptive, SignalledCodesLowerTheErrorAtEqualCount) {
+  SWW_REQUIRE_MODEL(path, "spot.obj");
+  Result<IndexedMesh> mesh = load_mesh(path.string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  double error_times_count[2] = {0, 0};
+  for (int codes = 0; codes < 2; ++codes) {
+    RetileOptions options;
+    options.edge_length = edge_length_for_triangles(*mesh, 1500);
+    if (codes == 1) {
+      options.adapt.strength = 1;
+      options.adapt.signal = SizingSignal::kCodes;
+    }
+    Result<RetileResult> r = retile(*mesh, options);
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    const IndexedMesh out = without_holes(*r);
+    Result<SurfaceDistance> d = measure_surface_distance(*mesh, out);
+    ASSERT_TRUE(d.is_ok());
+    error_times_count[codes] = d->symmetric.rms * static_cast<double>(out.num_triangles());
+  }
+  EXPECT_LT(error_times_count[1], 0.9 * error_times_count[0]);
+}
+
 TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {
   const IndexedMesh mesh = test::sphere(3);
   Result<RetileResult> r = retile(mesh, adaptive_options(mesh, 300));
@@ -400,8 +463,8 @@ TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {
   const std::vector<uint8_t> file = encode_or_die(*r);
   ASSERT_TRUE(decode_swg(file).is_ok());
   // Payload bytes 2..6: strength, range, reference, grading, rule.
-  const std::vector<std::pair<size_t, uint8_t>> edits = {{2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0},
-                                                         {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}};
+  const std::vector<std::pair<size_t, uint8_t>> edits = {
+      {2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0}, {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}, {6, 0x20}};
   for (const auto& [at, value] : edits) {
     Result<IndexedMesh> decoded = decode_swg(rewrap(file, at, value));
     ASSERT_FALSE(decoded.is_ok()) << "byte " << at << " = " << int{value};

@@ -56,7 +56,7 @@ TEST(Sizing, ParamsOutOfRangeAreRejected) {
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 0; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 65; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 3; }).code(), StatusCode::kCorruptData);
-  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x10; }).code(), StatusCode::kCorruptData);
+  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x20; }).code(), StatusCode::kCorruptData);
   SizingOptions o;
   o.strength = 1;
   EXPECT_EQ(sizing_params(o, 1).status().code(), StatusCode::kInvalidArgument);  // no reference
