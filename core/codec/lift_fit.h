@@ -1,7 +1,8 @@
 // The encoder's choice of the lift strength (geometry/lift.h): the c that minimises the squared
 // distance from M' to M after the lift, by two Gauss-Newton steps on area-weighted samples of
 // M' (the centroid and three inner points of each triangle), each measured along the normal of
-// M's closest face.
+// M's closest face; kept only when it lowers the symmetric error (the larger of the two
+// directions' mean squares, on about 20,000 samples of each side), else 0.
 #pragma once
 
 #include <cstdint>
