@@ -10,6 +10,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(sww_viewer_logic STATIC
   draw_data.cpp
+  edge_lengths.cpp
   file_browser.cpp
   image_stats.cpp
   model_pipeline.cpp

@@ -124,4 +124,33 @@ std::vector<Rgba8> error_vertex_colors(const std::vector<double>& distances, dou
   return colors;
 }
 
+Rgba8 length_ratio_color(double ratio, double span) {
+  if (!(ratio > 0.0) || !std::isfinite(ratio)) return Rgba8{255, 0, 255, 255};
+  const double log_span = span > 1.0 ? std::log(span) : 0.0;
+  const double t = log_span > 0.0 ? std::clamp(std::log(ratio) / log_span, -1.0, 1.0) : 0.0;
+  // Blue, white and red ends (after Moreland's cool-warm map), linear on each half.
+  static constexpr float kShort[3] = {0.23f, 0.30f, 0.75f};
+  static constexpr float kEqual[3] = {0.97f, 0.97f, 0.97f};
+  static constexpr float kLong[3] = {0.71f, 0.02f, 0.15f};
+  const float* end = t < 0.0 ? kShort : kLong;
+  const auto f = static_cast<float>(std::abs(t));
+  return from_float(kEqual[0] + (end[0] - kEqual[0]) * f, kEqual[1] + (end[1] - kEqual[1]) * f,
+                    kEqual[2] + (end[2] - kEqual[2]) * f);
+}
+
+double length_ratio_span(const std::vector<double>& ratios) {
+  double span = 1.0;
+  for (double r : ratios) {
+    if (!(r > 0.0) || !std::isfinite(r)) continue;
+    span = std::max({span, r, 1.0 / r});
+  }
+  return span;
+}
+
+std::vector<Rgba8> length_ratio_colors(const std::vector<double>& ratios, double span) {
+  std::vector<Rgba8> colors(ratios.size());
+  for (size_t i = 0; i < ratios.size(); ++i) colors[i] = length_ratio_color(ratios[i], span);
+  return colors;
+}
+
 }  // namespace sww::viewer

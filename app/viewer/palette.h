@@ -1,4 +1,5 @@
-// Colours of the views: one per clers label, one per triangloid, and the error-map scale.
+// Colours of the views: one per clers label, one per triangloid, the error-map scale and the
+// diverging L_g / L scale.
 //
 // Label colours have clearly different hues and none is grey, so that a screenshot can be
 // classified by chromaticity (r, g, b) / (r + g + b), which diffuse shading leaves unchanged:
@@ -42,5 +43,13 @@ std::vector<Rgba8> triangloid_face_colors(const std::vector<int32_t>& ids);
 Rgba8 error_color(double t);
 // Per-vertex colours for `distances` scaled to [0, max_distance].
 std::vector<Rgba8> error_vertex_colors(const std::vector<double>& distances, double max_distance);
+
+// The L_g view's diverging scale on log(ratio), ratio = L_g / L: blue for shorter, white at 1,
+// red for longer, saturated at 1 / span and span (span >= 1; span 1 makes everything white).
+// Non-finite or non-positive ratios map to magenta.
+Rgba8 length_ratio_color(double ratio, double span);
+// The span that shows `ratios` in full: max(largest, 1 / smallest), at least 1.
+double length_ratio_span(const std::vector<double>& ratios);
+std::vector<Rgba8> length_ratio_colors(const std::vector<double>& ratios, double span);
 
 }  // namespace sww::viewer
