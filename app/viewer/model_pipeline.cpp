@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "edge_lengths.h"
 #include "palette.h"
 #include "sww.h"
 
@@ -111,9 +112,9 @@ void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
 
 namespace {
 
-// The views of a coded M': the delivered mesh, and the labels of its faces (face_labels has one
-// per face of the traversal mesh, hole faces included, in the same order).
-void show_encoding(const RetileResult& retiled, RetiledModel* out) {
+// The views of a coded M': the delivered mesh, the labels of its faces (face_labels has one per
+// face of the traversal mesh, hole faces included, in the same order) and their L_g.
+Status show_encoding(const RetileResult& retiled, RetiledModel* out) {
   out->mesh = without_holes(retiled);
   out->labels.clear();
   out->labels.reserve(out->mesh.num_triangles());
@@ -126,6 +127,12 @@ void show_encoding(const RetileResult& retiled, RetiledModel* out) {
   out->paths = partition_boundaries(out->partition, out->partition_ids);
   out->histogram = clers_histogram(out->labels);
   out->retile_stats = retiled.stats;
+  out->sizing = retiled.sizing;
+  out->reference_curvature = retiled.reference_curvature;
+  Result<std::vector<double>> lengths = vertex_edge_lengths(retiled);
+  if (!lengths) return lengths.status();
+  out->face_length_ratios = face_length_ratios(retiled, *lengths);
+  return Status::ok();
 }
 
 // No trial retiled: runs the retiler once more at the first trial's L, step by step, to show
@@ -167,6 +174,10 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   codec.retile.close_corners = settings.close_corners;
   codec.retile.angle_bits = settings.angle_bits;
   codec.auto_angle_bits = settings.auto_angle_bits;
+  codec.retile.adapt.strength = settings.adapt_strength;
+  codec.retile.adapt.signal = settings.adapt_signal;
+  codec.auto_lift = settings.auto_lift;
+  codec.codec.lift = 0;
   TargetSizeOptions target;
   target.target_bytes = static_cast<size_t>(settings.target_bytes);
 
@@ -192,6 +203,9 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   if (!coded) {
     if (coded.status().code() != StatusCode::kRetileFailure) return coded.status();
     RetileOptions options = codec.retile;
+    // The step-by-step rerun needs the field's reference curvature, which only a retiling
+    // gives: it shows where the uniform field fails.
+    options.adapt = SizingOptions{};
     options.edge_length = paper_edge_length(model.area, target.target_bytes);
     if (settings.auto_angle_bits) {
       options.angle_bits = auto_angle_bits(options.edge_length, model.bounds.diagonal());
@@ -207,7 +221,7 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   out.stats = coded->best.stats;
   out.requested_length = coded->best.requested_length;
   out.swg = std::make_shared<const std::vector<uint8_t>>(std::move(coded->best.file));
-  show_encoding(coded->best.retiled, &out);
+  SWW_RETURN_IF_ERROR(show_encoding(coded->best.retiled, &out));
 
   // decode_swg: timing, and the receiver's mesh must be the delivered M'.
   if (progress.is_cancelled()) return cancelled();
@@ -220,6 +234,11 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
     return Status(StatusCode::kCorruptData,
                   "the SwingWrapper .swg decodes to " + std::to_string(decoded->num_triangles()) +
                       " triangles, M' has " + std::to_string(out.mesh.num_triangles()));
+  }
+  // The views and the measures show what the receiver gets: the decoded positions, lifted.
+  if (decoded->positions.size() == out.mesh.positions.size() &&
+      decoded->triangles == out.mesh.triangles) {
+    out.mesh.positions = std::move(decoded->positions);
   }
 
   // measure: M' against M.

@@ -43,6 +43,11 @@ struct RetileSettings {
   bool close_corners = true;    // RetileOptions::close_corners
   bool auto_angle_bits = true;  // k matched to L by the codec (auto_angle_bits())
   int angle_bits = 8;           // k when not automatic
+  // The adaptive edge length (RetileOptions::adapt): strength 0..1 (0: uniform L) and where
+  // L_g comes from (derived by the decoder, or one signalled code per C vertex).
+  double adapt_strength = 0;
+  SizingSignal adapt_signal = SizingSignal::kDerived;
+  bool auto_lift = true;  // the encoder fits the lift strength; false: no lift
 };
 
 struct RetiledModel {
@@ -56,11 +61,18 @@ struct RetiledModel {
   bool within_tolerance = false;
   std::string note;  // why the target size was missed, when it was
   RetileStats retile_stats;
+  // The adaptive edge length as coded (strength 0: uniform) and the reference curvature it was
+  // centred on, for a step-through with the same field.
+  SizingParams sizing;
+  double reference_curvature = 0;
+  // Per face of `mesh`: the mean L_g of its vertices over L (edge_lengths.h); all 1 for a
+  // uniform L, empty when no trial retiled.
+  std::vector<double> face_length_ratios;
   std::optional<RetileFailure> failure;  // where sampling failed, when no trial retiled
   std::string failure_message;
-  // What the views show: M' as delivered (without_holes()) and one label per delivered face;
-  // when no trial retiled, M' as far as the failed run got. partition_ids name faces of the
-  // traversal mesh (RetileResult::mesh), hole faces included.
+  // What the views show: M' as delivered (without_holes()) and one label per delivered face,
+  // with the decoded (lifted) positions; when no trial retiled, M' as far as the failed run got.
+  // partition_ids name faces of the traversal mesh (RetileResult::mesh), hole faces included.
   IndexedMesh mesh;
   std::vector<Clers> labels;
   IndexedMesh partition;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "codec/stream_decoder.h"
 #include "support/test_support.h"
 
@@ -100,6 +102,46 @@ TEST(ModelPipeline, ExplicitAngleBitsReachTheFile) {
   ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
   ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
   EXPECT_EQ(retiled->stats.angle_bits, 9);
+}
+
+TEST(ModelPipeline, AdaptiveEdgeLengthAndLiftReachTheFile) {
+  JobProgress progress;
+  Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g2.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  for (SizingSignal signal : {SizingSignal::kDerived, SizingSignal::kCodes}) {
+    SCOPED_TRACE(static_cast<int>(signal));
+    RetileSettings settings;
+    settings.target_bytes = 1500;
+    settings.adapt_strength = 0.8;
+    settings.adapt_signal = signal;
+    Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+    ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+    ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+    EXPECT_TRUE(retiled->sizing.enabled());
+    EXPECT_EQ(retiled->sizing.signalled(), signal == SizingSignal::kCodes);
+    EXPECT_EQ(retiled->stats.sizing_bytes > 0, signal == SizingSignal::kCodes);
+    EXPECT_GT(retiled->reference_curvature, 0.0);
+    // One L_g / L per shown face, varying (the signalled field only shortens here).
+    ASSERT_EQ(retiled->face_length_ratios.size(), retiled->mesh.num_triangles());
+    const auto [lo, hi] =
+        std::minmax_element(retiled->face_length_ratios.begin(), retiled->face_length_ratios.end());
+    EXPECT_LT(*lo, 0.95);
+    EXPECT_GT(*hi / *lo, 1.1);
+    // M' is shown as decoded: with the fitted lift applied.
+    Result<IndexedMesh> decoded = decode_swg(*retiled->swg);
+    ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+    EXPECT_EQ(decoded->positions, retiled->mesh.positions);
+  }
+  RetileSettings uniform;
+  uniform.target_bytes = 1500;
+  uniform.auto_lift = false;
+  Result<RetiledModel> retiled = retile_model(*model, uniform, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  EXPECT_FALSE(retiled->sizing.enabled());
+  EXPECT_EQ(retiled->stats.lift, 0);
+  EXPECT_EQ(retiled->stats.sizing_bytes, 0u);
+  for (double ratio : retiled->face_length_ratios) EXPECT_DOUBLE_EQ(ratio, 1.0);
 }
 
 TEST(ModelPipeline, HoleFacesAreNotShown) {
