@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
       // The stream view plays the SwingWrapper file of the retiling.
       const bool retile = options.view == ViewKind::kPartition ||
                           options.view == ViewKind::kClers || options.view == ViewKind::kError ||
-                          options.view == ViewKind::kStream;
+                          options.view == ViewKind::kStream || options.view == ViewKind::kLengths;
       // A step-through capture shows the stepping state, not a finished retile.
       const bool retile_now = retile && options.steps == 0;
       const Status status = app.prepare_synchronously(retile_now);

@@ -47,6 +47,9 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   close_corners_ = options.close_corners;
   auto_angle_bits_ = options.auto_angle_bits;
   angle_bits_ = options.angle_bits;
+  adapt_strength_ = static_cast<float>(options.adapt_strength);
+  adapt_signal_ = static_cast<int>(options.adapt_signal);
+  auto_lift_ = options.auto_lift;
   std::error_code ec;
   browser_dir_ = std::filesystem::current_path(ec).string();
   std::snprintf(save_dir_.data(), save_dir_.size(), "%s", browser_dir_.c_str());
@@ -70,6 +73,9 @@ RetileSettings ViewerApp::current_settings() const {
   s.close_corners = close_corners_;
   s.auto_angle_bits = auto_angle_bits_;
   s.angle_bits = angle_bits_;
+  s.adapt_strength = adapt_strength_;
+  s.adapt_signal = static_cast<SizingSignal>(adapt_signal_);
+  s.auto_lift = auto_lift_;
   return s;
 }
 
@@ -80,6 +86,12 @@ RetileOptions ViewerApp::step_through_options() const {
   if (retiled_ && retiled_->encoded) {
     options.edge_length = retiled_->requested_length;
     options.angle_bits = retiled_->stats.angle_bits;
+    // The coding's field, centred where the coding centred it.
+    if (retiled_->sizing.enabled() && retiled_->reference_curvature > 0) {
+      options.adapt.strength = retiled_->settings.adapt_strength;
+      options.adapt.signal = retiled_->settings.adapt_signal;
+      options.adapt.reference_curvature = retiled_->reference_curvature;
+    }
     return options;
   }
   options.edge_length = paper_edge_length(model_->area, current_settings().target_bytes);
@@ -190,6 +202,7 @@ void ViewerApp::on_model_loaded(LoadedModel model) {
   camera_.reset(glm::vec3(b.center()), static_cast<float>(b.diagonal() * 0.5));
   upload_original();
   upload_error();
+  upload_lengths();
   upload_retile_display();
   failure_lines_buf_.clear();
   step_lines_buf_.clear();
@@ -252,6 +265,7 @@ void ViewerApp::on_retiled(RetiledModel retiled) {
     if (shown_failure_) upload_failure_overlay(*shown_failure_, display_.mesh.positions);
   }
   upload_error();
+  upload_lengths();
 }
 
 // ---- Step-through --------------------------------------------------------------------------
@@ -343,6 +357,27 @@ void ViewerApp::upload_error() {
   colors.per_vertex = &vertex_colors;
   const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
   error_buf_.upload_indexed(data.vertices, data.indices);
+}
+
+void ViewerApp::upload_lengths() {
+  // M' as coded, each face by its vertices' mean L_g / L (flat: one colour per face); before a
+  // coding, or after a failed one, nothing.
+  lengths_buf_.clear();
+  length_min_ = length_max_ = length_span_ = 1.0;
+  if (!retiled_ || !retiled_->encoded) return;
+  const std::vector<double>& ratios = retiled_->face_length_ratios;
+  if (!ratios.empty()) {
+    const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+    length_min_ = *lo;
+    length_max_ = *hi;
+  }
+  length_span_ = length_ratio_span(ratios);
+  const std::vector<Rgba8> face_colors = length_ratio_colors(ratios, length_span_);
+  SoupColors colors;
+  colors.per_face = &face_colors;
+  const IndexedMesh& mesh = retiled_->mesh;
+  lengths_buf_.upload(
+      build_soup(mesh.positions, mesh.triangles, 0, mesh.num_triangles(), nullptr, colors));
 }
 
 void ViewerApp::upload_retile_display() {
@@ -529,6 +564,9 @@ void ViewerApp::render_view(ViewKind view, const ViewportRect& rect) {
     case ViewKind::kStream:
       renderer_.draw_mesh(stream_buf_, v, p, {true, style_.wireframe, style_.ambient});
       break;
+    case ViewKind::kLengths:
+      renderer_.draw_mesh(lengths_buf_, v, p, {true, style_.wireframe, style_.ambient});
+      break;
   }
   if (view == ViewKind::kPartition || view == ViewKind::kClers) {
     if (stepper_ && show_step_overlay_) renderer_.draw_lines(step_lines_buf_, v, p, 0.0f, true);
@@ -563,6 +601,8 @@ size_t ViewerApp::displayed_triangles() const {
       return error_buf_.count() / 3;
     case ViewKind::kStream:
       return stream_buf_.count() / 3;
+    case ViewKind::kLengths:
+      return lengths_buf_.count() / 3;
   }
   return 0;
 }

@@ -98,6 +98,7 @@ class ViewerApp {
   // GPU buffers, rebuilt only when their data changes.
   void upload_original();
   void upload_error();
+  void upload_lengths();
   void upload_retile_display();
   void upload_step_overlay();
   void upload_failure_overlay(const RetileFailure& failure, const std::vector<glm::dvec3>& pos);
@@ -144,6 +145,9 @@ class ViewerApp {
   bool close_corners_ = true;
   bool auto_angle_bits_ = true;
   int angle_bits_ = 8;
+  float adapt_strength_ = 0.0f;  // 0: uniform L
+  int adapt_signal_ = 0;         // SizingSignal: 0 derived, 1 codes
+  bool auto_lift_ = true;
 
   // View state.
   ViewKind view_ = ViewKind::kOriginal;
@@ -168,11 +172,14 @@ class ViewerApp {
   GlBuffer paths_buf_{GlBuffer::Kind::kLines};
   GlBuffer clers_buf_{GlBuffer::Kind::kMesh};
   GlBuffer error_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer lengths_buf_{GlBuffer::Kind::kMesh};
   GlBuffer stream_buf_{GlBuffer::Kind::kMesh};
   GlBuffer step_lines_buf_{GlBuffer::Kind::kLines};
   GlBuffer failure_lines_buf_{GlBuffer::Kind::kLines};
   double error_max_ = 0;  // scale of the error map, mesh units
   std::string error_source_;
+  // The L_g view's scale: the smallest and largest face ratio L_g / L, and the colour span.
+  double length_min_ = 1, length_max_ = 1, length_span_ = 1;
 
   // Stream demo.
   StreamDemo stream_;

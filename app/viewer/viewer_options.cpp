@@ -13,7 +13,7 @@ namespace sww::viewer {
 namespace {
 
 constexpr std::array<const char*, kNumViewKinds> kViewNames = {"original", "partition", "clers",
-                                                               "error", "stream"};
+                                                               "error",    "stream",    "L_g"};
 
 Status bad_value(const std::string& flag, const std::string& expected, const std::string& value) {
   return Status(StatusCode::kInvalidArgument,
@@ -46,7 +46,7 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     options->screenshot_path = value;
   } else if (flag == "--view") {
     const auto view = parse_view_name(value);
-    if (!view) return bad_value(flag, "original, partition, clers, error or stream", value);
+    if (!view) return bad_value(flag, "original, partition, clers, error, stream or L_g", value);
     options->view = *view;
   } else if (flag == "--size") {
     const auto size = parse_uint(value);
@@ -74,6 +74,18 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     }
     options->auto_angle_bits = false;
     options->angle_bits = static_cast<int>(*bits);
+  } else if (flag == "--adapt") {
+    const auto strength = parse_double(value);
+    if (!strength || *strength < 0.0 || *strength > 1.0) {
+      return bad_value(flag, "a number in [0, 1]", value);
+    }
+    options->adapt_strength = *strength;
+  } else if (flag == "--adapt-signal") {
+    if (value != "derived" && value != "codes") return bad_value(flag, "derived or codes", value);
+    options->adapt_signal = value == "codes" ? SizingSignal::kCodes : SizingSignal::kDerived;
+  } else if (flag == "--lift") {
+    if (value != "auto" && value != "off") return bad_value(flag, "auto or off", value);
+    options->auto_lift = value == "auto";
   } else if (flag == "--stream-fraction") {
     const auto fraction = parse_double(value);
     if (!fraction || *fraction < 0.0 || *fraction > 1.0) {
@@ -103,6 +115,7 @@ const char* view_name(ViewKind view) {
 }
 
 std::optional<ViewKind> parse_view_name(const std::string& name) {
+  if (name == "lg") return ViewKind::kLengths;
   for (size_t i = 0; i < kViewNames.size(); ++i) {
     if (name == kViewNames[i]) return static_cast<ViewKind>(i);
   }
@@ -139,10 +152,13 @@ std::string viewer_usage() {
          ")\n"
          "  --screenshot PATH       render one 1280x800 frame after the work is done, write a PNG, "
          "exit\n"
-         "  --view NAME             original, partition, clers, error or stream\n"
+         "  --view NAME             original, partition, clers, error, stream or L_g\n"
          "  --size BYTES            SwingWrapper target file size (the codec searches L)\n"
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
+         "  --adapt S               adaptive edge length, strength 0..1 (default 0: uniform L)\n"
+         "  --adapt-signal derived|codes  L_g derived by the decoder or sent as codes\n"
+         "  --lift auto|off         fit the decoder's lift to the input (default) or none\n"
          "  --corners on|off        corner closing for valence 6 (off: the paper's snap rule)\n"
          "  --stream-fraction F     share of the file received in a stream capture\n"
          "  --steps N               capture the step-through after N retiling steps\n"

@@ -1,8 +1,9 @@
 // Command line of swingwrapper-viewer: the model to open and the scripted-capture flags.
 //
-//   swingwrapper-viewer [MODEL] [--screenshot PATH] [--view original|partition|clers|error|stream]
-//                       [--size BYTES] [--snap F] [--angle-bits K|auto] [--stream-fraction F]
-//                       [--steps N] [--benchmark-frames N]
+//   swingwrapper-viewer [MODEL] [--screenshot PATH]
+//                       [--view original|partition|clers|error|stream|L_g] [--size BYTES]
+//                       [--snap F] [--angle-bits K|auto] [--adapt S] [--adapt-signal derived|codes]
+//                       [--lift auto|off] [--stream-fraction F] [--steps N] [--benchmark-frames N]
 #pragma once
 
 #include <cstdint>
@@ -15,10 +16,12 @@
 namespace sww::viewer {
 
 // The views of the main window; the order is the order of the view switcher.
-enum class ViewKind { kOriginal = 0, kPartition, kClers, kError, kStream };
-constexpr int kNumViewKinds = 5;
+// kLengths colours M' by the adaptive edge length L_g relative to L.
+enum class ViewKind { kOriginal = 0, kPartition, kClers, kError, kStream, kLengths };
+constexpr int kNumViewKinds = 6;
 
-const char* view_name(ViewKind view);  // "original", "partition", ...
+const char* view_name(ViewKind view);  // "original", "partition", ..., "L_g"
+// A view's name; "lg" is accepted for "L_g".
 std::optional<ViewKind> parse_view_name(const std::string& name);
 
 // The model opened when none is given: Debian glmark2-data's bunny.
@@ -33,6 +36,9 @@ struct ViewerOptions {
   bool close_corners = true;          // corner closing for valence 6 (false: the paper's rule)
   bool auto_angle_bits = true;        // k matched to L by the codec; false: angle_bits
   int angle_bits = 8;
+  double adapt_strength = 0;  // the adaptive edge length's strength 0..1 (0: uniform L)
+  SizingSignal adapt_signal = SizingSignal::kDerived;
+  bool auto_lift = true;         // the encoder fits the lift; false: no lift
   double stream_fraction = 0.5;  // --view stream captures: the share of the file received
   int benchmark_frames = 0;      // > 0: render that many frames, print the mean time, exit
   size_t steps = 0;              // > 0: capture the step-through after that many steps

@@ -187,10 +187,32 @@ void ViewerApp::panel_retile() {
   changed |= ImGui::IsItemDeactivatedAfterEdit();
   ImGui::EndDisabled();
   changed |= ImGui::Checkbox("auto angle bits (k matched to L)", &auto_angle_bits_);
+  ImGui::SliderFloat("adaptivity", &adapt_strength_, 0.0f, 1.0f, "%.2f",
+                     ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "strength of the adaptive edge length L_g: shorter edges where M is more "
+        "curved; 0: uniform L (the paper's)");
+  }
+  ImGui::BeginDisabled(adapt_strength_ <= 0.0f);
+  static const char* const kSignals[] = {"derived (no side info)", "codes (one per C vertex)"};
+  changed |= ImGui::Combo("L_g signal", &adapt_signal_, kSignals, IM_ARRAYSIZE(kSignals));
+  ImGui::EndDisabled();
+  changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the decoder moves the vertices off M along their normals by a strength "
+        "the encoder fits; off: M' as retiled");
+  }
   if (model_ && retiled_ && retiled_->encoded) {
     const SwingWrapperEncodeStats& s = retiled_->stats;
     ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
                 100.0 * s.edge_length / std::max(model_->bounds.diagonal(), 1e-300), s.angle_bits);
+    if (retiled_->sizing.enabled()) {
+      ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min_, length_max_,
+                  retiled_->sizing.signalled() ? "signalled" : "derived");
+    }
     ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled_->trials.size());
   } else if (model_) {
     ImGui::TextDisabled("L and k: chosen by the codec for the target size");
@@ -307,6 +329,14 @@ void ViewerApp::panel_stats() {
         have ? static_cast<double>(std::max<size_t>(r->mesh.num_triangles(), 1)) : 1;
     stat_row("bits / triangle", "%.2f", 8.0 * static_cast<double>(l.total_bytes) / tri,
              coded ? 8.0 * static_cast<double>(sw->total_bytes) / rtri : kNone, coded);
+    // The body's split per triangle: the lossless file's geometry is positions, M''s angles.
+    stat_row("  connectivity", "%.2f", 8.0 * static_cast<double>(l.connectivity_bytes) / tri,
+             coded ? 8.0 * static_cast<double>(sw->connectivity_bytes) / rtri : kNone, coded);
+    stat_row("  geometry / angles", "%.2f", 8.0 * static_cast<double>(l.geometry_bytes) / tri,
+             coded ? 8.0 * static_cast<double>(sw->geometry_bytes) / rtri : kNone, coded);
+    stat_row("  sizing codes", "%.2f", kNone,
+             coded ? 8.0 * static_cast<double>(sw->sizing_bytes) / rtri : kNone, coded);
+    stat_row("lift strength", "%.3f", kNone, coded ? lift_strength(sw->lift) : kNone, coded);
     stat_row("L2 % diag", "%.4f", model_->decoded_distance.symmetric.rms_pct,
              have && r->measured ? r->distance.symmetric.rms_pct : kNone, have);
     stat_row("Hausdorff % diag", "%.4f", model_->decoded_distance.symmetric.max_pct,
@@ -459,6 +489,28 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
     ImGui::Dummy(ImVec2(w, h));
     const double diag = std::max(model_->bounds.diagonal(), 1e-300);
     ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max_ / diag);
+  } else if (view == ViewKind::kLengths) {
+    if (!retiled_ || !retiled_->encoded) {
+      ImGui::TextDisabled("no coding yet");
+    } else {
+      ImGui::TextDisabled("L_g / L per triangle, L = %.4g%s", retiled_->stats.edge_length,
+                          retiled_->sizing.enabled() ? "" : " (uniform)");
+      const ImVec2 p = ImGui::GetCursorScreenPos();
+      const float w = 220.0f, h = 14.0f;
+      constexpr int kSteps = 32;
+      for (int i = 0; i < kSteps; ++i) {
+        // From 1 / span through 1 to span on the log scale.
+        const double t = (static_cast<double>(i) + 0.5) / kSteps * 2.0 - 1.0;
+        const float x0 = p.x + w * static_cast<float>(i) / kSteps;
+        const float x1 = p.x + w * static_cast<float>(i + 1) / kSteps;
+        ImGui::GetWindowDrawList()->AddRectFilled(
+            ImVec2(x0, p.y), ImVec2(x1, p.y + h),
+            to_imgui(length_ratio_color(std::pow(length_span_, t), length_span_)));
+      }
+      ImGui::Dummy(ImVec2(w, h));
+      ImGui::Text("%.2f%*s1%*s%.2f", 1.0 / length_span_, 12, "", 12, "", length_span_);
+      ImGui::Text("min %.3f  max %.3f", length_min_, length_max_);
+    }
   } else if (view == ViewKind::kStream) {
     ImGui::TextDisabled("%s", stream_label_.c_str());
     ImGui::Text("%zu / %zu bytes, %zu triangles", stream_.bytes_received(), stream_.total_bytes(),

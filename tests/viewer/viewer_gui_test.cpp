@@ -3,7 +3,8 @@
 //
 // Checks: exit status, a PNG of 1280x800 that is not blank (non-background pixels and distinct
 // colours in the 3D area), and for the clers view that the label colours' pixel shares rank
-// like the retiler's label counts printed by the viewer.
+// like the retiler's label counts printed by the viewer. Each view's capture is kept as
+// screenshots/view-NAME.png in the build tree.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "image_stats.h"
 #include "support/synthetic_meshes.h"
@@ -85,6 +87,32 @@ ImageStats view_stats(const RgbImage& image) {
   return measure_image(image, area, legend, kBackground);
 }
 
+// Where the view captures are kept: screenshots/ next to bin/ in the build tree.
+fs::path kept_screenshot(const std::string& view) {
+  const fs::path dir = test::bin_dir().parent_path() / "screenshots";
+  fs::create_directories(dir);
+  return dir / ("view-" + view + ".png");
+}
+
+// Shares of the 3D area's pixels (legend excluded, as view_stats) that are clearly blue and
+// clearly red.
+std::pair<double, double> blue_and_red_shares(const RgbImage& image) {
+  size_t blue = 0, red = 0, pixels = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = kPanelWidth; x < image.width; ++x) {
+      if (x >= image.width - 400 && y < 260) continue;
+      const size_t at =
+          (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 3;
+      const int r = image.rgb[at], g = image.rgb[at + 1], b = image.rgb[at + 2];
+      ++pixels;
+      if (b > r + 40 && b > g + 20) ++blue;
+      if (r > b + 40 && r > g + 40) ++red;
+    }
+  }
+  return {static_cast<double>(blue) / static_cast<double>(pixels),
+          static_cast<double>(red) / static_cast<double>(pixels)};
+}
+
 class ViewerScreenshot : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
@@ -93,8 +121,10 @@ TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
   const std::string view = GetParam();
   const fs::path png = fs::temp_directory_path() / ("sww_view_" + view + ".png");
   fs::remove(png);
+  // The L_g view needs an adaptive field for its colours to vary.
+  const std::string adapt = view == "L_g" ? " --adapt 0.8" : "";
   const RunResult run = run_viewer("'" + capture_model() + "' --screenshot '" + png.string() +
-                                   "' --view " + view + " --size " + capture_size());
+                                   "' --view " + view + " --size " + capture_size() + adapt);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   Result<RgbImage> image = read_image(png.string());
   ASSERT_TRUE(image.is_ok()) << image.status().message();
@@ -107,12 +137,20 @@ TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
     EXPECT_NE(run.output.find("stream plays the SwingWrapper .swg"), std::string::npos)
         << run.output;
   }
+  if (view == "L_g") {
+    // Shorter and longer than L both show: blue and red triangles.
+    const auto [blue, red] = blue_and_red_shares(*image);
+    EXPECT_GT(blue, 0.005) << run.output;
+    EXPECT_GT(red, 0.005) << run.output;
+  }
   EXPECT_GT(stats.distinct_colors, 50u);
+  fs::copy_file(png, kept_screenshot(view), fs::copy_options::overwrite_existing);
   fs::remove(png);
 }
 
 INSTANTIATE_TEST_SUITE_P(Views, ViewerScreenshot,
-                         ::testing::Values("original", "partition", "clers", "error", "stream"));
+                         ::testing::Values("original", "partition", "clers", "error", "stream",
+                                           "L_g"));
 
 TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   SWW_REQUIRE_DISPLAY();

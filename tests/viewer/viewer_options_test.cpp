@@ -34,13 +34,32 @@ TEST(ViewerOptions, ParsesScriptedCapture) {
   EXPECT_TRUE(options->auto_angle_bits);
 }
 
+TEST(ViewerOptions, ParsesTheAdaptiveEdgeLengthAndTheLift) {
+  Result<ViewerOptions> options = parse_viewer_options({});
+  ASSERT_TRUE(options.is_ok());
+  EXPECT_DOUBLE_EQ(options->adapt_strength, 0.0);
+  EXPECT_EQ(options->adapt_signal, SizingSignal::kDerived);
+  EXPECT_TRUE(options->auto_lift);
+  options = parse_viewer_options(
+      {"--view", "L_g", "--adapt", "0.6", "--adapt-signal", "codes", "--lift", "off"});
+  ASSERT_TRUE(options.is_ok()) << options.status().message();
+  EXPECT_EQ(options->view, ViewKind::kLengths);
+  EXPECT_DOUBLE_EQ(options->adapt_strength, 0.6);
+  EXPECT_EQ(options->adapt_signal, SizingSignal::kCodes);
+  EXPECT_FALSE(options->auto_lift);
+  options = parse_viewer_options({"--view", "lg"});
+  ASSERT_TRUE(options.is_ok()) << options.status().message();
+  EXPECT_EQ(options->view, ViewKind::kLengths);
+}
+
 TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
   const std::vector<std::vector<std::string>> bad = {
-      {"--size", "abc"},      {"--size", "0"},          {"--size", "-5"},
-      {"--view", "top"},      {"--snap", "2"},          {"--angle-bits", "1"},
-      {"--angle-bits", "17"}, {"--angle-bits", "Auto"}, {"--size"},
-      {"--frobnicate", "1"},  {"a.obj", "b.obj"},       {"--benchmark-frames", "0"},
-      {"--corners", "yes"}};
+      {"--size", "abc"},       {"--size", "0"},          {"--size", "-5"},
+      {"--view", "top"},       {"--snap", "2"},          {"--angle-bits", "1"},
+      {"--angle-bits", "17"},  {"--angle-bits", "Auto"}, {"--size"},
+      {"--frobnicate", "1"},   {"a.obj", "b.obj"},       {"--benchmark-frames", "0"},
+      {"--corners", "yes"},    {"--adapt", "1.5"},       {"--adapt", "-0.1"},
+      {"--adapt-signal", "x"}, {"--lift", "on"}};
   for (const auto& args : bad) {
     Result<ViewerOptions> options = parse_viewer_options(args);
     ASSERT_FALSE(options.is_ok()) << args.front();
