@@ -1,0 +1,381 @@
+// The sharpener (see sharpen.h): chamfer faces found by normals, split at the meeting point of
+// the smooth sides' planes, and the edges between split faces flipped onto the feature.
+#include "geometry/sharpen.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <utility>
+
+namespace sww {
+namespace {
+
+constexpr uint32_t kNone = 0xffffffffu;
+// A new vertex stays within this many longest edges of its face's centroid.
+constexpr double kMaxReachEdges = 2.0;
+// A new triangle's unit normal must keep at least this dot product with the one it replaces.
+constexpr double kMinTurnCos = 0.02;
+// Three planes meet in a corner only if their normals' triple product is at least this.
+constexpr double kMinCornerVolume = 0.15;
+constexpr size_t kMaxSides = 8;
+
+// Corner c = 3 f + k stands for face f's edge from t[k] to t[k + 1].
+inline uint32_t next_corner(uint32_t c) {
+  return c % 3 == 2 ? c - 2 : c + 1;
+}
+
+struct Topology {
+  std::vector<uint32_t> opposite;  // per corner, the corner of the same edge in the other face
+  std::vector<uint8_t> fixed;      // per face: on a boundary, a non-manifold edge, degenerate
+  std::vector<uint32_t> star_start, star_faces;  // faces around each vertex, in face order
+};
+
+Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triangles) {
+  const size_t n = triangles.size();
+  Topology topo;
+  topo.opposite.assign(3 * n, kNone);
+  topo.fixed.assign(n, 0);
+  std::vector<std::pair<uint64_t, uint32_t>> edges;
+  edges.reserve(3 * n);
+  for (size_t f = 0; f < n; ++f) {
+    const Triangle& t = triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) topo.fixed[f] = 1;
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      edges.emplace_back((uint64_t{std::min(a, b)} << 32) | std::max(a, b),
+                         static_cast<uint32_t>(3 * f + k));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+    const uint32_t c0 = edges[i].second, c1 = edges[i + 1 < j ? i + 1 : i].second;
+    const bool paired =
+        j - i == 2 && triangles[c0 / 3][c0 % 3] == triangles[c1 / 3][(c1 % 3 + 1) % 3];
+    if (paired) {
+      topo.opposite[c0] = c1;
+      topo.opposite[c1] = c0;
+    } else {
+      for (size_t e = i; e < j; ++e) topo.fixed[edges[e].second / 3] = 1;
+    }
+    i = j;
+  }
+  topo.star_start.assign(num_vertices + 1, 0);
+  for (const Triangle& t : triangles) {
+    for (uint32_t v : t) ++topo.star_start[v + 1];
+  }
+  for (size_t v = 0; v < num_vertices; ++v) topo.star_start[v + 1] += topo.star_start[v];
+  topo.star_faces.resize(3 * n);
+  std::vector<uint32_t> fill(topo.star_start.begin(), topo.star_start.end() - 1);
+  for (size_t f = 0; f < n; ++f) {
+    for (uint32_t v : triangles[f]) topo.star_faces[fill[v]++] = static_cast<uint32_t>(f);
+  }
+  return topo;
+}
+
+struct FaceGeometry {
+  std::vector<glm::dvec3> unit_normal, centroid;
+  std::vector<double> area2;  // twice the area
+};
+
+FaceGeometry face_geometry(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                           Topology& topo) {
+  FaceGeometry g;
+  g.unit_normal.resize(triangles.size());
+  g.centroid.resize(triangles.size());
+  g.area2.resize(triangles.size());
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    const Triangle& t = triangles[f];
+    const glm::dvec3 n = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+    const double length = std::sqrt(glm::dot(n, n));
+    g.area2[f] = length;
+    g.unit_normal[f] = length > 0 ? n / length : glm::dvec3(0.0);
+    g.centroid[f] = (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
+    if (!(length > 0)) topo.fixed[f] = 1;
+  }
+  return g;
+}
+
+// Per face: 1 when it is a chamfer face (see sharpen.h), 2 when it is smooth, 0 when fixed.
+enum : uint8_t { kFixed = 0, kChamfer = 1, kSmooth = 2 };
+
+std::vector<uint8_t> classify_faces(const Topology& topo, const FaceGeometry& g, double cos_t) {
+  const size_t n = topo.fixed.size();
+  std::vector<uint8_t> sharp(3 * n, 0), flat(n, 0), kind(n, kFixed);
+  for (size_t c = 0; c < 3 * n; ++c) {
+    const uint32_t o = topo.opposite[c];
+    if (o != kNone) sharp[c] = glm::dot(g.unit_normal[c / 3], g.unit_normal[o / 3]) < cos_t;
+  }
+  for (size_t f = 0; f < n; ++f) {
+    flat[f] =
+        topo.fixed[f] == 0 && sharp[3 * f] == 0 && sharp[3 * f + 1] == 0 && sharp[3 * f + 2] == 0;
+  }
+  for (size_t f = 0; f < n; ++f) {
+    if (topo.fixed[f] != 0) continue;
+    bool smooth = flat[f] != 0;
+    for (size_t c = 3 * f; c < 3 * f + 3 && !smooth; ++c) {
+      const uint32_t o = topo.opposite[c];
+      smooth = o != kNone && sharp[c] == 0 && flat[o / 3] != 0;
+    }
+    kind[f] = smooth ? kSmooth : kChamfer;
+  }
+  return kind;
+}
+
+// A smooth side: the area-weighted mean plane of a group of smooth faces.
+struct Side {
+  glm::dvec3 normal_sum{0.0}, centroid_sum{0.0}, unit{0.0};
+  double weight = 0, offset = 0;  // the plane: unit · x = offset
+};
+
+// The sides around a chamfer face, gathered face by face.
+class SideSet {
+ public:
+  SideSet(const FaceGeometry& g, double cos_t) : g_(g), cos_t_(cos_t) {}
+
+  void add(uint32_t face) {
+    if (std::find(seen_.begin(), seen_.end(), face) != seen_.end()) return;
+    seen_.push_back(face);
+    const glm::dvec3& n = g_.unit_normal[face];
+    const double a = g_.area2[face];
+    size_t s = 0;
+    while (s < sides_.size() && glm::dot(n, sides_[s].unit) < cos_t_) ++s;
+    if (s == sides_.size()) {
+      if (sides_.size() == kMaxSides) return;
+      sides_.emplace_back();
+    }
+    Side& side = sides_[s];
+    side.normal_sum += a * n;
+    side.centroid_sum += a * g_.centroid[face];
+    side.weight += a;
+    side.unit = side.normal_sum / std::sqrt(glm::dot(side.normal_sum, side.normal_sum));
+    side.offset = glm::dot(side.unit, side.centroid_sum / side.weight);
+  }
+  void clear() {
+    seen_.clear();
+    sides_.clear();
+  }
+  size_t size() const { return sides_.size(); }
+  // The sides by decreasing weight (ties by first appearance).
+  std::vector<Side> by_weight() const {
+    std::vector<Side> out = sides_;
+    std::stable_sort(out.begin(), out.end(),
+                     [](const Side& a, const Side& b) { return a.weight > b.weight; });
+    return out;
+  }
+
+ private:
+  const FaceGeometry& g_;
+  double cos_t_;
+  std::vector<uint32_t> seen_;
+  std::vector<Side> sides_;
+};
+
+void add_star_sides(const Topology& topo, const std::vector<uint8_t>& kind, const Triangle& t,
+                    SideSet& sides) {
+  for (uint32_t v : t) {
+    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
+      if (kind[topo.star_faces[i]] == kSmooth) sides.add(topo.star_faces[i]);
+    }
+  }
+}
+
+// The point of the line where two planes meet that is nearest to c (false if parallel).
+bool meet_two(const Side& a, const Side& b, const glm::dvec3& c, glm::dvec3& x) {
+  const double g = glm::dot(a.unit, b.unit);
+  const double det = 1 - g * g;
+  if (!(det > 1e-6)) return false;
+  const double ra = a.offset - glm::dot(a.unit, c), rb = b.offset - glm::dot(b.unit, c);
+  x = c + ((ra - g * rb) / det) * a.unit + ((rb - g * ra) / det) * b.unit;
+  return true;
+}
+
+// The point where three planes meet (false unless they make a corner).
+bool meet_three(const Side& a, const Side& b, const Side& c, glm::dvec3& x) {
+  const glm::dvec3 bc = glm::cross(b.unit, c.unit), ca = glm::cross(c.unit, a.unit),
+                   ab = glm::cross(a.unit, b.unit);
+  const double volume = glm::dot(a.unit, bc);
+  if (!(std::abs(volume) > kMinCornerVolume)) return false;
+  x = (a.offset * bc + b.offset * ca + c.offset * ab) / volume;
+  return true;
+}
+
+// Whether triangle (a, b, c) faces the way of `normal` (a unit vector), within kMinTurnCos.
+bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                  const glm::dvec3& normal) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double length = std::sqrt(glm::dot(n, n));
+  return length > 0 && glm::dot(n, normal) > kMinTurnCos * length;
+}
+
+// Whether splitting face t at x keeps it within reach and turns none of its three parts over.
+bool valid_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
+                 const glm::dvec3& centroid, const glm::dvec3& x) {
+  double longest = 0;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const glm::dvec3 e = p[t[(k + 1) % 3]] - p[t[k]];
+    longest = std::max(longest, glm::dot(e, e));
+  }
+  const glm::dvec3 d = x - centroid;
+  if (!(glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest)) return false;
+  for (uint32_t k = 0; k < 3; ++k) {
+    if (!keeps_facing(p[t[k]], p[t[(k + 1) % 3]], x, normal)) return false;
+  }
+  return true;
+}
+
+// A chamfer face's new vertex and, per corner, the index of the plane its vertex is nearest.
+struct Split {
+  glm::dvec3 point{0.0};
+  std::array<uint8_t, 3> side{};
+};
+
+// Tries the corner of the three heaviest sides, then the line of the two heaviest.
+bool place_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
+                 const glm::dvec3& centroid, const std::vector<Side>& sides, Split& split) {
+  size_t used = 0;
+  if (sides.size() >= 3 && meet_three(sides[0], sides[1], sides[2], split.point) &&
+      valid_split(p, t, normal, centroid, split.point)) {
+    used = 3;
+  } else if (meet_two(sides[0], sides[1], centroid, split.point) &&
+             valid_split(p, t, normal, centroid, split.point)) {
+    used = 2;
+  }
+  if (used == 0) return false;
+  for (uint32_t k = 0; k < 3; ++k) {
+    double best = HUGE_VAL;
+    for (size_t s = 0; s < used; ++s) {
+      const double d = std::abs(glm::dot(sides[s].unit, p[t[k]]) - sides[s].offset);
+      if (d < best) {
+        best = d;
+        split.side[k] = static_cast<uint8_t>(s);
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+namespace {
+
+// The new vertex of every chamfer face that has one; split_of[f] indexes `splits` or is kNone.
+struct SplitPlan {
+  std::vector<uint32_t> split_of;
+  std::vector<Split> splits;
+};
+
+SplitPlan plan_splits(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                      const Topology& topo, const FaceGeometry& g, const std::vector<uint8_t>& kind,
+                      double cos_t, SharpenStats& stats) {
+  SplitPlan plan;
+  plan.split_of.assign(triangles.size(), kNone);
+  SideSet sides(g, cos_t);
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    if (kind[f] != kChamfer) continue;
+    ++stats.chamfer_faces;
+    sides.clear();
+    add_star_sides(topo, kind, triangles[f], sides);
+    // A face in the middle of a strip two wide sees one side only: look one face further.
+    for (size_t c = 3 * f; c < 3 * f + 3 && sides.size() < 2; ++c) {
+      const uint32_t o = topo.opposite[c];
+      if (o != kNone && kind[o / 3] == kChamfer)
+        add_star_sides(topo, kind, triangles[o / 3], sides);
+    }
+    if (sides.size() < 2) continue;
+    Split split;
+    if (!place_split(p, triangles[f], g.unit_normal[f], g.centroid[f], sides.by_weight(), split)) {
+      continue;
+    }
+    plan.split_of[f] = static_cast<uint32_t>(plan.splits.size());
+    plan.splits.push_back(split);
+  }
+  return plan;
+}
+
+// Splits each planned face into three at its new vertex; returns, per corner of a split face,
+// the triangle that now holds its edge (kNone for faces not split).
+std::vector<uint32_t> apply_splits(std::vector<glm::dvec3>& p, std::vector<Triangle>& triangles,
+                                   const SplitPlan& plan) {
+  const size_t n = plan.split_of.size();
+  std::vector<uint32_t> part(3 * n, kNone);
+  for (size_t f = 0; f < n; ++f) {
+    if (plan.split_of[f] == kNone) continue;
+    const auto x = static_cast<uint32_t>(p.size());
+    p.push_back(plan.splits[plan.split_of[f]].point);
+    const Triangle t = triangles[f];
+    triangles[f] = {t[0], t[1], x};
+    part[3 * f] = static_cast<uint32_t>(f);
+    for (uint32_t k = 1; k < 3; ++k) {
+      part[3 * f + k] = static_cast<uint32_t>(triangles.size());
+      triangles.push_back({t[k], t[(k + 1) % 3], x});
+    }
+  }
+  return part;
+}
+
+glm::dvec3 unit_or_zero(const glm::dvec3& v) {
+  const double length = std::sqrt(glm::dot(v, v));
+  return length > 0 ? v / length : glm::dvec3(0.0);
+}
+
+// Flips the edge between two split faces when its ends lie on different sides of both, so that
+// the two new vertices join along the feature:
+//
+//        w                  w
+//      / | .              /   .
+//     y  |  x    ->      y --- x
+//      . | /              .   /
+//        u                  u
+size_t flip_feature_edges(const std::vector<glm::dvec3>& p, std::vector<Triangle>& triangles,
+                          const std::vector<Triangle>& original, const Topology& topo,
+                          const SplitPlan& plan, const std::vector<uint32_t>& part) {
+  size_t flips = 0;
+  for (size_t c = 0; c < topo.opposite.size(); ++c) {
+    const uint32_t o = topo.opposite[c];
+    if (o == kNone || o < c || part[c] == kNone || part[o] == kNone) continue;
+    const Split& a = plan.splits[plan.split_of[c / 3]];
+    const Split& b = plan.splits[plan.split_of[o / 3]];
+    const uint32_t ka = static_cast<uint32_t>(c % 3), kb = o % 3;
+    if (a.side[ka] == a.side[(ka + 1) % 3] || b.side[kb] == b.side[(kb + 1) % 3]) continue;
+    const Triangle& ta = original[c / 3];
+    const Triangle& tb = original[o / 3];
+    if (tb[(kb + 2) % 3] == ta[(ka + 2) % 3]) continue;  // the same face twice
+    const uint32_t u = ta[ka], w = ta[(ka + 1) % 3];
+    const uint32_t x = triangles[part[c]][2], y = triangles[part[o]][2];
+    const glm::dvec3 before = unit_or_zero(unit_or_zero(glm::cross(p[w] - p[u], p[x] - p[u])) +
+                                           unit_or_zero(glm::cross(p[u] - p[w], p[y] - p[w])));
+    if (!keeps_facing(p[u], p[y], p[x], before) || !keeps_facing(p[y], p[w], p[x], before)) {
+      continue;
+    }
+    triangles[part[c]] = {u, y, x};
+    triangles[part[o]] = {y, w, x};
+    ++flips;
+  }
+  return flips;
+}
+
+}  // namespace
+
+void sharpen_mesh(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
+                  uint8_t code, SharpenStats* stats) {
+  SharpenStats local;
+  SharpenStats& out = stats != nullptr ? *stats : local;
+  out = SharpenStats{};
+  if (code == 0 || triangles.empty()) return;
+  const double cos_t = sharpen_cos_threshold(code);
+  // Classify the faces, find the chamfer faces' new vertices, split, then flip.
+  Topology topo = build_topology(positions.size(), triangles);
+  const FaceGeometry geometry = face_geometry(positions, triangles, topo);
+  const std::vector<uint8_t> kind = classify_faces(topo, geometry, cos_t);
+  const SplitPlan plan = plan_splits(positions, triangles, topo, geometry, kind, cos_t, out);
+  out.split_faces = plan.splits.size();
+  if (plan.splits.empty()) return;
+  const std::vector<Triangle> original = triangles;
+  const std::vector<uint32_t> part = apply_splits(positions, triangles, plan);
+  out.flipped_edges = flip_feature_edges(positions, triangles, original, topo, plan, part);
+}
+
+}  // namespace sww
