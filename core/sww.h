@@ -15,13 +15,15 @@
 //   edgebreaker/clers.h         Clers, kNumClersSymbols, clers_char()
 //   geometry/dihedral.h         kMinAngleBits, kMaxAngleBits: the range of angle bits
 //   geometry/lift.h             the decoder's lift: apply_lift(), lift_strength(), kLiftSteps
+//   geometry/sharpen.h          the decoder's sharpener: sharpen_mesh(), SharpenStats
 //   codec/lossless_codec.h      encode_lossless(), LosslessEncodeOptions and Stats,
 //                               read_lossless_header(), kMaxQuantizationBits
 //   codec/swingwrapper_codec.h  encode_swingwrapper(), SwingWrapperEncodeOptions and Stats,
 //                               parse_swingwrapper_header()
 //   codec/rate_control.h        rate control: encode_to_size(), encode_mesh_swingwrapper(),
 //                               paper_edge_length(), auto_angle_bits()
-//   codec/stream_decoder.h      StreamDecoder (decodes as the bytes arrive), decode_swg()
+//   codec/stream_decoder.h      StreamDecoder (decodes as the bytes arrive), decode_swg(),
+//                               DecodeOptions and SharpenMode (sharpening on, off or as flagged)
 //   retile/retiler.h            the retiler: Retiler (step(), snapshot() for observers),
 //                               retile(), find_largest_length(), without_holes(),
 //                               edge_length_for_triangles(), RetileOptions, RetileResult,
@@ -46,6 +48,7 @@
 #include "edgebreaker/clers.h"
 #include "geometry/dihedral.h"
 #include "geometry/lift.h"
+#include "geometry/sharpen.h"
 #include "mesh/indexed_mesh.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"

@@ -15,6 +15,14 @@ namespace sww {
 inline const std::vector<glm::dvec3> kNoPositions;
 inline const std::vector<Triangle> kNoTriangles;
 
+// Whether the decoder sharpens a SwingWrapper mesh (geometry/sharpen.h) at its end: as the
+// header says (kAuto), always (kOn: the header's threshold, else kDefaultSharpenCode), never.
+enum class SharpenMode : uint8_t { kAuto = 0, kOn = 1, kOff = 2 };
+
+struct DecodeOptions {
+  SharpenMode sharpen = SharpenMode::kAuto;
+};
+
 class PayloadDecoder {
  public:
   virtual ~PayloadDecoder() = default;
@@ -25,7 +33,9 @@ class PayloadDecoder {
   // True once the whole payload is decoded.
   virtual bool done() const = 0;
   // The decoded vertices, and the faces whose three vertices are decoded, in traversal order;
-  // their number never decreases.
+  // their number never decreases. A sharpened SwingWrapper mesh is the one exception: once
+  // done(), its split faces are rewritten in place and their other parts appended, so the
+  // final triangles extend a partial list only in number, not as a prefix.
   virtual const std::vector<glm::dvec3>& positions() const = 0;
   virtual const std::vector<Triangle>& triangles() const = 0;
   // The number of triangles of the finished mesh, once known (0 before); an upper bound where

@@ -21,7 +21,7 @@ std::string hex32(uint32_t value) {
 
 }  // namespace
 
-StreamDecoder::StreamDecoder() = default;
+StreamDecoder::StreamDecoder(const DecodeOptions& options) : options_(options) {}
 StreamDecoder::~StreamDecoder() = default;
 StreamDecoder::StreamDecoder(StreamDecoder&&) noexcept = default;
 StreamDecoder& StreamDecoder::operator=(StreamDecoder&&) noexcept = default;
@@ -55,7 +55,7 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
     if (header_.mode == ContainerMode::kLossless) {
       payload_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
     } else if (header_.mode == ContainerMode::kSwingWrapper) {
-      payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size);
+      payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size, options_);
     } else {
       return fail(Status(StatusCode::kUnsupported, std::string("mode ") +
                                                        container_mode_name(header_.mode) +
@@ -116,10 +116,10 @@ IndexedMesh StreamDecoder::mesh() const {
   return out;
 }
 
-Result<IndexedMesh> decode_swg(const uint8_t* data, size_t size) {
+Result<IndexedMesh> decode_swg(const uint8_t* data, size_t size, const DecodeOptions& options) {
   Result<ContainerView> view = parse_container(data, size);
   if (!view.is_ok()) return view.status();
-  StreamDecoder decoder;
+  StreamDecoder decoder(options);
   SWW_RETURN_IF_ERROR(decoder.feed(data, size));
   if (!decoder.done()) return Status(StatusCode::kTruncated, "the file ends early");
   return decoder.mesh();

@@ -20,7 +20,7 @@ namespace sww {
 
 class StreamDecoder {
  public:
-  StreamDecoder();
+  explicit StreamDecoder(const DecodeOptions& options = {});
   ~StreamDecoder();
   StreamDecoder(StreamDecoder&&) noexcept;
   StreamDecoder& operator=(StreamDecoder&&) noexcept;
@@ -55,12 +55,14 @@ class StreamDecoder {
   uint32_t crc_ = 0;
   Status error_;
   std::unique_ptr<PayloadDecoder> payload_;  // the decoder of the header's mode
+  DecodeOptions options_;
 };
 
-// Decodes a complete .swg file.
-Result<IndexedMesh> decode_swg(const uint8_t* data, size_t size);
-inline Result<IndexedMesh> decode_swg(const std::vector<uint8_t>& file) {
-  return decode_swg(file.data(), file.size());
+// Decodes a complete .swg file (options: whether to sharpen, see DecodeOptions).
+Result<IndexedMesh> decode_swg(const uint8_t* data, size_t size, const DecodeOptions& options = {});
+inline Result<IndexedMesh> decode_swg(const std::vector<uint8_t>& file,
+                                      const DecodeOptions& options = {}) {
+  return decode_swg(file.data(), file.size(), options);
 }
 
 }  // namespace sww

@@ -16,10 +16,13 @@
 //   u8      format: clers context (low nibble, SwClersContext), angle prediction (high nibble,
 //           SwAnglePrediction)
 //           and bit 3: an adaptive edge length (geometry/sizing.h) whose five bytes follow
-//   u8      angle bits k (kMinAngleBits..kMaxAngleBits), and bit 7: a lift strength follows
+//   u8      angle bits k (kMinAngleBits..kMaxAngleBits), and bit 7: a lift strength follows,
+//           bit 6: a sharpening threshold follows
 //   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
 //   [u8 with angle-bits bit 7: the lift strength code 1..255 (geometry/lift.h), applied to
 //           the decoded positions once the last face is in]
+//   [u8 with angle-bits bit 6: the sharpening threshold code 1..255 (geometry/sharpen.h),
+//           applied to the decoded (and lifted) mesh once the last face is in]
 //   varint  vertices, faces, components of M'
 //   range-coded body, per component:
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
@@ -84,6 +87,8 @@ struct SwingWrapperEncodeOptions {
   SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
   // The lift strength code for the header (geometry/lift.h), 0: none.
   uint8_t lift = 0;
+  // The sharpening threshold code for the header (geometry/sharpen.h), 0: none.
+  uint8_t sharpen = 0;
 };
 
 struct SwingWrapperEncodeStats {
@@ -100,7 +105,8 @@ struct SwingWrapperEncodeStats {
   size_t zero_residuals = 0;                      // C vertices whose prediction was exact
   double edge_length = 0;
   int angle_bits = 0;
-  uint8_t lift = 0;  // the lift strength code in the header
+  uint8_t lift = 0;     // the lift strength code in the header
+  uint8_t sharpen = 0;  // the sharpening threshold code in the header
 };
 
 // Encodes a finished retiling into a whole .swg file. Replays the decoder while encoding and
@@ -127,6 +133,9 @@ struct SwingWrapperHeader {
   // The lift strength code (geometry/lift.h; bit 7 of the angle-bits byte, then one byte after
   // the sizing parameters): the decoder's last step; 0 (no bit, no byte) keeps M' as decoded.
   uint8_t lift = 0;
+  // The sharpening threshold code (geometry/sharpen.h; bit 6 of the angle-bits byte, then one
+  // byte after the lift's): applied after the lift; 0 (no bit, no byte) keeps M' unsharpened.
+  uint8_t sharpen = 0;
   uint64_t vertices = 0, faces = 0, components = 0;
   size_t header_bytes = 0;  // bytes of the payload header
 };
@@ -143,10 +152,12 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h);
 // Decodes a SwingWrapper payload (without the container header) fed in chunks of any size.
 // After each feed(), triangles() holds every face decoded so far (all three of its vertices are
 // known as soon as it is decoded), in traversal order; their number never decreases. Errors
-// are sticky.
+// are sticky. Once the last face is in, the lift and then the sharpener (as `options` and the
+// header say) run on the visible faces: positions() gains the new vertices and triangles()
+// becomes the sharpened list, whose first faces may differ from the partial ones.
 class SwingWrapperPayloadDecoder final : public PayloadDecoder {
  public:
-  explicit SwingWrapperPayloadDecoder(size_t payload_size);
+  explicit SwingWrapperPayloadDecoder(size_t payload_size, const DecodeOptions& options = {});
   ~SwingWrapperPayloadDecoder() override;
   SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept;
   SwingWrapperPayloadDecoder& operator=(SwingWrapperPayloadDecoder&&) noexcept;
@@ -161,6 +172,8 @@ class SwingWrapperPayloadDecoder final : public PayloadDecoder {
   size_t expected_triangles() const override;
   // L as derived from the first component (0 before it is decoded).
   double edge_length() const;
+  // The threshold code the sharpener ran with once done (0: it did not run).
+  uint8_t sharpened_with() const;
 
  private:
   struct State;

@@ -1,7 +1,8 @@
 // The incremental SwingWrapper decoder (SwingWrapperPayloadDecoder): it parses the payload
 // header, then decodes faces with the shared traversal (swingwrapper_traversal.h) while a whole
 // unit of input is at hand, and checks the body's counts and length at its end; with a lift in
-// the header, positions() are the lifted ones once the last face is in.
+// the header, positions() are the lifted ones once the last face is in, and with sharpening
+// (header or override) positions() and triangles() are the sharpened mesh.
 #include <algorithm>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "codec/swingwrapper_codec.h"
 #include "codec/swingwrapper_traversal.h"
 #include "geometry/lift.h"
+#include "geometry/sharpen.h"
 
 namespace sww {
 namespace {
@@ -30,7 +32,12 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   Phase phase = Phase::kHeader;
   SwingWrapperHeader header;
   std::optional<SwTraversal> traversal;
+  DecodeOptions options;
   std::vector<glm::dvec3> lifted;  // the positions after the lift, once done (with a lift)
+  // The sharpened mesh, once done (when sharpen_code != 0).
+  uint8_t sharpen_code = 0;
+  std::vector<glm::dvec3> sharp_positions;
+  std::vector<Triangle> sharp_triangles;
 
   Status fail(Status status) {
     phase = Phase::kFailed;
@@ -40,7 +47,26 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   Status decode_available();
   Status read_header();
   Status read_body();
+  void finish();
 };
+
+// The decoder's last steps, once every face is in: the lift, then the sharpener.
+void SwingWrapperPayloadDecoder::State::finish() {
+  const SwTraversal& t = *traversal;
+  if (header.lift != 0) {
+    lifted = t.positions();
+    apply_lift(lifted, t.visible_triangles(), header.lift);
+  }
+  sharpen_code = header.sharpen;
+  if (options.sharpen == SharpenMode::kOff) sharpen_code = 0;
+  if (options.sharpen == SharpenMode::kOn && sharpen_code == 0) sharpen_code = kDefaultSharpenCode;
+  if (sharpen_code != 0) {
+    sharp_positions = header.lift != 0 ? lifted : t.positions();
+    sharp_triangles = t.visible_triangles();
+    sharpen_mesh(sharp_positions, sharp_triangles, sharpen_code);
+  }
+  phase = Phase::kDone;
+}
 
 Status SwingWrapperPayloadDecoder::State::decode_available() {
   if (phase == Phase::kHeader) SWW_RETURN_IF_ERROR(read_header());
@@ -111,17 +137,15 @@ Status SwingWrapperPayloadDecoder::State::read_body() {
     return fail(corrupt("the body ends after " + std::to_string(used) + " of the payload's " +
                         std::to_string(payload_size) + " bytes"));
   }
-  if (header.lift != 0) {
-    lifted = t.positions();
-    apply_lift(lifted, t.visible_triangles(), header.lift);
-  }
-  phase = Phase::kDone;
+  finish();
   return Status::ok();
 }
 
-SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(size_t payload_size)
+SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(size_t payload_size,
+                                                       const DecodeOptions& options)
     : state_(std::make_unique<State>()) {
   state_->payload_size = payload_size;
+  state_->options = options;
 }
 SwingWrapperPayloadDecoder::~SwingWrapperPayloadDecoder() = default;
 SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept =
@@ -138,14 +162,22 @@ bool SwingWrapperPayloadDecoder::done() const {
 }
 
 const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
-  if (state_->phase == State::Phase::kDone && state_->header.lift != 0) return state_->lifted;
+  const bool done = state_->phase == State::Phase::kDone;
+  if (done && state_->sharpen_code != 0) return state_->sharp_positions;
+  if (done && state_->header.lift != 0) return state_->lifted;
   return state_->traversal ? state_->traversal->positions() : kNoPositions;
 }
 const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
+  if (state_->phase == State::Phase::kDone && state_->sharpen_code != 0) {
+    return state_->sharp_triangles;
+  }
   return state_->traversal ? state_->traversal->visible_triangles() : kNoTriangles;
 }
 size_t SwingWrapperPayloadDecoder::expected_triangles() const {
   return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);
+}
+uint8_t SwingWrapperPayloadDecoder::sharpened_with() const {
+  return state_->phase == State::Phase::kDone ? state_->sharpen_code : 0;
 }
 double SwingWrapperPayloadDecoder::edge_length() const {
   return state_->traversal ? state_->traversal->edge_length() : 0;

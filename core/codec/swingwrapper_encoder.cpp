@@ -69,6 +69,7 @@ Result<SwingWrapperHeader> make_header(const RetileResult& result,
   header.angle_bits = options.angle_bits;
   header.sizing = result.sizing;
   header.lift = options.lift;
+  header.sharpen = options.sharpen;
   SWW_RETURN_IF_ERROR(check_sizing_params(header.sizing, StatusCode::kInvalidArgument)
                           .with_context("swingwrapper encode"));
   header.vertices = result.mesh.num_vertices();
@@ -187,6 +188,7 @@ SwingWrapperEncodeStats encode_stats(const RetileResult& result,
   for (Clers sym : result.clers.symbols) ++stats.labels[static_cast<size_t>(sym)];
   stats.zero_residuals = traversal.zero_residuals();
   stats.lift = options.lift;
+  stats.sharpen = options.sharpen;
   stats.edge_length = traversal.edge_length();
   stats.angle_bits = options.angle_bits;
   return stats;

@@ -17,6 +17,8 @@ constexpr uint64_t kMaxSymbolsPerPayloadByte = 1000;
 constexpr size_t kFirstVertexBytes = 36;
 // Bit 7 of the angle-bits byte: a lift strength byte follows the sizing parameters.
 constexpr uint8_t kLiftFlag = 0x80;
+// Bit 6 of the angle-bits byte: a sharpening threshold byte follows (after the lift's).
+constexpr uint8_t kSharpenFlag = 0x40;
 
 Status corrupt(const std::string& message) {
   return Status(StatusCode::kCorruptData, "swingwrapper: " + message);
@@ -28,13 +30,15 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h) {
   w.put_u8(static_cast<uint8_t>(
       static_cast<uint8_t>(h.clers_context) | (static_cast<uint8_t>(h.angle_prediction) << 4) |
       (h.sizing.enabled() ? 0x08 : 0) | (h.has_dummies ? 0x40 : 0) | (h.has_holes ? 0x80 : 0)));
-  w.put_u8(static_cast<uint8_t>(h.angle_bits | (h.lift != 0 ? kLiftFlag : 0)));
+  w.put_u8(static_cast<uint8_t>(h.angle_bits | (h.lift != 0 ? kLiftFlag : 0) |
+                                (h.sharpen != 0 ? kSharpenFlag : 0)));
   if (h.sizing.enabled()) {
     for (uint8_t b :
          {h.sizing.strength, h.sizing.range, h.sizing.reference, h.sizing.grading, h.sizing.rule})
       w.put_u8(b);
   }
   if (h.lift != 0) w.put_u8(h.lift);
+  if (h.sharpen != 0) w.put_u8(h.sharpen);
   w.put_varint(h.vertices);
   w.put_varint(h.faces);
   w.put_varint(h.components);
@@ -64,6 +68,13 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
     if (*b == 0) return corrupt("header: the lift flag is set with strength 0");
     lift = *b;
   }
+  uint8_t sharpen = 0;
+  if ((*bits & kSharpenFlag) != 0) {
+    Result<uint8_t> b = reader.get_u8("sharpening threshold");
+    if (!b.is_ok()) return b.status().with_context("swingwrapper header");
+    if (*b == 0) return corrupt("header: the sharpening flag is set with threshold 0");
+    sharpen = *b;
+  }
   Result<uint64_t> counts[3] = {reader.get_varint("vertex count"), 0u, 0u};
   if (counts[0].is_ok()) counts[1] = reader.get_varint("face count");
   if (counts[0].is_ok() && counts[1].is_ok()) counts[2] = reader.get_varint("component count");
@@ -90,8 +101,9 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   SWW_RETURN_IF_ERROR(check_sizing_params(sizing).with_context("swingwrapper: header"));
   h.clers_context = static_cast<SwClersContext>(clers_context);
   h.angle_prediction = static_cast<SwAnglePrediction>(prediction);
-  h.angle_bits = *bits & ~kLiftFlag;
+  h.angle_bits = *bits & ~(kLiftFlag | kSharpenFlag);
   h.lift = lift;
+  h.sharpen = sharpen;
   h.sizing = sizing;
   h.vertices = *counts[0];
   h.faces = *counts[1];
