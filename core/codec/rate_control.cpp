@@ -114,6 +114,12 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
     if (!lift.is_ok()) return lift.status();
     codec.lift = *lift;
   }
+  if (settings.auto_sharpen) {
+    Result<SharpenFit> sharpen = fit_sharpen(mesh, *retiled, codec.lift);
+    if (!sharpen.is_ok()) return sharpen.status();
+    codec.sharpen = sharpen->code;
+    out.sharpen = *sharpen;
+  }
   Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, codec, &out.stats);
   if (!file.is_ok()) return file.status();
   out.file = std::move(*file);
@@ -136,6 +142,11 @@ SwingWrapperEncodeSettings trial_settings(const IndexedMesh& mesh,
   if (settings.auto_lift) {
     run.auto_lift = false;
     run.codec.lift = 1;
+  }
+  // So is the sharpening threshold, after the lift.
+  if (settings.auto_sharpen) {
+    run.auto_sharpen = false;
+    run.codec.sharpen = 1;
   }
   if (settings.auto_angle_bits) {
     run.auto_angle_bits = false;
@@ -195,6 +206,22 @@ Status fit_best_lift(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& 
   SwingWrapperEncodeOptions codec = run.codec;
   codec.angle_bits = best.stats.angle_bits;
   codec.lift = *lift;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(best.retiled, codec, &best.stats);
+  if (!file.is_ok()) return file.status();
+  best.file = std::move(*file);
+  return Status::ok();
+}
+
+// Decides the sharpening of the chosen trial (after its lift) and encodes it again with it.
+Status fit_best_sharpen(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
+                        SwingWrapperEncoding& best) {
+  Result<SharpenFit> fit = fit_sharpen(mesh, best.retiled, best.stats.lift);
+  if (!fit.is_ok()) return fit.status();
+  best.sharpen = *fit;
+  SwingWrapperEncodeOptions codec = run.codec;
+  codec.angle_bits = best.stats.angle_bits;
+  codec.lift = best.stats.lift;
+  codec.sharpen = fit->code;
   Result<std::vector<uint8_t>> file = encode_swingwrapper(best.retiled, codec, &best.stats);
   if (!file.is_ok()) return file.status();
   best.file = std::move(*file);
@@ -265,6 +292,7 @@ Result<TargetSizeResult> encode_to_size(
   // The closest trial, or why there is none.
   if (out.best.file.empty()) return no_retiling(out, options, search.first_failure);
   if (settings.auto_lift) SWW_RETURN_IF_ERROR(fit_best_lift(mesh, run, out.best));
+  if (settings.auto_sharpen) SWW_RETURN_IF_ERROR(fit_best_sharpen(mesh, run, out.best));
   if (!out.within_tolerance) out.note = size_note(out, options);
   return out;
 }

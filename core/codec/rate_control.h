@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/sharpen_fit.h"
 #include "codec/swingwrapper_codec.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
@@ -34,6 +35,9 @@ struct SwingWrapperEncodeSettings {
   SwingWrapperEncodeOptions codec;  // its angle_bits is set from the retiling's
   // Fit the lift strength to the input (codec/lift_fit.h); false: codec.lift as given.
   bool auto_lift = true;
+  // Decide the sharpening threshold by measuring against the input (codec/sharpen_fit.h),
+  // after the lift; false: codec.sharpen as given.
+  bool auto_sharpen = true;
 };
 
 // One retiling plus encoding at a given L.
@@ -51,6 +55,7 @@ struct SwingWrapperEncoding {
   RetileResult retiled;
   SwingWrapperEncodeStats stats;
   double requested_length = 0;  // the L given to the retiler (stats.edge_length is the derived L)
+  SharpenFit sharpen;           // what the sharpening decision measured (zeros when not decided)
 };
 
 // Retiles `mesh` at settings.retile.edge_length (or the automatic k) and encodes it.

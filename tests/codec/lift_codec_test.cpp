@@ -158,6 +158,7 @@ TEST(Lift, LowersTheErrorOfARealModelAtTheSameSize) {
   for (int with_lift = 0; with_lift < 2; ++with_lift) {
     SwingWrapperEncodeSettings settings;
     settings.auto_lift = with_lift == 1;
+    settings.auto_sharpen = false;  // the lift alone
     Result<TargetSizeResult> r = encode_to_size(*mesh, settings, size);
     ASSERT_TRUE(r.is_ok()) << r.status().message();
     EXPECT_TRUE(r->within_tolerance) << r->note;
