@@ -16,7 +16,25 @@ struct DecodeArgs {
   std::string input, output;
   bool json = false;
   bool repair = false;  // accepted for symmetry with the other commands; decoded meshes are valid
+  std::string sharpen = "auto";  // auto (as the file says), on or off
 };
+
+DecodeOptions decode_options(const std::string& sharpen) {
+  DecodeOptions options;
+  if (sharpen == "on") options.sharpen = SharpenMode::kOn;
+  if (sharpen == "off") options.sharpen = SharpenMode::kOff;
+  return options;
+}
+
+// Whether the decoder sharpened: the file's flag, unless overridden.
+bool sharpened(const std::vector<uint8_t>& file, const std::string& sharpen) {
+  if (sharpen != "auto") return sharpen == "on";
+  Result<ContainerView> view = parse_container(file.data(), file.size());
+  if (!view || view->mode() != ContainerMode::kSwingWrapper) return false;
+  Result<SwingWrapperHeader> h =
+      parse_swingwrapper_header(view->payload, view->payload_size, view->payload_size);
+  return h && h->sharpen != 0;
+}
 
 void run_decode(const DecodeArgs& args) {
   const Stopwatch total;
@@ -24,7 +42,7 @@ void run_decode(const DecodeArgs& args) {
   if (!file) return fail(file.status().message());
   const double read_seconds = total.seconds();
   const Stopwatch watch;
-  Result<IndexedMesh> mesh = decode_swg(*file);
+  Result<IndexedMesh> mesh = decode_swg(*file, decode_options(args.sharpen));
   if (!mesh) return fail(args.input + ": " + mesh.status().message());
   const double decode_seconds = watch.seconds();
   Status saved = save_mesh(args.output, *mesh);
@@ -40,6 +58,7 @@ void run_decode(const DecodeArgs& args) {
                 {"bytes", file->size()},
                 {"triangles", mesh->num_triangles()},
                 {"vertices", mesh->num_vertices()},
+                {"sharpened", sharpened(*file, args.sharpen)},
                 {"bits_per_triangle", {{"total", bits}}},
                 {"triangles_per_second", decode_seconds > 0 ? t / decode_seconds : 0},
                 {"timings",
@@ -60,6 +79,10 @@ void setup_decode(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("decode", "Decode a .swg file to OBJ, PLY or OFF");
   cmd->add_option("input", args->input, "Input .swg file")->required();
   cmd->add_option("-o,--output", args->output, "Output mesh (OBJ, PLY or OFF)")->required();
+  cmd->add_option("--sharpen", args->sharpen,
+                  "Restore sharp features: auto (as the file's flag says, default), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Accepted for symmetry; decoded meshes need none");
   cmd->callback([args]() { run_decode(*args); });

@@ -29,8 +29,23 @@ struct EncodeArgs {
   bool json = false;
   bool repair = false;
   SizingOptions adapt;
-  std::string lift = "auto";  // auto, off, or a strength in (0, 1)
+  std::string lift = "auto";     // auto, off, or a strength in (0, 1)
+  std::string sharpen = "auto";  // auto (decided by measuring against the input) or off
 };
+
+// What the encoder measured when deciding the sharpening (decode applies it when applied).
+nlohmann::json sharpen_json(const SwingWrapperEncoding& e) {
+  const uint8_t code = e.stats.sharpen;
+  nlohmann::json j = {{"applied", code != 0},
+                      {"threshold_degrees",
+                       code != 0 ? 2 * std::asin(code / 256.0) * 180 / 3.14159265358979 : 0.0}};
+  if (e.sharpen.rms_before > 0) {
+    j["l2_before"] = e.sharpen.rms_before;
+    j["l2_after"] = e.sharpen.rms_after;
+    j["l2_gain"] = e.sharpen.rms_after > 0 ? e.sharpen.rms_before / e.sharpen.rms_after : 1.0;
+  }
+  return j;
+}
 
 CLI::Validator lift_validator() {
   return CLI::Validator(
@@ -141,6 +156,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
   settings.auto_angle_bits = args.angle_bits == 0;
   settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
   set_lift(args.paper ? "off" : args.lift, &settings);
+  settings.auto_sharpen = !args.paper && args.sharpen == "auto";
   if (args.paper) {
     settings.codec.clers_context = SwClersContext::kOrder2;
     settings.codec.angle_prediction = SwAnglePrediction::kZero;
@@ -191,6 +207,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
                         {"requested_length", encoding.requested_length},
                         {"angle_bits", s.angle_bits},
                         {"lift", lift_strength(s.lift)},
+                        {"sharpen", sharpen_json(encoding)},
                         {"triangles", s.triangles},
                         {"vertices", s.vertices},
                         {"components", s.components},
@@ -277,9 +294,14 @@ void setup_encode(CLI::App& app) {
                   "or a strength in (0, 1)")
       ->check(lift_validator())
       ->capture_default_str();
+  cmd->add_option("--sharpen", args->sharpen,
+                  "Sharp features restored after decoding: auto (flagged when it lowers the L2 "
+                  "distance to the input, default) or off")
+      ->check(CLI::IsMember({"auto", "off"}))
+      ->capture_default_str();
   cmd->add_flag("--paper", args->paper,
                 "The paper's coder: 180-degree prediction, clers contexts by previous symbols, "
-                "no lift");
+                "no lift, no sharpening");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
   cmd->callback([args]() {

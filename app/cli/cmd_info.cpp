@@ -58,6 +58,7 @@ void run_info(const InfoArgs& args) {
     j["components"] = h->components;
     j["angle_bits"] = h->angle_bits;
     j["lift"] = lift_strength(h->lift);
+    j["sharpen"] = h->sharpen;
     j["clers_context"] = clers_context_name(h->clers_context);
     j["angle_prediction"] = prediction_name(h->angle_prediction);
     j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
@@ -92,7 +93,7 @@ void run_info(const InfoArgs& args) {
   std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), file->size(),
               container_mode_name(view->mode()), static_cast<int>(view->version()));
   for (const char* key : {"triangles", "vertices", "components", "holes", "angle_bits", "lift",
-                          "clers_context", "angle_prediction", "quantization_bits",
+                          "sharpen", "clers_context", "angle_prediction", "quantization_bits",
                           "quantization_step", "header_bytes", "payload_bytes"}) {
     if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
   }
