@@ -98,8 +98,10 @@ FaceGeometry face_geometry(const std::vector<glm::dvec3>& p, const std::vector<T
   return g;
 }
 
-// Per face: 1 when it is a chamfer face (see sharpen.h), 2 when it is smooth, 0 when fixed.
-enum : uint8_t { kFixed = 0, kChamfer = 1, kSmooth = 2 };
+// Per face: a chamfer face (see sharpen.h), smooth (flat or joined to a flat face), or fixed.
+// Only flat faces give the sides their planes: a smooth face that leans against a feature tilts
+// them.
+enum : uint8_t { kFixed = 0, kChamfer = 1, kSmooth = 2, kFlat = 3 };
 
 std::vector<uint8_t> classify_faces(const Topology& topo, const FaceGeometry& g, double cos_t) {
   const size_t n = topo.fixed.size();
@@ -119,7 +121,7 @@ std::vector<uint8_t> classify_faces(const Topology& topo, const FaceGeometry& g,
       const uint32_t o = topo.opposite[c];
       smooth = o != kNone && sharp[c] == 0 && flat[o / 3] != 0;
     }
-    kind[f] = smooth ? kSmooth : kChamfer;
+    kind[f] = flat[f] != 0 ? kFlat : smooth ? kSmooth : kChamfer;
   }
   return kind;
 }
@@ -177,7 +179,7 @@ void add_star_sides(const Topology& topo, const std::vector<uint8_t>& kind, cons
                     SideSet& sides) {
   for (uint32_t v : t) {
     for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
-      if (kind[topo.star_faces[i]] == kSmooth) sides.add(topo.star_faces[i]);
+      if (kind[topo.star_faces[i]] == kFlat) sides.add(topo.star_faces[i]);
     }
   }
 }
