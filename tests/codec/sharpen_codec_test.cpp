@@ -1,0 +1,308 @@
+// The sharpener on retiled CAD shapes and in the stream: a retiled cube's and cylinder's edges
+// come back within a small fraction of L of the true edges with flat faces kept flat and the
+// mesh a closed manifold of the same genus; the header carries the threshold, the decoder
+// applies it (whole and byte by byte, bit for bit what the encoder's replay gives), old files
+// decode as before, damaged flagged files fail cleanly, and the encoder leaves the flag off on
+// a smooth shape.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "bitstream/container.h"
+#include "codec/rate_control.h"
+#include "codec/sharpen_fit.h"
+#include "codec/stream_decoder.h"
+#include "codec/swingwrapper_codec.h"
+#include "geometry/sharpen.h"
+#include "mesh/mesh_validate.h"
+#include "metrics/triangle_bvh.h"
+#include "retile/retiler.h"
+#include "support/synthetic_meshes.h"
+
+namespace sww {
+namespace {
+
+constexpr uint8_t kCode = 55;  // about 25 degrees
+
+// The cube [-1, 1]^3, each face an n x n grid.
+IndexedMesh cube(uint32_t n) {
+  IndexedMesh m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      const auto base = static_cast<uint32_t>(m.positions.size());
+      for (uint32_t i = 0; i <= n; ++i) {
+        for (uint32_t j = 0; j <= n; ++j) {
+          glm::dvec3 p(0.0);
+          p[axis] = sign;
+          p[(axis + 1) % 3] = -1 + 2.0 * i / n;
+          p[(axis + 2) % 3] = -1 + 2.0 * j / n;
+          m.positions.push_back(p);
+        }
+      }
+      for (uint32_t i = 0; i < n; ++i) {
+        for (uint32_t j = 0; j < n; ++j) {
+          const uint32_t v = base + i * (n + 1) + j;
+          if (sign > 0) {
+            m.triangles.push_back({v, v + n + 1, v + n + 2});
+            m.triangles.push_back({v, v + n + 2, v + 1});
+          } else {
+            m.triangles.push_back({v, v + n + 2, v + n + 1});
+            m.triangles.push_back({v, v + 1, v + n + 2});
+          }
+        }
+      }
+    }
+  }
+  // Weld the copies along the cube's edges (their coordinates are computed alike, so equal).
+  std::map<std::array<double, 3>, uint32_t> index;
+  IndexedMesh welded;
+  std::vector<uint32_t> remap;
+  for (const glm::dvec3& p : m.positions) {
+    auto [it, added] = index.emplace(std::array<double, 3>{p.x, p.y, p.z},
+                                     static_cast<uint32_t>(welded.positions.size()));
+    if (added) welded.positions.push_back(p);
+    remap.push_back(it->second);
+  }
+  for (Triangle t : m.triangles) {
+    for (uint32_t& v : t) v = remap[v];
+    welded.triangles.push_back(t);
+  }
+  return welded;
+}
+
+// A closed cylinder of radius 1 and height 2 around z, `segments` around, caps as fans.
+IndexedMesh cylinder(uint32_t segments) {
+  IndexedMesh m;
+  for (uint32_t s = 0; s < segments; ++s) {
+    const double a = 2 * M_PI * s / segments;
+    m.positions.push_back({std::cos(a), std::sin(a), -1.0});
+    m.positions.push_back({std::cos(a), std::sin(a), 1.0});
+  }
+  const auto bottom = static_cast<uint32_t>(m.positions.size());
+  m.positions.push_back({0, 0, -1.0});
+  m.positions.push_back({0, 0, 1.0});
+  for (uint32_t s = 0; s < segments; ++s) {
+    const uint32_t a = 2 * s, b = 2 * ((s + 1) % segments);
+    m.triangles.push_back({a, b, b + 1});
+    m.triangles.push_back({a, b + 1, a + 1});
+    m.triangles.push_back({bottom, b, a});
+    m.triangles.push_back({bottom + 1, a + 1, b + 1});
+  }
+  return m;
+}
+
+RetileResult retile_or_die(const IndexedMesh& mesh, double triangles) {
+  RetileOptions options;
+  options.angle_bits = 8;
+  options.edge_length = edge_length_for_triangles(mesh, triangles);
+  Result<RetileResult> r = retile(mesh, options);
+  EXPECT_TRUE(r.is_ok()) << r.status().message();
+  return r.is_ok() ? std::move(*r) : RetileResult{};
+}
+
+std::vector<uint8_t> encode_with(const RetileResult& r, uint8_t lift, uint8_t sharpen) {
+  SwingWrapperEncodeOptions options;
+  options.angle_bits = 8;
+  options.lift = lift;
+  options.sharpen = sharpen;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(r, options);
+  EXPECT_TRUE(file.is_ok()) << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
+}
+
+bool same_mesh(const IndexedMesh& a, const IndexedMesh& b) {
+  return a.triangles == b.triangles && a.positions.size() == b.positions.size() &&
+         std::memcmp(a.positions.data(), b.positions.data(),
+                     a.positions.size() * sizeof(glm::dvec3)) == 0;
+}
+
+// The RMS distance from points along `edges` (pairs of end points) to `mesh`.
+double edge_rms(const IndexedMesh& mesh,
+                const std::vector<std::pair<glm::dvec3, glm::dvec3>>& edges) {
+  Result<TriangleBvh> bvh = TriangleBvh::build(mesh);
+  EXPECT_TRUE(bvh.is_ok());
+  double sum = 0;
+  int count = 0;
+  for (const auto& [a, b] : edges) {
+    // Stay clear of the corners, where three features meet and the test is of another kind.
+    for (int i = 2; i <= 38; ++i) {
+      const double d = bvh->closest_point(a + (b - a) * (i / 40.0)).distance;
+      sum += d * d;
+      ++count;
+    }
+  }
+  return std::sqrt(sum / count);
+}
+
+// The cube's twelve edges.
+std::vector<std::pair<glm::dvec3, glm::dvec3>> cube_edges() {
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> edges;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double s : {-1.0, 1.0}) {
+      for (double t : {-1.0, 1.0}) {
+        glm::dvec3 a(0.0), b(0.0);
+        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
+        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
+        a[axis] = -1;
+        b[axis] = 1;
+        edges.emplace_back(a, b);
+      }
+    }
+  }
+  return edges;
+}
+
+void expect_closed_genus(const IndexedMesh& m, int64_t genus) {
+  MeshReport report;
+  Result<IndexedMesh> valid = validate_mesh(m, {}, &report);
+  ASSERT_TRUE(valid.is_ok()) << valid.status().message();
+  EXPECT_EQ(report.faces_flipped, 0u) << "no fold-overs: the orientation stays consistent";
+  EXPECT_EQ(report.topology.num_boundary_loops, 0u);
+  EXPECT_EQ(report.topology.genus, genus);
+}
+
+TEST(Sharpen, CubeEdgesComeBackAndFacesStayFlat) {
+  const RetileResult r = retile_or_die(cube(4), 1500);
+  const double L = r.edge_length;
+  const IndexedMesh before = decoded_mesh(r, 0, 0), after = decoded_mesh(r, 0, kCode);
+  const double rounded = edge_rms(before, cube_edges());
+  const double sharp = edge_rms(after, cube_edges());
+  EXPECT_GT(rounded, 0.2 * L) << "the retiling rounds the edges";
+  // Measured: 0.29 L rounded, 0.14 L sharpened (faces two wide along the edges keep part of
+  // the rounding).
+  EXPECT_LT(sharp, 0.16 * L) << "rounded by " << rounded / L << " L";
+  EXPECT_LT(sharp, 0.55 * rounded) << "rounded by " << rounded / L << " L";
+  // Every vertex, old or new, on the cube's surface: the flat faces stayed flat.
+  double off = 0;
+  for (const glm::dvec3& p : after.positions) {
+    off = std::max(off, std::abs(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) - 1));
+  }
+  EXPECT_LT(off, 0.05 * L);
+  expect_closed_genus(after, 0);
+}
+
+TEST(Sharpen, CylinderRimsComeBack) {
+  const RetileResult r = retile_or_die(cylinder(96), 2000);
+  const double L = r.edge_length;
+  const IndexedMesh before = decoded_mesh(r, 0, 0), after = decoded_mesh(r, 0, kCode);
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> rims;
+  for (int s = 0; s < 96; ++s) {
+    const double a = 2 * M_PI * s / 96, b = 2 * M_PI * (s + 1) / 96;
+    for (double z : {-1.0, 1.0}) {
+      rims.emplace_back(glm::dvec3(std::cos(a), std::sin(a), z),
+                        glm::dvec3(std::cos(b), std::sin(b), z));
+    }
+  }
+  const double rounded = edge_rms(before, rims);
+  const double sharp = edge_rms(after, rims);
+  // Measured: 0.31 L rounded, 0.21 L sharpened.
+  EXPECT_LT(sharp, 0.75 * rounded) << "rounded by " << rounded / L << " L";
+  EXPECT_LT(sharp, 0.25 * L) << "rounded by " << rounded / L << " L";
+  // The caps stay flat.
+  for (const glm::dvec3& p : after.positions) {
+    if (p.x * p.x + p.y * p.y < 0.8) {
+      EXPECT_NEAR(std::abs(p.z), 1.0, 0.05 * L);
+    }
+  }
+  expect_closed_genus(after, 0);
+}
+
+TEST(Sharpen, KeepsTheGenusOfATorusAndLeavesItSmooth) {
+  const RetileResult r = retile_or_die(test::torus(40, 20), 1500);
+  const IndexedMesh after = decoded_mesh(r, 0, kCode);
+  expect_closed_genus(after, 1);
+  SharpenStats stats;
+  IndexedMesh m = without_holes(r);
+  sharpen_mesh(m.positions, m.triangles, kCode, &stats);
+  EXPECT_LT(stats.split_faces, m.num_triangles() / 100) << "a smooth torus has few chamfer faces";
+}
+
+TEST(Sharpen, DecoderAppliesTheHeadersThresholdBitForBit) {
+  const RetileResult r = retile_or_die(cube(4), 1200);
+  const std::vector<uint8_t> file = encode_with(r, 20, kCode);
+  Result<ContainerView> view = parse_container(file.data(), file.size());
+  ASSERT_TRUE(view.is_ok());
+  Result<SwingWrapperHeader> h =
+      parse_swingwrapper_header(view->payload, view->payload_size, view->payload_size);
+  ASSERT_TRUE(h.is_ok()) << h.status().message();
+  EXPECT_EQ(h->sharpen, kCode);
+  EXPECT_EQ(h->lift, 20);
+  EXPECT_EQ(h->angle_bits, 8);
+  Result<IndexedMesh> decoded = decode_swg(file);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  EXPECT_TRUE(same_mesh(*decoded, decoded_mesh(r, 20, kCode)));
+  EXPECT_GT(decoded->num_triangles(), r.mesh.num_triangles());
+  // Byte by byte: the same mesh once the last byte is in.
+  StreamDecoder stream;
+  for (uint8_t byte : file) ASSERT_TRUE(stream.feed(&byte, 1).is_ok());
+  ASSERT_TRUE(stream.done());
+  EXPECT_TRUE(same_mesh(stream.mesh(), *decoded));
+  // Overrides: off gives the lifted M', on without a flag the default threshold.
+  Result<IndexedMesh> off = decode_swg(file, {SharpenMode::kOff});
+  ASSERT_TRUE(off.is_ok());
+  EXPECT_TRUE(same_mesh(*off, decoded_mesh(r, 20, 0)));
+  const std::vector<uint8_t> plain = encode_with(r, 20, 0);
+  EXPECT_EQ(file.size(), plain.size() + 1) << "the flag costs one header byte";
+  Result<IndexedMesh> on = decode_swg(plain, {SharpenMode::kOn});
+  ASSERT_TRUE(on.is_ok());
+  EXPECT_TRUE(same_mesh(*on, decoded_mesh(r, 20, kDefaultSharpenCode)));
+}
+
+TEST(Sharpen, FilesWithoutTheFlagDecodeAsBefore) {
+  const RetileResult r = retile_or_die(cube(4), 800);
+  const std::vector<uint8_t> plain = encode_with(r, 0, 0);
+  Result<IndexedMesh> decoded = decode_swg(plain);
+  ASSERT_TRUE(decoded.is_ok());
+  EXPECT_TRUE(same_mesh(*decoded, without_holes(r)));
+}
+
+TEST(Sharpen, FlagWithoutThresholdIsCorrupt) {
+  const RetileResult r = retile_or_die(cube(4), 800);
+  std::vector<uint8_t> file = encode_with(r, 0, kCode);
+  Result<ContainerView> view = parse_container(file.data(), file.size());
+  ASSERT_TRUE(view.is_ok());
+  // Threshold 0 with the flag set.
+  std::vector<uint8_t> payload(view->payload, view->payload + view->payload_size);
+  ASSERT_NE(payload[1] & 0x40, 0);
+  payload[2] = 0;
+  Result<SwingWrapperHeader> h =
+      parse_swingwrapper_header(payload.data(), payload.size(), payload.size());
+  ASSERT_FALSE(h.is_ok());
+  EXPECT_EQ(h.status().code(), StatusCode::kCorruptData);
+  // The flag alone, the header cut after it: truncated.
+  Result<SwingWrapperHeader> cut = parse_swingwrapper_header(payload.data(), 2, payload.size());
+  ASSERT_FALSE(cut.is_ok());
+  EXPECT_EQ(cut.status().code(), StatusCode::kTruncated);
+}
+
+TEST(Sharpen, DamagedFlaggedFilesFailCleanly) {
+  const RetileResult r = retile_or_die(cube(3), 500);
+  const std::vector<uint8_t> file = encode_with(r, 10, kCode);
+  for (size_t n = 0; n < file.size(); ++n) {
+    EXPECT_FALSE(decode_swg(file.data(), n).is_ok()) << "prefix of " << n << " bytes";
+  }
+  for (size_t bit = 0; bit < 8 * std::min<size_t>(file.size(), 64); ++bit) {
+    std::vector<uint8_t> damaged = file;
+    damaged[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+    (void)decode_swg(damaged);  // must not crash; the CRC catches payload damage
+  }
+}
+
+TEST(Sharpen, EncoderLeavesASmoothShapeAloneOrBetter) {
+  const IndexedMesh sphere = test::sphere(4);
+  const RetileResult r = retile_or_die(sphere, 600);
+  Result<SharpenFit> fit = fit_sharpen(sphere, r, 0);
+  ASSERT_TRUE(fit.is_ok()) << fit.status().message();
+  EXPECT_LE(fit->rms_after, fit->rms_before);
+  const IndexedMesh box = cube(4);
+  Result<SharpenFit> cad = fit_sharpen(box, retile_or_die(box, 1200), 0);
+  ASSERT_TRUE(cad.is_ok());
+  EXPECT_NE(cad->code, 0) << "a cube gains from its edges";
+  EXPECT_LT(cad->rms_after, 0.5 * cad->rms_before);
+}
+
+}  // namespace
+}  // namespace sww
