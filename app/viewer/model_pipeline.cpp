@@ -216,7 +216,9 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   Result<IndexedMesh> decoded = decode_swg(*out.swg);
   if (!decoded) return decoded.status().with_context("decoding the SwingWrapper .swg");
   out.decode_ms = ms_since(decode_start);
-  if (decoded->num_triangles() != out.mesh.num_triangles()) {
+  // A sharpened file adds the split faces' parts to M' (geometry/sharpen.h).
+  const size_t delivered = decoded->num_triangles(), expected = out.mesh.num_triangles();
+  if (out.stats.sharpen == 0 ? delivered != expected : delivered < expected) {
     return Status(StatusCode::kCorruptData,
                   "the SwingWrapper .swg decodes to " + std::to_string(decoded->num_triangles()) +
                       " triangles, M' has " + std::to_string(out.mesh.num_triangles()));

@@ -77,7 +77,8 @@ TEST(ModelPipeline, CodesAnAssetNearTheTargetSize) {
   size_t total = 0;
   for (size_t c : retiled->histogram) total += c;
   EXPECT_EQ(total, retiled->labels.size());
-  Result<IndexedMesh> decoded = decode_swg(*retiled->swg);
+  Result<IndexedMesh> decoded =
+      decode_swg(*retiled->swg, {SharpenMode::kOff});  // M' itself, unsharpened
   ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
   EXPECT_EQ(decoded->num_triangles(), retiled->mesh.num_triangles());
   EXPECT_EQ(decoded->num_vertices(), retiled->mesh.num_vertices());
@@ -115,7 +116,8 @@ TEST(ModelPipeline, HoleFacesAreNotShown) {
   // The stream holds the hole faces too, so that the traversal closes; the decoder drops them.
   EXPECT_GT(retiled->stats.triangles, retiled->mesh.num_triangles());
   EXPECT_EQ(retiled->labels.size(), retiled->mesh.num_triangles());
-  Result<IndexedMesh> decoded = decode_swg(*retiled->swg);
+  Result<IndexedMesh> decoded =
+      decode_swg(*retiled->swg, {SharpenMode::kOff});  // M' itself, unsharpened
   ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
   EXPECT_EQ(decoded->num_triangles(), retiled->mesh.num_triangles());
 }

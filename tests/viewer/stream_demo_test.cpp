@@ -68,7 +68,10 @@ TEST(StreamDemo, PlaysASwingWrapperFile) {
   target.target_bytes = 800;
   Result<TargetSizeResult> coded = encode_to_size(mesh, SwingWrapperEncodeSettings{}, target);
   ASSERT_TRUE(coded.is_ok()) << coded.status().message();
-  const size_t triangles = without_holes(coded->best.retiled).num_triangles();
+  // The delivered mesh: M' without its hole faces, sharpened when the file says so.
+  Result<IndexedMesh> delivered = decode_swg(coded->best.file);
+  ASSERT_TRUE(delivered.is_ok()) << delivered.status().message();
+  const size_t triangles = delivered->num_triangles();
   auto file = std::make_shared<const std::vector<uint8_t>>(coded->best.file);
   StreamDemo demo;
   demo.reset(file);
