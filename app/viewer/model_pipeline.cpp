@@ -227,12 +227,15 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   if (progress.is_cancelled()) return cancelled();
   progress.set(0.8f, "decoding");
   const Clock::time_point decode_start = Clock::now();
-  Result<IndexedMesh> decoded = decode_swg(*out.swg);
+  // The views colour M' face by face, so they show it before sharpening (which splits faces,
+  // geometry/sharpen.h): decoded with the lift, the sharpening off.
+  DecodeOptions unsharpened;
+  unsharpened.sharpen = SharpenMode::kOff;
+  Result<IndexedMesh> decoded = decode_swg(*out.swg, unsharpened);
   if (!decoded) return decoded.status().with_context("decoding the SwingWrapper .swg");
   out.decode_ms = ms_since(decode_start);
-  // A sharpened file adds the split faces' parts to M' (geometry/sharpen.h).
   const size_t delivered = decoded->num_triangles(), expected = out.mesh.num_triangles();
-  if (out.stats.sharpen == 0 ? delivered != expected : delivered < expected) {
+  if (delivered != expected) {
     return Status(StatusCode::kCorruptData,
                   "the SwingWrapper .swg decodes to " + std::to_string(decoded->num_triangles()) +
                       " triangles, M' has " + std::to_string(out.mesh.num_triangles()));

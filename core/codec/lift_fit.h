@@ -7,21 +7,18 @@
 
 #include <cstdint>
 
-#include "common/status.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
 
-class TriangleBvh;
+class SurfaceProbe;
 struct RetileResult;
 
 // The lift code (1..255, or 0 when lifting does not help) for the decoded mesh `decoded`
-// (visible faces only) of the original `original`, whose closest-point hierarchy is `bvh`.
-uint8_t fit_lift_code(const IndexedMesh& original, const TriangleBvh& bvh,
-                      const IndexedMesh& decoded);
+// (visible faces only) of the probe's M.
+uint8_t fit_lift_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
-// The same for a retiling of `original` (its hole faces left out), building the hierarchy;
-// kInvalidMesh when `original` cannot be indexed (no triangles, non-finite positions).
-Result<uint8_t> fit_lift(const IndexedMesh& original, const RetileResult& retiled);
+// The same for a retiling of the probe's M (its hole faces left out).
+uint8_t fit_lift(const SurfaceProbe& probe, const RetileResult& retiled);
 
 }  // namespace sww

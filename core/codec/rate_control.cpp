@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "codec/lift_fit.h"
+#include "codec/surface_probe.h"
 #include "common/checks.h"
 #include "common/numeric.h"
 #include "mesh/mesh_measures.h"
@@ -98,6 +99,20 @@ double paper_edge_length(double area, size_t target_bytes) {
   return 4 * std::sqrt(area / (bits * kSqrt3));
 }
 
+Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
+                      const RetileResult& retiled, SwingWrapperEncodeOptions& codec,
+                      SharpenFit* sharpen) {
+  if (!settings.auto_lift && !settings.auto_sharpen) return Status::ok();
+  Result<SurfaceProbe> probe = SurfaceProbe::build(mesh);
+  if (!probe.is_ok()) return probe.status();
+  if (settings.auto_lift) codec.lift = fit_lift(*probe, retiled);
+  if (settings.auto_sharpen) {
+    *sharpen = fit_sharpen(*probe, retiled, codec.lift);
+    codec.sharpen = sharpen->code;
+  }
+  return Status::ok();
+}
+
 Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
                                                       const SwingWrapperEncodeSettings& settings) {
   RetileOptions options = settings.retile;
@@ -109,17 +124,7 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
   SwingWrapperEncoding out;
   SwingWrapperEncodeOptions codec = settings.codec;
   codec.angle_bits = options.angle_bits;
-  if (settings.auto_lift) {
-    Result<uint8_t> lift = fit_lift(mesh, *retiled);
-    if (!lift.is_ok()) return lift.status();
-    codec.lift = *lift;
-  }
-  if (settings.auto_sharpen) {
-    Result<SharpenFit> sharpen = fit_sharpen(mesh, *retiled, codec.lift);
-    if (!sharpen.is_ok()) return sharpen.status();
-    codec.sharpen = sharpen->code;
-    out.sharpen = *sharpen;
-  }
+  SWW_RETURN_IF_ERROR(fit_last_steps(mesh, settings, *retiled, codec, &out.sharpen));
   Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, codec, &out.stats);
   if (!file.is_ok()) return file.status();
   out.file = std::move(*file);
@@ -198,30 +203,13 @@ Result<SwingWrapperTrial> run_trial(const IndexedMesh& mesh, SwingWrapperEncodeS
   return trial;
 }
 
-// Fits the lift to the chosen trial and encodes it again with that strength.
-Status fit_best_lift(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
-                     SwingWrapperEncoding& best) {
-  Result<uint8_t> lift = fit_lift(mesh, best.retiled);
-  if (!lift.is_ok()) return lift.status();
+// Fits the decoder's last steps to the chosen trial and encodes it again with them.
+Status fit_best_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
+                           const SwingWrapperEncodeSettings& run, SwingWrapperEncoding& best) {
   SwingWrapperEncodeOptions codec = run.codec;
   codec.angle_bits = best.stats.angle_bits;
-  codec.lift = *lift;
-  Result<std::vector<uint8_t>> file = encode_swingwrapper(best.retiled, codec, &best.stats);
-  if (!file.is_ok()) return file.status();
-  best.file = std::move(*file);
-  return Status::ok();
-}
-
-// Decides the sharpening of the chosen trial (after its lift) and encodes it again with it.
-Status fit_best_sharpen(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
-                        SwingWrapperEncoding& best) {
-  Result<SharpenFit> fit = fit_sharpen(mesh, best.retiled, best.stats.lift);
-  if (!fit.is_ok()) return fit.status();
-  best.sharpen = *fit;
-  SwingWrapperEncodeOptions codec = run.codec;
-  codec.angle_bits = best.stats.angle_bits;
-  codec.lift = best.stats.lift;
-  codec.sharpen = fit->code;
+  if (settings.auto_lift) codec.lift = 0;
+  SWW_RETURN_IF_ERROR(fit_last_steps(mesh, settings, best.retiled, codec, &best.sharpen));
   Result<std::vector<uint8_t>> file = encode_swingwrapper(best.retiled, codec, &best.stats);
   if (!file.is_ok()) return file.status();
   best.file = std::move(*file);
@@ -291,8 +279,9 @@ Result<TargetSizeResult> encode_to_size(
   }
   // The closest trial, or why there is none.
   if (out.best.file.empty()) return no_retiling(out, options, search.first_failure);
-  if (settings.auto_lift) SWW_RETURN_IF_ERROR(fit_best_lift(mesh, run, out.best));
-  if (settings.auto_sharpen) SWW_RETURN_IF_ERROR(fit_best_sharpen(mesh, run, out.best));
+  if (settings.auto_lift || settings.auto_sharpen) {
+    SWW_RETURN_IF_ERROR(fit_best_last_steps(mesh, settings, run, out.best));
+  }
   if (!out.within_tolerance) out.note = size_note(out, options);
   return out;
 }

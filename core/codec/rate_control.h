@@ -58,6 +58,13 @@ struct SwingWrapperEncoding {
   SharpenFit sharpen;           // what the sharpening decision measured (zeros when not decided)
 };
 
+// The decoder's last steps for a retiling of `mesh`, fitted as `settings` asks (auto_lift,
+// auto_sharpen; the others keep codec's values): the lift strength, then the sharpening
+// threshold on the lifted mesh, both against one SurfaceProbe of `mesh`.
+Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
+                      const RetileResult& retiled, SwingWrapperEncodeOptions& codec,
+                      SharpenFit* sharpen);
+
 // Retiles `mesh` at settings.retile.edge_length (or the automatic k) and encodes it.
 // kRetileFailure when L does not fit the shape.
 Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,

@@ -1,45 +1,41 @@
-// Choosing the sharpening threshold by measuring each candidate against M.
+// Choosing the sharpening threshold by measuring each candidate against M (codec/surface_probe.h).
 #include "codec/sharpen_fit.h"
 
+#include <cmath>
+
+#include "codec/surface_probe.h"
 #include "geometry/lift.h"
 #include "geometry/sharpen.h"
-#include "metrics/surface_distance.h"
 #include "retile/retiler.h"
 
 namespace sww {
 namespace {
 
-Result<double> symmetric_rms(const IndexedMesh& original, const IndexedMesh& test) {
-  Result<SurfaceDistance> d = measure_surface_distance(original, test);
-  if (!d.is_ok()) return d.status();
-  return d->symmetric.rms;
+double symmetric_rms(const SurfaceProbe& probe, const IndexedMesh& test) {
+  return std::sqrt(probe.symmetric_error(test));
 }
 
 }  // namespace
 
-Result<SharpenFit> fit_sharpen_code(const IndexedMesh& original, const IndexedMesh& decoded) {
+SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded) {
   SharpenFit fit;
-  Result<double> before = symmetric_rms(original, decoded);
-  if (!before.is_ok()) return before.status();
-  fit.rms_before = fit.rms_after = *before;
+  fit.rms_before = fit.rms_after = symmetric_rms(probe, decoded);
   for (uint8_t code : kSharpenCandidates) {
     IndexedMesh sharp = decoded;
     SharpenStats stats;
     sharpen_mesh(sharp.positions, sharp.triangles, code, &stats);
     if (stats.split_faces == 0) continue;
-    Result<double> after = symmetric_rms(original, sharp);
-    if (!after.is_ok()) return after.status();
-    if (*after < fit.rms_after) {
-      fit.rms_after = *after;
+    const double after = symmetric_rms(probe, sharp);
+    if (after < fit.rms_after) {
+      fit.rms_after = after;
       fit.code = code;
     }
   }
   return fit;
 }
 
-Result<SharpenFit> fit_sharpen(const IndexedMesh& original, const RetileResult& retiled,
-                               uint8_t lift) {
-  return fit_sharpen_code(original, decoded_mesh(retiled, lift, 0));
+SharpenFit fit_sharpen(const SurfaceProbe& probe, const RetileResult& retiled, uint8_t lift) {
+  return fit_sharpen_code(probe, decoded_mesh(retiled, lift, 0));
 }
 
 IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen) {

@@ -1,34 +1,34 @@
 // The encoder's decision on sharpening (geometry/sharpen.h): it sharpens the mesh the decoder
 // will have (M' without its hole faces, lifted as the header says) at each of a few thresholds,
-// measures the symmetric L2 distance to M of each, and keeps the best threshold only when it
+// measures the symmetric L2 distance to M of each (SurfaceProbe's estimate on about 20,000
+// samples a side), and keeps the best threshold only when it
 // beats the unsharpened mesh.
 #pragma once
 
 #include <cstdint>
 
-#include "common/status.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
 
 struct RetileResult;
+class SurfaceProbe;
 
 struct SharpenFit {
   uint8_t code = 0;       // the threshold code for the header, 0: leave the flag off
-  double rms_before = 0;  // symmetric L2 of the unsharpened mesh against M
+  double rms_before = 0;  // symmetric L2 of the unsharpened mesh against M (the probe's estimate)
   double rms_after = 0;   // and of the chosen one (rms_before when code is 0)
 };
 
 // The thresholds tried, as codes (about 15, 20, 25, 30, 40 and 50 degrees).
 constexpr uint8_t kSharpenCandidates[] = {33, 44, 55, 66, 88, 108};
 
-// The best threshold for `decoded` (as the decoder has it before sharpening) against
-// `original`; kInvalidMesh when either cannot be measured.
-Result<SharpenFit> fit_sharpen_code(const IndexedMesh& original, const IndexedMesh& decoded);
+// The best threshold for `decoded` (as the decoder has it before sharpening) against the
+// probe's M.
+SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
-// The same for a retiling of `original` with the lift code `lift` applied.
-Result<SharpenFit> fit_sharpen(const IndexedMesh& original, const RetileResult& retiled,
-                               uint8_t lift);
+// The same for a retiling of the probe's M with the lift code `lift` applied.
+SharpenFit fit_sharpen(const SurfaceProbe& probe, const RetileResult& retiled, uint8_t lift);
 
 // The mesh a decoder delivers for `retiled` with these lift and sharpening codes.
 IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen);

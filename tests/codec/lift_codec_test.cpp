@@ -11,6 +11,7 @@
 #include "codec/lift_fit.h"
 #include "codec/rate_control.h"
 #include "codec/stream_decoder.h"
+#include "codec/surface_probe.h"
 #include "codec/swingwrapper_codec.h"
 #include "geometry/lift.h"
 #include "mesh/mesh_io.h"
@@ -134,14 +135,15 @@ TEST(Lift, HeaderRefusesAFlagWithoutStrength) {
 TEST(Lift, FittedStrengthHalvesTheChordalErrorOfASphere) {
   const IndexedMesh sphere = test::sphere(6);  // 32,768 faces: M is nearly the true sphere
   const RetileResult r = retile_or_die(sphere, 600);
-  Result<uint8_t> code = fit_lift(sphere, r);
-  ASSERT_TRUE(code.is_ok()) << code.status().message();
-  EXPECT_GT(*code, 0.15 * kLiftSteps);
-  EXPECT_LT(*code, 0.5 * kLiftSteps);
+  Result<SurfaceProbe> probe = SurfaceProbe::build(sphere);
+  ASSERT_TRUE(probe.is_ok()) << probe.status().message();
+  const uint8_t code = fit_lift(*probe, r);
+  EXPECT_GT(code, 0.15 * kLiftSteps);
+  EXPECT_LT(code, 0.5 * kLiftSteps);
   MeasureOptions measure;
   measure.samples_per_direction = 100'000;
   Result<SurfaceDistance> before = measure_surface_distance(sphere, without_holes(r), measure);
-  Result<SurfaceDistance> after = measure_surface_distance(sphere, lifted(r, *code), measure);
+  Result<SurfaceDistance> after = measure_surface_distance(sphere, lifted(r, code), measure);
   ASSERT_TRUE(before.is_ok() && after.is_ok());
   EXPECT_LT(after->symmetric.rms, 0.6 * before->symmetric.rms)
       << before->symmetric.rms << " -> " << after->symmetric.rms;

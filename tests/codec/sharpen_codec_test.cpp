@@ -15,6 +15,7 @@
 #include "codec/rate_control.h"
 #include "codec/sharpen_fit.h"
 #include "codec/stream_decoder.h"
+#include "codec/surface_probe.h"
 #include "codec/swingwrapper_codec.h"
 #include "geometry/sharpen.h"
 #include "mesh/mesh_validate.h"
@@ -294,14 +295,16 @@ TEST(Sharpen, DamagedFlaggedFilesFailCleanly) {
 TEST(Sharpen, EncoderLeavesASmoothShapeAloneOrBetter) {
   const IndexedMesh sphere = test::sphere(4);
   const RetileResult r = retile_or_die(sphere, 600);
-  Result<SharpenFit> fit = fit_sharpen(sphere, r, 0);
-  ASSERT_TRUE(fit.is_ok()) << fit.status().message();
-  EXPECT_LE(fit->rms_after, fit->rms_before);
+  Result<SurfaceProbe> sphere_probe = SurfaceProbe::build(sphere);
+  ASSERT_TRUE(sphere_probe.is_ok()) << sphere_probe.status().message();
+  const SharpenFit fit = fit_sharpen(*sphere_probe, r, 0);
+  EXPECT_LE(fit.rms_after, fit.rms_before);
   const IndexedMesh box = cube(4);
-  Result<SharpenFit> cad = fit_sharpen(box, retile_or_die(box, 1200), 0);
-  ASSERT_TRUE(cad.is_ok());
-  EXPECT_NE(cad->code, 0) << "a cube gains from its edges";
-  EXPECT_LT(cad->rms_after, 0.5 * cad->rms_before);
+  Result<SurfaceProbe> box_probe = SurfaceProbe::build(box);
+  ASSERT_TRUE(box_probe.is_ok());
+  const SharpenFit cad = fit_sharpen(*box_probe, retile_or_die(box, 1200), 0);
+  EXPECT_NE(cad.code, 0) << "a cube gains from its edges";
+  EXPECT_LT(cad.rms_after, 0.5 * cad.rms_before);
 }
 
 }  // namespace

@@ -128,8 +128,10 @@ TEST(ModelPipeline, AdaptiveEdgeLengthAndLiftReachTheFile) {
         std::minmax_element(retiled->face_length_ratios.begin(), retiled->face_length_ratios.end());
     EXPECT_LT(*lo, 0.95);
     EXPECT_GT(*hi / *lo, 1.1);
-    // M' is shown as decoded: with the fitted lift applied.
-    Result<IndexedMesh> decoded = decode_swg(*retiled->swg);
+    // M' is shown as decoded: with the fitted lift applied (before any sharpening).
+    DecodeOptions unsharpened;
+    unsharpened.sharpen = SharpenMode::kOff;
+    Result<IndexedMesh> decoded = decode_swg(*retiled->swg, unsharpened);
     ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
     EXPECT_EQ(decoded->positions, retiled->mesh.positions);
   }
