@@ -15,6 +15,8 @@ constexpr double kBoundarySnap = 0.35;
 // A triangle behind a gate whose tip is nearer the gate's line than this many heights is flat:
 // "farther from its tip" then says little about which side is ahead.
 constexpr double kFlatBehind = 0.3;
+// The paper's snap tries at most this many border vertices, nearest first.
+constexpr size_t kMaxSnaps = 6;
 
 }  // namespace
 
@@ -201,7 +203,7 @@ Status Growth::grow(StepWork* work) {
   if (options_.close_corners) try_corner_closing(chosen, work, &why, &tried);
   // 2. The paper's snap: the nearest border vertices within the snap radius (any distance when
   //    the sample fell inside a triangloid), nearest first.
-  for (size_t k = 0; k < near.size() && k < 6 && !work->done; ++k)
+  for (size_t k = 0; k < near.size() && k < kMaxSnaps && !work->done; ++k)
     try_snap(near[k].second, work, &why, &tried);
   // 3. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
   if (!work->done && chosen != nullptr && !in_triangloid)
@@ -287,14 +289,17 @@ std::vector<std::pair<double, uint32_t>> Growth::snap_candidates(const Candidate
     Candidate at_gate;
     at_gate.point = surface_.point(grown_.samples[a]);
     at_gate.face = *surface_.mesh().vf_range(grown_.samples[a]).begin();
-    return sampler_.border_vertices_near(at_gate, scale_.snap_radius, a, b);
+    return sampler_.border_vertices_near(at_gate, scale_.snap_radius, a, b, kMaxSnaps);
   }
   // Graph distances along mesh edges overestimate geodesics: search a little farther and
   // judge by the straight distance, so that the effective snap radius is the one asked for.
-  const double radius = in_triangloid ? 3 * scale_.edge_length : 1.5 * scale_.snap_radius;
+  // Inside a triangloid the list goes by graph distance and grow() tries its first kMaxSnaps
+  // only: the search stops there (settling the whole 3 L disc took most of the retiler's time).
+  if (in_triangloid) {
+    return sampler_.border_vertices_near(*chosen, 3 * scale_.edge_length, a, b, kMaxSnaps);
+  }
   std::vector<std::pair<double, uint32_t>> near =
-      sampler_.border_vertices_near(*chosen, radius, a, b);
-  if (in_triangloid) return near;
+      sampler_.border_vertices_near(*chosen, 1.5 * scale_.snap_radius, a, b);
   std::vector<std::pair<double, uint32_t>> within;
   for (const auto& [d, w] : near) {
     const double straight = length(surface_.point(grown_.samples[w]) - chosen->point);

@@ -189,7 +189,8 @@ bool Sampler::nearest_boundary_point(const Candidate& c, double radius, Candidat
 
 std::vector<std::pair<double, uint32_t>> Sampler::border_vertices_near(const Candidate& c,
                                                                        double radius, uint32_t a,
-                                                                       uint32_t b) {
+                                                                       uint32_t b,
+                                                                       size_t max_found) {
   const SurfaceMesh& m = surface_.mesh();
   const uint32_t s = scratch_.next(surface_.mesh());  // vertex_stamp: settled
   if (scratch_.tentative_stamp.size() < scratch_.vertex_stamp.size()) {
@@ -229,6 +230,7 @@ std::vector<std::pair<double, uint32_t>> Sampler::border_vertices_near(const Can
     if (r >= 0 && static_cast<uint32_t>(r) != a && static_cast<uint32_t>(r) != b &&
         border_.vertex_on_boundary(static_cast<uint32_t>(r))) {
       found.emplace_back(d, static_cast<uint32_t>(r));
+      if (found.size() >= max_found) break;
     }
     const glm::dvec3 pv = surface_.point(v);
     for (HH h : m.voh_range(v)) {

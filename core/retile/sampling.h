@@ -8,6 +8,7 @@
 // so that no strip too thin for a triangle is left along a hole.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -51,9 +52,12 @@ class Sampler {
   // Whether c lies in a triangloid already marked (which one: `which`).
   bool in_triangloid(const Candidate& c, int32_t* which) const;
   // Border vertices of M' other than a and b whose samples lie within `radius` of c along M's
-  // edges, nearest first (the paper's spiral search by adjacency, as Dijkstra).
+  // edges, nearest first (the paper's spiral search by adjacency, as Dijkstra). With
+  // `max_found`, the search stops at the first `max_found` of them: the same ones, in the same
+  // order, as the first `max_found` of the whole list (Dijkstra settles in order of distance).
   std::vector<std::pair<double, uint32_t>> border_vertices_near(const Candidate& c, double radius,
-                                                                uint32_t a, uint32_t b);
+                                                                uint32_t a, uint32_t b,
+                                                                size_t max_found = SIZE_MAX);
   // The nearest point of M's boundary within `radius` of c (along M), as a candidate.
   bool nearest_boundary_point(const Candidate& c, double radius, Candidate* out);
   // Walks M's boundary from v (forward: M on the left) over free boundary edges for at most
