@@ -2,21 +2,9 @@
 // triangle input (the bunny after two Loop subdivisions) to the same density of output.
 // Prints seconds, input triangles per second and peak memory per input triangle. The viewer's
 // step back replays from the start: the time to set up and replay 10,000 steps on the bunny.
-#include "bench_support.h"
-#include "mesh/mesh_io.h"
-#include "mesh/mesh_measures.h"
-#include "retile/retiler.h"
-
-// OpenMesh's subdivider trips g++ 12's -Wmaybe-uninitialized at -O3 inside std::vector (a
-// false positive the viewer notes describe); only this file instantiates it.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,35 +12,15 @@
 #include <glm/geometric.hpp>
 #include <string>
 
+#include "bench_support.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_measures.h"
+#include "retile/retiler.h"
+#include "subdivision.h"
+
 namespace {
 
-sww::IndexedMesh subdivided(const sww::IndexedMesh& mesh, int levels) {
-  using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
-  Mesh om;
-  std::vector<Mesh::VertexHandle> handles;
-  for (const glm::dvec3& p : mesh.positions) {
-    handles.push_back(om.add_vertex(
-        Mesh::Point(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z))));
-  }
-  for (const sww::Triangle& t : mesh.triangles)
-    om.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
-  OpenMesh::Subdivider::Uniform::LoopT<Mesh> loop;
-  loop.attach(om);
-  loop(static_cast<size_t>(levels));
-  loop.detach();
-  sww::IndexedMesh out;
-  for (auto v : om.vertices()) {
-    const auto p = om.point(v);
-    out.positions.push_back({p[0], p[1], p[2]});
-  }
-  for (auto f : om.faces()) {
-    sww::Triangle t{};
-    size_t k = 0;
-    for (auto v : om.fv_range(f)) t[k++] = static_cast<uint32_t>(v.idx());
-    out.triangles.push_back(t);
-  }
-  return out;
-}
+using sww::bench::subdivided;
 
 long peak_rss_kib() {
   rusage usage{};
