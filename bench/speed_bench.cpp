@@ -10,7 +10,8 @@
 // Goals: bunny in at most 1 s wall on 2 cores (stretch 0.5 s), the ~100k input in at most 3 s,
 // the million in at most 10 s.
 //
-// Usage: sww_speed_bench [--threads N] [--only NAME]   (N: encode_to_size's threads, 0 = auto)
+// Usage: sww_speed_bench [--threads N] [--only NAME] [--keep DIR]
+//   N: encode_to_size's threads (0 = auto); DIR: keep the generated OBJ files there.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -118,10 +119,11 @@ void run_case(const Case& c, const std::filesystem::path& dir, int threads) {
 
 int main(int argc, char** argv) {
   int threads = 0;
-  std::string only;
+  std::string only, keep;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--threads") == 0) threads = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+    if (std::strcmp(argv[i], "--keep") == 0) keep = argv[i + 1];
   }
   const std::vector<Case> cases = {
       {"bunny", "glmark2-bunny.obj", 0, 4000},
@@ -129,13 +131,15 @@ int main(int argc, char** argv) {
       {"bunny-x16", "glmark2-bunny.obj", 2, 8000},
   };
   std::error_code error;
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("sww_speed_bench." + std::to_string(getpid()));
+  const std::filesystem::path dir = !keep.empty()
+                                        ? std::filesystem::path(keep)
+                                        : std::filesystem::temp_directory_path() /
+                                              ("sww_speed_bench." + std::to_string(getpid()));
   std::filesystem::create_directories(dir, error);
   std::printf("encode_to_size threads: %d (0 = auto)\n", threads);
   for (const Case& c : cases) {
     if (only.empty() || only == c.name) run_case(c, dir, threads);
   }
-  std::filesystem::remove_all(dir, error);
+  if (keep.empty()) std::filesystem::remove_all(dir, error);
   return 0;
 }
