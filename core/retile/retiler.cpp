@@ -115,7 +115,17 @@ Status Retiler::step(RetileStep* info) {
 }
 
 Status Retiler::run() {
-  while (!growth_->progress().finished) SWW_RETURN_IF_ERROR(growth_->step(nullptr));
+  const RetileOptions& options = growth_->options();
+  const size_t every = std::max<size_t>(1, options.progress_steps);
+  size_t told = growth_->progress().steps;
+  while (!growth_->progress().finished) {
+    SWW_RETURN_IF_ERROR(growth_->step(nullptr));
+    const size_t steps = growth_->progress().steps;
+    if (options.on_progress && steps >= told + every) {
+      options.on_progress(steps);
+      told = steps;
+    }
+  }
   return Status::ok();
 }
 

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
@@ -73,6 +74,11 @@ struct RetileOptions {
   // parameters. retile() picks adapt.reference_curvature when it is 0 (the median estimate of
   // a uniform run at the same L, which costs that run); Retiler::create needs it set.
   SizingOptions adapt;
+  // Retiler::run() (and so retile()) calls this every `progress_steps` triangles with the
+  // triangles grown so far in the run, on the thread running it; it must not touch the
+  // retiler. No effect on the result.
+  std::function<void(size_t triangles)> on_progress;
+  size_t progress_steps = 1000;
 };
 
 // Why and where retiling stopped.

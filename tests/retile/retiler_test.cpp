@@ -296,6 +296,26 @@ TEST(Retiler, StepByStepMatchesRun) {
   EXPECT_EQ((*stepped)->positions(), whole->mesh.positions);
 }
 
+// The progress callback sees the triangles grow, every progress_steps of them, and changes
+// nothing in the result.
+TEST(Retiler, ProgressCallbackCountsTrianglesAndChangesNothing) {
+  const IndexedMesh mesh = test::torus(48, 18);
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, 400);
+  Result<RetileResult> plain = retile(mesh, options);
+  ASSERT_TRUE(plain.is_ok()) << plain.status().message();
+  std::vector<size_t> told;
+  options.on_progress = [&told](size_t triangles) { told.push_back(triangles); };
+  options.progress_steps = 50;
+  Result<RetileResult> watched = retile(mesh, options);
+  ASSERT_TRUE(watched.is_ok()) << watched.status().message();
+  EXPECT_EQ(watched->mesh.triangles, plain->mesh.triangles);
+  EXPECT_EQ(watched->mesh.positions, plain->mesh.positions);
+  EXPECT_EQ(watched->angle_codes, plain->angle_codes);
+  ASSERT_EQ(told.size(), plain->mesh.num_triangles() / 50);
+  for (size_t i = 0; i < told.size(); ++i) EXPECT_EQ(told[i], 50 * (i + 1));
+}
+
 TEST(Retiler, LargestLengthOnAThinHandle) {
   // A torus whose tube (radius 0.08) is far thinner than the start L: the search must come
   // down to an L the handle can take and report the smallest failing one above it.
