@@ -19,7 +19,7 @@
 //   codec/swingwrapper_codec.h  encode_swingwrapper(), SwingWrapperEncodeOptions and Stats,
 //                               parse_swingwrapper_header()
 //   codec/rate_control.h        rate control: encode_to_size(), encode_mesh_swingwrapper(),
-//                               paper_edge_length(), auto_angle_bits()
+//                               paper_edge_length(), first_edge_length(), auto_angle_bits()
 //   codec/stream_decoder.h      StreamDecoder (decodes as the bytes arrive), decode_swg()
 //   retile/retiler.h            the retiler: Retiler (step(), snapshot() for observers),
 //                               retile(), find_largest_length(), without_holes(),

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <thread>
 
 #include "common/checks.h"
 #include "common/numeric.h"
@@ -15,10 +16,63 @@
 namespace sww {
 namespace {
 
+// The bits per triangle at which the paper's formula (which assumes 4) gives the L that met the
+// target: that L was 0.62, 0.69 and 0.65 times the paper's for the bunny at 4,000 bytes, the
+// beetle once subdivided at 5,000 and the bunny twice subdivided at 8,000 (bench/speed_bench.cpp),
+// 4 ratio^2 = 1.5, 1.9 and 1.7. (The files spend 1.7 to 2.0 bits per triangle: the retiler
+// makes fewer triangles than the area over an equilateral triangle's.)
+constexpr double kFirstBitsPerTriangle = 1.7;
+// Near the target the size goes about as L^-1.5 (between the first two trials: -1.47 on the
+// bunny, -1.35 on the beetle, -1.59 on the million-triangle bunny), less steeply than the
+// triangle count because the angles cost more per triangle at a larger L. The search assumes it
+// until its trials span enough of L to fit one.
+constexpr double kDefaultSlope = -1.5;
+constexpr double kMinFitSpan = 0.1;  // of log(L), for a fitted slope
+// A round's two L lie this far each side of its guess (relative): the first round's guess is
+// the roughest, and two sizes 6 % apart cover a target 6 % off it with a 3 % tolerance.
+constexpr double kFirstSpread = 0.02;
+constexpr double kSpread = 0.01;
+
 std::string format_length(double value) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.5g", value);
   return text;
+}
+
+// The L whose size the trials that retiled predict to be `target`: a line fitted to log(bytes)
+// against log(L) over the trials within a factor 1.5 of the target (all of them when fewer than
+// two are), with kDefaultSlope until they span kMinFitSpan of log(L). Sizes near the target
+// scatter by a few percent about the trend, which a fit averages and a secant through the last
+// two trials would follow.
+double fitted_length(const std::vector<SwingWrapperTrial>& trials, double target) {
+  std::vector<std::pair<double, double>> near, all;  // (log L, log bytes)
+  for (const SwingWrapperTrial& t : trials) {
+    if (!t.ok) continue;
+    const double y = std::log(static_cast<double>(t.bytes));
+    all.emplace_back(std::log(t.requested_length), y);
+    if (std::abs(y - std::log(target)) < std::log(1.5)) near.push_back(all.back());
+  }
+  const std::vector<std::pair<double, double>>& points = near.size() >= 2 ? near : all;
+  double mx = 0, my = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const auto& [x, y] : points) {
+    mx += x;
+    my += y;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  const auto n = static_cast<double>(points.size());
+  mx /= n;
+  my /= n;
+  double slope = kDefaultSlope;
+  if (hi - lo >= kMinFitSpan) {
+    double sxy = 0, sxx = 0;
+    for (const auto& [x, y] : points) {
+      sxy += (x - mx) * (y - my);
+      sxx += (x - mx) * (x - mx);
+    }
+    slope = std::clamp(sxy / sxx, -3.0, -0.75);
+  }
+  return std::exp(mx + (std::log(target) - my) / slope);
 }
 
 // The next L to try from the trials so far (sizes fall as L grows).
@@ -26,13 +80,11 @@ double next_length(const std::vector<SwingWrapperTrial>& trials, double target) 
   const SwingWrapperTrial& last = trials.back();
   double above = 0, below = 0;  // largest L still too big a file, smallest L already too small
   double failed = 0;            // smallest L that did not retile
-  const SwingWrapperTrial* prev_ok = nullptr;
   for (const SwingWrapperTrial& t : trials) {
     if (!t.ok) {
       failed = failed == 0 ? t.requested_length : std::min(failed, t.requested_length);
       continue;
     }
-    if (&t != &last) prev_ok = &t;
     if (static_cast<double>(t.bytes) > target) above = std::max(above, t.requested_length);
     if (static_cast<double>(t.bytes) < target) {
       below = below == 0 ? t.requested_length : std::min(below, t.requested_length);
@@ -63,16 +115,7 @@ double next_length(const std::vector<SwingWrapperTrial>& trials, double target) 
     const double factor = trials.size() % 2 == 1 ? std::pow(0.7, k) : 1 + 0.15 * k;
     return trials.front().requested_length * factor;
   }
-  // Secant on log(bytes) against log(L); -2 (area over L^2) until there are two points.
-  double slope = -2;
-  if (prev_ok != nullptr && prev_ok->requested_length != last.requested_length) {
-    slope = (std::log(static_cast<double>(last.bytes)) -
-             std::log(static_cast<double>(prev_ok->bytes))) /
-            (std::log(last.requested_length) - std::log(prev_ok->requested_length));
-    slope = std::clamp(slope, -4.0, -0.5);
-  }
-  double length =
-      last.requested_length * std::exp((std::log(target) - std::log(last.bytes)) / slope);
+  double length = fitted_length(trials, target);
   // Stay inside the bracket and below the smallest failure.
   if (above > 0 && below > 0 && (length <= above || length >= below)) {
     length = std::sqrt(above * below);
@@ -95,6 +138,15 @@ int auto_angle_bits(double edge_length, double diagonal) {
 double paper_edge_length(double area, size_t target_bytes) {
   const double bits = 8.0 * static_cast<double>(target_bytes);
   return 4 * std::sqrt(area / (bits * kSqrt3));
+}
+
+double first_bits_per_triangle() {
+  return kFirstBitsPerTriangle;
+}
+
+double first_edge_length(double area, size_t target_bytes) {
+  // The paper's L at 4 bits per triangle; the triangles go as 1 / L^2.
+  return paper_edge_length(area, target_bytes) * std::sqrt(kFirstBitsPerTriangle / 4);
 }
 
 Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
@@ -138,41 +190,91 @@ struct SizeSearch {
   Status first_failure;
 };
 
-// One trial at L = length, kept in out.best when it comes closest so far. A retiling failure is
-// a trial that failed; any other error ends the search.
-Result<SwingWrapperTrial> run_trial(const IndexedMesh& mesh, SwingWrapperEncodeSettings& run,
-                                    double length, double target, TargetSizeResult& out,
-                                    SizeSearch& search) {
+// A trial's retiling and encoding at L = length (any thread), and how long it took.
+struct Attempt {
+  double length = 0;
+  Result<SwingWrapperEncoding> encoded = Status(StatusCode::kCancelled, "not run");
+  double seconds = 0;
+};
+
+Attempt attempt(const IndexedMesh& mesh, SwingWrapperEncodeSettings run, double length,
+                const TargetSizeOptions& options, size_t number) {
   run.retile.edge_length = length;
+  if (options.on_growth) {
+    run.retile.on_progress = [&options, number](size_t triangles) {
+      options.on_growth(number, triangles);
+    };
+  }
+  Attempt a;
+  a.length = length;
   const auto start = std::chrono::steady_clock::now();
-  Result<SwingWrapperEncoding> encoded = encode_mesh_swingwrapper(mesh, run);
+  a.encoded = encode_mesh_swingwrapper(mesh, run);
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return a;
+}
+
+// The trial an attempt makes, kept in out.best when it comes closest so far. A retiling failure
+// is a trial that failed; any other error ends the search.
+Result<SwingWrapperTrial> judge(Attempt& a, SwingWrapperEncodeSettings& run, double target,
+                                TargetSizeResult& out, SizeSearch& search) {
   SwingWrapperTrial trial;
-  trial.requested_length = length;
-  trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!encoded.is_ok()) {
-    if (encoded.status().code() != StatusCode::kRetileFailure) return encoded.status();
-    if (search.first_failure.is_ok()) search.first_failure = encoded.status();
-    trial.failure = encoded.status().message();
+  trial.requested_length = a.length;
+  trial.seconds = a.seconds;
+  if (!a.encoded.is_ok()) {
+    if (a.encoded.status().code() != StatusCode::kRetileFailure) return a.encoded.status();
+    if (search.first_failure.is_ok()) search.first_failure = a.encoded.status();
+    trial.failure = a.encoded.status().message();
     out.smallest_failed_length =
-        out.smallest_failed_length == 0 ? length : std::min(out.smallest_failed_length, length);
+        out.smallest_failed_length == 0 ? a.length : std::min(out.smallest_failed_length, a.length);
     return trial;
   }
   // The adaptive field's strength, range and grading stay the caller's: only L is searched. Its
   // reference curvature (κ in model units, so it holds at any L) comes from the first trial's
   // uniform run, and later trials reuse it instead of running their own.
   if (run.retile.adapt.strength > 0 && !(run.retile.adapt.reference_curvature > 0)) {
-    run.retile.adapt.reference_curvature = encoded->retiled.reference_curvature;
+    run.retile.adapt.reference_curvature = a.encoded->retiled.reference_curvature;
   }
   trial.ok = true;
-  trial.bytes = encoded->file.size();
-  trial.angle_bits = encoded->stats.angle_bits;
-  out.largest_workable_length = std::max(out.largest_workable_length, length);
+  trial.bytes = a.encoded->file.size();
+  trial.angle_bits = a.encoded->stats.angle_bits;
+  out.largest_workable_length = std::max(out.largest_workable_length, a.length);
   const double error = std::abs(std::log(static_cast<double>(trial.bytes) / target));
   if (error < search.best_error) {
     search.best_error = error;
-    out.best = std::move(*encoded);
+    out.best = std::move(*a.encoded);
   }
   return trial;
+}
+
+// The L of the next round: the guess (the first L, or next_length()), and beside it a second
+// when two trials are left and the trials so far all retiled (a failure makes the search bisect,
+// one L at a time), and the adaptive field's reference curvature is known (the first trial
+// fixes it for the others). Empty when the guess repeats the last L (no progress left).
+std::vector<double> round_lengths(const std::vector<SwingWrapperTrial>& trials, double target,
+                                  double first_length, int trials_left, bool adapt_pending) {
+  const double guess = trials.empty() ? first_length : next_length(trials, target);
+  if (!trials.empty() && std::abs(guess / trials.back().requested_length - 1) < 1e-4) return {};
+  const bool all_ok =
+      std::all_of(trials.begin(), trials.end(), [](const SwingWrapperTrial& t) { return t.ok; });
+  if (trials_left < 2 || !all_ok || adapt_pending) return {guess};
+  const double spread = 1 + (trials.empty() ? kFirstSpread : kSpread);
+  return {guess / spread, guess * spread};
+}
+
+// Runs attempts at `lengths`, numbered from `first_number`, on one thread each.
+std::vector<Attempt> run_round(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
+                               const std::vector<double>& lengths, const TargetSizeOptions& options,
+                               size_t first_number) {
+  std::vector<Attempt> attempts(lengths.size());
+  if (lengths.empty()) return attempts;
+  std::vector<std::thread> workers;
+  for (size_t i = 1; i < lengths.size(); ++i) {
+    workers.emplace_back(
+        [&, i] { attempts[i] = attempt(mesh, run, lengths[i], options, first_number + i); });
+  }
+  attempts[0] = attempt(mesh, run, lengths[0], options, first_number);
+  for (std::thread& w : workers) w.join();
+  return attempts;
 }
 
 // The error when no trial retiled: the range of L tried and the first failure.
@@ -213,28 +315,43 @@ Result<TargetSizeResult> encode_to_size(
   SWW_RETURN_IF_ERROR(check_positive(static_cast<double>(options.target_bytes), "the target size"));
   const auto target = static_cast<double>(options.target_bytes);
   TargetSizeResult out;
-  out.first_length = paper_edge_length(surface_area(mesh), options.target_bytes);
+  const double area = surface_area(mesh);
+  out.first_length = paper_edge_length(area, options.target_bytes);
+  // k stays matched to the paper's L, as it was before the first L moved.
   SwingWrapperEncodeSettings run = trial_settings(mesh, settings, out.first_length);
+  const bool parallel =
+      options.threads >= 2 || (options.threads == 0 && std::thread::hardware_concurrency() >= 2);
   SizeSearch search;
-  // Trials from the paper's L, each L from the sizes so far, until one is within tolerance.
-  double length = out.first_length;
-  for (int t = 0; t < options.max_trials; ++t) {
-    if (cancelled && cancelled()) {
-      return Status(StatusCode::kCancelled,
-                    "encode_to_size: cancelled after " + std::to_string(t) + " trials");
+  // Rounds of trials from the first L, each round's L from the sizes so far, until one is within
+  // tolerance. One thread runs a round's trials in order and stops at the first within it; two
+  // threads run them at once and drop those after it: the same trials either way.
+  while (!out.within_tolerance && static_cast<int>(out.trials.size()) < options.max_trials) {
+    const int left = options.max_trials - static_cast<int>(out.trials.size());
+    const bool adapt_pending =
+        run.retile.adapt.strength > 0 && !(run.retile.adapt.reference_curvature > 0);
+    const std::vector<double> lengths = round_lengths(
+        out.trials, target, first_edge_length(area, options.target_bytes), left, adapt_pending);
+    if (lengths.empty()) break;  // no progress left
+    for (size_t next = 0; next < lengths.size() && !out.within_tolerance;) {
+      if (cancelled && cancelled()) {
+        return Status(StatusCode::kCancelled, "encode_to_size: cancelled after " +
+                                                  std::to_string(out.trials.size()) + " trials");
+      }
+      // In parallel the round's trials all run now; one after the other, the next alone.
+      const size_t count = parallel ? lengths.size() - next : 1;
+      const std::vector<double> now(lengths.begin() + static_cast<std::ptrdiff_t>(next),
+                                    lengths.begin() + static_cast<std::ptrdiff_t>(next + count));
+      next += count;
+      for (Attempt& a : run_round(mesh, run, now, options, out.trials.size() + 1)) {
+        if (out.within_tolerance) break;  // dropped: one thread would not have run it
+        Result<SwingWrapperTrial> trial = judge(a, run, target, out, search);
+        if (!trial.is_ok()) return trial.status();
+        out.trials.push_back(*trial);
+        if (progress) progress(*trial);
+        out.within_tolerance = trial->ok && std::abs(static_cast<double>(trial->bytes) / target -
+                                                     1) <= options.tolerance;
+      }
     }
-    Result<SwingWrapperTrial> trial = run_trial(mesh, run, length, target, out, search);
-    if (!trial.is_ok()) return trial.status();
-    out.trials.push_back(*trial);
-    if (progress) progress(*trial);
-    if (trial->ok &&
-        std::abs(static_cast<double>(trial->bytes) / target - 1) <= options.tolerance) {
-      out.within_tolerance = true;
-      break;
-    }
-    const double next = next_length(out.trials, target);
-    if (std::abs(next / length - 1) < 1e-4) break;  // no progress left
-    length = next;
   }
   // The closest trial, or why there is none.
   if (out.best.file.empty()) return no_retiling(out, options, search.first_failure);

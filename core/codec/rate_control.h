@@ -2,9 +2,12 @@
 //
 // Based on section 3.5 of the SwingWrapper paper: the first guess assumes equilateral triangles
 // of edge L at 4 bits each, L = 4·sqrt(A / (S·√3)) for a surface of area A and S bits. Each trial
-// is a real retiling and encoding; L is then refined by a secant on log(size) against log(L)
-// (size goes roughly as L^-2), and when a trial fails because L is too large for the shape, by
-// bisection towards the last L that worked (the paper's "largest workable L" search).
+// is a real retiling and encoding. Our coder spends far fewer bits per triangle than the paper's
+// 4, so the first L tried is the same formula at first_bits_per_triangle(); L is then refined
+// by a fit of log(size) against log(L) over the trials near the target (size goes roughly as
+// L^-1.5), and when a trial fails because L is too large for the shape, by bisection towards
+// the last L that worked (the paper's "largest workable L" search). The trials go in rounds of
+// two L straddling the guess, which run at once on two threads.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +30,11 @@ int auto_angle_bits(double edge_length, double diagonal);
 
 // The paper's first guess of L for `target_bytes`.
 double paper_edge_length(double area, size_t target_bytes);
+
+// The bits per triangle that encode_to_size()'s first L assumes (the paper's formula with this
+// instead of 4), and that L.
+double first_bits_per_triangle();
+double first_edge_length(double area, size_t target_bytes);
 
 struct SwingWrapperEncodeSettings {
   RetileOptions retile;             // edge_length and angle_bits are set per trial when automatic
@@ -60,6 +68,15 @@ struct TargetSizeOptions {
   size_t target_bytes = 0;
   double tolerance = 0.03;  // relative
   int max_trials = 10;
+  // Threads for the two trials of a round: 1 runs them one after the other, 2 or more at once,
+  // 0 at once when the machine has two cores. The file is the same for any number: a round's
+  // trials are judged in order, and those after the first within tolerance are dropped, as if
+  // never run.
+  int threads = 0;
+  // Called about every RetileOptions::progress_steps triangles of a trial's retiling with the
+  // trial's number (1 for the first, in the order `progress` sees them) and the triangles grown
+  // so far. Called from the thread running the trial: two calls may overlap.
+  std::function<void(size_t trial, size_t triangles)> on_growth;
 };
 
 struct TargetSizeResult {
@@ -75,8 +92,9 @@ struct TargetSizeResult {
 // Searches L for a file of about options.target_bytes. With an adaptive edge length
 // (settings.retile.adapt) the strength is fixed and L alone is searched. Fails with kRetileFailure
 // when no trial retiles at all (the size is too small for any retiling of this shape),
-// kInvalidArgument for a zero target. `progress`, when given, sees every trial. `cancelled`, when
-// given, is asked before each trial (a trial itself runs to its end); true stops the search with
+// kInvalidArgument for a zero target. `progress`, when given, sees every trial kept, in order, on
+// the calling thread. `cancelled`, when given, is asked before each trial (before each round
+// when its trials run at once; a trial itself runs to its end); true stops the search with
 // kCancelled.
 Result<TargetSizeResult> encode_to_size(
     const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
