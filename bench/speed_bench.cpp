@@ -89,7 +89,7 @@ void run_case(const Case& c, const std::filesystem::path& dir, int threads) {
   // SwingWrapper at the target size.
   SwingWrapperEncodeSettings settings;
   TargetSizeOptions options;
-  (void)threads;
+  options.threads = threads;
   options.target_bytes = c.target_bytes;
   const double cpu0 = cpu_seconds(RUSAGE_SELF);
   const Clock::time_point t0 = Clock::now();
