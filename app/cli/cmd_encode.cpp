@@ -8,6 +8,7 @@
 
 #include "cli_common.h"
 #include "command.h"
+#include "progress_line.h"
 #include "sww.h"
 
 namespace sww::cli {
@@ -26,6 +27,7 @@ struct EncodeArgs {
   bool corners = true;
   bool json = false;
   bool repair = false;
+  int threads = 0;  // --size trials at once; 0: two on two cores
   SizingOptions adapt;
 };
 
@@ -113,24 +115,34 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
   const Stopwatch watch;
   SwingWrapperEncoding encoding;
   TargetSizeResult target;
+  // On a terminal: each trial as it ends, and the triangles grown by those under way.
+  ProgressLine line(!args.json);
   if (args.size > 0) {
     TargetSizeOptions options;
     options.target_bytes = args.size;
+    options.threads = args.threads;
+    if (line.enabled()) options.on_growth = [&](size_t n, size_t t) { line.growing(n, t); };
+    size_t trials = 0;
     Result<TargetSizeResult> r = encode_to_size(mesh, settings, options, [&](const auto& t) {
-      if (args.json) return;
+      ++trials;
+      char text[160];
       if (t.ok) {
-        std::fprintf(stderr, "  trial L = %.6g (k = %d): %zu bytes, %.2f s\n", t.requested_length,
-                     t.angle_bits, t.bytes, t.seconds);
+        std::snprintf(text, sizeof text, "  trial %zu: L = %.6g (k = %d) -> %s B (%.2f s)", trials,
+                      t.requested_length, t.angle_bits, with_thousands(t.bytes).c_str(), t.seconds);
       } else {
-        std::fprintf(stderr, "  trial L = %.6g: retiling failed, %.2f s\n", t.requested_length,
-                     t.seconds);
+        std::snprintf(text, sizeof text, "  trial %zu: L = %.6g -> retiling failed (%.2f s)",
+                      trials, t.requested_length, t.seconds);
       }
+      line.finished(trials, text);
     });
+    line.clear();
     if (!r) return fail(args.input + ": " + r.status().message());
     target = std::move(*r);
     encoding = std::move(target.best);
   } else {
+    if (line.enabled()) settings.retile.on_progress = [&](size_t t) { line.growing(1, t); };
     Result<SwingWrapperEncoding> r = encode_mesh_swingwrapper(mesh, settings);
+    line.clear();
     if (!r) return fail(args.input + ": " + r.status().message());
     encoding = std::move(*r);
   }
@@ -237,6 +249,10 @@ void setup_encode(CLI::App& app) {
   add_adapt_options(cmd, &args->adapt);
   cmd->add_flag("--paper", args->paper,
                 "The paper's coder: 180-degree prediction, clers contexts by previous symbols");
+  cmd->add_option("--threads", args->threads,
+                  "Threads for the --size trials (0: two on two cores; the file is the same)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
   cmd->callback([args]() {

@@ -2,6 +2,7 @@
 // messages that name the file, non-zero exits, and output files left untouched on failure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -141,6 +142,46 @@ TEST_F(Cli, TargetSize) {
   } else {
     EXPECT_FALSE(e["note"].get<std::string>().empty());
   }
+}
+
+// Progress goes to a terminal only: with stderr redirected to a file there is none, and the
+// trials' file is the same on one thread or two.
+TEST_F(Cli, TargetSizeQuietOffATerminalAndSameOnAnyThreads) {
+  SWW_REQUIRE_MODEL(path, "spot.obj");
+  CliRun one =
+      run("encode " + path.string() + " -o " + tmp("one.swg") + " --size 1500 --threads 1");
+  CliRun two =
+      run("encode " + path.string() + " -o " + tmp("two.swg") + " --size 1500 --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(one.err.find("trial"), std::string::npos) << one.err;
+  EXPECT_EQ(one.err.find("retiling"), std::string::npos) << one.err;
+  EXPECT_EQ(read_text(tmp("one.swg")), read_text(tmp("two.swg")));
+}
+
+// On a terminal (util-linux script(1) gives one): the trials as they end; with --json nothing
+// but the JSON object, on stdout and stderr together.
+TEST_F(Cli, TargetSizeProgressOnATerminal) {
+  SWW_REQUIRE_MODEL(path, "spot.obj");
+  if (std::system("script --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  auto on_terminal = [&](const std::string& args) {
+    const fs::path typescript = fs::path(tmp("typescript.txt"));
+    const std::string command = "script -qec \"" +
+                                (sww::test::bin_dir() / "swingwrapper").string() + " " + args +
+                                "\" /dev/null > " + typescript.string() + " 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    std::string text = read_text(typescript);
+    text.erase(std::remove(text.begin(), text.end(), '\r'), text.end());
+    return text;
+  };
+  const std::string shown =
+      on_terminal("encode " + path.string() + " -o " + tmp("t.swg") + " --size 1500");
+  EXPECT_NE(shown.find("trial 1: L = "), std::string::npos) << shown;
+  EXPECT_NE(shown.find(" B ("), std::string::npos) << shown;
+  const std::string json =
+      on_terminal("encode " + path.string() + " -o " + tmp("t.swg") + " --size 1500 --json");
+  EXPECT_EQ(json.find("trial 1"), std::string::npos) << json;
+  EXPECT_TRUE(nlohmann::json::accept(json)) << json;
 }
 
 TEST_F(Cli, HelpExitsZero) {
