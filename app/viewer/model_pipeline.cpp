@@ -186,6 +186,12 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
     const double share = static_cast<double>(out.trials.size()) / target.max_trials;
     progress.set(static_cast<float>(0.75 * std::min(share, 1.0)), stage);
   };
+  // The trials under way (two at once on two cores) show the triangles they have grown.
+  target.on_growth = [&progress](size_t trial, size_t triangles) {
+    char stage[96];
+    std::snprintf(stage, sizeof stage, "coding: trial %zu, %zu triangles grown", trial, triangles);
+    progress.set(progress.fraction(), stage);
+  };
   Result<TargetSizeResult> coded = encode_to_size(model.mesh, codec, target, on_trial,
                                                   [&progress] { return progress.is_cancelled(); });
   out.encode_ms = ms_since(start);
