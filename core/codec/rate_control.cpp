@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <system_error>
 #include <thread>
 
 #include "common/checks.h"
@@ -261,18 +262,26 @@ std::vector<double> round_lengths(const std::vector<SwingWrapperTrial>& trials, 
   return {guess / spread, guess * spread};
 }
 
-// Runs attempts at `lengths`, numbered from `first_number`, on one thread each.
+// Runs attempts at `lengths`, numbered from `first_number`, on one thread each (on this one
+// when no thread can be started).
 std::vector<Attempt> run_round(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
                                const std::vector<double>& lengths, const TargetSizeOptions& options,
                                size_t first_number) {
   std::vector<Attempt> attempts(lengths.size());
-  if (lengths.empty()) return attempts;
+  std::vector<uint8_t> started(lengths.size(), 0);
   std::vector<std::thread> workers;
   for (size_t i = 1; i < lengths.size(); ++i) {
-    workers.emplace_back(
-        [&, i] { attempts[i] = attempt(mesh, run, lengths[i], options, first_number + i); });
+    try {
+      workers.emplace_back(
+          [&, i] { attempts[i] = attempt(mesh, run, lengths[i], options, first_number + i); });
+      started[i] = 1;
+    } catch (const std::system_error&) {
+      break;
+    }
   }
-  attempts[0] = attempt(mesh, run, lengths[0], options, first_number);
+  for (size_t i = 0; i < lengths.size(); ++i) {
+    if (!started[i]) attempts[i] = attempt(mesh, run, lengths[i], options, first_number + i);
+  }
   for (std::thread& w : workers) w.join();
   return attempts;
 }
