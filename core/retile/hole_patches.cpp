@@ -353,6 +353,9 @@ std::vector<uint8_t> patch_hole_faces(const Surface& surface, size_t real_faces,
                                       const std::vector<Triangle>& triangles, size_t num_vertices) {
   const size_t n = triangles.size();
   std::vector<uint8_t> holes(n, 0);
+  // No patch faces (M was closed; patch_of_face has one entry per virtual face): no hole. The
+  // surface's own face count says nothing here, the paths' edge splits have raised it.
+  if (patch_of_face.empty()) return holes;
   const SurfaceMesh& m = surface.mesh();
   if (real_faces == m.n_faces() && real_vertices == m.n_vertices()) {
     bool any_virtual = false;
