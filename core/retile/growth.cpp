@@ -289,17 +289,21 @@ std::vector<std::pair<double, uint32_t>> Growth::snap_candidates(const Candidate
     Candidate at_gate;
     at_gate.point = surface_.point(grown_.samples[a]);
     at_gate.face = *surface_.mesh().vf_range(grown_.samples[a]).begin();
-    return sampler_.border_vertices_near(at_gate, scale_.snap_radius, a, b, kMaxSnaps);
+    return sampler_.border_vertices_near(at_gate, scale_.snap_radius, a, b, kMaxSnaps,
+                                         reachable_near(at_gate.point, scale_.snap_radius, a, b));
   }
   // Graph distances along mesh edges overestimate geodesics: search a little farther and
   // judge by the straight distance, so that the effective snap radius is the one asked for.
   // Inside a triangloid the list goes by graph distance and grow() tries its first kMaxSnaps
   // only: the search stops there (settling the whole 3 L disc took most of the retiler's time).
   if (in_triangloid) {
-    return sampler_.border_vertices_near(*chosen, 3 * scale_.edge_length, a, b, kMaxSnaps);
+    const double radius = 3 * scale_.edge_length;
+    return sampler_.border_vertices_near(*chosen, radius, a, b, kMaxSnaps,
+                                         reachable_near(chosen->point, radius, a, b));
   }
-  std::vector<std::pair<double, uint32_t>> near =
-      sampler_.border_vertices_near(*chosen, 1.5 * scale_.snap_radius, a, b);
+  const double radius = 1.5 * scale_.snap_radius;
+  std::vector<std::pair<double, uint32_t>> near = sampler_.border_vertices_near(
+      *chosen, radius, a, b, SIZE_MAX, reachable_near(chosen->point, radius, a, b));
   std::vector<std::pair<double, uint32_t>> within;
   for (const auto& [d, w] : near) {
     const double straight = length(surface_.point(grown_.samples[w]) - chosen->point);
@@ -307,6 +311,15 @@ std::vector<std::pair<double, uint32_t>> Growth::snap_candidates(const Candidate
   }
   std::sort(within.begin(), within.end());
   return within;
+}
+
+const std::vector<glm::dvec3>* Growth::reachable_near(const glm::dvec3& point, double radius,
+                                                      uint32_t a, uint32_t b) {
+  // Cells of 2 L (the first gate's): a query of up to 3 L looks at 4^3 of them at most.
+  if (!grid_.border_points_near(point, radius, a, b, grown_.samples, surface_, boundary_,
+                                2 * scale_.edge_length, &reachable_))
+    return nullptr;
+  return &reachable_;
 }
 
 // Tries the triangle across the gate with border vertex w as its tip (once per step).
@@ -394,8 +407,9 @@ void Growth::try_wider_snaps(const Candidate* chosen, const glm::dvec3& gate_poi
     around.point = gate_point;
     around.face = *surface_.mesh().vf_range(grown_.samples[a]).begin();
   }
-  const std::vector<std::pair<double, uint32_t>> wider =
-      sampler_.border_vertices_near(around, 2 * scale_.edge_length, a, b);
+  const double radius = 2 * scale_.edge_length;
+  const std::vector<std::pair<double, uint32_t>> wider = sampler_.border_vertices_near(
+      around, radius, a, b, SIZE_MAX, reachable_near(around.point, radius, a, b));
   const uint32_t left = boundary_.node_vertex(boundary_.left_tip_node());
   const uint32_t right = boundary_.node_vertex(boundary_.right_tip_node());
   for (const auto& [d, w] : wider) {

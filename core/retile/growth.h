@@ -34,6 +34,7 @@
 #include "retile/hole_fans.h"
 #include "retile/paths.h"
 #include "retile/retiler.h"
+#include "retile/sample_grid.h"
 #include "retile/sampling.h"
 #include "retile/search_scratch.h"
 #include "retile/surface.h"
@@ -135,6 +136,10 @@ class Growth {
                                  Candidate* along);
   std::vector<std::pair<double, uint32_t>> snap_candidates(const Candidate* chosen,
                                                            bool in_triangloid);
+  // The sample points of the border vertices within `radius` of `point` (but a and b), for the
+  // snap searches; null when the grid cannot tell (the search then goes without).
+  const std::vector<glm::dvec3>* reachable_near(const glm::dvec3& point, double radius, uint32_t a,
+                                                uint32_t b);
   bool try_snap(uint32_t w, StepWork* work, Rejection* why, std::vector<uint32_t>* tried);
   void try_corner_closing(const Candidate* chosen, StepWork* work, Rejection* why,
                           std::vector<uint32_t>* tried);
@@ -171,6 +176,8 @@ class Growth {
   EdgePaths paths_;
   PathTracer tracer_;
   Sampler sampler_;
+  SampleGrid grid_;
+  std::vector<glm::dvec3> reachable_;  // reachable_near()'s answer
   CornerCloser corners_;
   HoleFans fans_;
   std::vector<uint32_t> patch_of_face_;  // per virtual face (index - real_faces): its hole

@@ -187,10 +187,28 @@ bool Sampler::nearest_boundary_point(const Candidate& c, double radius, Candidat
   return found;
 }
 
-std::vector<std::pair<double, uint32_t>> Sampler::border_vertices_near(const Candidate& c,
-                                                                       double radius, uint32_t a,
-                                                                       uint32_t b,
-                                                                       size_t max_found) {
+namespace {
+
+// Whether some point of `targets` lies within `slack` (plus `margin`, far above rounding) of p:
+// a path from p can still reach it within the search radius.
+bool leads_to(const glm::dvec3& p, double slack, double margin,
+              const std::vector<glm::dvec3>& targets) {
+  const double reach = slack + margin;
+  if (reach < 0) return false;
+  const double reach2 = reach * reach;
+  for (const glm::dvec3& t : targets) {
+    const glm::dvec3 d = t - p;
+    if (glm::dot(d, d) <= reach2) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::pair<double, uint32_t>> Sampler::border_vertices_near(
+    const Candidate& c, double radius, uint32_t a, uint32_t b, size_t max_found,
+    const std::vector<glm::dvec3>* reachable) {
+  if (reachable != nullptr && reachable->empty()) return {};
   const SurfaceMesh& m = surface_.mesh();
   const uint32_t s = scratch_.next(surface_.mesh());  // vertex_stamp: settled
   if (scratch_.tentative_stamp.size() < scratch_.vertex_stamp.size()) {
@@ -231,8 +249,10 @@ std::vector<std::pair<double, uint32_t>> Sampler::border_vertices_near(const Can
         border_.vertex_on_boundary(static_cast<uint32_t>(r))) {
       found.emplace_back(d, static_cast<uint32_t>(r));
       if (found.size() >= max_found) break;
+      if (reachable != nullptr && found.size() >= reachable->size()) break;  // all found
     }
     const glm::dvec3 pv = surface_.point(v);
+    if (reachable != nullptr && !leads_to(pv, radius - d, 1e-9 * radius, *reachable)) continue;
     for (HH h : m.voh_range(v)) {
       const VH w = m.to_vertex_handle(h);
       if (scratch_.vertex_stamp[static_cast<size_t>(w.idx())] == s) continue;

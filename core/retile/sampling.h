@@ -55,9 +55,14 @@ class Sampler {
   // edges, nearest first (the paper's spiral search by adjacency, as Dijkstra). With
   // `max_found`, the search stops at the first `max_found` of them: the same ones, in the same
   // order, as the first `max_found` of the whole list (Dijkstra settles in order of distance).
-  std::vector<std::pair<double, uint32_t>> border_vertices_near(const Candidate& c, double radius,
-                                                                uint32_t a, uint32_t b,
-                                                                size_t max_found = SIZE_MAX);
+  // `reachable`, when given, holds the sample point of every border vertex the search could find
+  // (those within `radius` in a straight line, or more): the search then returns at once when
+  // it is empty, stops once it has found them all, and does not go on from a vertex v when
+  // distance(v) + |v - nearest reachable point| exceeds the radius. None of that changes the
+  // result: no vertex on the way to a border vertex within the radius is left out.
+  std::vector<std::pair<double, uint32_t>> border_vertices_near(
+      const Candidate& c, double radius, uint32_t a, uint32_t b, size_t max_found = SIZE_MAX,
+      const std::vector<glm::dvec3>* reachable = nullptr);
   // The nearest point of M's boundary within `radius` of c (along M), as a candidate.
   bool nearest_boundary_point(const Candidate& c, double radius, Candidate* out);
   // Walks M's boundary from v (forward: M on the left) over free boundary edges for at most
