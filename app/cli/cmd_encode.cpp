@@ -140,7 +140,12 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
     target = std::move(*r);
     encoding = std::move(target.best);
   } else {
-    if (line.enabled()) settings.retile.on_progress = [&](size_t t) { line.growing(1, t); };
+    if (line.enabled()) {
+      settings.retile.on_progress = [&](size_t t) {
+        line.growing(1, t);
+        return true;
+      };
+    }
     Result<SwingWrapperEncoding> r = encode_mesh_swingwrapper(mesh, settings);
     line.clear();
     if (!r) return fail(args.input + ": " + r.status().message());

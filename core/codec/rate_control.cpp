@@ -2,6 +2,7 @@
 #include "codec/rate_control.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -198,19 +199,48 @@ struct Attempt {
   double seconds = 0;
 };
 
-Attempt attempt(const IndexedMesh& mesh, SwingWrapperEncodeSettings run, double length,
-                const TargetSizeOptions& options, size_t number) {
+bool within_tolerance(size_t bytes, double target, const TargetSizeOptions& options) {
+  return std::abs(static_cast<double>(bytes) / target - 1) <= options.tolerance;
+}
+
+// What the trials of a round share while they run: the first of them (in the round's order)
+// known to be within tolerance. Those after it are dropped whatever they give, so they stop.
+struct RoundState {
+  std::atomic<size_t> first_hit{SIZE_MAX};
+};
+
+// What a round's trial needs besides its L.
+struct AttemptContext {
+  const IndexedMesh& mesh;
+  const SwingWrapperEncodeSettings& run;
+  const TargetSizeOptions& options;
+  const std::function<bool()>& cancelled;
+  double target = 0;
+};
+
+// The attempt numbered `number` (from 1 in the search), `index` in its round.
+Attempt attempt(const AttemptContext& context, double length, size_t number, size_t index,
+                RoundState& round) {
+  SwingWrapperEncodeSettings run = context.run;
   run.retile.edge_length = length;
-  if (options.on_growth) {
-    run.retile.on_progress = [&options, number](size_t triangles) {
-      options.on_growth(number, triangles);
-    };
-  }
+  const std::function<bool(size_t)> caller = run.retile.on_progress;
+  run.retile.on_progress = [&context, &round, caller, number, index](size_t triangles) {
+    if (context.options.on_growth) context.options.on_growth(number, triangles);
+    if (caller && !caller(triangles)) return false;
+    if (round.first_hit.load() < index) return false;  // dropped anyway
+    return !(context.cancelled && context.cancelled());
+  };
   Attempt a;
   a.length = length;
   const auto start = std::chrono::steady_clock::now();
-  a.encoded = encode_mesh_swingwrapper(mesh, run);
+  a.encoded = encode_mesh_swingwrapper(context.mesh, run);
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (a.encoded.is_ok() &&
+      within_tolerance(a.encoded->file.size(), context.target, context.options)) {
+    size_t hit = round.first_hit.load();
+    while (index < hit && !round.first_hit.compare_exchange_weak(hit, index)) {
+    }
+  }
   return a;
 }
 
@@ -259,28 +289,29 @@ std::vector<double> round_lengths(const std::vector<SwingWrapperTrial>& trials, 
       std::all_of(trials.begin(), trials.end(), [](const SwingWrapperTrial& t) { return t.ok; });
   if (trials_left < 2 || !all_ok || adapt_pending) return {guess};
   const double spread = 1 + (trials.empty() ? kFirstSpread : kSpread);
-  return {guess / spread, guess * spread};
+  // The larger L first: the faster trial, which stops the other when it is within tolerance.
+  return {guess * spread, guess / spread};
 }
 
 // Runs attempts at `lengths`, numbered from `first_number`, on one thread each (on this one
 // when no thread can be started).
-std::vector<Attempt> run_round(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& run,
-                               const std::vector<double>& lengths, const TargetSizeOptions& options,
+std::vector<Attempt> run_round(const AttemptContext& context, const std::vector<double>& lengths,
                                size_t first_number) {
+  RoundState round;
   std::vector<Attempt> attempts(lengths.size());
   std::vector<uint8_t> started(lengths.size(), 0);
   std::vector<std::thread> workers;
   for (size_t i = 1; i < lengths.size(); ++i) {
     try {
       workers.emplace_back(
-          [&, i] { attempts[i] = attempt(mesh, run, lengths[i], options, first_number + i); });
+          [&, i] { attempts[i] = attempt(context, lengths[i], first_number + i, i, round); });
       started[i] = 1;
     } catch (const std::system_error&) {
       break;
     }
   }
   for (size_t i = 0; i < lengths.size(); ++i) {
-    if (!started[i]) attempts[i] = attempt(mesh, run, lengths[i], options, first_number + i);
+    if (!started[i]) attempts[i] = attempt(context, lengths[i], first_number + i, i, round);
   }
   for (std::thread& w : workers) w.join();
   return attempts;
@@ -351,14 +382,14 @@ Result<TargetSizeResult> encode_to_size(
       const std::vector<double> now(lengths.begin() + static_cast<std::ptrdiff_t>(next),
                                     lengths.begin() + static_cast<std::ptrdiff_t>(next + count));
       next += count;
-      for (Attempt& a : run_round(mesh, run, now, options, out.trials.size() + 1)) {
+      const AttemptContext context{mesh, run, options, cancelled, target};
+      for (Attempt& a : run_round(context, now, out.trials.size() + 1)) {
         if (out.within_tolerance) break;  // dropped: one thread would not have run it
         Result<SwingWrapperTrial> trial = judge(a, run, target, out, search);
         if (!trial.is_ok()) return trial.status();
         out.trials.push_back(*trial);
         if (progress) progress(*trial);
-        out.within_tolerance = trial->ok && std::abs(static_cast<double>(trial->bytes) / target -
-                                                     1) <= options.tolerance;
+        out.within_tolerance = trial->ok && within_tolerance(trial->bytes, target, options);
       }
     }
   }

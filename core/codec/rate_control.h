@@ -93,9 +93,9 @@ struct TargetSizeResult {
 // (settings.retile.adapt) the strength is fixed and L alone is searched. Fails with kRetileFailure
 // when no trial retiles at all (the size is too small for any retiling of this shape),
 // kInvalidArgument for a zero target. `progress`, when given, sees every trial kept, in order, on
-// the calling thread. `cancelled`, when given, is asked before each trial (before each round
-// when its trials run at once; a trial itself runs to its end); true stops the search with
-// kCancelled.
+// the calling thread. `cancelled`, when given, is asked before each trial and during it (every
+// RetileOptions::progress_steps triangles, from the thread running it); true stops the search
+// with kCancelled. A round's trial that will be dropped stops as soon as that is known.
 Result<TargetSizeResult> encode_to_size(
     const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
     const TargetSizeOptions& options,

@@ -119,6 +119,7 @@ Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& o
       if (!retiler.is_ok()) return retiler.status();
       const Status status = (*retiler)->run();
       if (status.is_ok()) return (*retiler)->result();
+      if (status.code() == StatusCode::kCancelled) return status;
       if (first_error.is_ok()) {
         first_error = status;
         if (failure != nullptr && (*retiler)->failure() != nullptr)

@@ -122,7 +122,10 @@ Status Retiler::run() {
     SWW_RETURN_IF_ERROR(growth_->step(nullptr));
     const size_t steps = growth_->progress().steps;
     if (options.on_progress && steps >= told + every) {
-      options.on_progress(steps);
+      if (!options.on_progress(steps)) {
+        return Status(StatusCode::kCancelled,
+                      "retiling cancelled after " + std::to_string(steps) + " triangles");
+      }
       told = steps;
     }
   }

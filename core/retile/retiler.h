@@ -76,8 +76,9 @@ struct RetileOptions {
   SizingOptions adapt;
   // Retiler::run() (and so retile()) calls this every `progress_steps` triangles with the
   // triangles grown so far in the run, on the thread running it; it must not touch the
-  // retiler. No effect on the result.
-  std::function<void(size_t triangles)> on_progress;
+  // retiler. Returning false stops the run with kCancelled (retile() then tries no other seed);
+  // true has no effect on the result.
+  std::function<bool(size_t triangles)> on_progress;
   size_t progress_steps = 1000;
 };
 
@@ -180,7 +181,7 @@ class Retiler {
   // Adds one triangle. kRetileFailure when retiling cannot go on (failure() says why); kOk with
   // finished() once every component is retiled.
   Status step(RetileStep* info = nullptr);
-  // Runs until finished or failed.
+  // Runs until finished or failed, or until options.on_progress returns false (kCancelled).
   Status run();
   bool finished() const;
   const RetileFailure* failure() const;

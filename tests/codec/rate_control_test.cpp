@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <set>
@@ -92,6 +93,25 @@ TEST(TargetSizeCallbacks, GrowthIsToldPerTrialNumber) {
       EXPECT_EQ(growing.count(n), 1u) << "trial " << n;
     }
   }
+}
+
+// `cancelled` is also asked within a trial: the search stops there with kCancelled.
+TEST(TargetSizeCallbacks, CancelStopsWithinATrial) {
+  const IndexedMesh mesh = test::torus(96, 36);
+  SwingWrapperEncodeSettings settings;
+  settings.retile.progress_steps = 50;
+  TargetSizeOptions options;
+  options.target_bytes = 600;
+  options.threads = 2;
+  std::atomic<bool> grown{false};
+  options.on_growth = [&grown](size_t, size_t) { grown = true; };
+  size_t trials = 0;
+  Result<TargetSizeResult> r = encode_to_size(
+      mesh, settings, options, [&trials](const auto&) { ++trials; },
+      [&grown] { return grown.load(); });
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kCancelled);
+  EXPECT_EQ(trials, 0u);
 }
 
 // The first L is the paper's at first_bits_per_triangle() instead of 4 bits per triangle.

@@ -305,7 +305,10 @@ TEST(Retiler, ProgressCallbackCountsTrianglesAndChangesNothing) {
   Result<RetileResult> plain = retile(mesh, options);
   ASSERT_TRUE(plain.is_ok()) << plain.status().message();
   std::vector<size_t> told;
-  options.on_progress = [&told](size_t triangles) { told.push_back(triangles); };
+  options.on_progress = [&told](size_t triangles) {
+    told.push_back(triangles);
+    return true;
+  };
   options.progress_steps = 50;
   Result<RetileResult> watched = retile(mesh, options);
   ASSERT_TRUE(watched.is_ok()) << watched.status().message();
@@ -314,6 +317,23 @@ TEST(Retiler, ProgressCallbackCountsTrianglesAndChangesNothing) {
   EXPECT_EQ(watched->angle_codes, plain->angle_codes);
   ASSERT_EQ(told.size(), plain->mesh.num_triangles() / 50);
   for (size_t i = 0; i < told.size(); ++i) EXPECT_EQ(told[i], 50 * (i + 1));
+}
+
+// A callback that returns false stops the run with kCancelled, and retile() tries no other seed.
+TEST(Retiler, ProgressCallbackCanStopTheRun) {
+  const IndexedMesh mesh = test::torus(48, 18);
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, 400);
+  options.progress_steps = 50;
+  int calls = 0;
+  options.on_progress = [&calls](size_t) {
+    ++calls;
+    return false;
+  };
+  Result<RetileResult> stopped = retile(mesh, options);
+  ASSERT_FALSE(stopped.is_ok());
+  EXPECT_EQ(stopped.status().code(), StatusCode::kCancelled);
+  EXPECT_EQ(calls, 1);
 }
 
 TEST(Retiler, LargestLengthOnAThinHandle) {
