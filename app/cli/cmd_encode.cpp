@@ -27,7 +27,7 @@ struct EncodeArgs {
   bool corners = true;
   bool json = false;
   bool repair = false;
-  int threads = 0;  // --size trials at once; 0: two on two cores
+  int threads = 0;  // --size trials at once; 0: two when two cores are free
   SizingOptions adapt;
 };
 
@@ -255,7 +255,7 @@ void setup_encode(CLI::App& app) {
   cmd->add_flag("--paper", args->paper,
                 "The paper's coder: 180-degree prediction, clers contexts by previous symbols");
   cmd->add_option("--threads", args->threads,
-                  "Threads for the --size trials (0: two on two cores; the file is the same)")
+                  "Threads for the --size trials (0: two when two cores are free; same file)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print one JSON object");

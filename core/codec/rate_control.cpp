@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <system_error>
@@ -199,6 +200,19 @@ struct Attempt {
   double seconds = 0;
 };
 
+// Whether a second trial would get a core of its own: two cores or more, and (where the system
+// tells) a load average that leaves one free. On a busy machine two trials at once share one
+// core and the first, which decides most searches, takes twice as long.
+bool two_cores_idle() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores < 2) return false;
+#if defined(__unix__) || defined(__APPLE__)
+  double load = 0;
+  if (getloadavg(&load, 1) == 1) return load + 1.5 <= static_cast<double>(cores);
+#endif
+  return true;
+}
+
 bool within_tolerance(size_t bytes, double target, const TargetSizeOptions& options) {
   return std::abs(static_cast<double>(bytes) / target - 1) <= options.tolerance;
 }
@@ -289,8 +303,7 @@ std::vector<double> round_lengths(const std::vector<SwingWrapperTrial>& trials, 
       std::all_of(trials.begin(), trials.end(), [](const SwingWrapperTrial& t) { return t.ok; });
   if (trials_left < 2 || !all_ok || adapt_pending) return {guess};
   const double spread = 1 + (trials.empty() ? kFirstSpread : kSpread);
-  // The larger L first: the faster trial, which stops the other when it is within tolerance.
-  return {guess * spread, guess / spread};
+  return {guess / spread, guess * spread};
 }
 
 // Runs attempts at `lengths`, numbered from `first_number`, on one thread each (on this one
@@ -359,8 +372,7 @@ Result<TargetSizeResult> encode_to_size(
   out.first_length = paper_edge_length(area, options.target_bytes);
   // k stays matched to the paper's L, as it was before the first L moved.
   SwingWrapperEncodeSettings run = trial_settings(mesh, settings, out.first_length);
-  const bool parallel =
-      options.threads >= 2 || (options.threads == 0 && std::thread::hardware_concurrency() >= 2);
+  const bool parallel = options.threads >= 2 || (options.threads == 0 && two_cores_idle());
   SizeSearch search;
   // Rounds of trials from the first L, each round's L from the sizes so far, until one is within
   // tolerance. One thread runs a round's trials in order and stops at the first within it; two

@@ -69,9 +69,9 @@ struct TargetSizeOptions {
   double tolerance = 0.03;  // relative
   int max_trials = 10;
   // Threads for the two trials of a round: 1 runs them one after the other, 2 or more at once,
-  // 0 at once when the machine has two cores. The file is the same for any number: a round's
-  // trials are judged in order, and those after the first within tolerance are dropped, as if
-  // never run.
+  // 0 at once when the machine has two cores and its load average leaves one free. The file is
+  // the same for any number: a round's trials are judged in order, and those after the first
+  // within tolerance are dropped, as if never run.
   int threads = 0;
   // Called about every RetileOptions::progress_steps triangles of a trial's retiling with the
   // trial's number (1 for the first, in the order `progress` sees them) and the triangles grown
