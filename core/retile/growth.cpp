@@ -15,6 +15,8 @@ constexpr double kBoundarySnap = 0.35;
 // A triangle behind a gate whose tip is nearer the gate's line than this many heights is flat:
 // "farther from its tip" then says little about which side is ahead.
 constexpr double kFlatBehind = 0.3;
+// The paper's snap tries at most this many border vertices, nearest first.
+constexpr size_t kMaxSnaps = 6;
 
 // M's edges longer than this many L are split before the growth starts (Surface::
 // refine_long_edges): far finer than M's faces, the retiler would otherwise work on fans of
@@ -222,7 +224,7 @@ Status Growth::grow(StepWork* work) {
   if (options_.close_corners) try_corner_closing(chosen, work, &why, &tried);
   // 2. The paper's snap: the nearest border vertices within the snap radius (any distance when
   //    the sample fell inside a triangloid), nearest first.
-  for (size_t k = 0; k < near.size() && k < 6 && !work->done; ++k)
+  for (size_t k = 0; k < near.size() && k < kMaxSnaps && !work->done; ++k)
     try_snap(near[k].second, work, &why, &tried);
   // 3. A new vertex: the sample's angle, quantized; every later step uses the decoded position.
   if (!work->done && chosen != nullptr && !in_triangloid)
@@ -308,14 +310,21 @@ std::vector<std::pair<double, uint32_t>> Growth::snap_candidates(const Candidate
     Candidate at_gate;
     at_gate.point = surface_.point(grown_.samples[a]);
     at_gate.face = *surface_.mesh().vf_range(grown_.samples[a]).begin();
-    return sampler_.border_vertices_near(at_gate, scale_.snap_radius, a, b);
+    return sampler_.border_vertices_near(at_gate, scale_.snap_radius, a, b, kMaxSnaps,
+                                         reachable_near(at_gate.point, scale_.snap_radius, a, b));
   }
   // Graph distances along mesh edges overestimate geodesics: search a little farther and
   // judge by the straight distance, so that the effective snap radius is the one asked for.
-  const double radius = in_triangloid ? 3 * scale_.edge_length : 1.5 * scale_.snap_radius;
-  std::vector<std::pair<double, uint32_t>> near =
-      sampler_.border_vertices_near(*chosen, radius, a, b);
-  if (in_triangloid) return near;
+  // Inside a triangloid the list goes by graph distance and grow() tries its first kMaxSnaps
+  // only: the search stops there (settling the whole 3 L disc took most of the retiler's time).
+  if (in_triangloid) {
+    const double radius = 3 * scale_.edge_length;
+    return sampler_.border_vertices_near(*chosen, radius, a, b, kMaxSnaps,
+                                         reachable_near(chosen->point, radius, a, b));
+  }
+  const double radius = 1.5 * scale_.snap_radius;
+  std::vector<std::pair<double, uint32_t>> near = sampler_.border_vertices_near(
+      *chosen, radius, a, b, SIZE_MAX, reachable_near(chosen->point, radius, a, b));
   std::vector<std::pair<double, uint32_t>> within;
   for (const auto& [d, w] : near) {
     const double straight = length(surface_.point(grown_.samples[w]) - chosen->point);
@@ -323,6 +332,15 @@ std::vector<std::pair<double, uint32_t>> Growth::snap_candidates(const Candidate
   }
   std::sort(within.begin(), within.end());
   return within;
+}
+
+const std::vector<glm::dvec3>* Growth::reachable_near(const glm::dvec3& point, double radius,
+                                                      uint32_t a, uint32_t b) {
+  // Cells of 2 L (the first gate's): a query of up to 3 L looks at 4^3 of them at most.
+  if (!grid_.border_points_near(point, radius, a, b, grown_.samples, surface_, boundary_,
+                                2 * scale_.edge_length, &reachable_))
+    return nullptr;
+  return &reachable_;
 }
 
 // Tries the triangle across the gate with border vertex w as its tip (once per step).
@@ -411,8 +429,9 @@ void Growth::try_wider_snaps(const Candidate* chosen, const glm::dvec3& gate_poi
     around.point = gate_point;
     around.face = *surface_.mesh().vf_range(grown_.samples[a]).begin();
   }
-  const std::vector<std::pair<double, uint32_t>> wider =
-      sampler_.border_vertices_near(around, 2 * scale_.edge_length, a, b);
+  const double radius = 2 * scale_.edge_length;
+  const std::vector<std::pair<double, uint32_t>> wider = sampler_.border_vertices_near(
+      around, radius, a, b, SIZE_MAX, reachable_near(around.point, radius, a, b));
   const uint32_t left = boundary_.node_vertex(boundary_.left_tip_node());
   const uint32_t right = boundary_.node_vertex(boundary_.right_tip_node());
   for (const auto& [d, w] : wider) {

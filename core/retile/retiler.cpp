@@ -115,7 +115,20 @@ Status Retiler::step(RetileStep* info) {
 }
 
 Status Retiler::run() {
-  while (!growth_->progress().finished) SWW_RETURN_IF_ERROR(growth_->step(nullptr));
+  const RetileOptions& options = growth_->options();
+  const size_t every = std::max<size_t>(1, options.progress_steps);
+  size_t told = growth_->progress().steps;
+  while (!growth_->progress().finished) {
+    SWW_RETURN_IF_ERROR(growth_->step(nullptr));
+    const size_t steps = growth_->progress().steps;
+    if (options.on_progress && steps >= told + every) {
+      if (!options.on_progress(steps)) {
+        return Status(StatusCode::kCancelled,
+                      "retiling cancelled after " + std::to_string(steps) + " triangles");
+      }
+      told = steps;
+    }
+  }
   return Status::ok();
 }
 

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
@@ -73,6 +74,12 @@ struct RetileOptions {
   // parameters. retile() picks adapt.reference_curvature when it is 0 (the median estimate of
   // a uniform run at the same L, which costs that run); Retiler::create needs it set.
   SizingOptions adapt;
+  // Retiler::run() (and so retile()) calls this every `progress_steps` triangles with the
+  // triangles grown so far in the run, on the thread running it; it must not touch the
+  // retiler. Returning false stops the run with kCancelled (retile() then tries no other seed);
+  // true has no effect on the result.
+  std::function<bool(size_t triangles)> on_progress;
+  size_t progress_steps = 1000;
 };
 
 // Why and where retiling stopped.
@@ -176,7 +183,7 @@ class Retiler {
   // Adds one triangle. kRetileFailure when retiling cannot go on (failure() says why); kOk with
   // finished() once every component is retiled.
   Status step(RetileStep* info = nullptr);
-  // Runs until finished or failed.
+  // Runs until finished or failed, or until options.on_progress returns false (kCancelled).
   Status run();
   bool finished() const;
   const RetileFailure* failure() const;
