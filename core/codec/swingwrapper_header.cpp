@@ -24,6 +24,16 @@ Status corrupt(const std::string& message) {
   return Status(StatusCode::kCorruptData, "swingwrapper: " + message);
 }
 
+// The code byte a flag announces (0 when the flag is off); a flagged 0 is corrupt.
+Result<uint8_t> flagged_code(ByteReader& reader, bool flagged, const char* what) {
+  if (!flagged) return uint8_t{0};
+  Result<uint8_t> b = reader.get_u8(what);
+  if (!b.is_ok()) return b.status().with_context("swingwrapper header");
+  if (*b == 0)
+    return corrupt(std::string("header: the ") + what + " flag is set with a zero " + what);
+  return *b;
+}
+
 }  // namespace
 
 void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h) {
@@ -61,20 +71,11 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
       *field = *b;
     }
   }
-  uint8_t lift = 0;
-  if ((*bits & kLiftFlag) != 0) {
-    Result<uint8_t> b = reader.get_u8("lift strength");
-    if (!b.is_ok()) return b.status().with_context("swingwrapper header");
-    if (*b == 0) return corrupt("header: the lift flag is set with strength 0");
-    lift = *b;
-  }
-  uint8_t sharpen = 0;
-  if ((*bits & kSharpenFlag) != 0) {
-    Result<uint8_t> b = reader.get_u8("sharpening threshold");
-    if (!b.is_ok()) return b.status().with_context("swingwrapper header");
-    if (*b == 0) return corrupt("header: the sharpening flag is set with threshold 0");
-    sharpen = *b;
-  }
+  Result<uint8_t> lift = flagged_code(reader, (*bits & kLiftFlag) != 0, "lift strength");
+  if (!lift.is_ok()) return lift.status();
+  Result<uint8_t> sharpen =
+      flagged_code(reader, (*bits & kSharpenFlag) != 0, "sharpening threshold");
+  if (!sharpen.is_ok()) return sharpen.status();
   Result<uint64_t> counts[3] = {reader.get_varint("vertex count"), 0u, 0u};
   if (counts[0].is_ok()) counts[1] = reader.get_varint("face count");
   if (counts[0].is_ok() && counts[1].is_ok()) counts[2] = reader.get_varint("component count");
@@ -102,8 +103,8 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   h.clers_context = static_cast<SwClersContext>(clers_context);
   h.angle_prediction = static_cast<SwAnglePrediction>(prediction);
   h.angle_bits = *bits & ~(kLiftFlag | kSharpenFlag);
-  h.lift = lift;
-  h.sharpen = sharpen;
+  h.lift = *lift;
+  h.sharpen = *sharpen;
   h.sizing = sizing;
   h.vertices = *counts[0];
   h.faces = *counts[1];
