@@ -9,6 +9,7 @@
 #endif
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -63,10 +64,18 @@ Result<IndexedMesh> decimate_quadric(const IndexedMesh& mesh, size_t target_vert
     }
   }
   using Decimater = OpenMesh::Decimater::DecimaterT<DecimationMesh>;
+  // Face normals first, so that the normal-flip module finds them instead of computing them
+  // with a warning on OpenMesh's log.
+  m.request_face_normals();
+  m.update_face_normals();
   Decimater decimater(m);
   OpenMesh::Decimater::ModQuadricT<DecimationMesh>::Handle quadric;
   decimater.add(quadric);
   decimater.module(quadric).unset_max_err();
+  // A collapse that turns a face's normal by 90 degrees or more is refused: without it the
+  // decimater folds thin parts over (fandisk at 2-4 KB: ten times the error).
+  OpenMesh::Decimater::ModNormalFlippingT<DecimationMesh>::Handle no_flips;
+  decimater.add(no_flips);
   if (!decimater.initialize()) {
     return Status(StatusCode::kInternal, "decimation: the decimater did not initialize");
   }
