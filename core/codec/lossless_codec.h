@@ -2,8 +2,10 @@
 //
 // Based on J. Rossignac, "Edgebreaker" (1999) with its hole and handle extensions, and on the
 // parallelogram rule of C. Touma and C. Gotsman, "Triangle mesh compression" (1998), averaged
-// over every parallelogram available at a vertex (multi-parallelogram prediction). This is the
-// baseline the SwingWrapper paper compares itself with (its Table 3).
+// over the parallelograms available at a vertex that the encoder chooses to use (constrained
+// multi-parallelogram prediction, as Draco's high compression levels do: on CAD parts the
+// parallelograms across creases, slivers and fans predict poorly). This is the baseline the
+// SwingWrapper paper compares itself with (its Table 3).
 //
 // Holes are closed with one dummy vertex per boundary loop (a fan), so that the traversal sees
 // closed components; the dummies have no position and their faces are dropped on decoding.
@@ -17,9 +19,12 @@
 //                   two previous symbols as context; an M is followed by its stacked loop's
 //                   depth, the tip's offset on it and the loop's length
 //     holes         the dummy vertices' decode indices, as increasing gaps
-//     geometry      per vertex in decode order, except dummies: the residual of each coordinate
-//                   against the multi-parallelogram prediction, with the number of
-//                   parallelograms used as context
+//     geometry      per vertex in prediction-degree order, except dummies: when it has two or
+//                   more parallelograms available (at most four, in fan order), a use flag per
+//                   parallelogram (constrained multi-parallelogram prediction; the last flag is
+//                   implied when no earlier one is set), then the residual of each coordinate
+//                   against the mean of the parallelograms used, with their number and the
+//                   neighbours' residual sizes as context
 #pragma once
 
 #include <array>

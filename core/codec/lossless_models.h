@@ -22,8 +22,14 @@ struct ClersModels {
 // the decoded neighbours' largest residuals, 0-7) x axis.
 constexpr int kActivityBuckets = 8;
 
+// Constrained multi-parallelogram prediction uses up to kMaxParallelograms candidates; each
+// one's use flag has the candidate count (2-4), its index and whether an earlier one is used as
+// context.
+constexpr int kMaxParallelograms = 4;
+
 struct GeometryModels {
   AdaptiveSIntCoder residual[4][kActivityBuckets][3];
+  BitModel use[kMaxParallelograms - 1][kMaxParallelograms][2];
   AdaptiveUIntCoder hole_gap;
 };
 

@@ -1,8 +1,10 @@
 // Geometry prediction of the lossless coder (internal to core/codec), shared by its encoder and
 // decoder: the quantization grid, the order in which vertices are coded and their
-// multi-parallelogram prediction (after C. Touma and C. Gotsman, "Triangle mesh compression",
-// 1998), and the coding of one vertex's residuals. Both sides run exactly this code, so that
-// the decoder rebuilds the encoder's predictions bit for bit.
+// constrained multi-parallelogram prediction (after C. Touma and C. Gotsman, "Triangle mesh
+// compression", 1998, and Draco), and the coding of one vertex's choice of parallelograms and
+// residuals. The encoder picks, per vertex, the subset of the available parallelograms whose
+// mean codes in the fewest bits under the current models; the decoder reads the choice. Both sides
+// run exactly this code, so that the decoder rebuilds the encoder's predictions bit for bit.
 //
 // Header-only on purpose: this is the per-vertex loop of both coders, and out of line (a .cpp
 // of its own) it costs them some 1.5 % more instructions (callgrind, bunny).
@@ -72,7 +74,7 @@ inline int64_t rounded_mean(int64_t sum, int64_t count) {
 //
 // Positions are coded in prediction-degree order (as Draco's high compression levels do): the
 // next vertex is always one with the most parallelograms available among the vertices decoded
-// so far, so that most predictions average two or three parallelograms.
+// so far, so that most vertices have two or three parallelograms to choose from.
 //
 // A vertex w's priority is 4 min(P, 3) + min(N, 3) (capped at 15), where, over the corners c of
 // w, N counts the corners whose next vertex x is decoded and P those whose parallelogram
@@ -216,12 +218,18 @@ struct PredictionMesh {
     }
   }
 
-  // Predicts vertex v (whose fan is loaded) from the decoded vertices; returns the number of
-  // parallelograms used (capped at 3; 0 when it fell back to a neighbour or the previous
-  // vertex) and sets the neighbourhood's activity bucket.
-  int predict(QPoint* prediction, int* activity) const {
-    int64_t sum[3] = {0, 0, 0};
-    int64_t count = 0;
+  // The parallelograms available at vertex v (whose fan is loaded), in fan order, at most
+  // kMaxParallelograms of them, and a fallback prediction for when there is none.
+  struct Candidates {
+    int count = 0;
+    std::array<std::array<int64_t, 3>, kMaxParallelograms> point{};
+    QPoint fallback{0, 0, 0};
+    int activity = 0;  // the neighbourhood's activity bucket
+  };
+
+  void gather(Candidates* out) const {
+    Candidates& c = *out;
+    c.count = 0;
     int activity_sum = 0, activity_count = 0;
     uint32_t neighbour = kInvalidIndex;
     const auto k = static_cast<ptrdiff_t>(fan_size());
@@ -234,48 +242,172 @@ struct PredictionMesh {
       activity_sum += residual_bits[x];
       ++activity_count;
       const uint32_t y = r[i - 1], z = far[i];
-      if (decoded[y] && decoded[z]) {
-        for (size_t a = 0; a < 3; ++a) sum[a] += int64_t{q[x][a]} + q[y][a] - q[z][a];
-        ++count;
+      if (c.count < kMaxParallelograms && decoded[y] && decoded[z]) {
+        for (size_t a = 0; a < 3; ++a) {
+          c.point[static_cast<size_t>(c.count)][a] = int64_t{q[x][a]} + q[y][a] - q[z][a];
+        }
+        ++c.count;
       }
     }
     if (activity_count > 0) {
-      *activity =
+      c.activity =
           std::min(kActivityBuckets - 1, (activity_sum + activity_count / 2) / activity_count);
     } else if (last_real != kInvalidIndex) {
-      *activity = std::min<int>(kActivityBuckets - 1, residual_bits[last_real]);
+      c.activity = std::min<int>(kActivityBuckets - 1, residual_bits[last_real]);
     } else {
-      *activity = kActivityBuckets - 1;
-    }
-    if (count > 0) {
-      for (size_t a = 0; a < 3; ++a) {
-        const int64_t p = rounded_mean(sum[a], count);
-        (*prediction)[a] = static_cast<int32_t>(std::clamp<int64_t>(p, 0, max_q));
-      }
-      return static_cast<int>(std::min<int64_t>(count, 3));
+      c.activity = kActivityBuckets - 1;
     }
     if (neighbour != kInvalidIndex) {
-      *prediction = q[neighbour];
+      c.fallback = q[neighbour];
     } else if (last_real != kInvalidIndex) {
-      *prediction = q[last_real];
+      c.fallback = q[last_real];
     } else {
-      *prediction = {max_q / 2, max_q / 2, max_q / 2};
+      c.fallback = {max_q / 2, max_q / 2, max_q / 2};
     }
-    return 0;
+  }
+
+  // The mean of the candidates in `mask` (not empty), rounded and clamped to the grid.
+  QPoint combine(const Candidates& c, uint32_t mask) const {
+    int64_t sum[3] = {0, 0, 0};
+    int64_t count = 0;
+    for (int i = 0; i < c.count; ++i) {
+      if ((mask >> i & 1u) == 0) continue;
+      for (size_t a = 0; a < 3; ++a) sum[a] += c.point[static_cast<size_t>(i)][a];
+      ++count;
+    }
+    QPoint prediction;
+    for (size_t a = 0; a < 3; ++a) {
+      prediction[a] =
+          static_cast<int32_t>(std::clamp<int64_t>(rounded_mean(sum[a], count), 0, max_q));
+    }
+    return prediction;
   }
 };
+
+// The residual context of a prediction from `mask`: the parallelograms used, capped at 3.
+inline int used_context(uint32_t mask) {
+  return std::min(3, __builtin_popcount(mask));
+}
+
+// The flags of the parallelograms a prediction uses (constrained multi-parallelogram
+// prediction, as in Draco): with n > 1 candidates, one adaptive flag per candidate, with the
+// candidate count, its index and whether one is used already as context; the last flag is
+// implied when no earlier one is set. One candidate is always used.
+inline void encode_mask(RangeEncoder& encoder, GeometryModels& models, int n, uint32_t mask) {
+  if (n <= 1) return;
+  bool any = false;
+  for (int i = 0; i < n; ++i) {
+    if (i == n - 1 && !any) return;
+    const int bit = static_cast<int>(mask >> i & 1u);
+    BitModel& model = models.use[n - 2][i][any ? 1 : 0];
+    encoder.encode(model, bit);
+    any = any || bit != 0;
+  }
+}
+
+inline uint32_t decode_mask(RangeDecoder& decoder, GeometryModels& models, int n) {
+  if (n <= 1) return n == 1 ? 1u : 0u;
+  uint32_t mask = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i == n - 1 && mask == 0) return mask | 1u << i;
+    const int bit = decoder.decode(models.use[n - 2][i][mask != 0 ? 1 : 0]);
+    mask |= static_cast<uint32_t>(bit) << i;
+  }
+  return mask;
+}
+
+// The cost in bits of coding `bit` with `model` (encoder side only), from a table of
+// -log2 p over probabilities in steps of 2^-12.
+inline double flag_cost(const BitModel& model, int bit) {
+  static const std::array<float, 4097> kCost = [] {
+    std::array<float, 4097> t{};
+    for (size_t i = 0; i < t.size(); ++i) {
+      t[i] = static_cast<float>(-std::log2(std::max(0.5, static_cast<double>(i)) / 4096.0));
+    }
+    return t;
+  }();
+  const uint32_t p0 = model.p0() >> (kProbBits - 12);
+  return kCost[bit != 0 ? 4096 - p0 : p0];
+}
+
+inline double mask_cost(const GeometryModels& models, int n, uint32_t mask) {
+  if (n <= 1) return 0;
+  double bits = 0;
+  bool any = false;
+  for (int i = 0; i < n; ++i) {
+    if (i == n - 1 && !any) break;
+    const int bit = static_cast<int>(mask >> i & 1u);
+    bits += flag_cost(models.use[n - 2][i][any ? 1 : 0], bit);
+    any = any || bit != 0;
+  }
+  return bits;
+}
+
+// The cost in bits of coding `value` with `coder` in its current state.
+inline double residual_cost(const AdaptiveSIntCoder& coder, int64_t value) {
+  if (value == 0) return flag_cost(coder.is_zero, 1);
+  double bits = flag_cost(coder.is_zero, 0) + flag_cost(coder.is_negative, value < 0 ? 1 : 0);
+  const auto m = static_cast<uint32_t>(std::min<int64_t>(std::abs(value), INT32_MAX) - 1);
+  const AdaptiveUIntCoder& u = coder.magnitude;
+  const int len = m == 0 ? 0 : 32 - __builtin_clz(m);
+  uint32_t node = 1;
+  for (int i = 5; i >= 0; --i) {
+    const int bit = len >> i & 1;
+    bits += flag_cost(u.length.nodes[node], bit);
+    node = node << 1 | static_cast<uint32_t>(bit);
+  }
+  if (len < 2) return bits;
+  const int below = len - 1;
+  const int adaptive = std::min(below, AdaptiveUIntCoder::kAdaptiveMantissaBits);
+  const int direct = below - adaptive;
+  node = 1;
+  for (int i = below - 1; i >= direct; --i) {
+    const int bit = static_cast<int>(m >> i & 1u);
+    bits += flag_cost(u.mantissa[static_cast<size_t>(len)].nodes[node], bit);
+    node = node << 1 | static_cast<uint32_t>(bit);
+  }
+  return bits + direct;
+}
+
+// The subset of the candidates whose prediction costs the fewest bits, flags included.
+inline uint32_t choose_mask(const PredictionMesh& pm, const GeometryModels& models,
+                            const PredictionMesh::Candidates& c, const QPoint& actual) {
+  const uint32_t all = (1u << c.count) - 1;
+  uint32_t best = all;
+  double best_cost = 0;
+  for (uint32_t mask = all; mask > 0; --mask) {
+    const QPoint prediction = pm.combine(c, mask);
+    double cost = mask_cost(models, c.count, mask);
+    const auto& coders = models.residual[used_context(mask)][c.activity];
+    for (size_t a = 0; a < 3; ++a) {
+      cost += residual_cost(coders[a], int64_t{actual[a]} - prediction[a]);
+    }
+    if (mask == all || cost < best_cost) {
+      best = mask;
+      best_cost = cost;
+    }
+  }
+  return best;
+}
 
 // Codes one vertex's position against its prediction (encoder side).
 inline void encode_vertex(RangeEncoder& encoder, GeometryModels& models, PredictionMesh& pm,
                           uint32_t v) {
-  QPoint prediction;
-  int activity = 0;
+  PredictionMesh::Candidates c;
   pm.load_fan(v);
-  const int count = pm.predict(&prediction, &activity);
+  pm.gather(&c);
+  QPoint prediction = c.fallback;
+  int context = 0;
+  if (c.count > 0) {
+    const uint32_t mask = choose_mask(pm, models, c, pm.q[v]);
+    encode_mask(encoder, models, c.count, mask);
+    prediction = pm.combine(c, mask);
+    context = used_context(mask);
+  }
   uint32_t largest = 0;
   for (size_t k = 0; k < 3; ++k) {
     const int32_t residual = pm.q[v][k] - prediction[k];
-    models.residual[count][activity][k].encode(encoder, residual);
+    models.residual[context][c.activity][k].encode(encoder, residual);
     largest = std::max(largest, static_cast<uint32_t>(std::abs(residual)));
   }
   pm.residual_bits[v] = static_cast<uint8_t>(bit_length(largest));
@@ -285,13 +417,19 @@ inline void encode_vertex(RangeEncoder& encoder, GeometryModels& models, Predict
 // Decodes one vertex's position; false when it leaves the quantization grid.
 inline bool decode_vertex(RangeDecoder& decoder, GeometryModels& models, PredictionMesh& pm,
                           uint32_t v) {
-  QPoint prediction;
-  int activity = 0;
+  PredictionMesh::Candidates c;
   pm.load_fan(v);
-  const int count = pm.predict(&prediction, &activity);
+  pm.gather(&c);
+  QPoint prediction = c.fallback;
+  int context = 0;
+  if (c.count > 0) {
+    const uint32_t mask = decode_mask(decoder, models, c.count);
+    prediction = pm.combine(c, mask);
+    context = used_context(mask);
+  }
   uint32_t largest = 0;
   for (size_t k = 0; k < 3; ++k) {
-    const int32_t residual = models.residual[count][activity][k].decode(decoder);
+    const int32_t residual = models.residual[context][c.activity][k].decode(decoder);
     const int64_t value = int64_t{prediction[k]} + residual;
     if (value < 0 || value > pm.max_q) return false;
     pm.q[v][k] = static_cast<int32_t>(value);
