@@ -49,7 +49,8 @@ TopologyInfo topology(const IndexedMesh& mesh) {
   return table.is_ok() ? compute_topology(*table) : TopologyInfo{};
 }
 
-// Every manifold shared model and generated asset round-trips with the same topology.
+// Every manifold shared model and generated asset (CAD-like ones too: creases, fans, slivers,
+// where the encoder leaves out parallelograms) round-trips with the same topology.
 class LosslessModelRoundTrip : public testing::TestWithParam<const char*> {};
 
 TEST_P(LosslessModelRoundTrip, SameTopologyAndFaces) {
@@ -75,19 +76,20 @@ TEST_P(LosslessModelRoundTrip, SameTopologyAndFaces) {
   EXPECT_EQ(after.genus, before.genus);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, LosslessModelRoundTrip,
-                         testing::Values("glmark2-bunny.obj", "stanford-bunny.obj", "fandisk.obj",
-                                         "spot.obj", "rocker-arm.obj", "alligator.obj",
-                                         "beetle-alt.obj", "suzanne.obj", "teapot.obj",
-                                         "torus_g1.obj", "torus_g2.obj", "torus_g3.obj",
-                                         "sphere_3holes.obj", "two_spheres.obj"),
-                         [](const testing::TestParamInfo<const char*>& param) {
-                           std::string name = param.param;
-                           name = name.substr(0, name.find('.'));
-                           for (char& c : name)
-                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Models, LosslessModelRoundTrip,
+    testing::Values("glmark2-bunny.obj", "stanford-bunny.obj", "fandisk.obj", "spot.obj",
+                    "rocker-arm.obj", "alligator.obj", "beetle-alt.obj", "suzanne.obj",
+                    "teapot.obj", "torus_g1.obj", "torus_g2.obj", "torus_g3.obj",
+                    "sphere_3holes.obj", "two_spheres.obj", "cad/chamfered_box.obj",
+                    "cad/fan_cylinder.obj", "cad/lattice_g16.obj", "cad/plate_g20.obj",
+                    "cad/sliver_slab.obj", "cad/thin_plate_g12.obj", "cad/torus_chain.obj"),
+    [](const testing::TestParamInfo<const char*>& param) {
+      std::string name = param.param;
+      name = name.substr(0, name.find('.'));
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(LosslessCodec, Tetrahedron) {
   expect_lossless_round_trip(test::tetrahedron());
