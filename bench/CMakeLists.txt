@@ -12,3 +12,5 @@ endforeach()
 target_link_libraries(sww_lossless_bench PRIVATE sww_compare)
 # The hard-input sweep reads the generated CAD-like assets.
 target_compile_definitions(sww_hard_inputs_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# So does the lossless coder's table next to Draco.
+target_compile_definitions(sww_lossless_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")

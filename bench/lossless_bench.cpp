@@ -1,13 +1,17 @@
 // Lossless coder on the Stanford bunny (Debian's glmark2 copy): encode and decode throughput in
 // triangles per second, bits per triangle for connectivity and geometry, the file size, and,
 // side by side, Draco's size for the same mesh at `draco_encoder -qp 12 -cl 10` (libdraco's
-// encoder with the same settings, positions only).
+// encoder with the same settings, positions only); then a table of the same sizes on CAD-like
+// inputs (fandisk, rocker-arm and the generated assets/cad/ parts: creases, fans, slivers, large
+// flat faces), where constrained multi-parallelogram prediction matters most.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bench_support.h"
 #include "codec/lossless_codec.h"
@@ -70,6 +74,45 @@ void print_summary() {
   }
 }
 
+// One row of the CAD table: our bytes (connectivity, geometry, total) and Draco's.
+void print_cad_row(const std::string& label, const std::string& path) {
+  Result<IndexedMesh> mesh = load_mesh(path, {}, nullptr);
+  if (!mesh.is_ok()) {
+    std::printf("  %-24s skipped: %s\n", label.c_str(), mesh.status().message().c_str());
+    return;
+  }
+  LosslessEncodeStats stats;
+  Result<std::vector<uint8_t>> file = encode_lossless(*mesh, {}, &stats);
+  Result<DracoEncoding> draco = draco_encode(*mesh, 12, 10);
+  if (!file.is_ok() || !draco.is_ok()) {
+    std::printf("  %-24s skipped: %s\n", label.c_str(),
+                (file.is_ok() ? draco.status() : file.status()).message().c_str());
+    return;
+  }
+  std::printf("  %-24s %8zu %8zu %8zu %8zu %7.3f\n", label.c_str(), stats.connectivity_bytes,
+              stats.geometry_bytes, stats.total_bytes, draco->bytes.size(),
+              static_cast<double>(stats.total_bytes) / static_cast<double>(draco->bytes.size()));
+}
+
+void print_cad_table() {
+  std::printf("lossless coder on CAD-like inputs, 12 bits, bytes (Draco -qp 12 -cl 10)\n");
+  std::printf("  %-24s %8s %8s %8s %8s %7s\n", "model", "conn", "geom", "total", "draco", "ratio");
+  for (const char* name : {"fandisk.obj", "rocker-arm.obj"}) {
+    print_cad_row(name, bench::model_path(name));
+  }
+  const std::filesystem::path dir = std::filesystem::path(SWW_ASSETS_DIR) / "cad";
+  std::vector<std::filesystem::path> assets;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    if (entry.path().extension() == ".obj") assets.push_back(entry.path());
+  }
+  std::sort(assets.begin(), assets.end());
+  for (const std::filesystem::path& path : assets) {
+    print_cad_row("cad/" + path.filename().string(), path.string());
+  }
+  std::printf("\n");
+}
+
 void BM_LosslessEncode(benchmark::State& state) {
   Setup& s = setup();
   if (!s.ok) return state.SkipWithError("no bunny");
@@ -111,6 +154,7 @@ BENCHMARK(BM_DracoEncode)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   print_summary();
+  print_cad_table();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
