@@ -23,8 +23,8 @@
 //                   more parallelograms available (at most four, in fan order), a use flag per
 //                   parallelogram (constrained multi-parallelogram prediction; the last flag is
 //                   implied when no earlier one is set), then the residual of each coordinate
-//                   against the mean of the parallelograms used, with their number and the
-//                   neighbours' residual sizes as context
+//                   against the mean of the parallelograms used, with the number available
+//                   and the neighbours' residual sizes as context
 #pragma once
 
 #include <array>

@@ -18,18 +18,19 @@ struct ClersModels {
   AdaptiveUIntCoder merge_depth, merge_offset, merge_length;
 };
 
-// Residual contexts: parallelograms used (0-3) x neighbourhood activity (the mean bit length of
-// the decoded neighbours' largest residuals, 0-7) x axis.
+// Residual contexts: parallelograms available (0-3) x neighbourhood activity (the mean bit length
+// of the decoded neighbours' largest residuals, 0-7) x axis.
 constexpr int kActivityBuckets = 8;
 
 // Constrained multi-parallelogram prediction uses up to kMaxParallelograms candidates; each
-// one's use flag has the candidate count (2-4), its index and whether an earlier one is used as
-// context.
+// one's use flag has the candidate count (2-4), its index, whether an earlier one is used and
+// its spread bucket (0-3) as context.
 constexpr int kMaxParallelograms = 4;
+constexpr int kSpreadBuckets = 4;
 
 struct GeometryModels {
   AdaptiveSIntCoder residual[4][kActivityBuckets][3];
-  BitModel use[kMaxParallelograms - 1][kMaxParallelograms][2];
+  BitModel use[kMaxParallelograms - 1][kMaxParallelograms][2][kSpreadBuckets];
   AdaptiveUIntCoder hole_gap;
 };
 

@@ -223,6 +223,9 @@ struct PredictionMesh {
   struct Candidates {
     int count = 0;
     std::array<std::array<int64_t, 3>, kMaxParallelograms> point{};
+    // How far each candidate lies from the mean of all (largest coordinate difference), in
+    // buckets 0, 1-3, 4-15, 16+: a parallelogram across a crease stands out (a flag context).
+    std::array<int, kMaxParallelograms> spread{};
     QPoint fallback{0, 0, 0};
     int activity = 0;  // the neighbourhood's activity bucket
   };
@@ -248,6 +251,22 @@ struct PredictionMesh {
         }
         ++c.count;
       }
+    }
+    int64_t total[3] = {0, 0, 0};
+    for (int i = 0; i < c.count; ++i) {
+      for (size_t a = 0; a < 3; ++a) total[a] += c.point[static_cast<size_t>(i)][a];
+    }
+    for (int i = 0; i < c.count; ++i) {
+      int64_t deviation = 0;
+      for (size_t a = 0; a < 3; ++a) {
+        const int64_t d = c.point[static_cast<size_t>(i)][a] * c.count - total[a];
+        deviation = std::max(deviation, d < 0 ? -d : d);
+      }
+      deviation /= c.count;
+      c.spread[static_cast<size_t>(i)] = deviation == 0   ? 0
+                                         : deviation < 4  ? 1
+                                         : deviation < 16 ? 2
+                                                          : 3;
     }
     if (activity_count > 0) {
       c.activity =
@@ -284,33 +303,40 @@ struct PredictionMesh {
   }
 };
 
-// The residual context of a prediction from `mask`: the parallelograms used, capped at 3.
-inline int used_context(uint32_t mask) {
-  return std::min(3, __builtin_popcount(mask));
+// The residual context of a vertex: the parallelograms available, capped at 3 (0 when it fell
+// back to a neighbour). It is the same for every choice of parallelograms, so that choosing
+// does not favour the contexts trained most.
+inline int residual_context(const PredictionMesh::Candidates& c) {
+  return std::min(3, c.count);
 }
 
 // The flags of the parallelograms a prediction uses (constrained multi-parallelogram
 // prediction, as in Draco): with n > 1 candidates, one adaptive flag per candidate, with the
-// candidate count, its index and whether one is used already as context; the last flag is
-// implied when no earlier one is set. One candidate is always used.
-inline void encode_mask(RangeEncoder& encoder, GeometryModels& models, int n, uint32_t mask) {
+// candidate count, its index, whether one is used already and its spread as context; the last
+// flag is implied when no earlier one is set. One candidate is always used.
+inline void encode_mask(RangeEncoder& encoder, GeometryModels& models,
+                        const PredictionMesh::Candidates& c, uint32_t mask) {
+  const int n = c.count;
   if (n <= 1) return;
   bool any = false;
   for (int i = 0; i < n; ++i) {
     if (i == n - 1 && !any) return;
     const int bit = static_cast<int>(mask >> i & 1u);
-    BitModel& model = models.use[n - 2][i][any ? 1 : 0];
+    BitModel& model = models.use[n - 2][i][any ? 1 : 0][c.spread[static_cast<size_t>(i)]];
     encoder.encode(model, bit);
     any = any || bit != 0;
   }
 }
 
-inline uint32_t decode_mask(RangeDecoder& decoder, GeometryModels& models, int n) {
+inline uint32_t decode_mask(RangeDecoder& decoder, GeometryModels& models,
+                            const PredictionMesh::Candidates& c) {
+  const int n = c.count;
   if (n <= 1) return n == 1 ? 1u : 0u;
   uint32_t mask = 0;
   for (int i = 0; i < n; ++i) {
     if (i == n - 1 && mask == 0) return mask | 1u << i;
-    const int bit = decoder.decode(models.use[n - 2][i][mask != 0 ? 1 : 0]);
+    const int bit =
+        decoder.decode(models.use[n - 2][i][mask != 0 ? 1 : 0][c.spread[static_cast<size_t>(i)]]);
     mask |= static_cast<uint32_t>(bit) << i;
   }
   return mask;
@@ -330,14 +356,16 @@ inline double flag_cost(const BitModel& model, int bit) {
   return kCost[bit != 0 ? 4096 - p0 : p0];
 }
 
-inline double mask_cost(const GeometryModels& models, int n, uint32_t mask) {
+inline double mask_cost(const GeometryModels& models, const PredictionMesh::Candidates& c,
+                        uint32_t mask) {
+  const int n = c.count;
   if (n <= 1) return 0;
   double bits = 0;
   bool any = false;
   for (int i = 0; i < n; ++i) {
     if (i == n - 1 && !any) break;
     const int bit = static_cast<int>(mask >> i & 1u);
-    bits += flag_cost(models.use[n - 2][i][any ? 1 : 0], bit);
+    bits += flag_cost(models.use[n - 2][i][any ? 1 : 0][c.spread[static_cast<size_t>(i)]], bit);
     any = any || bit != 0;
   }
   return bits;
@@ -377,8 +405,8 @@ inline uint32_t choose_mask(const PredictionMesh& pm, const GeometryModels& mode
   double best_cost = 0;
   for (uint32_t mask = all; mask > 0; --mask) {
     const QPoint prediction = pm.combine(c, mask);
-    double cost = mask_cost(models, c.count, mask);
-    const auto& coders = models.residual[used_context(mask)][c.activity];
+    double cost = mask_cost(models, c, mask);
+    const auto& coders = models.residual[residual_context(c)][c.activity];
     for (size_t a = 0; a < 3; ++a) {
       cost += residual_cost(coders[a], int64_t{actual[a]} - prediction[a]);
     }
@@ -400,9 +428,9 @@ inline void encode_vertex(RangeEncoder& encoder, GeometryModels& models, Predict
   int context = 0;
   if (c.count > 0) {
     const uint32_t mask = choose_mask(pm, models, c, pm.q[v]);
-    encode_mask(encoder, models, c.count, mask);
+    encode_mask(encoder, models, c, mask);
     prediction = pm.combine(c, mask);
-    context = used_context(mask);
+    context = residual_context(c);
   }
   uint32_t largest = 0;
   for (size_t k = 0; k < 3; ++k) {
@@ -423,9 +451,9 @@ inline bool decode_vertex(RangeDecoder& decoder, GeometryModels& models, Predict
   QPoint prediction = c.fallback;
   int context = 0;
   if (c.count > 0) {
-    const uint32_t mask = decode_mask(decoder, models, c.count);
+    const uint32_t mask = decode_mask(decoder, models, c);
     prediction = pm.combine(c, mask);
-    context = used_context(mask);
+    context = residual_context(c);
   }
   uint32_t largest = 0;
   for (size_t k = 0; k < 3; ++k) {
