@@ -1,9 +1,11 @@
-// Lossless codec round trips: exact connectivity, positions within the quantization bound,
-// identical re-encoding, streaming equal to whole-file decoding.
+// Lossless codec round trips: exact connectivity, positions within the quantization bound and
+// equal to the quantized input bit for bit, identical re-encoding, streaming equal to whole-file
+// decoding.
 #include "codec/lossless_codec.h"
 
 #include <cmath>
 
+#include "codec/lossless_prediction.h"
 #include "codec/stream_decoder.h"
 #include "mesh/corner_table.h"
 #include "mesh/mesh_io.h"
@@ -35,6 +37,12 @@ void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
     ASSERT_LE(std::abs(d.x), bound);
     ASSERT_LE(std::abs(d.y), bound);
     ASSERT_LE(std::abs(d.z), bound);
+  }
+  // Bit for bit: every decoded position is the grid point of its quantized input position.
+  const lossless::Quantizer grid = lossless::Quantizer::fit(mesh.positions, qbits);
+  for (size_t v = 0; v < decoded->num_vertices(); ++v) {
+    const glm::dvec3 expected = grid.dequantize(grid.quantize(mesh.positions[order[v]]));
+    ASSERT_EQ(decoded->positions[v], expected) << "vertex " << v;
   }
   // Re-encoding the decoded mesh is stable: same size (positions are on the grid already).
   Result<std::vector<uint8_t>> again = encode_lossless(mesh, options);
