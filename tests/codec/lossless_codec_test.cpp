@@ -1,9 +1,11 @@
-// Lossless codec round trips: exact connectivity, positions within the quantization bound,
-// identical re-encoding, streaming equal to whole-file decoding.
+// Lossless codec round trips: exact connectivity, positions within the quantization bound and
+// equal to the quantized input bit for bit, identical re-encoding, streaming equal to whole-file
+// decoding.
 #include "codec/lossless_codec.h"
 
 #include <cmath>
 
+#include "codec/lossless_prediction.h"
 #include "codec/stream_decoder.h"
 #include "mesh/corner_table.h"
 #include "mesh/mesh_io.h"
@@ -36,6 +38,12 @@ void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
     ASSERT_LE(std::abs(d.y), bound);
     ASSERT_LE(std::abs(d.z), bound);
   }
+  // Bit for bit: every decoded position is the grid point of its quantized input position.
+  const lossless::Quantizer grid = lossless::Quantizer::fit(mesh.positions, qbits);
+  for (size_t v = 0; v < decoded->num_vertices(); ++v) {
+    const glm::dvec3 expected = grid.dequantize(grid.quantize(mesh.positions[order[v]]));
+    ASSERT_EQ(decoded->positions[v], expected) << "vertex " << v;
+  }
   // Re-encoding the decoded mesh is stable: same size (positions are on the grid already).
   Result<std::vector<uint8_t>> again = encode_lossless(mesh, options);
   ASSERT_TRUE(again.is_ok());
@@ -49,7 +57,8 @@ TopologyInfo topology(const IndexedMesh& mesh) {
   return table.is_ok() ? compute_topology(*table) : TopologyInfo{};
 }
 
-// Every manifold shared model and generated asset round-trips with the same topology.
+// Every manifold shared model and generated asset (CAD-like ones too: creases, fans, slivers,
+// where the encoder leaves out parallelograms) round-trips with the same topology.
 class LosslessModelRoundTrip : public testing::TestWithParam<const char*> {};
 
 TEST_P(LosslessModelRoundTrip, SameTopologyAndFaces) {
@@ -75,19 +84,20 @@ TEST_P(LosslessModelRoundTrip, SameTopologyAndFaces) {
   EXPECT_EQ(after.genus, before.genus);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, LosslessModelRoundTrip,
-                         testing::Values("glmark2-bunny.obj", "stanford-bunny.obj", "fandisk.obj",
-                                         "spot.obj", "rocker-arm.obj", "alligator.obj",
-                                         "beetle-alt.obj", "suzanne.obj", "teapot.obj",
-                                         "torus_g1.obj", "torus_g2.obj", "torus_g3.obj",
-                                         "sphere_3holes.obj", "two_spheres.obj"),
-                         [](const testing::TestParamInfo<const char*>& param) {
-                           std::string name = param.param;
-                           name = name.substr(0, name.find('.'));
-                           for (char& c : name)
-                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Models, LosslessModelRoundTrip,
+    testing::Values("glmark2-bunny.obj", "stanford-bunny.obj", "fandisk.obj", "spot.obj",
+                    "rocker-arm.obj", "alligator.obj", "beetle-alt.obj", "suzanne.obj",
+                    "teapot.obj", "torus_g1.obj", "torus_g2.obj", "torus_g3.obj",
+                    "sphere_3holes.obj", "two_spheres.obj", "cad/chamfered_box.obj",
+                    "cad/fan_cylinder.obj", "cad/lattice_g16.obj", "cad/plate_g20.obj",
+                    "cad/sliver_slab.obj", "cad/thin_plate_g12.obj", "cad/torus_chain.obj"),
+    [](const testing::TestParamInfo<const char*>& param) {
+      std::string name = param.param;
+      name = name.substr(0, name.find('.'));
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(LosslessCodec, Tetrahedron) {
   expect_lossless_round_trip(test::tetrahedron());
