@@ -30,7 +30,12 @@
 namespace sww {
 
 constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
-constexpr uint8_t kFormatVersion = 1;
+// Version 2: lossless payloads choose their parallelograms per vertex (codec/lossless_codec.h);
+// SwingWrapper payloads are the same in both versions (their new fields are flagged).
+constexpr uint8_t kFormatVersion = 2;
+// The first version whose lossless payloads this decoder reads: version 1's averaged every
+// parallelogram, and its files are refused with kUnsupported rather than misread.
+constexpr uint8_t kFirstLosslessVersion = 2;
 constexpr size_t kContainerHeaderSize = 16;
 
 enum class ContainerMode : uint8_t {

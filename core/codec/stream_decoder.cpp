@@ -53,6 +53,13 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
     header_ = *header;
     have_header_ = true;
     if (header_.mode == ContainerMode::kLossless) {
+      if (header_.version < kFirstLosslessVersion) {
+        return fail(Status(StatusCode::kUnsupported,
+                           "a lossless file of format version " + std::to_string(header_.version) +
+                               " (its geometry coded before version " +
+                               std::to_string(kFirstLosslessVersion) +
+                               "): re-encode it from its mesh with this version"));
+      }
       payload_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
     } else if (header_.mode == ContainerMode::kSwingWrapper) {
       payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size, options_);

@@ -21,9 +21,6 @@ constexpr double kMinCornerVolume = 0.15;
 constexpr size_t kMaxSides = 8;
 
 // Corner c = 3 f + k stands for face f's edge from t[k] to t[k + 1].
-inline uint32_t next_corner(uint32_t c) {
-  return c % 3 == 2 ? c - 2 : c + 1;
-}
 
 struct Topology {
   std::vector<uint32_t> opposite;  // per corner, the corner of the same edge in the other face

@@ -247,12 +247,36 @@ TEST(StreamDecoder, BadHeadersAreRefusedOnceComplete) {
   ASSERT_TRUE(d.feed(future.data(), 10).is_ok()) << "the version is judged with the header";
   const Status status = d.feed(future.data() + 10, future.size() - 10);
   EXPECT_EQ(status.code(), StatusCode::kUnsupported);
-  EXPECT_EQ(status.message(), "format version 2 is newer than this decoder (1)");
+  EXPECT_EQ(status.message(), "format version " + std::to_string(kFormatVersion + 1) +
+                                  " is newer than this decoder (" + std::to_string(kFormatVersion) +
+                                  ")");
   std::vector<uint8_t> mode = file;
   mode[5] = 7;
   StreamDecoder m;
   EXPECT_EQ(m.feed(mode.data(), mode.size()).message(),
             "unknown mode 7 (0 lossless, 1 swingwrapper)");
+}
+
+// A lossless file of an earlier version (its geometry coded another way) is refused by name,
+// not misread; SwingWrapper files of that version still decode.
+TEST(StreamDecoder, EarlierLosslessVersionIsRefused) {
+  for (const Sample& s : samples()) {
+    std::vector<uint8_t> old = s.file;
+    old[4] = kFirstLosslessVersion - 1;
+    // The CRC field (bytes 12..15, little-endian) covers bytes 4..11 and the payload.
+    const uint32_t crc = crc32_update(crc32(old.data() + 4, 8), old.data() + kContainerHeaderSize,
+                                      old.size() - kContainerHeaderSize);
+    for (int k = 0; k < 4; ++k) old[12 + k] = static_cast<uint8_t>(crc >> (8 * k));
+    Result<IndexedMesh> decoded = decode_swg(old);
+    if (s.mode == ContainerMode::kLossless) {
+      ASSERT_FALSE(decoded.is_ok()) << s.name;
+      EXPECT_EQ(decoded.status().code(), StatusCode::kUnsupported);
+      EXPECT_NE(decoded.status().message().find("re-encode"), std::string::npos)
+          << decoded.status().message();
+    } else {
+      EXPECT_TRUE(decoded.is_ok()) << s.name << ": " << decoded.status().message();
+    }
+  }
 }
 
 // A damaged CRC field: the payload decodes, and the stream learns of the damage only at the
