@@ -24,7 +24,7 @@ SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decode
     IndexedMesh sharp = decoded;
     SharpenStats stats;
     sharpen_mesh(sharp.positions, sharp.triangles, code, &stats);
-    if (stats.split_faces == 0) continue;
+    if (stats.split_faces == 0 && stats.snapped_vertices == 0) continue;
     const double after = symmetric_rms(probe, sharp);
     if (after < fit.rms_after) {
       fit.rms_after = after;

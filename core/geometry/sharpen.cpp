@@ -19,6 +19,8 @@ constexpr double kMinTurnCos = 0.02;
 // Three planes meet in a corner only if their normals' triple product is at least this.
 constexpr double kMinCornerVolume = 0.15;
 constexpr size_t kMaxSides = 8;
+// A side's plane comes from its faces within about 5 degrees of its mean normal.
+constexpr double kPlaneCos = 0.996;
 
 // Corner c = 3 f + k stands for face f's edge from t[k] to t[k + 1].
 inline uint32_t next_corner(uint32_t c) {
@@ -126,9 +128,11 @@ std::vector<uint8_t> classify_faces(const Topology& topo, const FaceGeometry& g,
   return kind;
 }
 
-// A smooth side: the area-weighted mean plane of a group of smooth faces.
+// A smooth side: a group of flat faces and its plane, the area-weighted mean of the group's
+// faces within kPlaneCos of the group's mean normal (faces leaning into a rounded strip would
+// tilt it).
 struct Side {
-  glm::dvec3 normal_sum{0.0}, centroid_sum{0.0}, unit{0.0};
+  glm::dvec3 normal_sum{0.0}, unit{0.0};
   double weight = 0, offset = 0;  // the plane: unit · x = offset
 };
 
@@ -150,19 +154,20 @@ class SideSet {
     }
     Side& side = sides_[s];
     side.normal_sum += a * n;
-    side.centroid_sum += a * g_.centroid[face];
     side.weight += a;
     side.unit = side.normal_sum / std::sqrt(glm::dot(side.normal_sum, side.normal_sum));
-    side.offset = glm::dot(side.unit, side.centroid_sum / side.weight);
+    members_.emplace_back(face, static_cast<uint32_t>(s));
   }
   void clear() {
     seen_.clear();
+    members_.clear();
     sides_.clear();
   }
   size_t size() const { return sides_.size(); }
-  // The sides by decreasing weight (ties by first appearance).
+  // The sides with their planes, by decreasing weight (ties by first appearance).
   std::vector<Side> by_weight() const {
     std::vector<Side> out = sides_;
+    fit_planes(out);
     std::stable_sort(out.begin(), out.end(),
                      [](const Side& a, const Side& b) { return a.weight > b.weight; });
     return out;
@@ -171,7 +176,30 @@ class SideSet {
  private:
   const FaceGeometry& g_;
   double cos_t_;
+  // Each side's plane through the core of its faces, those near its mean normal.
+  void fit_planes(std::vector<Side>& sides) const {
+    std::vector<glm::dvec3> normal(sides.size(), glm::dvec3(0.0)), centroid = normal;
+    std::vector<double> weight(sides.size(), 0.0);
+    for (const auto& [face, s] : members_) {
+      const glm::dvec3& n = g_.unit_normal[face];
+      const double a = glm::dot(n, sides[s].unit) >= kPlaneCos ? g_.area2[face] : 0.0;
+      normal[s] += a * n;
+      centroid[s] += a * g_.centroid[face];
+      weight[s] += a;
+    }
+    for (size_t s = 0; s < sides.size(); ++s) {
+      const double length = std::sqrt(glm::dot(normal[s], normal[s]));
+      if (length > 0) sides[s].unit = normal[s] / length;
+      if (weight[s] > 0) {
+        sides[s].offset = glm::dot(sides[s].unit, centroid[s] / weight[s]);
+      } else {
+        sides[s].unit = glm::dvec3(0.0);  // no core: a plane through nothing, never met
+      }
+    }
+  }
+
   std::vector<uint32_t> seen_;
+  std::vector<std::pair<uint32_t, uint32_t>> members_;  // (face, side) of each face kept
   std::vector<Side> sides_;
 };
 
@@ -257,6 +285,87 @@ bool place_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm:
     }
   }
   return true;
+}
+
+// How far a strip vertex may move onto a side's plane, in shortest edges around it.
+constexpr double kMaxSnapEdges = 2.0;
+constexpr int kPasses = 2;
+constexpr double kMinSnapWeight = 0.34;
+
+// The plane nearest to x among the (up to three) heaviest sides that weigh at least
+// kMinSnapWeight of the heaviest (a lone flat face inside a strip is no side); false if there
+// are fewer than two sides.
+bool nearest_plane(const SideSet& sides, const glm::dvec3& x, Side& plane) {
+  if (sides.size() < 2) return false;
+  const std::vector<Side> heaviest = sides.by_weight();
+  double best = HUGE_VAL;
+  const double light = kMinSnapWeight * heaviest[0].weight;
+  for (size_t s = 0; s < heaviest.size() && s < 3 && heaviest[s].weight >= light; ++s) {
+    const double d = std::abs(glm::dot(heaviest[s].unit, x) - heaviest[s].offset);
+    if (d < best) {
+      best = d;
+      plane = heaviest[s];
+    }
+  }
+  return true;
+}
+
+// Where vertex v of a chamfer face goes: onto the nearest plane of the sides its chamfer faces
+// see, if that is within reach (false when it stays).
+bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                 const Topology& topo, const std::vector<uint8_t>& kind, uint32_t v, SideSet& sides,
+                 glm::dvec3& target) {
+  sides.clear();
+  double shortest = HUGE_VAL;
+  bool chamfer = false;
+  for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
+    const uint32_t f = topo.star_faces[i];
+    if (kind[f] == kFixed) return false;
+    if (kind[f] != kChamfer) continue;
+    chamfer = true;
+    add_star_sides(topo, kind, triangles[f], sides);
+    for (uint32_t w : triangles[f]) {
+      const glm::dvec3 e = p[w] - p[v];
+      if (w != v) shortest = std::min(shortest, glm::dot(e, e));
+    }
+  }
+  Side plane;
+  if (!chamfer || !nearest_plane(sides, p[v], plane)) return false;
+  const double d = glm::dot(plane.unit, p[v]) - plane.offset;
+  if (!(d * d <= kMaxSnapEdges * kMaxSnapEdges * shortest)) return false;
+  target = p[v] - d * plane.unit;
+  return true;
+}
+
+// Moves the vertices of chamfer faces (the rounded strips) onto the nearest plane of the smooth
+// sides beside them, each move kept only if no face around the vertex turns over; the targets
+// come from the positions before any move, the moves are tried in vertex order.
+size_t snap_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                           const Topology& topo, const FaceGeometry& g,
+                           const std::vector<uint8_t>& kind, double cos_t) {
+  const auto num_vertices = static_cast<uint32_t>(p.size());
+  std::vector<std::pair<uint32_t, glm::dvec3>> moves;
+  SideSet sides(g, cos_t);
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    glm::dvec3 target;
+    if (snap_target(p, triangles, topo, kind, v, sides, target)) moves.emplace_back(v, target);
+  }
+  size_t moved = 0;
+  for (const auto& [v, target] : moves) {
+    const glm::dvec3 old = p[v];
+    p[v] = target;
+    bool ok = true;
+    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1] && ok; ++i) {
+      const Triangle& t = triangles[topo.star_faces[i]];
+      ok = keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]]);
+    }
+    if (ok) {
+      ++moved;
+    } else {
+      p[v] = old;
+    }
+  }
+  return moved;
 }
 
 }  // namespace
@@ -361,6 +470,28 @@ size_t flip_feature_edges(const std::vector<glm::dvec3>& p, std::vector<Triangle
 
 }  // namespace
 
+namespace {
+
+// One pass: classify the faces, snap the strips, classify again, split, then flip.
+void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
+                  double cos_t, SharpenStats& out) {
+  Topology topo = build_topology(positions.size(), triangles);
+  const FaceGeometry geometry = face_geometry(positions, triangles, topo);
+  const std::vector<uint8_t> strips = classify_faces(topo, geometry, cos_t);
+  out.snapped_vertices += snap_strip_vertices(positions, triangles, topo, geometry, strips, cos_t);
+  // Classify again on the snapped strips: faces now in a side's plane are no longer chamfers.
+  const FaceGeometry snapped = face_geometry(positions, triangles, topo);
+  const std::vector<uint8_t> kind = classify_faces(topo, snapped, cos_t);
+  const SplitPlan plan = plan_splits(positions, triangles, topo, snapped, kind, cos_t, out);
+  out.split_faces += plan.splits.size();
+  if (plan.splits.empty()) return;
+  const std::vector<Triangle> original = triangles;
+  const std::vector<uint32_t> part = apply_splits(positions, triangles, plan);
+  out.flipped_edges += flip_feature_edges(positions, triangles, original, topo, plan, part);
+}
+
+}  // namespace
+
 void sharpen_mesh(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
                   uint8_t code, SharpenStats* stats) {
   SharpenStats local;
@@ -368,16 +499,9 @@ void sharpen_mesh(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tri
   out = SharpenStats{};
   if (code == 0 || triangles.empty()) return;
   const double cos_t = sharpen_cos_threshold(code);
-  // Classify the faces, find the chamfer faces' new vertices, split, then flip.
-  Topology topo = build_topology(positions.size(), triangles);
-  const FaceGeometry geometry = face_geometry(positions, triangles, topo);
-  const std::vector<uint8_t> kind = classify_faces(topo, geometry, cos_t);
-  const SplitPlan plan = plan_splits(positions, triangles, topo, geometry, kind, cos_t, out);
-  out.split_faces = plan.splits.size();
-  if (plan.splits.empty()) return;
-  const std::vector<Triangle> original = triangles;
-  const std::vector<uint32_t> part = apply_splits(positions, triangles, plan);
-  out.flipped_edges = flip_feature_edges(positions, triangles, original, topo, plan, part);
+  // A second pass finds the chamfer faces the first one left (strips two wide, faces that saw
+  // one plane only) among the snapped vertices and split parts.
+  for (int pass = 0; pass < kPasses; ++pass) sharpen_pass(positions, triangles, cos_t, out);
 }
 
 }  // namespace sww

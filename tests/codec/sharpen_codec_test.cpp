@@ -172,9 +172,10 @@ TEST(Sharpen, CubeEdgesComeBackAndFacesStayFlat) {
   const double rounded = edge_rms(before, cube_edges());
   const double sharp = edge_rms(after, cube_edges());
   EXPECT_GT(rounded, 0.2 * L) << "the retiling rounds the edges";
-  // Measured: 0.29 L rounded, 0.14 L sharpened (faces two wide along the edges keep part of
-  // the rounding).
-  EXPECT_LT(sharp, 0.16 * L) << "rounded by " << rounded / L << " L";
+  // Measured: 0.29 L rounded, 0.12 L sharpened (0.14 L before strip vertices were snapped onto
+  // the sides' planes and a second pass added; faces two wide along the edges keep part of the
+  // rounding).
+  EXPECT_LT(sharp, 0.13 * L) << "rounded by " << rounded / L << " L";
   EXPECT_LT(sharp, 0.55 * rounded) << "rounded by " << rounded / L << " L";
   // Every vertex, old or new, on the cube's surface: the flat faces stayed flat.
   double off = 0;
@@ -199,8 +200,9 @@ TEST(Sharpen, CylinderRimsComeBack) {
   }
   const double rounded = edge_rms(before, rims);
   const double sharp = edge_rms(after, rims);
-  // Measured: 0.31 L rounded, 0.21 L sharpened.
-  EXPECT_LT(sharp, 0.75 * rounded) << "rounded by " << rounded / L << " L";
+  // Measured: 0.31 L rounded, 0.20 L sharpened (0.21 L before strip vertices were snapped and
+  // a second pass added).
+  EXPECT_LT(sharp, 0.70 * rounded) << "rounded by " << rounded / L << " L";
   EXPECT_LT(sharp, 0.25 * L) << "rounded by " << rounded / L << " L";
   // The caps stay flat.
   for (const glm::dvec3& p : after.positions) {
