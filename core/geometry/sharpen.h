@@ -10,7 +10,9 @@
 // planes of the smooth regions around it meet (the line of two planes, at the point nearest the
 // triangle's centroid; the point of three at a corner), and the edges between two split
 // chamfer triangles whose ends lie on different sides are flipped so that the new vertices join
-// up along the recovered edge.
+// up along the recovered edge. Before the splits, the vertices of chamfer triangles (those in
+// the rounded strip) move onto the nearest side's plane, and the faces are classified again.
+// The whole runs twice: the second pass finds what the first left rounded.
 //
 // The classification, for a threshold angle θ (cos θ = 1 - 2 (code / 256)², so that the code is
 // 256 sin(θ/2) and no trigonometry is needed to decode it):
@@ -19,7 +21,12 @@
 //     flat face across an edge that is not sharp; every other face is a chamfer face;
 //   - the sides of a chamfer face are the smooth faces around its corners (around those of its
 //     edge neighbours when its own corners see fewer than two), grouped greedily by normal
-//     (within θ of a group's mean), each group's plane through its faces' centroids.
+//     (within θ of a group's mean); a group's plane has the mean normal of its faces within
+//     about 5 degrees of the group's mean and runs through their centroids;
+//   - a strip vertex (of a chamfer face, none of its faces fixed) goes onto the plane nearest
+//     to it among the up to three heaviest sides its chamfer faces see that weigh at least a
+//     third of the heaviest, if that is within two of its shortest chamfer edges and turns none
+//     of its faces over.
 // A new vertex is kept only if it lies within twice the face's longest edge of its centroid and
 // none of the three new triangles turns over against the old face; a flip only if neither new
 // triangle turns over. Faces on a boundary, a non-manifold edge or of zero area are never
