@@ -139,11 +139,12 @@ struct Side {
 // The sides around a chamfer face, gathered face by face.
 class SideSet {
  public:
-  SideSet(const FaceGeometry& g, double cos_t) : g_(g), cos_t_(cos_t) {}
+  SideSet(const FaceGeometry& g, double cos_t)
+      : g_(g), cos_t_(cos_t), stamp_of_(g.area2.size(), 0) {}
 
   void add(uint32_t face) {
-    if (std::find(seen_.begin(), seen_.end(), face) != seen_.end()) return;
-    seen_.push_back(face);
+    if (stamp_of_[face] == stamp_) return;
+    stamp_of_[face] = stamp_;
     const glm::dvec3& n = g_.unit_normal[face];
     const double a = g_.area2[face];
     size_t s = 0;
@@ -159,7 +160,7 @@ class SideSet {
     members_.emplace_back(face, static_cast<uint32_t>(s));
   }
   void clear() {
-    seen_.clear();
+    ++stamp_;  // forgets every face seen (wraps only after 2^32 sets, far more than faces)
     members_.clear();
     sides_.clear();
   }
@@ -198,7 +199,8 @@ class SideSet {
     }
   }
 
-  std::vector<uint32_t> seen_;
+  uint32_t stamp_ = 1;
+  std::vector<uint32_t> stamp_of_;  // per face, the stamp of the set that last saw it
   std::vector<std::pair<uint32_t, uint32_t>> members_;  // (face, side) of each face kept
   std::vector<Side> sides_;
 };
