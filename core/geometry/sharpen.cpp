@@ -33,37 +33,9 @@ struct Topology {
   std::vector<uint32_t> star_start, star_faces;  // faces around each vertex, in face order
 };
 
-Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triangles) {
+// The faces around each vertex, in face order.
+void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, Topology& topo) {
   const size_t n = triangles.size();
-  Topology topo;
-  topo.opposite.assign(3 * n, kNone);
-  topo.fixed.assign(n, 0);
-  std::vector<std::pair<uint64_t, uint32_t>> edges;
-  edges.reserve(3 * n);
-  for (size_t f = 0; f < n; ++f) {
-    const Triangle& t = triangles[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) topo.fixed[f] = 1;
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t a = t[k], b = t[(k + 1) % 3];
-      edges.emplace_back((uint64_t{std::min(a, b)} << 32) | std::max(a, b),
-                         static_cast<uint32_t>(3 * f + k));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    const uint32_t c0 = edges[i].second, c1 = edges[i + 1 < j ? i + 1 : i].second;
-    const bool paired =
-        j - i == 2 && triangles[c0 / 3][c0 % 3] == triangles[c1 / 3][(c1 % 3 + 1) % 3];
-    if (paired) {
-      topo.opposite[c0] = c1;
-      topo.opposite[c1] = c0;
-    } else {
-      for (size_t e = i; e < j; ++e) topo.fixed[edges[e].second / 3] = 1;
-    }
-    i = j;
-  }
   topo.star_start.assign(num_vertices + 1, 0);
   for (const Triangle& t : triangles) {
     for (uint32_t v : t) ++topo.star_start[v + 1];
@@ -73,6 +45,44 @@ Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triang
   std::vector<uint32_t> fill(topo.star_start.begin(), topo.star_start.end() - 1);
   for (size_t f = 0; f < n; ++f) {
     for (uint32_t v : triangles[f]) topo.star_faces[fill[v]++] = static_cast<uint32_t>(f);
+  }
+}
+
+// Corner c's opposite from the faces around its first vertex: the one corner running the other
+// way, none other the same way; kNone on a boundary or a non-manifold edge.
+uint32_t find_opposite(const std::vector<Triangle>& triangles, const Topology& topo, uint32_t c) {
+  const uint32_t a = triangles[c / 3][c % 3], b = triangles[c / 3][(c % 3 + 1) % 3];
+  uint32_t opposite = kNone, count = 0;
+  for (uint32_t i = topo.star_start[a]; i < topo.star_start[a + 1]; ++i) {
+    const uint32_t g = topo.star_faces[i];
+    const Triangle& t = triangles[g];
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t u = t[k], w = t[(k + 1) % 3];
+      if (u == b && w == a) {
+        opposite = 3 * g + k;
+        ++count;
+      } else if (u == a && w == b && 3 * g + k != c) {
+        count += 2;
+      }
+    }
+  }
+  return count == 1 ? opposite : kNone;
+}
+
+Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triangles) {
+  const size_t n = triangles.size();
+  Topology topo;
+  topo.opposite.assign(3 * n, kNone);
+  topo.fixed.assign(n, 0);
+  build_stars(num_vertices, triangles, topo);
+  for (size_t f = 0; f < n; ++f) {
+    const Triangle& t = triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) topo.fixed[f] = 1;
+    for (uint32_t k = 0; k < 3; ++k) {
+      const auto c = static_cast<uint32_t>(3 * f + k);
+      topo.opposite[c] = find_opposite(triangles, topo, c);
+      if (topo.opposite[c] == kNone) topo.fixed[f] = 1;
+    }
   }
   return topo;
 }
