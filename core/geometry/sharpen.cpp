@@ -301,8 +301,10 @@ bool place_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm:
 
 // How far a strip vertex may move onto a side's plane, in shortest edges around it.
 constexpr double kMaxSnapEdges = 2.0;
-constexpr int kPasses = 2;
+// A side a strip vertex may snap to weighs at least this fraction of the heaviest side.
 constexpr double kMinSnapWeight = 0.34;
+// Passes of classifying, snapping, splitting and flipping.
+constexpr int kPasses = 2;
 
 // The plane nearest to x among the (up to three) heaviest sides that weigh at least
 // kMinSnapWeight of the heaviest (a lone flat face inside a strip is no side); false if there

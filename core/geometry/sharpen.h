@@ -56,7 +56,7 @@ inline double sharpen_cos_threshold(uint8_t code) {
 constexpr uint8_t kDefaultSharpenCode = 66;
 
 struct SharpenStats {
-  size_t chamfer_faces = 0;     // faces classified as chamfer
+  size_t chamfer_faces = 0;     // faces classified as chamfer (summed over the passes)
   size_t split_faces = 0;       // chamfer faces split at a new vertex
   size_t flipped_edges = 0;     // edges turned to run along a recovered feature
   size_t snapped_vertices = 0;  // strip vertices moved onto a side's plane
