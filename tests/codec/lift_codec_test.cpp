@@ -17,20 +17,14 @@
 #include "mesh/mesh_io.h"
 #include "metrics/surface_distance.h"
 #include "retile/retiler.h"
+#include "support/retile_support.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
 namespace sww {
 namespace {
 
-RetileResult retile_or_die(const IndexedMesh& mesh, double triangles) {
-  RetileOptions options;
-  options.angle_bits = 8;
-  options.edge_length = edge_length_for_triangles(mesh, triangles);
-  Result<RetileResult> r = retile(mesh, options);
-  EXPECT_TRUE(r.is_ok()) << r.status().message();
-  return r.is_ok() ? std::move(*r) : RetileResult{};
-}
+using test::retile_or_die;
 
 std::vector<uint8_t> encode_with_lift(const RetileResult& r, uint8_t lift) {
   SwingWrapperEncodeOptions options;

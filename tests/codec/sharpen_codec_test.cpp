@@ -21,6 +21,7 @@
 #include "mesh/mesh_validate.h"
 #include "metrics/triangle_bvh.h"
 #include "retile/retiler.h"
+#include "support/retile_support.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {
@@ -95,14 +96,7 @@ IndexedMesh cylinder(uint32_t segments) {
   return m;
 }
 
-RetileResult retile_or_die(const IndexedMesh& mesh, double triangles) {
-  RetileOptions options;
-  options.angle_bits = 8;
-  options.edge_length = edge_length_for_triangles(mesh, triangles);
-  Result<RetileResult> r = retile(mesh, options);
-  EXPECT_TRUE(r.is_ok()) << r.status().message();
-  return r.is_ok() ? std::move(*r) : RetileResult{};
-}
+using test::retile_or_die;
 
 std::vector<uint8_t> encode_with(const RetileResult& r, uint8_t lift, uint8_t sharpen) {
   SwingWrapperEncodeOptions options;
