@@ -10,7 +10,6 @@
 #include "codec/surface_probe.h"
 #include "geometry/lift.h"
 #include "metrics/triangle_bvh.h"
-#include "retile/retiler.h"
 
 namespace sww {
 namespace {
@@ -73,10 +72,6 @@ uint8_t fit_lift_code(const SurfaceProbe& probe, const IndexedMesh& decoded) {
   }
   const double code = std::round(c * static_cast<double>(kLiftSteps));
   return static_cast<uint8_t>(std::clamp(code, 0.0, static_cast<double>(kLiftSteps - 1)));
-}
-
-uint8_t fit_lift(const SurfaceProbe& probe, const RetileResult& retiled) {
-  return fit_lift_code(probe, without_holes(retiled));
 }
 
 }  // namespace sww

@@ -12,13 +12,9 @@
 namespace sww {
 
 class SurfaceProbe;
-struct RetileResult;
 
 // The lift code (1..255, or 0 when lifting does not help) for the decoded mesh `decoded`
 // (visible faces only) of the probe's M.
 uint8_t fit_lift_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
-
-// The same for a retiling of the probe's M (its hole faces left out).
-uint8_t fit_lift(const SurfaceProbe& probe, const RetileResult& retiled);
 
 }  // namespace sww

@@ -13,9 +13,11 @@
 #include <thread>
 
 #include "codec/lift_fit.h"
+#include "codec/sharpen_fit.h"
 #include "codec/surface_probe.h"
 #include "common/checks.h"
 #include "common/numeric.h"
+#include "geometry/lift.h"
 #include "mesh/mesh_measures.h"
 
 namespace sww {
@@ -151,9 +153,12 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
   if (!settings.auto_lift && !settings.auto_sharpen) return Status::ok();
   Result<SurfaceProbe> probe = SurfaceProbe::build(mesh);
   if (!probe.is_ok()) return probe.status();
-  if (settings.auto_lift) codec.lift = fit_lift(*probe, retiled);
+  // What the decoder delivers before its last steps, lifted in place once the lift is known.
+  IndexedMesh delivered = without_holes(retiled);
+  if (settings.auto_lift) codec.lift = fit_lift_code(*probe, delivered);
   if (settings.auto_sharpen) {
-    *sharpen = fit_sharpen(*probe, retiled, codec.lift);
+    apply_lift(delivered.positions, delivered.triangles, codec.lift);
+    *sharpen = fit_sharpen_code(*probe, delivered);
     codec.sharpen = sharpen->code;
   }
   return Status::ok();

@@ -34,10 +34,6 @@ SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decode
   return fit;
 }
 
-SharpenFit fit_sharpen(const SurfaceProbe& probe, const RetileResult& retiled, uint8_t lift) {
-  return fit_sharpen_code(probe, decoded_mesh(retiled, lift, 0));
-}
-
 IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen) {
   IndexedMesh m = without_holes(retiled);
   apply_lift(m.positions, m.triangles, lift);

@@ -27,9 +27,6 @@ constexpr uint8_t kSharpenCandidates[] = {33, 44, 55, 66, 88, 108};
 // probe's M.
 SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
-// The same for a retiling of the probe's M with the lift code `lift` applied.
-SharpenFit fit_sharpen(const SurfaceProbe& probe, const RetileResult& retiled, uint8_t lift);
-
 // The mesh a decoder delivers for `retiled` with these lift and sharpening codes.
 IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen);
 

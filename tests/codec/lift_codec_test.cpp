@@ -10,6 +10,7 @@
 #include "bitstream/container.h"
 #include "codec/lift_fit.h"
 #include "codec/rate_control.h"
+#include "codec/sharpen_fit.h"
 #include "codec/stream_decoder.h"
 #include "codec/surface_probe.h"
 #include "codec/swingwrapper_codec.h"
@@ -35,11 +36,9 @@ std::vector<uint8_t> encode_with_lift(const RetileResult& r, uint8_t lift) {
   return file.is_ok() ? *file : std::vector<uint8_t>{};
 }
 
-// M' as the encoder has it, lifted by `lift` the way the decoder must.
+// M' as the encoder has it, lifted by `lift` the way the decoder must (no sharpening).
 IndexedMesh lifted(const RetileResult& r, uint8_t lift) {
-  IndexedMesh m = without_holes(r);
-  apply_lift(m.positions, m.triangles, lift);
-  return m;
+  return decoded_mesh(r, lift, 0);
 }
 
 size_t differing_positions(const IndexedMesh& a, const IndexedMesh& b) {
@@ -131,7 +130,7 @@ TEST(Lift, FittedStrengthHalvesTheChordalErrorOfASphere) {
   const RetileResult r = retile_or_die(sphere, 600);
   Result<SurfaceProbe> probe = SurfaceProbe::build(sphere);
   ASSERT_TRUE(probe.is_ok()) << probe.status().message();
-  const uint8_t code = fit_lift(*probe, r);
+  const uint8_t code = fit_lift_code(*probe, without_holes(r));
   EXPECT_GT(code, 0.15 * kLiftSteps);
   EXPECT_LT(code, 0.5 * kLiftSteps);
   MeasureOptions measure;

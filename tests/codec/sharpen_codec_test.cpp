@@ -293,12 +293,12 @@ TEST(Sharpen, EncoderLeavesASmoothShapeAloneOrBetter) {
   const RetileResult r = retile_or_die(sphere, 600);
   Result<SurfaceProbe> sphere_probe = SurfaceProbe::build(sphere);
   ASSERT_TRUE(sphere_probe.is_ok()) << sphere_probe.status().message();
-  const SharpenFit fit = fit_sharpen(*sphere_probe, r, 0);
+  const SharpenFit fit = fit_sharpen_code(*sphere_probe, without_holes(r));
   EXPECT_LE(fit.rms_after, fit.rms_before);
   const IndexedMesh box = cube(4);
   Result<SurfaceProbe> box_probe = SurfaceProbe::build(box);
   ASSERT_TRUE(box_probe.is_ok());
-  const SharpenFit cad = fit_sharpen(*box_probe, retile_or_die(box, 1200), 0);
+  const SharpenFit cad = fit_sharpen_code(*box_probe, without_holes(retile_or_die(box, 1200)));
   EXPECT_NE(cad.code, 0) << "a cube gains from its edges";
   EXPECT_LT(cad.rms_after, 0.5 * cad.rms_before);
 }
