@@ -33,11 +33,13 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   SwingWrapperHeader header;
   std::optional<SwTraversal> traversal;
   DecodeOptions options;
-  std::vector<glm::dvec3> lifted;  // the positions after the lift, once done (with a lift)
-  // The sharpened mesh, once done (when sharpen_code != 0).
+  // Once done with a lift or sharpening: the positions after them, and with sharpening
+  // (sharpen_code != 0) its faces.
   uint8_t sharpen_code = 0;
-  std::vector<glm::dvec3> sharp_positions;
+  std::vector<glm::dvec3> final_positions;
   std::vector<Triangle> sharp_triangles;
+
+  bool has_last_steps() const { return header.lift != 0 || sharpen_code != 0; }
 
   Status fail(Status status) {
     phase = Phase::kFailed;
@@ -53,17 +55,16 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
 // The decoder's last steps, once every face is in: the lift, then the sharpener.
 void SwingWrapperPayloadDecoder::State::finish() {
   const SwTraversal& t = *traversal;
-  if (header.lift != 0) {
-    lifted = t.positions();
-    apply_lift(lifted, t.visible_triangles(), header.lift);
-  }
   sharpen_code = header.sharpen;
   if (options.sharpen == SharpenMode::kOff) sharpen_code = 0;
   if (options.sharpen == SharpenMode::kOn && sharpen_code == 0) sharpen_code = kDefaultSharpenCode;
-  if (sharpen_code != 0) {
-    sharp_positions = header.lift != 0 ? lifted : t.positions();
-    sharp_triangles = t.visible_triangles();
-    sharpen_mesh(sharp_positions, sharp_triangles, sharpen_code);
+  if (has_last_steps()) {
+    final_positions = t.positions();
+    apply_lift(final_positions, t.visible_triangles(), header.lift);
+    if (sharpen_code != 0) {
+      sharp_triangles = t.visible_triangles();
+      sharpen_mesh(final_positions, sharp_triangles, sharpen_code);
+    }
   }
   phase = Phase::kDone;
 }
@@ -162,9 +163,9 @@ bool SwingWrapperPayloadDecoder::done() const {
 }
 
 const std::vector<glm::dvec3>& SwingWrapperPayloadDecoder::positions() const {
-  const bool done = state_->phase == State::Phase::kDone;
-  if (done && state_->sharpen_code != 0) return state_->sharp_positions;
-  if (done && state_->header.lift != 0) return state_->lifted;
+  if (state_->phase == State::Phase::kDone && state_->has_last_steps()) {
+    return state_->final_positions;
+  }
   return state_->traversal ? state_->traversal->positions() : kNoPositions;
 }
 const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
