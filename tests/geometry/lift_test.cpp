@@ -12,22 +12,6 @@
 namespace sww {
 namespace {
 
-// An n x n grid of unit squares in z = 0, split into triangles; its rim is a boundary.
-IndexedMesh flat_grid(uint32_t n) {
-  IndexedMesh m;
-  for (uint32_t y = 0; y <= n; ++y) {
-    for (uint32_t x = 0; x <= n; ++x) m.positions.push_back({x, y, 0.0});
-  }
-  for (uint32_t y = 0; y < n; ++y) {
-    for (uint32_t x = 0; x < n; ++x) {
-      const uint32_t v = y * (n + 1) + x;
-      m.triangles.push_back({v, v + 1, v + n + 2});
-      m.triangles.push_back({v, v + n + 2, v + n + 1});
-    }
-  }
-  return m;
-}
-
 // Area-weighted RMS of |p| - 1 over a barycentric grid of points on every triangle.
 double sphere_rms_error(const IndexedMesh& m) {
   constexpr int kSteps = 8;
@@ -63,7 +47,8 @@ TEST(Lift, OutwardOnASphereWithTheUmbrellaDepth) {
 }
 
 TEST(Lift, ZeroOnFlatRegionsAndBoundaries) {
-  IndexedMesh grid = flat_grid(6);
+  // A 6 x 6 grid of unit squares in z = 0; its rim is a boundary.
+  IndexedMesh grid = test::make_square(0, 0, 6, 6, 0, 6);
   // Raise one interior vertex: it moves (further up), its boundary neighbours do not.
   grid.positions[1 * 7 + 1].z = 0.25;
   const std::vector<glm::dvec3> offsets = lift_offsets(grid.positions, grid.triangles);
