@@ -5,6 +5,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "geometry/sin_cos.h"
+
 namespace sww {
 namespace {
 
@@ -48,9 +50,9 @@ AngleQuantizer::AngleQuantizer(int bits) : bits_(bits) {
   cos_.resize(n);
   sin_.resize(n);
   for (uint32_t k = 0; k < n; ++k) {
-    const double a = angle(k);
-    cos_[k] = std::cos(a);
-    sin_[k] = std::sin(a);
+    const SinCos sc = exact_sin_cos(angle(k));
+    cos_[k] = sc.cos;
+    sin_[k] = sc.sin;
   }
 }
 

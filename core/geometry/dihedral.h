@@ -7,8 +7,8 @@
 // a dihedral angle of 180 degrees), positive towards the side opposite that triangle's normal.
 //
 // Encoder and decoder must call these functions on the same (decoded) inputs: they use only
-// +, -, *, /, sqrt and a cosine/sine table filled the same way on both sides, with FP
-// contraction off (see CMakeLists.txt), so the results agree to the last bit.
+// +, -, *, /, sqrt and a cosine/sine table that exact_sin_cos() fills without libm, with FP
+// contraction off (see CMakeLists.txt), so the results agree to the last bit on every platform.
 #pragma once
 
 #include <cstdint>
