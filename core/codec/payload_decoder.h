@@ -14,6 +14,12 @@ namespace sww {
 // Empty lists, for a decoder that has none yet.
 inline const std::vector<glm::dvec3> kNoPositions;
 inline const std::vector<Triangle> kNoTriangles;
+inline const std::vector<uint8_t> kNoLabels;
+
+// Face labels beyond the Clers symbols 0..5 (edgebreaker/clers.h): a component's first face,
+// and a part of a face that the sharpener split off and appended.
+constexpr uint8_t kFirstFaceLabel = 6;
+constexpr uint8_t kSplitFaceLabel = 7;
 
 // Whether the decoder sharpens a SwingWrapper mesh (geometry/sharpen.h) at its end: as the
 // header says (kAuto), always (kOn: the header's threshold, else kDefaultSharpenCode), never.
@@ -41,6 +47,10 @@ class PayloadDecoder {
   // The number of triangles of the finished mesh, once known (0 before); an upper bound where
   // the faces that close holes are only known one by one (SwingWrapper).
   virtual size_t expected_triangles() const = 0;
+  // What made each of triangles(), where the mode keeps it (SwingWrapper; empty otherwise): the
+  // Clers symbol of the face as a number (Clers::kC = 0 ... kM = 5), kFirstFaceLabel or
+  // kSplitFaceLabel.
+  virtual const std::vector<uint8_t>& labels() const { return kNoLabels; }
 
  protected:
   PayloadDecoder() = default;

@@ -103,6 +103,10 @@ const std::vector<Triangle>& StreamDecoder::triangles() const {
   return payload_ ? payload_->triangles() : kNoTriangles;
 }
 
+const std::vector<uint8_t>& StreamDecoder::labels() const {
+  return payload_ ? payload_->labels() : kNoLabels;
+}
+
 IndexedMesh StreamDecoder::mesh() const {
   // Vertices that only faces closing holes used are not part of the delivered mesh.
   const std::vector<glm::dvec3>& all = positions();

@@ -41,6 +41,9 @@ class StreamDecoder {
 
   const std::vector<glm::dvec3>& positions() const;
   const std::vector<Triangle>& triangles() const;
+  // What made each of triangles() (SwingWrapper files; empty for lossless ones): see
+  // PayloadDecoder::labels().
+  const std::vector<uint8_t>& labels() const;
   // The mesh decoded so far (a copy).
   IndexedMesh mesh() const;
 

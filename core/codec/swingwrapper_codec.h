@@ -170,6 +170,7 @@ class SwingWrapperPayloadDecoder final : public PayloadDecoder {
   // The number of faces of M', once the header is in (0 before): with holes, the faces that
   // close them too, so more than triangles() will hold.
   size_t expected_triangles() const override;
+  const std::vector<uint8_t>& labels() const override;
   // L as derived from the first component (0 before it is decoded).
   double edge_length() const;
   // The threshold code the sharpener ran with once done (0: it did not run).

@@ -38,6 +38,7 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   uint8_t sharpen_code = 0;
   std::vector<glm::dvec3> final_positions;
   std::vector<Triangle> sharp_triangles;
+  std::vector<uint8_t> sharp_labels;
 
   bool has_last_steps() const { return header.lift != 0 || sharpen_code != 0; }
 
@@ -64,6 +65,8 @@ void SwingWrapperPayloadDecoder::State::finish() {
     if (sharpen_code != 0) {
       sharp_triangles = t.visible_triangles();
       sharpen_mesh(final_positions, sharp_triangles, sharpen_code);
+      sharp_labels = t.visible_labels();
+      sharp_labels.resize(sharp_triangles.size(), kSplitFaceLabel);
     }
   }
   phase = Phase::kDone;
@@ -173,6 +176,12 @@ const std::vector<Triangle>& SwingWrapperPayloadDecoder::triangles() const {
     return state_->sharp_triangles;
   }
   return state_->traversal ? state_->traversal->visible_triangles() : kNoTriangles;
+}
+const std::vector<uint8_t>& SwingWrapperPayloadDecoder::labels() const {
+  if (state_->phase == State::Phase::kDone && state_->sharpen_code != 0) {
+    return state_->sharp_labels;
+  }
+  return state_->traversal ? state_->traversal->visible_labels() : kNoLabels;
 }
 size_t SwingWrapperPayloadDecoder::expected_triangles() const {
   return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);

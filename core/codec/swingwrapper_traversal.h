@@ -186,6 +186,7 @@ class SwTraversal {
     boundary_.start_component(v, v + 1, v + 2);
     ++components_;
     prev1_ = prev2_ = kNoSymbol;
+    face_label_ = kFirstFaceLabel;
     code_hole(io, 2, hole);
     sync_sizing();
     return Status::ok();
@@ -218,10 +219,15 @@ class SwTraversal {
   // Keeps the hole flag of the face just added; only the other faces are delivered.
   void record_hole(uint32_t hole) {
     holes_.push_back(static_cast<uint8_t>(hole));
-    if (hole == 0) visible_.push_back(boundary_.triangles().back());
+    if (hole == 0) {
+      visible_.push_back(boundary_.triangles().back());
+      visible_labels_.push_back(face_label_);
+    }
   }
 
   const std::vector<Triangle>& visible_triangles() const { return visible_; }
+  // The label of each of visible_triangles() (see PayloadDecoder::labels()).
+  const std::vector<uint8_t>& visible_labels() const { return visible_labels_; }
   const std::vector<uint8_t>& hole_flags() const { return holes_; }
 
   // One face across the current gate: its symbol, then what the symbol carries, then the
@@ -235,6 +241,7 @@ class SwTraversal {
     const bool hole_first = code_symbol(io, gate, p, values, symbol);
     if (symbol >= kNumClersSymbols) return corrupt("invalid clers symbol");
     values.symbol = static_cast<Clers>(symbol);
+    face_label_ = static_cast<uint8_t>(symbol);
     const Result<uint32_t> face = apply_symbol(io, gate, p, hole_first, values);
     if (!face.is_ok()) return face.status();
     SWW_RETURN_IF_ERROR(code_face_hole(io, gate, values));
@@ -515,6 +522,8 @@ class SwTraversal {
   std::vector<uint8_t> holes_;       // per face
   std::vector<uint8_t> near_hole_;   // per vertex: on a hole face (dummy-vertex holes)
   std::vector<Triangle> visible_;    // the faces that are not holes, in order
+  std::vector<uint8_t> visible_labels_;
+  uint8_t face_label_ = kFirstFaceLabel;  // of the face being coded
   std::vector<glm::dvec3> positions_;
   std::vector<std::pair<double, uint32_t>> candidates_;
   double edge_length_ = 0, height_ = 0;

@@ -212,6 +212,36 @@ TEST(StreamDecoder, PartialTrianglesArePrefixesOfTheFinalOnes) {
   }
 }
 
+TEST(StreamDecoder, LabelsAreTheRetilersClersLabels) {
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(test::sphere(4), 2000);
+  Result<RetileResult> r =
+      retile(test::merged(test::sphere(4), test::sphere(2), {3, 0, 0}), options);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  SwingWrapperEncodeOptions encode;
+  encode.angle_bits = options.angle_bits;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(*r, encode);
+  ASSERT_TRUE(file.is_ok()) << file.status().message();
+  std::vector<uint8_t> expected;
+  for (size_t f = 0; f < r->face_labels.size(); ++f) {
+    expected.push_back(r->starts_component[f] ? kFirstFaceLabel
+                                              : static_cast<uint8_t>(r->face_labels[f]));
+  }
+  EXPECT_EQ(std::count(expected.begin(), expected.end(), kFirstFaceLabel), 2);
+  StreamDecoder d;
+  for (size_t offset = 0; offset < file->size(); offset += 97) {
+    ASSERT_TRUE(d.feed(file->data() + offset, std::min<size_t>(97, file->size() - offset)).is_ok());
+    ASSERT_EQ(d.labels().size(), d.triangles().size()) << "after " << offset << " bytes";
+    EXPECT_TRUE(std::equal(d.labels().begin(), d.labels().end(), expected.begin()));
+  }
+  ASSERT_TRUE(d.done());
+  EXPECT_EQ(d.labels(), expected);
+  StreamDecoder lossless_decoder;
+  const std::vector<uint8_t> lossless_file = lossless(test::sphere(2));
+  ASSERT_TRUE(lossless_decoder.feed(lossless_file.data(), lossless_file.size()).is_ok());
+  EXPECT_TRUE(lossless_decoder.labels().empty()) << "lossless files keep no labels";
+}
+
 TEST(StreamDecoder, ErrorsAreSticky) {
   const std::vector<uint8_t>& file = samples()[0].file;
   // Bytes after the end of the file.
