@@ -16,6 +16,16 @@ option(SWW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SWW_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(SWW_WERROR "Treat warnings as errors" ON)
 set(SWW_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
+# The WebAssembly decoder (web/) needs Debian's emscripten and node; the sanitizer tree skips it.
+find_program(SWW_EMCMAKE emcmake)
+find_program(SWW_NODE node)
+if(SWW_EMCMAKE AND SWW_NODE AND NOT SWW_SANITIZE)
+  set(sww_web_default ON)
+else()
+  set(sww_web_default OFF)
+endif()
+option(SWW_BUILD_WEB "Build and test the WebAssembly decoder (web/, emscripten + node)"
+       ${sww_web_default})
 set(SWW_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
     "Folder with the shared test meshes (tests skip when it is absent)")
 
@@ -62,6 +72,9 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/third_party/CMakeLists.txt")
   add_subdirectory(third_party)
 endif()
 add_subdirectory(app)
+if(SWW_BUILD_WEB)
+  include(web/web.cmake)
+endif()
 
 if(SWW_BUILD_TESTS)
   enable_testing()

@@ -38,3 +38,14 @@ sww_test_suite(reliability DEPS sww_core)
 if(TARGET sww_viewer_logic)
   sww_test_suite(viewer DEPS sww_viewer_logic)
 endif()
+
+# The WebAssembly decoder against the native one (web/test/, run by node): the native side is
+# sww_decode_dump.
+if(SWW_BUILD_WEB)
+  add_executable(sww_decode_dump web/decode_dump.cpp)
+  target_link_libraries(sww_decode_dump PRIVATE sww_core)
+  add_test(NAME web.WasmDecoderMatchesNative
+           COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/decoder.test.mjs")
+  set_tests_properties(web.WasmDecoderMatchesNative PROPERTIES TIMEOUT 900
+    ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_DECODE_DUMP=$<TARGET_FILE:sww_decode_dump>;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CORPUS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/fuzz_decode_swg;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets;SWW_MODELS_DEFAULT=${SWW_MODELS_DIR}")
+endif()
