@@ -55,6 +55,8 @@ endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
+# Debian's tinygltf: a shared library built from tiny_gltf.h (target TinyGLTF::TinyGLTF).
+find_package(TinyGLTF CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(assets)

@@ -32,6 +32,9 @@ target_include_directories(sww_mesh_base PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sww_mesh_base PUBLIC sww_common)
 target_compile_options(sww_mesh_base PRIVATE ${SWW_CORE_WARNINGS})
 sww_module(mesh DEPS sww_mesh_base OpenMeshCore Threads::Threads EXCLUDE corner_table.cpp mesh_measures.cpp)
+# glTF I/O (mesh/gltf_io.cpp, the only includer of tiny_gltf.h): Debian's tinygltf is a shared
+# library built from the header, so none of it is compiled here.
+target_link_libraries(sww_mesh PRIVATE TinyGLTF::TinyGLTF)
 sww_module(metrics DEPS sww_mesh_base Threads::Threads)
 sww_module(geometry DEPS sww_common glm::glm)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)

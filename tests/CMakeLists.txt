@@ -25,7 +25,7 @@ endfunction()
 
 sww_test_suite(bitstream DEPS sww_bitstream)
 sww_test_suite(entropy DEPS sww_entropy)
-sww_test_suite(mesh DEPS sww_mesh)
+sww_test_suite(mesh DEPS sww_mesh TinyGLTF::TinyGLTF)
 sww_test_suite(metrics DEPS sww_metrics sww_assets_lib)
 sww_test_suite(geometry DEPS sww_geometry)
 sww_test_suite(edgebreaker DEPS sww_edgebreaker)

@@ -1,6 +1,6 @@
 // load_mesh: extension -> pre-check -> OpenMesh's reader and count comparison (or, for the PLY
-// files it would misread, our own reader) -> triangulation -> validation. save_mesh: our own OBJ,
-// PLY and OFF writers, written atomically.
+// files it would misread, our own reader; for glTF, tinygltf) -> triangulation -> validation.
+// save_mesh (mesh_save.cpp): our own OBJ, PLY and OFF writers and tinygltf's, written atomically.
 #include "mesh/mesh_io.h"
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "common/file_io.h"
+#include "mesh/gltf_io.h"
 #include "mesh/mesh_checks.h"
 #include "mesh/mesh_precheck.h"
 #include "mesh/openmesh_reader.h"
@@ -28,14 +29,18 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-Result<MeshFormat> load_format(const std::string& path) {
-  const std::string ext = lower_extension(path);
+bool is_gltf(const std::string& ext) {
+  return ext == ".glb" || ext == ".gltf";
+}
+
+// The pre-checked formats; glTF is read by tinygltf instead (gltf_io.h).
+Result<MeshFormat> load_format(const std::string& ext) {
   if (ext == ".obj") return MeshFormat::kObj;
   if (ext == ".ply") return MeshFormat::kPly;
   if (ext == ".off") return MeshFormat::kOff;
   if (ext == ".stl") return MeshFormat::kStl;
   return Status(StatusCode::kUnsupported,
-                "unknown extension '" + ext + "' (expected .obj, .ply, .off or .stl)");
+                "unknown extension '" + ext + "' (expected .obj, .ply, .off, .stl, .glb or .gltf)");
 }
 
 // OpenMesh must deliver what the pre-check counted; anything else is a silent partial read.
@@ -108,9 +113,13 @@ Result<IndexedMesh> triangulate_soup(PolygonSoup soup, bool is_stl, MeshReport& 
   return mesh;
 }
 
-// The file's polygons, from OpenMesh's reader or, for the PLY files it would misread, ours.
+// The file's polygons, pre-checked, then from OpenMesh's reader or, for the PLY files it would
+// misread, ours.
 Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t>& bytes,
-                              const DeclaredCounts& declared) {
+                              MeshFormat format) {
+  Result<DeclaredCounts> checked = precheck_mesh_file(format, bytes);
+  if (!checked) return checked.status();
+  const DeclaredCounts& declared = *checked;
   if (declared.own_ply_reader) return scan::read_ply(bytes);
   // Nothing to read: OpenMesh's OFF reader misreads some such headers and allocates without
   // bound (found by fuzz_mesh_readers), so it is not asked.
@@ -123,20 +132,20 @@ Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t
 
 Result<IndexedMesh> load_mesh_in_context(const std::string& path, const LoadOptions& options,
                                          MeshReport& report) {
-  Result<MeshFormat> format = load_format(path);
-  if (!format) return format.status();
+  const std::string ext = lower_extension(path);
+  Result<MeshFormat> format = load_format(ext);
+  if (!format && !is_gltf(ext)) return format.status();
   Result<std::vector<uint8_t>> bytes = read_file(path);
   if (!bytes) return bytes.status();
   if (bytes->empty()) return Status(StatusCode::kParseError, "the file is empty");
-  Result<DeclaredCounts> declared = precheck_mesh_file(*format, *bytes);
-  if (!declared) return declared.status();
-  Result<PolygonSoup> soup = read_soup(path, *bytes, *declared);
+  Result<PolygonSoup> soup = format ? read_soup(path, *bytes, *format)
+                                    : read_gltf(path, *bytes, ext == ".glb", report.warnings);
   if (!soup) return soup.status();
   report.input_vertices = soup->positions.size();
   report.input_faces = soup->num_polygons();
   if (report.input_faces == 0) return Status(StatusCode::kInvalidMesh, "the file has no faces");
   Result<IndexedMesh> mesh =
-      triangulate_soup(std::move(soup).value(), *format == MeshFormat::kStl, report);
+      triangulate_soup(std::move(soup).value(), format && *format == MeshFormat::kStl, report);
   if (!mesh) return mesh.status();
   if (mesh->triangles.empty()) {
     return Status(StatusCode::kInvalidMesh, "all faces are degenerate (zero area)");

@@ -1,12 +1,14 @@
-// Loading meshes from OBJ, PLY (ASCII and binary), OFF and STL (ASCII and binary) into a
-// validated IndexedMesh, and saving OBJ, PLY and OFF.
+// Loading meshes from OBJ, PLY (ASCII and binary), OFF, STL (ASCII and binary) and glTF (.glb,
+// .gltf) into a validated IndexedMesh, and saving OBJ, PLY, OFF and glTF.
 //
 // Loading: a structural pre-check of the file (ours), OpenMesh's reader into a raw polygon soup
 // (no OpenMesh topology, so that non-manifold input reaches our validation), triangulation of
 // polygons, then validate_mesh() (mesh_validate.h). PLY files that OpenMesh's reader would refuse
 // or misread (triangle strips, per-face lists such as texture coordinates, ...) are read by our
 // own reader instead (ply_reader.h). OpenMesh's readers work in single precision, and ours
-// rounds alike: loaded coordinates are floats widened to double. Saving uses our own writers.
+// rounds alike: loaded coordinates are floats widened to double. glTF goes through tinygltf
+// (gltf_io.h: triangle primitives of every mesh, node transforms ignored). Saving uses our own
+// writers, and tinygltf's for glTF.
 #pragma once
 
 #include <array>
@@ -26,12 +28,14 @@ struct LoadOptions {
   bool repair = false;
 };
 
-// Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, any
-// case). Every message starts with `path: `. Fails with
-//   kUnsupported   unknown extension, binary OFF, coordinates beyond single-precision range;
+// Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, .glb,
+// .gltf, any case). Every message starts with `path: `. Fails with
+//   kUnsupported   unknown extension, binary OFF, coordinates beyond single-precision range,
+//                  glTF requiring an extension or with sparse or non-float positions;
 //   kIoError       missing or unreadable file;
 //   kParseError    empty, malformed or truncated file ("header declares 34835 vertices, file ends
-//                  after 1200"), or OpenMesh reading fewer elements than the file declares;
+//                  after 1200"), OpenMesh reading fewer elements than the file declares, a glTF
+//                  accessor running past its buffer ("mesh 0 primitive 1: accessor 3 ...");
 //   kInvalidMesh   no faces, NaN or infinite coordinates, bad indices, and what validate_mesh()
 //                  refuses (non-manifold input without `options.repair`, non-orientable parts).
 // Face numbers in the loader's own messages count the file's polygons; those from validation
@@ -56,11 +60,13 @@ struct SaveOptions {
   std::vector<std::array<uint8_t, 3>> face_colors;
 };
 
-// Writes `mesh` to `path` as OBJ, PLY or OFF by extension, through write_file_atomic(), so a
-// failed save leaves an existing file untouched. Fails with kUnsupported for another extension,
-// kInvalidArgument for a bad mesh (index out of range, non-finite coordinate) or options (face
-// ids or colours of the wrong length, or given for a format other than PLY), kIoError when
-// writing fails.
+// Writes `mesh` to `path` as OBJ, PLY, OFF, binary glTF (.glb) or JSON glTF with the buffer
+// embedded as a base64 data URI (.gltf) by extension, through write_file_atomic(), so a failed
+// save leaves an existing file untouched. glTF stores positions as floats: rounded, unlike the
+// other formats (see gltf_io.h for the layout). Fails with kUnsupported for another extension,
+// kInvalidArgument for a bad mesh (index out of range, non-finite coordinate, no triangle for
+// glTF) or options (face ids or colours of the wrong length, or given for a format other than
+// PLY), kIoError when writing fails.
 Status save_mesh(const std::string& path, const IndexedMesh& mesh, const SaveOptions& options = {});
 
 }  // namespace sww

@@ -1,6 +1,7 @@
 // save_mesh: OBJ, PLY (binary little-endian or ASCII, with optional per-face ids and colours)
-// and OFF writers. Text coordinates use the shortest decimal that parses back to the same
-// double (std::to_chars); binary PLY writes IEEE doubles or floats, little-endian on any host.
+// and OFF writers (glTF is written by gltf_io.h). Text coordinates use the shortest decimal that
+// parses back to the same double (std::to_chars); binary PLY writes IEEE doubles or floats,
+// little-endian on any host.
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <filesystem>
 
 #include "common/file_io.h"
+#include "mesh/gltf_io.h"
 #include "mesh/mesh_checks.h"
 #include "mesh/mesh_io.h"
 
@@ -189,11 +191,18 @@ Status save_mesh(const std::string& path, const IndexedMesh& mesh, const SaveOpt
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".obj" && ext != ".ply" && ext != ".off") {
-    return Status(StatusCode::kUnsupported,
-                  path + ": cannot save '" + ext + "' files (expected .obj, .ply or .off)");
+  const bool gltf = ext == ".glb" || ext == ".gltf";
+  if (ext != ".obj" && ext != ".ply" && ext != ".off" && !gltf) {
+    return Status(
+        StatusCode::kUnsupported,
+        path + ": cannot save '" + ext + "' files (expected .obj, .ply, .off, .glb or .gltf)");
   }
   SWW_RETURN_IF_ERROR(check_saveable(mesh, options, ext == ".ply").with_context(path));
+  if (gltf) {
+    Result<std::vector<uint8_t>> bytes = encode_gltf(mesh, ext == ".glb");
+    if (!bytes) return bytes.status().with_context(path);
+    return write_file_atomic(path, *bytes);
+  }
   const std::vector<uint8_t> bytes = ext == ".obj"   ? encode_obj(mesh)
                                      : ext == ".off" ? encode_off(mesh)
                                                      : encode_ply(mesh, options);
