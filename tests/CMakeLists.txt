@@ -30,7 +30,7 @@ sww_test_suite(metrics DEPS sww_metrics sww_assets_lib)
 sww_test_suite(geometry DEPS sww_geometry)
 sww_test_suite(edgebreaker DEPS sww_edgebreaker)
 sww_test_suite(retile DEPS sww_retile sww_mesh sww_metrics)
-sww_test_suite(codec DEPS sww_codec)
+sww_test_suite(codec DEPS sww_codec TinyGLTF::TinyGLTF)
 # tests/compare/ has no tests yet; when it does, they link the baseline and Draco this way.
 sww_test_suite(compare DEPS sww_compare)
 sww_test_suite(cli DEPS sww_codec)

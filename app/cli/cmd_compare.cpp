@@ -203,7 +203,7 @@ void setup_compare(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "SwingWrapper against quadric decimation + Draco at equal file sizes");
-  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL)")->required();
+  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL, glTF)")->required();
   cmd->add_option("--sizes", args->sizes, "Byte budgets, comma separated")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);

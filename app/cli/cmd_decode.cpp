@@ -1,4 +1,4 @@
-// swingwrapper decode IN.swg -o OUT.(obj|ply|off): decodes a .swg file of either mode
+// swingwrapper decode IN.swg -o OUT.(obj|ply|off|glb|gltf): decodes a .swg file of either mode
 // (core/codec/stream_decoder.h) and saves the mesh atomically.
 #include <cstdio>
 #include <memory>
@@ -76,9 +76,12 @@ void run_decode(const DecodeArgs& args) {
 
 void setup_decode(CLI::App& app) {
   auto args = std::make_shared<DecodeArgs>();
-  CLI::App* cmd = app.add_subcommand("decode", "Decode a .swg file to OBJ, PLY or OFF");
+  CLI::App* cmd = app.add_subcommand("decode", "Decode a .swg file to OBJ, PLY, OFF or glTF");
   cmd->add_option("input", args->input, "Input .swg file")->required();
-  cmd->add_option("-o,--output", args->output, "Output mesh (OBJ, PLY or OFF)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output mesh: .obj, .ply, .off (exact doubles), .glb or .gltf (binary or JSON "
+                  "glTF 2.0, one self-contained file; positions rounded to float)")
+      ->required();
   cmd->add_option("--sharpen", args->sharpen,
                   "Restore sharp features: auto (as the file's flag says, default), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}))

@@ -284,7 +284,7 @@ void setup_encode(CLI::App& app) {
   auto args = std::make_shared<EncodeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "encode", "Encode a mesh as .swg: SwingWrapper (--size or --length) or --lossless");
-  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL)")->required();
+  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL, glTF)")->required();
   cmd->add_option("-o,--output", args->output, "Output .swg file")->required();
   auto* lossless = cmd->add_flag("--lossless", args->lossless,
                                  "Keep the input's connectivity, quantize its geometry");

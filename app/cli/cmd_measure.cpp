@@ -96,7 +96,7 @@ void setup_measure(CLI::App& app) {
   auto args = std::make_shared<MeasureArgs>();
   CLI::App* cmd = app.add_subcommand(
       "measure", "Surface distance between two meshes: mean, RMS (L2) and max (Hausdorff)");
-  cmd->add_option("REF", args->ref_path, "Reference mesh (OBJ, PLY, OFF, STL)")->required();
+  cmd->add_option("REF", args->ref_path, "Reference mesh (OBJ, PLY, OFF, STL, glTF)")->required();
   cmd->add_option("TEST", args->test_path, "Mesh to compare with the reference")->required();
   cmd->add_flag("--json", args->json, "Print one JSON object instead of a table");
   cmd->add_option("--samples", args->samples,

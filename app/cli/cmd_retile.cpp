@@ -183,8 +183,10 @@ void run_retile(const RetileArgs& args) {
 void setup_retile(CLI::App& app) {
   auto args = std::make_shared<RetileArgs>();
   CLI::App* cmd = app.add_subcommand("retile", "Retile a mesh with SwingWrapper (writes M')");
-  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL)")->required();
-  cmd->add_option("-o,--output", args->output, "Retiled mesh (OBJ, PLY or OFF)")->required();
+  cmd->add_option("input", args->input, "Input mesh (OBJ, PLY, OFF, STL, glTF)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Retiled mesh (OBJ, PLY, OFF, or glTF .glb/.gltf with float positions)")
+      ->required();
   auto* length = cmd->add_option("--length", args->length, "Edge length L in model units")
                      ->check(CLI::PositiveNumber);
   auto* triangles =

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -208,17 +209,68 @@ TEST_F(Cli, TargetSizeProgressOnATerminal) {
   EXPECT_TRUE(nlohmann::json::accept(json)) << json;
 }
 
+void expect_error_naming(const CliRun& r, const std::string& file) {
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("swingwrapper: error: " + file), std::string::npos) << r.err;
+}
+
+// decode -o .glb / .gltf: a binary glTF and a JSON glTF with its buffer embedded, both holding
+// the decoded triangles; retile writes glTF too.
+TEST_F(Cli, DecodeWritesGltf) {
+  CliRun enc = run("encode " + asset("torus_g1.obj") + " -o " + tmp("t.swg") + " --length 0.1");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  for (const char* ext : {".glb", ".gltf"}) {
+    const std::string out = tmp(std::string("t") + ext);
+    CliRun dec = run("decode " + tmp("t.swg") + " -o " + out + " --json");
+    ASSERT_EQ(dec.exit_code, 0) << dec.err;
+    const size_t triangles = nlohmann::json::parse(dec.out)["triangles"].get<size_t>();
+    const std::string bytes = read_text(out);
+    nlohmann::json gltf;
+    if (std::string(ext) == ".glb") {
+      ASSERT_GT(bytes.size(), 20u);
+      EXPECT_EQ(bytes.substr(0, 4), "glTF");
+      uint32_t json_length = 0;
+      std::memcpy(&json_length, bytes.data() + 12, 4);
+      ASSERT_LE(20u + json_length, bytes.size());
+      gltf = nlohmann::json::parse(bytes.substr(20, json_length));
+    } else {
+      gltf = nlohmann::json::parse(bytes);
+      EXPECT_EQ(gltf["buffers"][0]["uri"].get<std::string>().rfind("data:", 0), 0u);
+    }
+    EXPECT_EQ(gltf["asset"]["version"], "2.0");
+    EXPECT_EQ(gltf["asset"]["generator"], "SwingWrapper");
+    const int indices = gltf["meshes"][0]["primitives"][0]["indices"].get<int>();
+    EXPECT_EQ(gltf["accessors"][indices]["count"].get<size_t>(), 3 * triangles) << ext;
+  }
+  CliRun retiled =
+      run("retile " + asset("torus_g1.obj") + " -o " + tmp("r.gltf") + " --triangles 2000");
+  ASSERT_EQ(retiled.exit_code, 0) << retiled.err;
+  EXPECT_TRUE(fs::exists(tmp("r.gltf")));
+  // The files read back as input.
+  CliRun again = run("encode " + tmp("t.glb") + " -o " + tmp("again.swg") + " --lossless");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+}
+
+TEST_F(Cli, FailedGltfWriteLeavesNoFile) {
+  CliRun enc = run("encode " + asset("torus_g1.obj") + " -o " + tmp("t.swg") + " --length 0.1");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  for (const char* ext : {".glb", ".gltf"}) {
+    const std::string out = tmp(std::string("missing/t") + ext);
+    expect_error_naming(run("decode " + tmp("t.swg") + " -o " + out), out);
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_FALSE(fs::exists(tmp("missing")));
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 3u);  // t.swg, stdout.txt, stderr.txt
+}
+
 TEST_F(Cli, HelpExitsZero) {
   for (const char* cmd : {"encode", "decode", "info", "compare"}) {
     CliRun r = run(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("--json"), std::string::npos) << cmd;
   }
-}
-
-void expect_error_naming(const CliRun& r, const std::string& file) {
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("swingwrapper: error: " + file), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, MissingInput) {
