@@ -45,13 +45,17 @@ Result<std::vector<uint8_t>> read_file(const std::string& path) {
 }
 
 Status write_file_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {
-  return write_file_atomic(path, [&bytes](const std::string& tmp) {
+  // Messages name the user's file first, the temporary one after.
+  return write_file_atomic(path, [&path, &bytes](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Status(StatusCode::kIoError, tmp + ": cannot create: " + std::strerror(errno));
+    if (!out) {
+      return Status(StatusCode::kIoError, path + ": cannot create the temporary file " + tmp +
+                                              ": " + std::strerror(errno));
+    }
     out.write(reinterpret_cast<const char*>(bytes.data()),
               static_cast<std::streamsize>(bytes.size()));
     out.flush();
-    if (!out) return Status(StatusCode::kIoError, tmp + ": write failed");
+    if (!out) return Status(StatusCode::kIoError, path + ": write failed (to " + tmp + ")");
     return Status::ok();
   });
 }

@@ -150,7 +150,7 @@ TEST(GltfIo, FailedWriteLeavesNoFile) {
   const std::string missing = dir.file("no_such_folder/tetra.glb");
   Status status = save_mesh(missing, inexact_tetrahedron());
   EXPECT_EQ(status.code(), StatusCode::kIoError);
-  EXPECT_HAS_SUBSTR(status.message(), "no_such_folder/tetra.glb");
+  EXPECT_HAS_SUBSTR(status.message(), "no_such_folder/tetra.glb: cannot create");
   EXPECT_FALSE(std::filesystem::exists(missing));
   // A mesh that cannot be written leaves the previous file as it was, and no temporary file.
   const std::string keep = dir.write("keep.gltf", "previous contents");

@@ -381,8 +381,8 @@ TEST(MeshIo, SaveFailureLeavesTheOldFileIntact) {
   EXPECT_EQ(read_text(path), before);
   // The temporary file cannot be created (its names are taken by folders; this works as root
   // too, unlike a read-only folder): the save fails and the old file stays. The names count
-  // up per process from 0; this process has saved far fewer than 100 files so far.
-  for (int counter = 0; counter < 100; ++counter) {
+  // up per process from 0; this process has saved far fewer than 1000 files so far.
+  for (int counter = 0; counter < 1000; ++counter) {
     std::filesystem::create_directory(path + ".tmp-" + std::to_string(::getpid()) + "-" +
                                       std::to_string(counter));
   }
