@@ -9,7 +9,7 @@ packages=(
   libopenmesh-dev libglm-dev libeigen3-dev
   libglfw3-dev libimgui-dev libstb-dev python3-glad libgl-dev libgl1-mesa-dri
   libgtest-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libtinygltf-dev
   libdraco-dev draco
   glmark2-data gnuplot-nox
   xvfb xauth clang-14 libclang-rt-14-dev
