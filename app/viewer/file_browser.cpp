@@ -14,7 +14,8 @@ bool is_mesh_file(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+  return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl" || ext == ".glb" ||
+         ext == ".gltf";
 }
 
 Result<std::vector<BrowserEntry>> list_directory(const std::string& directory, bool show_all) {

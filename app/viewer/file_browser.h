@@ -10,7 +10,7 @@
 
 namespace sww::viewer {
 
-// True for the extensions load_mesh() reads: .obj, .ply, .off, .stl (any case).
+// True for the extensions load_mesh() reads: .obj, .ply, .off, .stl, .glb, .gltf (any case).
 bool is_mesh_file(const std::string& path);
 
 struct BrowserEntry {

@@ -147,7 +147,7 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
 
 std::string viewer_usage() {
   return "usage: swingwrapper-viewer [MODEL] [options]\n"
-         "  MODEL                   .obj, .ply, .off or .stl (default: " +
+         "  MODEL                   .obj, .ply, .off, .stl, .glb or .gltf (default: " +
          std::string(kDefaultModelPath) +
          ")\n"
          "  --screenshot PATH       render one 1280x800 frame after the work is done, write a PNG, "

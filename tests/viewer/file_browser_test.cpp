@@ -16,6 +16,8 @@ TEST(FileBrowser, MeshExtensions) {
   EXPECT_TRUE(is_mesh_file("X.PLY"));
   EXPECT_TRUE(is_mesh_file("m.off"));
   EXPECT_TRUE(is_mesh_file("m.Stl"));
+  EXPECT_TRUE(is_mesh_file("m.glb"));
+  EXPECT_TRUE(is_mesh_file("m.GLTF"));
   EXPECT_FALSE(is_mesh_file("m.swg"));
   EXPECT_FALSE(is_mesh_file("obj"));
 }
