@@ -1,6 +1,8 @@
 // Fuzzes load_mesh(), the mesh readers with their pre-checks: OBJ, PLY (ASCII, binary, faces or
-// triangle strips), OFF and STL. The first byte picks the format (the file's extension); the
-// rest is the file, written to a scratch file because the readers take a path. Any result is
+// triangle strips), OFF and STL, and glTF through tinygltf. The first byte picks the format (the
+// file's extension: bit 3 set for glTF, bit 0 then .glb or .gltf; else bits 0-1) and bit 2 the
+// repairing path; the rest is the file, written to a scratch file because the readers take a
+// path. Any result is
 // fine except a crash, a hang, a sanitizer report, an error without a message, or a loaded
 // mesh that indexes missing vertices or holds a non-finite coordinate.
 #include <unistd.h>
@@ -29,7 +31,9 @@ const std::string& scratch_stem() {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   static const char* const kExtensions[] = {".obj", ".ply", ".off", ".stl"};
-  const std::string path = scratch_stem() + kExtensions[data[0] % 4];
+  const char* extension =
+      (data[0] & 8) != 0 ? ((data[0] & 1) != 0 ? ".glb" : ".gltf") : kExtensions[data[0] % 4];
+  const std::string path = scratch_stem() + extension;
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) return 0;
   const size_t written = std::fwrite(data + 1, 1, size - 1, f);
