@@ -195,6 +195,7 @@ class SwTraversal {
   // Feeds the faces added since the last call to the sizing field, in order, as the retiler
   // does (retile/growth.cpp): all but those touching a hole's dummy vertex.
   void sync_sizing() {
+    if (!header_.sizing.enabled()) return;  // a uniform L reads nothing of the field
     const std::vector<Triangle>& tris = boundary_.triangles();
     for (; sized_faces_ < tris.size(); ++sized_faces_) {
       const Triangle& t = tris[sized_faces_];

@@ -8,31 +8,41 @@
 namespace sww {
 namespace {
 
-// Vertices on an edge that does not have exactly two faces, or on a degenerate face.
+// Vertices on an edge that does not have exactly two faces, or on a degenerate face. Each
+// edge is listed under its smaller vertex (a few per vertex), so counting its faces sorts only
+// those short lists.
 std::vector<uint8_t> boundary_vertices(size_t num_vertices,
                                        const std::vector<Triangle>& triangles) {
-  std::vector<uint64_t> edges;
-  edges.reserve(3 * triangles.size());
   std::vector<uint8_t> boundary(num_vertices, 0);
+  std::vector<uint32_t> start(num_vertices + 1, 0);
+  for (const Triangle& t : triangles) {
+    for (size_t k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a != b) ++start[std::min(a, b) + 1];
+    }
+  }
+  for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> other(start[num_vertices]);
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
   for (const Triangle& t : triangles) {
     for (size_t k = 0; k < 3; ++k) {
       const uint32_t a = t[k], b = t[(k + 1) % 3];
       if (a == b) {
         boundary[a] = 1;
-        continue;
+      } else {
+        other[fill[std::min(a, b)]++] = std::max(a, b);
       }
-      edges.push_back((uint64_t{std::min(a, b)} << 32) | std::max(a, b));
     }
   }
-  std::sort(edges.begin(), edges.end());
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i != 2) {
-      boundary[edges[i] >> 32] = 1;
-      boundary[edges[i] & 0xffffffffu] = 1;
+  for (size_t v = 0; v < num_vertices; ++v) {
+    const auto first = other.begin() + start[v], last = other.begin() + start[v + 1];
+    std::sort(first, last);
+    for (auto i = first; i != last;) {
+      auto j = i;
+      while (j != last && *j == *i) ++j;
+      if (j - i != 2) boundary[v] = boundary[*i] = 1;
+      i = j;
     }
-    i = j;
   }
   return boundary;
 }

@@ -45,22 +45,50 @@ void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, To
   }
 }
 
-// Corner c's opposite from the faces around its first vertex: the one corner running the other
-// way, none other the same way; kNone on a boundary or a non-manifold edge.
-uint32_t find_opposite(const std::vector<Triangle>& triangles, const Topology& topo, uint32_t c) {
+// A corner and where its edge ends.
+struct OutCorner {
+  uint32_t corner, to;
+};
+
+// Per vertex, the corners whose edges start there.
+void build_out_corners(size_t num_vertices, const std::vector<Triangle>& triangles,
+                       std::vector<uint32_t>& start, std::vector<OutCorner>& corners) {
+  start.assign(num_vertices + 1, 0);
+  for (const Triangle& t : triangles) {
+    for (uint32_t v : t) ++start[v + 1];
+  }
+  for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  corners.resize(3 * triangles.size());
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    const Triangle& t = triangles[f];
+    for (uint32_t k = 0; k < 3; ++k) {
+      corners[fill[t[k]]++] = {static_cast<uint32_t>(3 * f + k), t[(k + 1) % 3]};
+    }
+  }
+}
+
+// How many times vertex v appears in t (1 unless t is degenerate).
+uint32_t occurrences(const Triangle& t, uint32_t v) {
+  return static_cast<uint32_t>(t[0] == v) + static_cast<uint32_t>(t[1] == v) +
+         static_cast<uint32_t>(t[2] == v);
+}
+
+// Corner c's opposite: the one corner running the other way, none other the same way; kNone
+// on a boundary or a non-manifold edge. Each corner is weighed by how often its face holds
+// c's first vertex, so a degenerate face that holds it twice counts twice.
+uint32_t find_opposite(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& start,
+                       const std::vector<OutCorner>& corners, uint32_t c) {
   const uint32_t a = triangles[c / 3][c % 3], b = triangles[c / 3][(c % 3 + 1) % 3];
   uint32_t opposite = kNone, count = 0;
-  for (uint32_t i = topo.star_start[a]; i < topo.star_start[a + 1]; ++i) {
-    const uint32_t g = topo.star_faces[i];
-    const Triangle& t = triangles[g];
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t u = t[k], w = t[(k + 1) % 3];
-      if (u == b && w == a) {
-        opposite = 3 * g + k;
-        ++count;
-      } else if (u == a && w == b && 3 * g + k != c) {
-        count += 2;
-      }
+  for (uint32_t i = start[b]; i < start[b + 1]; ++i) {
+    if (corners[i].to != a) continue;
+    opposite = corners[i].corner;
+    count += occurrences(triangles[opposite / 3], a);
+  }
+  for (uint32_t i = start[a]; i < start[a + 1] && count < 2; ++i) {
+    if (corners[i].to == b && corners[i].corner != c) {
+      count += 2 * occurrences(triangles[corners[i].corner / 3], a);
     }
   }
   return count == 1 ? opposite : kNone;
@@ -72,12 +100,25 @@ Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triang
   topo.opposite.assign(3 * n, kNone);
   topo.fixed.assign(n, 0);
   build_stars(num_vertices, triangles, topo);
+  std::vector<uint32_t> start;
+  std::vector<OutCorner> corners;
+  build_out_corners(num_vertices, triangles, start, corners);
+  // When c finds its opposite o and c's face holds o's first vertex once, o's search would
+  // find c: it is set here and skipped.
+  std::vector<uint8_t> known(3 * n, 0);
   for (size_t f = 0; f < n; ++f) {
     const Triangle& t = triangles[f];
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) topo.fixed[f] = 1;
     for (uint32_t k = 0; k < 3; ++k) {
       const auto c = static_cast<uint32_t>(3 * f + k);
-      topo.opposite[c] = find_opposite(triangles, topo, c);
+      if (known[c] == 0) {
+        const uint32_t o = find_opposite(triangles, start, corners, c);
+        topo.opposite[c] = o;
+        if (o != kNone && occurrences(t, t[(k + 1) % 3]) == 1) {
+          topo.opposite[o] = c;
+          known[o] = 1;
+        }
+      }
       if (topo.opposite[c] == kNone) topo.fixed[f] = 1;
     }
   }
@@ -89,22 +130,36 @@ struct FaceGeometry {
   std::vector<double> area2;  // twice the area
 };
 
+// Face f's normal, centroid and area; a face without area becomes fixed.
+void set_face_geometry(const std::vector<glm::dvec3>& p, const Triangle& t, size_t f,
+                       FaceGeometry& g, Topology& topo) {
+  const glm::dvec3 n = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+  const double length = std::sqrt(glm::dot(n, n));
+  g.area2[f] = length;
+  g.unit_normal[f] = length > 0 ? n / length : glm::dvec3(0.0);
+  g.centroid[f] = (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
+  if (!(length > 0)) topo.fixed[f] = 1;
+}
+
 FaceGeometry face_geometry(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                            Topology& topo) {
   FaceGeometry g;
   g.unit_normal.resize(triangles.size());
   g.centroid.resize(triangles.size());
   g.area2.resize(triangles.size());
-  for (size_t f = 0; f < triangles.size(); ++f) {
-    const Triangle& t = triangles[f];
-    const glm::dvec3 n = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
-    const double length = std::sqrt(glm::dot(n, n));
-    g.area2[f] = length;
-    g.unit_normal[f] = length > 0 ? n / length : glm::dvec3(0.0);
-    g.centroid[f] = (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
-    if (!(length > 0)) topo.fixed[f] = 1;
-  }
+  for (size_t f = 0; f < triangles.size(); ++f) set_face_geometry(p, triangles[f], f, g, topo);
   return g;
+}
+
+// The geometry again after `moved` vertices moved: only their faces change.
+void update_face_geometry(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                          const std::vector<uint32_t>& moved, FaceGeometry& g, Topology& topo) {
+  for (uint32_t v : moved) {
+    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
+      const uint32_t f = topo.star_faces[i];
+      set_face_geometry(p, triangles[f], f, g, topo);
+    }
+  }
 }
 
 // Per face: a chamfer face (see sharpen.h), smooth (flat or joined to a flat face), or fixed.
@@ -172,13 +227,14 @@ class SideSet {
     sides_.clear();
   }
   size_t size() const { return sides_.size(); }
-  // The sides with their planes, by decreasing weight (ties by first appearance).
-  std::vector<Side> by_weight() const {
-    std::vector<Side> out = sides_;
-    fit_planes(out);
-    std::stable_sort(out.begin(), out.end(),
+  // The sides with their planes, by decreasing weight (ties by first appearance); valid until
+  // the next call.
+  const std::vector<Side>& by_weight() const {
+    sorted_ = sides_;
+    fit_planes(sorted_);
+    std::stable_sort(sorted_.begin(), sorted_.end(),
                      [](const Side& a, const Side& b) { return a.weight > b.weight; });
-    return out;
+    return sorted_;
   }
 
  private:
@@ -186,8 +242,11 @@ class SideSet {
   double cos_t_;
   // Each side's plane through the core of its faces, those near its mean normal.
   void fit_planes(std::vector<Side>& sides) const {
-    std::vector<glm::dvec3> normal(sides.size(), glm::dvec3(0.0)), centroid = normal;
-    std::vector<double> weight(sides.size(), 0.0);
+    std::array<glm::dvec3, kMaxSides> normal, centroid;
+    std::array<double, kMaxSides> weight;
+    normal.fill(glm::dvec3(0.0));
+    centroid.fill(glm::dvec3(0.0));
+    weight.fill(0.0);
     for (const auto& [face, s] : members_) {
       const glm::dvec3& n = g_.unit_normal[face];
       const double a = glm::dot(n, sides[s].unit) >= kPlaneCos ? g_.area2[face] : 0.0;
@@ -210,6 +269,7 @@ class SideSet {
   std::vector<uint32_t> stamp_of_;  // per face, the stamp of the set that last saw it
   std::vector<std::pair<uint32_t, uint32_t>> members_;  // (face, side) of each face kept
   std::vector<Side> sides_;
+  mutable std::vector<Side> sorted_;  // by_weight()'s result
 };
 
 void add_star_sides(const Topology& topo, const std::vector<uint8_t>& kind, const Triangle& t,
@@ -308,7 +368,7 @@ constexpr int kPasses = 2;
 // are fewer than two sides.
 bool nearest_plane(const SideSet& sides, const glm::dvec3& x, Side& plane) {
   if (sides.size() < 2) return false;
-  const std::vector<Side> heaviest = sides.by_weight();
+  const std::vector<Side>& heaviest = sides.by_weight();
   double best = HUGE_VAL;
   const double light = kMinSnapWeight * heaviest[0].weight;
   for (size_t s = 0; s < heaviest.size() && s < 3 && heaviest[s].weight >= light; ++s) {
@@ -350,10 +410,12 @@ bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& 
 
 // Moves the vertices of chamfer faces (the rounded strips) onto the nearest plane of the smooth
 // sides beside them, each move kept only if no face around the vertex turns over; the targets
-// come from the positions before any move, the moves are tried in vertex order.
-size_t snap_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
-                           const Topology& topo, const FaceGeometry& g,
-                           const std::vector<uint8_t>& kind, double cos_t) {
+// come from the positions before any move, the moves are tried in vertex order. Returns the
+// vertices moved.
+std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
+                                          const std::vector<Triangle>& triangles,
+                                          const Topology& topo, const FaceGeometry& g,
+                                          const std::vector<uint8_t>& kind, double cos_t) {
   const auto num_vertices = static_cast<uint32_t>(p.size());
   std::vector<std::pair<uint32_t, glm::dvec3>> moves;
   SideSet sides(g, cos_t);
@@ -361,7 +423,7 @@ size_t snap_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangl
     glm::dvec3 target;
     if (snap_target(p, triangles, topo, kind, v, sides, target)) moves.emplace_back(v, target);
   }
-  size_t moved = 0;
+  std::vector<uint32_t> moved;
   for (const auto& [v, target] : moves) {
     const glm::dvec3 old = p[v];
     p[v] = target;
@@ -371,7 +433,7 @@ size_t snap_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangl
       ok = keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]]);
     }
     if (ok) {
-      ++moved;
+      moved.push_back(v);
     } else {
       p[v] = old;
     }
@@ -487,11 +549,14 @@ namespace {
 void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
                   double cos_t, SharpenStats& out) {
   Topology topo = build_topology(positions.size(), triangles);
-  const FaceGeometry geometry = face_geometry(positions, triangles, topo);
+  FaceGeometry geometry = face_geometry(positions, triangles, topo);
   const std::vector<uint8_t> strips = classify_faces(topo, geometry, cos_t);
-  out.snapped_vertices += snap_strip_vertices(positions, triangles, topo, geometry, strips, cos_t);
+  const std::vector<uint32_t> moved =
+      snap_strip_vertices(positions, triangles, topo, geometry, strips, cos_t);
+  out.snapped_vertices += moved.size();
   // Classify again on the snapped strips: faces now in a side's plane are no longer chamfers.
-  const FaceGeometry snapped = face_geometry(positions, triangles, topo);
+  update_face_geometry(positions, triangles, moved, geometry, topo);
+  const FaceGeometry& snapped = geometry;
   const std::vector<uint8_t> kind = classify_faces(topo, snapped, cos_t);
   const SplitPlan plan = plan_splits(positions, triangles, topo, snapped, kind, cos_t, out);
   out.split_faces += plan.splits.size();
