@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what SwingWrapper needs on Debian 12 (as root or with sudo), then configures and
-# builds it. Usage: scripts/setup.sh [BUILD_DIR] [extra cmake arguments]
+# Installs what SwingWrapper needs on Debian 12 (as root or with sudo) and the web demo's npm
+# packages (web/node_modules), then configures and builds it.
+# Usage: scripts/setup.sh [BUILD_DIR] [extra cmake arguments]
 #        scripts/setup.sh --packages-only
 set -euo pipefail
 
@@ -13,6 +14,7 @@ packages=(
   libdraco-dev draco
   glmark2-data gnuplot-nox
   xvfb xauth clang-14 libclang-rt-14-dev
+  emscripten node-acorn chromium
 )
 
 missing=()
@@ -27,9 +29,22 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# The web demo's JavaScript packages (three.js), exactly as web/package-lock.json pins them.
+web="$here/web"
+if [ ! -d "$web/node_modules" ] || [ "$web/package-lock.json" -nt "$web/node_modules" ]; then
+  if command -v npm >/dev/null; then
+    echo "setup: npm ci in web/"
+    (cd "$web" && npm ci --no-audit --no-fund)
+    touch "$web/node_modules"
+  else
+    echo "setup: npm not found, skipping web/node_modules (the web demo and its test need it)"
+  fi
+fi
+
 if [ "${1:-}" = "--packages-only" ]; then exit 0; fi
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 shift || true
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
