@@ -269,7 +269,7 @@ async function run(stream, name, size) {
 
   const dec = await createDecoder({ sharpen: 'auto' });
   const reader = stream.getReader();
-  const stats = { name, bytes: 0, size, start: performance.now(), decodeMs: 0 };
+  const stats = { name, bytes: 0, size, start: performance.now(), due: 0, decodeMs: 0 };
   let outcome = 'done';
   try {
     outcome = await pump(reader, dec, stats, me);
@@ -305,16 +305,18 @@ async function pump(reader, dec, stats, me) {
     const { value, done } = await reader.read();
     if (done || me.cancelled) return 'done';
     for (let at = 0; at < value.length;) {
+      if (me.cancelled) return 'done';
       const total = dec.totalBytes || stats.size || Infinity;
       const stopAt = stopFraction < 1 ? Math.floor(stopFraction * total) : Infinity;
       const step = rate === Infinity ? value.length : Math.max(1, Math.ceil(rate / kStepsPerSecond));
       const size = Math.min(value.length - at, step, Math.max(0, stopAt - stats.bytes));
       if (size === 0) return 'stopped';
       if (rate !== Infinity) {
-        const due = stats.start + 1000 * (stats.bytes + size) / rate;
-        const wait = due - performance.now();
+        // Each piece takes its share of time at the current rate (the slider may move).
+        const wait = stats.due - performance.now();
         if (wait > 0) await sleep(wait);
         if (me.cancelled) return 'done';
+        stats.due = Math.max(stats.due, performance.now()) + 1000 * size / rate;
       }
       feed(dec, value.subarray(at, at + size), stats);
       at += size;
