@@ -401,6 +401,7 @@ async function openUrl(url) {
 }
 
 function openFile(file) {
+  givenBox.makeEmpty();  // ?box= was the URL's file's
   run(file.stream(), file.name, file.size).catch((e) => {
     showError(`${file.name}: ${e.message ?? e}`);
     setState('error', 'error');
