@@ -2,7 +2,7 @@
 # the same core sources as the native decoder. The top-level build runs it (SWW_BUILD_WEB); by
 # hand:  emcmake cmake -S web -B build-web -G Ninja && cmake --build build-web
 # Output in <build>/dist: swingwrapper_decoder.mjs (emscripten's loader, an ES module),
-# swingwrapper_decoder.wasm, and swingwrapper.js, the API (see web/README.md).
+# swingwrapper_decoder.wasm, and swingwrapper.js, the API (see "In the browser" in README.md).
 cmake_minimum_required(VERSION 3.25)
 project(SwingWrapperWeb LANGUAGES CXX)
 

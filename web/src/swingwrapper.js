@@ -1,5 +1,5 @@
 // SwingWrapper's decoder for browsers and Node: an ES module over the WebAssembly build of the
-// C++ stream decoder (web/src/decoder_api.cpp). See web/README.md.
+// C++ stream decoder (web/src/decoder_api.cpp). See "In the browser" in README.md.
 //
 //   const dec = await createDecoder();
 //   for await (const chunk of stream) dec.feed(chunk);   // -> triangles complete so far
