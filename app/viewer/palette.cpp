@@ -78,6 +78,40 @@ std::vector<Rgba8> clers_face_colors(const std::vector<Clers>& labels) {
   return colors;
 }
 
+Rgba8 split_face_color() {
+  return Rgba8{255, 130, 180, 255};  // pink: between C's red and S's purple, lighter than both
+}
+
+Rgba8 face_label_color(uint8_t label) {
+  if (label < kNumClersSymbols) return clers_color(static_cast<Clers>(label));
+  if (label == kFirstFaceLabel) return clers_color(Clers::kC);
+  if (label == kSplitFaceLabel) return split_face_color();
+  return Rgba8{255, 0, 255, 255};
+}
+
+std::vector<Rgba8> face_label_colors(const std::vector<uint8_t>& labels) {
+  std::vector<Rgba8> colors(labels.size());
+  std::transform(labels.begin(), labels.end(), colors.begin(), face_label_color);
+  return colors;
+}
+
+std::array<size_t, kNumClersSymbols> face_label_histogram(const std::vector<uint8_t>& labels,
+                                                          size_t* split_faces) {
+  std::array<size_t, kNumClersSymbols> histogram{};
+  size_t split = 0;
+  for (uint8_t label : labels) {
+    if (label < kNumClersSymbols) {
+      ++histogram[label];
+    } else if (label == kFirstFaceLabel) {
+      ++histogram[static_cast<size_t>(Clers::kC)];
+    } else if (label == kSplitFaceLabel) {
+      ++split;
+    }
+  }
+  if (split_faces != nullptr) *split_faces = split;
+  return histogram;
+}
+
 std::array<size_t, kNumClersSymbols> clers_histogram(const std::vector<Clers>& labels) {
   std::array<size_t, kNumClersSymbols> counts{};
   for (Clers label : labels) ++counts[static_cast<size_t>(label)];

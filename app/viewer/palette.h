@@ -30,6 +30,18 @@ const char* clers_legend(Clers label);
 
 // Per-face colours of M' from its labels.
 std::vector<Rgba8> clers_face_colors(const std::vector<Clers>& labels);
+
+// The decoder's face labels (StreamDecoder::labels()): a component's first face kFirstFaceLabel
+// takes C's colour (the retiler labels it C too); a part the sharpener split off and appended
+// (kSplitFaceLabel) has its own colour, since the labels do not say which face it came from
+// (the face it was split from keeps its place and label). Other values are magenta.
+Rgba8 split_face_color();
+Rgba8 face_label_color(uint8_t label);
+std::vector<Rgba8> face_label_colors(const std::vector<uint8_t>& labels);
+// The number of faces with each Clers label (first faces counted as C, split parts not), and
+// the split parts in `split_faces` when given.
+std::array<size_t, kNumClersSymbols> face_label_histogram(const std::vector<uint8_t>& labels,
+                                                          size_t* split_faces = nullptr);
 // The number of faces with each label.
 std::array<size_t, kNumClersSymbols> clers_histogram(const std::vector<Clers>& labels);
 

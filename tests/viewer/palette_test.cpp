@@ -31,6 +31,28 @@ TEST(Palette, HistogramAndFaceColours) {
   EXPECT_EQ(colors[2], clers_color(Clers::kR));
 }
 
+TEST(Palette, DecoderLabelsFirstFacesAsCSplitPartsApart) {
+  const std::vector<uint8_t> labels = {kFirstFaceLabel, 0, 3, kSplitFaceLabel, kSplitFaceLabel, 5};
+  size_t split = 0;
+  const auto counts = face_label_histogram(labels, &split);
+  EXPECT_EQ(counts[static_cast<size_t>(Clers::kC)], 2u);
+  EXPECT_EQ(counts[static_cast<size_t>(Clers::kR)], 1u);
+  EXPECT_EQ(counts[static_cast<size_t>(Clers::kM)], 1u);
+  EXPECT_EQ(split, 2u);
+  const std::vector<Rgba8> colors = face_label_colors(labels);
+  ASSERT_EQ(colors.size(), labels.size());
+  EXPECT_EQ(colors[0], clers_color(Clers::kC));
+  EXPECT_EQ(colors[2], clers_color(Clers::kR));
+  EXPECT_EQ(colors[3], split_face_color());
+  // The split colour is a label colour like the others: far from grey and from each of them.
+  const Rgba8 s = split_face_color();
+  EXPECT_GT(std::max({s.r, s.g, s.b}) - std::min({s.r, s.g, s.b}), 100);
+  for (const Rgba8& c : clers_palette()) {
+    EXPECT_GT(std::abs(c.r - s.r) + std::abs(c.g - s.g) + std::abs(c.b - s.b), 100);
+  }
+  EXPECT_EQ(face_label_color(200), (Rgba8{255, 0, 255, 255}));
+}
+
 TEST(Palette, NeighbouringTriangloidsDiffer) {
   for (int32_t id = 0; id < 200; ++id) {
     const Rgba8 a = triangloid_color(id), b = triangloid_color(id + 1);
