@@ -12,7 +12,7 @@ void StreamDemo::reset(std::shared_ptr<const std::vector<uint8_t>> file) {
 }
 
 void StreamDemo::rewind() {
-  decoder_ = StreamDecoder();
+  decoder_ = StreamDecoder(options_);
   status_ = Status::ok();
   elapsed_ = 0.0;
   budget_ = 0.0;

@@ -2,7 +2,9 @@
 // appears triangle by triangle as its bytes arrive.
 //
 // Time is given by the caller (advance(dt)), so the demo is deterministic and testable: after
-// t seconds at b bytes per second, floor(t * b) bytes have been fed (or the whole file).
+// t seconds at b bytes per second, floor(t * b) bytes have been fed (or the whole file). Once the
+// last byte is in, the decoder's last steps run as the decode options say: a sharpened mesh then
+// has its split faces rewritten in place and its vertices moved (StreamDecoder).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +21,9 @@ class StreamDemo {
   void reset(std::shared_ptr<const std::vector<uint8_t>> file);
   // Back to the start of the same file.
   void rewind();
+  // How the decoder ends (whether it sharpens); takes effect at the next reset() or rewind().
+  void set_decode_options(const DecodeOptions& options) { options_ = options; }
+  const DecodeOptions& decode_options() const { return options_; }
 
   void play() { playing_ = true; }
   void pause() { playing_ = false; }
@@ -46,6 +51,7 @@ class StreamDemo {
   void feed_to(size_t target);
 
   std::shared_ptr<const std::vector<uint8_t>> file_;
+  DecodeOptions options_;
   StreamDecoder decoder_;
   Status status_;
   double bandwidth_ = 20000.0;

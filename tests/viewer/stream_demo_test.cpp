@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "codec/lossless_codec.h"
 #include "codec/rate_control.h"
 #include "support/synthetic_meshes.h"
+#include "support/test_support.h"
 
 namespace sww::viewer {
 namespace {
@@ -87,6 +90,38 @@ TEST(StreamDemo, PlaysASwingWrapperFile) {
   EXPECT_EQ(demo.decoder().mode(), ContainerMode::kSwingWrapper);
   EXPECT_TRUE(demo.decoder().done());
   EXPECT_EQ(demo.decoder().triangles().size(), triangles);
+}
+
+TEST(StreamDemo, EndsSharpenedOrNotAsItsOptionsSay) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "cad/chamfered_box.obj").string(), LoadOptions{}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  TargetSizeOptions target;
+  target.target_bytes = 2000;
+  Result<TargetSizeResult> coded = encode_to_size(*mesh, SwingWrapperEncodeSettings{}, target);
+  ASSERT_TRUE(coded.is_ok()) << coded.status().message();
+  ASSERT_NE(coded->best.stats.sharpen, 0) << "the encoder did not flag the chamfered box";
+  auto file = std::make_shared<const std::vector<uint8_t>>(coded->best.file);
+  for (SharpenMode mode : {SharpenMode::kAuto, SharpenMode::kOff}) {
+    SCOPED_TRACE(static_cast<int>(mode));
+    DecodeOptions options;
+    options.sharpen = mode;
+    Result<IndexedMesh> whole = decode_swg(*file, options);
+    ASSERT_TRUE(whole.is_ok()) << whole.status().message();
+    StreamDemo demo;
+    demo.set_decode_options(options);
+    demo.reset(file);
+    EXPECT_EQ(demo.decode_options().sharpen, mode);
+    demo.seek_fraction(0.5);
+    demo.seek_fraction(1.0);
+    ASSERT_TRUE(demo.decoder().done()) << demo.status().message();
+    EXPECT_EQ(demo.decoder().triangles(), whole->triangles);
+    EXPECT_EQ(demo.decoder().positions(), whole->positions);
+    const std::vector<uint8_t>& labels = demo.decoder().labels();
+    ASSERT_EQ(labels.size(), whole->num_triangles());
+    const bool split = std::find(labels.begin(), labels.end(), kSplitFaceLabel) != labels.end();
+    EXPECT_EQ(split, mode == SharpenMode::kAuto);
+  }
 }
 
 TEST(StreamDemo, CorruptFileStopsWithAnError) {
