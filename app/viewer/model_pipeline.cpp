@@ -163,7 +163,45 @@ Status show_failure(const LoadedModel& model, const RetileOptions& options, JobP
   return Status::ok();
 }
 
+// The sharpened M' of a flagged file, as a streaming receiver gets it (with its labels), and
+// its distance to M.
+Result<SharpenedView> decode_sharpened(const LoadedModel& model, const std::vector<uint8_t>& file) {
+  StreamDecoder decoder(sharpen_decode_options(true));
+  SWW_RETURN_IF_ERROR(decoder.feed(file.data(), file.size()));
+  if (!decoder.done()) {
+    return Status(StatusCode::kTruncated, "the SwingWrapper .swg ends before its last face");
+  }
+  SharpenedView view;
+  view.mesh = decoder.mesh();
+  view.labels = decoder.labels();
+  view.split_faces =
+      static_cast<size_t>(std::count(view.labels.begin(), view.labels.end(), kSplitFaceLabel));
+  SWW_RETURN_IF_ERROR(measure_against(model, view.mesh, &view.vertex_distances, &view.distance));
+  return view;
+}
+
 }  // namespace
+
+DecodeOptions sharpen_decode_options(bool sharpen) {
+  DecodeOptions options;
+  options.sharpen = sharpen ? SharpenMode::kAuto : SharpenMode::kOff;
+  return options;
+}
+
+ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen) {
+  ShownCoding shown;
+  if (sharpen && retiled.sharpened) {
+    shown.mesh = &retiled.sharpened->mesh;
+    shown.vertex_distances = &retiled.sharpened->vertex_distances;
+    shown.distance = &retiled.sharpened->distance;
+    shown.sharpened = true;
+    return shown;
+  }
+  shown.mesh = &retiled.mesh;
+  shown.vertex_distances = &retiled.vertex_distances;
+  shown.distance = &retiled.distance;
+  return shown;
+}
 
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress) {
@@ -225,6 +263,7 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   out.within_tolerance = coded->within_tolerance;
   out.note = coded->note;
   out.stats = coded->best.stats;
+  out.sharpen_fit = coded->best.sharpen;
   out.requested_length = coded->best.requested_length;
   out.swg = std::make_shared<const std::vector<uint8_t>>(std::move(coded->best.file));
   SWW_RETURN_IF_ERROR(show_encoding(coded->best.retiled, &out));
@@ -233,8 +272,9 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   if (progress.is_cancelled()) return cancelled();
   progress.set(0.8f, "decoding");
   const Clock::time_point decode_start = Clock::now();
-  // The views colour M' face by face, so they show it before sharpening (which splits faces,
-  // geometry/sharpen.h): decoded with the lift, the sharpening off.
+  // The partition and L_g views colour M' face by face, so M' itself is decoded before
+  // sharpening (which splits faces, geometry/sharpen.h): with the lift, the sharpening off. The
+  // sharpened M' comes after the measuring, with the decoder's labels.
   DecodeOptions unsharpened;
   unsharpened.sharpen = SharpenMode::kOff;
   Result<IndexedMesh> decoded = decode_swg(*out.swg, unsharpened);
@@ -259,6 +299,15 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   SWW_RETURN_IF_ERROR(measure_against(model, out.mesh, &out.vertex_distances, &out.distance));
   out.measure_ms = ms_since(measure_start);
   out.measured = true;
+
+  // decode_sharpened: what the receiver gets by default when the encoder flagged the file.
+  if (out.stats.sharpen != 0) {
+    if (progress.is_cancelled()) return cancelled();
+    progress.set(0.92f, "decoding and measuring (sharpened M')");
+    Result<SharpenedView> sharpened = decode_sharpened(model, *out.swg);
+    if (!sharpened) return sharpened.status().with_context("sharpening the decoded M'");
+    out.sharpened = std::move(*sharpened);
+  }
   progress.set(1.0f, "done");
   return out;
 }

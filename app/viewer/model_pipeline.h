@@ -1,7 +1,7 @@
 // The viewer's work, off the UI thread: loading a model and coding it losslessly (stream demo,
 // stats, error map of the decoded mesh), and coding it with SwingWrapper at a target size
 // (codec/rate_control.h chooses L by real trials), with the partition, clers and error views and
-// the rate-distortion points of the result.
+// the rate-distortion points of the result, and M' sharpened when the encoder flagged the file.
 #pragma once
 
 #include <array>
@@ -50,6 +50,17 @@ struct RetileSettings {
   bool auto_lift = true;  // the encoder fits the lift strength; false: no lift
 };
 
+// The sharpened M' (geometry/sharpen.h) of a flagged file: what a decoder delivers by default.
+// labels are the decoder's (StreamDecoder::labels()): the Clers symbol as a number,
+// kFirstFaceLabel or kSplitFaceLabel for a part the sharpener split off and appended.
+struct SharpenedView {
+  IndexedMesh mesh;
+  std::vector<uint8_t> labels;
+  std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
+  SurfaceDistance distance;              // M versus the sharpened M'
+  size_t split_faces = 0;                // faces labelled kSplitFaceLabel
+};
+
 struct RetiledModel {
   RetileSettings settings;
   // The SwingWrapper coding, when a trial retiled (encoded); otherwise `failure` says why.
@@ -85,7 +96,26 @@ struct RetiledModel {
   std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
   SurfaceDistance distance;              // M versus M'
   double measure_ms = 0;
+  // The encoder's sharpening decision: stats.sharpen is the header's threshold code (0: not
+  // flagged) and `sharpen_fit` what it measured (its own estimate of the L2 before and after;
+  // zeros when it did not decide). `sharpened` holds the sharpened M', measured, when the file
+  // is flagged and M' was measured.
+  SharpenFit sharpen_fit;
+  std::optional<SharpenedView> sharpened;
 };
+
+// What the clers and error views show of a coding: M' sharpened when `sharpen` is on (the
+// viewer's toggle: as the encoder decided) and the file is flagged, else M' unsharpened.
+struct ShownCoding {
+  const IndexedMesh* mesh = nullptr;
+  const std::vector<double>* vertex_distances = nullptr;
+  const SurfaceDistance* distance = nullptr;
+  bool sharpened = false;
+};
+ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen);
+
+// The decode options that match the toggle: as the file says (kAuto) when on, kOff when off.
+DecodeOptions sharpen_decode_options(bool sharpen);
 
 // Drops the faces flagged in `holes` (per face; shorter means the rest are kept) from `mesh`
 // and `labels` alike: the faces that close holes of M are not shown.

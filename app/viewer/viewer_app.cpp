@@ -50,6 +50,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   adapt_strength_ = static_cast<float>(options.adapt_strength);
   adapt_signal_ = static_cast<int>(options.adapt_signal);
   auto_lift_ = options.auto_lift;
+  sharpen_ = options.sharpen;
   std::error_code ec;
   browser_dir_ = std::filesystem::current_path(ec).string();
   std::snprintf(save_dir_.data(), save_dir_.size(), "%s", browser_dir_.c_str());
@@ -249,23 +250,48 @@ void ViewerApp::on_retiled(RetiledModel retiled) {
     if (!retiled_->within_tolerance) add_message(false, "size missed: " + retiled_->note);
   }
   reset_stream();
-  if (!stepper_) {
-    display_ = RetileDisplay();
-    display_.mesh = retiled_->mesh;
-    display_.labels = retiled_->labels;
-    display_.partition = retiled_->partition;
-    display_.partition_ids = retiled_->partition_ids;
-    display_.paths = retiled_->paths;
-    display_.histogram = retiled_->histogram;
-    if (shown_failure_) {
-      display_.highlight_triangloid = shown_failure_->triangloid;
-      display_.highlight_is_failure = true;
-    }
-    upload_retile_display();
-    if (shown_failure_) upload_failure_overlay(*shown_failure_, display_.mesh.positions);
-  }
+  show_retiled();
   upload_error();
   upload_lengths();
+}
+
+ShownCoding ViewerApp::shown() const {
+  return retiled_ ? shown_coding(*retiled_, sharpen_) : ShownCoding{};
+}
+
+void ViewerApp::show_retiled() {
+  if (stepper_ || !retiled_) return;
+  display_ = RetileDisplay();
+  display_.mesh = retiled_->mesh;
+  display_.labels = retiled_->labels;
+  display_.partition = retiled_->partition;
+  display_.partition_ids = retiled_->partition_ids;
+  display_.paths = retiled_->paths;
+  display_.histogram = retiled_->histogram;
+  if (shown().sharpened) {
+    const SharpenedView& sharp = *retiled_->sharpened;
+    display_.sharpened_mesh = sharp.mesh;
+    display_.sharpened_labels = sharp.labels;
+    display_.histogram = face_label_histogram(sharp.labels, &display_.split_faces);
+  }
+  if (shown_failure_) {
+    display_.highlight_triangloid = shown_failure_->triangloid;
+    display_.highlight_is_failure = true;
+  }
+  upload_retile_display();
+  if (shown_failure_) upload_failure_overlay(*shown_failure_, display_.mesh.positions);
+}
+
+void ViewerApp::on_sharpen_toggled() {
+  const bool was_finished = stream_.finished();
+  show_retiled();
+  upload_error();
+  reset_stream();
+  // A finished stream shows its end again, decoded the new way.
+  if (was_finished) {
+    stream_.seek_fraction(1.0);
+    advance_stream(0.0f);
+  }
 }
 
 // ---- Step-through --------------------------------------------------------------------------
@@ -343,10 +369,19 @@ void ViewerApp::upload_original() {
 void ViewerApp::upload_error() {
   if (!model_) return;
   const bool retiled = retiled_ && retiled_->measured;
-  const IndexedMesh& mesh = retiled ? retiled_->mesh : model_->decoded;
+  const ShownCoding coding = shown();
+  const IndexedMesh& mesh = retiled ? *coding.mesh : model_->decoded;
   const std::vector<double>& distances =
-      retiled ? retiled_->vertex_distances : model_->decoded_distances;
-  error_source_ = retiled ? "retiled M' to M" : "lossless-decoded M (12-bit) to M";
+      retiled ? *coding.vertex_distances : model_->decoded_distances;
+  if (!retiled) {
+    error_source_ = "lossless-decoded M (12-bit) to M";
+  } else if (coding.sharpened) {
+    error_source_ = "retiled M' to M, sharpened";
+  } else if (retiled_->stats.sharpen != 0) {
+    error_source_ = "retiled M' to M, unsharpened (flagged)";
+  } else {
+    error_source_ = "retiled M' to M";
+  }
   error_max_ = 0.0;
   for (double d : distances) {
     if (std::isfinite(d)) error_max_ = std::max(error_max_, d);
@@ -400,12 +435,16 @@ void ViewerApp::upload_retile_display() {
   for (const auto& path : display_.paths) append_polyline(path, false, kPathColor, &lines);
   paths_buf_.upload(lines);
 
-  // M' coloured by label; flat normals (nullptr): its triangles are large.
-  const std::vector<Rgba8> label_colors = clers_face_colors(display_.labels);
+  // M' coloured by label (sharpened: the decoder's labels, split parts apart); flat normals
+  // (nullptr): its triangles are large.
+  const bool sharpened = !display_.sharpened_labels.empty();
+  const IndexedMesh& shown_mesh = sharpened ? display_.sharpened_mesh : display_.mesh;
+  const std::vector<Rgba8> label_colors =
+      sharpened ? face_label_colors(display_.sharpened_labels) : clers_face_colors(display_.labels);
   SoupColors clers;
   clers.per_face = &label_colors;
-  clers_buf_.upload(build_soup(display_.mesh.positions, display_.mesh.triangles, 0,
-                               display_.mesh.num_triangles(), nullptr, clers));
+  clers_buf_.upload(build_soup(shown_mesh.positions, shown_mesh.triangles, 0,
+                               shown_mesh.num_triangles(), nullptr, clers));
 }
 
 void ViewerApp::upload_step_overlay() {
@@ -444,6 +483,7 @@ void ViewerApp::upload_failure_overlay(const RetileFailure& failure,
 
 void ViewerApp::reset_stream() {
   if (!model_) return;
+  stream_.set_decode_options(sharpen_decode_options(sharpen_));
   if (retiled_ && retiled_->encoded) {
     stream_.reset(retiled_->swg);
     stream_label_ = "SwingWrapper .swg of M' (target " +
@@ -455,22 +495,35 @@ void ViewerApp::reset_stream() {
   stream_.set_bandwidth(stream_bandwidth_);
   stream_buf_.clear();
   stream_drawn_ = 0;
+  stream_final_ = false;
 }
 
 void ViewerApp::advance_stream(float dt_seconds) {
   stream_.advance(dt_seconds);
   const StreamDecoder& decoder = stream_.decoder();
   const size_t have = decoder.triangles().size();
-  if (have < stream_drawn_) {  // rewound
+  if (have < stream_drawn_ || (stream_final_ && !decoder.done())) {  // rewound
     stream_buf_.clear();
     stream_drawn_ = 0;
+    stream_final_ = false;
+  }
+  // Once done, the decoder's last steps may have moved vertices (the lift) and rewritten faces
+  // in place (the sharpening): the finished mesh is drawn anew, once.
+  if (decoder.done() && !stream_final_) {
+    stream_buf_.clear();
+    stream_drawn_ = 0;
+    stream_final_ = true;
   }
   if (have == stream_drawn_ || !model_) return;
-  // Colour by arrival order, so that the traversal's growth shows.
+  // Colour by arrival order, so that the traversal's growth shows; the parts the sharpener
+  // appended come last, in the split colour.
   const size_t expected = std::max<size_t>(decoder.expected_triangles(), 1);
+  const std::vector<uint8_t>& labels = decoder.labels();
   std::vector<Rgba8> face_colors(have);
   for (size_t f = stream_drawn_; f < have; ++f) {
-    face_colors[f] = error_color(static_cast<double>(f) / static_cast<double>(expected));
+    face_colors[f] = f < labels.size() && labels[f] == kSplitFaceLabel
+                         ? split_face_color()
+                         : error_color(static_cast<double>(f) / static_cast<double>(expected));
   }
   SoupColors colors;
   colors.per_face = &face_colors;
@@ -619,6 +672,13 @@ std::string ViewerApp::summary() const {
     if (retiled_->encoded) {
       out << ", L " << retiled_->stats.edge_length << ", " << retiled_->stats.total_bytes
           << " bytes (target " << retiled_->settings.target_bytes << ")";
+      if (retiled_->measured) out << ", L2 " << retiled_->distance.symmetric.rms_pct << " %";
+      out << "; sharpen flag " << static_cast<int>(retiled_->stats.sharpen);
+      if (retiled_->sharpened) {
+        out << ", sharpened " << retiled_->sharpened->mesh.num_triangles() << " triangles, L2 "
+            << retiled_->sharpened->distance.symmetric.rms_pct << " %";
+      }
+      out << ", shown " << (shown().sharpened ? "sharpened" : "unsharpened");
     } else {
       out << " (failed)";
     }
@@ -629,6 +689,7 @@ std::string ViewerApp::summary() const {
     for (int i = 0; i < kNumClersSymbols; ++i) {
       out << " " << clers_char(static_cast<Clers>(i)) << "=" << display_.histogram[i];
     }
+    if (!display_.sharpened_labels.empty()) out << " split=" << display_.split_faces;
   }
   return out.str();
 }

@@ -40,6 +40,11 @@ struct RetileDisplay {
   std::vector<int32_t> partition_ids;
   std::vector<std::vector<glm::dvec3>> paths;
   std::array<size_t, kNumClersSymbols> histogram{};
+  // The clers view's M' when it shows the sharpened mesh, with the decoder's labels
+  // (face_label_colors()); empty otherwise, and the view shows `mesh` and `labels`.
+  IndexedMesh sharpened_mesh;
+  std::vector<uint8_t> sharpened_labels;
+  size_t split_faces = 0;
   int32_t highlight_triangloid = -1;  // drawn in kHighlight colour (marked or offending)
   bool highlight_is_failure = false;
 };
@@ -83,6 +88,13 @@ class ViewerApp {
   void poll_jobs();
   void on_model_loaded(LoadedModel model);
   void on_retiled(RetiledModel retiled);
+  // The finished coding's display (unless a step-through shows its own), as the sharpen
+  // toggle says.
+  void show_retiled();
+  // The sharpen toggle changed: the clers and error views and the stream follow it.
+  void on_sharpen_toggled();
+  // The coding as the clers and error views show it (shown_coding()).
+  ShownCoding shown() const;
   void start_retile();
   RetileSettings current_settings() const;
   // The retiler options of a step-through: the current coding's L and k when there is one,
@@ -148,6 +160,9 @@ class ViewerApp {
   float adapt_strength_ = 0.0f;  // 0: uniform L
   int adapt_signal_ = 0;         // SizingSignal: 0 derived, 1 codes
   bool auto_lift_ = true;
+  // Show M' sharpened as the file says (the decoder's default); false: unsharpened. A view
+  // setting: it changes how the file is decoded, not the file.
+  bool sharpen_ = true;
 
   // View state.
   ViewKind view_ = ViewKind::kOriginal;
@@ -183,8 +198,9 @@ class ViewerApp {
 
   // Stream demo.
   StreamDemo stream_;
-  std::string stream_label_;  // which file is playing
-  size_t stream_drawn_ = 0;   // triangles already in stream_buf_
+  std::string stream_label_;   // which file is playing
+  size_t stream_drawn_ = 0;    // triangles already in stream_buf_
+  bool stream_final_ = false;  // stream_buf_ holds the decoder's finished mesh
   float stream_bandwidth_ = 20000.0f;
 
   // File browser and saving.

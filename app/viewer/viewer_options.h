@@ -3,7 +3,8 @@
 //   swingwrapper-viewer [MODEL] [--screenshot PATH]
 //                       [--view original|partition|clers|error|stream|L_g] [--size BYTES]
 //                       [--snap F] [--angle-bits K|auto] [--adapt S] [--adapt-signal derived|codes]
-//                       [--lift auto|off] [--stream-fraction F] [--steps N] [--benchmark-frames N]
+//                       [--lift auto|off] [--sharpen auto|off] [--stream-fraction F] [--steps N]
+//                       [--benchmark-frames N]
 #pragma once
 
 #include <cstdint>
@@ -38,7 +39,9 @@ struct ViewerOptions {
   int angle_bits = 8;
   double adapt_strength = 0;  // the adaptive edge length's strength 0..1 (0: uniform L)
   SizingSignal adapt_signal = SizingSignal::kDerived;
-  bool auto_lift = true;         // the encoder fits the lift; false: no lift
+  bool auto_lift = true;  // the encoder fits the lift; false: no lift
+  // The views and the stream show M' sharpened as the file says; false: unsharpened.
+  bool sharpen = true;
   double stream_fraction = 0.5;  // --view stream captures: the share of the file received
   int benchmark_frames = 0;      // > 0: render that many frames, print the mean time, exit
   size_t steps = 0;              // > 0: capture the step-through after that many steps

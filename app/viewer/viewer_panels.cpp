@@ -205,8 +205,27 @@ void ViewerApp::panel_retile() {
         "the decoder moves the vertices off M along their normals by a strength "
         "the encoder fits; off: M' as retiled");
   }
+  if (ImGui::Checkbox("sharpen (as the encoder decided)", &sharpen_)) on_sharpen_toggled();
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the decoder's last step when the file is flagged: chamfer faces split along sharp "
+        "features, vertices moved onto plane intersections; the clers, error and stream views "
+        "show it; off: M' unsharpened (a view setting, the file stays the same)");
+  }
   if (model_ && retiled_ && retiled_->encoded) {
     const SwingWrapperEncodeStats& s = retiled_->stats;
+    const SharpenFit& fit = retiled_->sharpen_fit;
+    if (s.sharpen != 0) {
+      const double degrees = std::acos(sharpen_cos_threshold(s.sharpen)) * 57.29577951308232;
+      ImGui::Text("sharpen flag set by the encoder: threshold %.1f deg", degrees);
+    } else {
+      ImGui::TextDisabled("sharpen flag not set by the encoder");
+    }
+    if (fit.rms_before > 0) {
+      const double diag = std::max(model_->bounds.diagonal(), 1e-300);
+      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
+                          100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
+    }
     ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
                 100.0 * s.edge_length / std::max(model_->bounds.diagonal(), 1e-300), s.angle_bits);
     if (retiled_->sizing.enabled()) {
@@ -341,6 +360,15 @@ void ViewerApp::panel_stats() {
              have && r->measured ? r->distance.symmetric.rms_pct : kNone, have);
     stat_row("Hausdorff % diag", "%.4f", model_->decoded_distance.symmetric.max_pct,
              have && r->measured ? r->distance.symmetric.max_pct : kNone, have);
+    // The sharpened M' of a flagged file next to M' unsharpened (the rows above), whichever
+    // the toggle shows.
+    const SharpenedView* sharp = have && r->sharpened ? &*r->sharpened : nullptr;
+    stat_row("  sharpened L2", "%.4f", kNone, sharp ? sharp->distance.symmetric.rms_pct : kNone,
+             sharp != nullptr);
+    stat_row("  sharpened Hausdorff", "%.4f", kNone,
+             sharp ? sharp->distance.symmetric.max_pct : kNone, sharp != nullptr);
+    stat_row("  sharpened triangles", "%.0f", kNone,
+             sharp ? static_cast<double>(sharp->mesh.num_triangles()) : kNone, sharp != nullptr);
     stat_row("encode ms", "%.1f", model_->encode_ms, have ? r->encode_ms : kNone, have);
     stat_row("decode ms", "%.1f", model_->decode_ms, coded ? r->decode_ms : kNone, coded);
     stat_row("valence-6 share", "%.3f", kNone, coded ? r->retile_stats.valence6_fraction : kNone,
@@ -471,6 +499,10 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
       ImGui::Text(
           "%-22s %7zu  %5.1f %%", clers_legend(static_cast<Clers>(i)), count,
           total > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(total) : 0.0);
+    }
+    if (!display_.sharpened_labels.empty()) {
+      color_swatch(split_face_color());
+      ImGui::Text("%-22s %7zu", "split by the sharpener", display_.split_faces);
     }
   } else if (view == ViewKind::kPartition) {
     ImGui::Text("%zu triangloids", display_.mesh.num_triangles());

@@ -171,6 +171,72 @@ TEST(ModelPipeline, HoleFacesAreNotShown) {
   EXPECT_EQ(decoded->num_triangles(), retiled->mesh.num_triangles());
 }
 
+// The sharpened M' of a flagged CAD model: more triangles than M' (split chamfer faces), a lower
+// L2, the decoder's labels; the sharpen toggle picks which one the clers and error views show.
+void expect_sharpened_view(const std::string& path, uint64_t target_bytes) {
+  SCOPED_TRACE(path);
+  JobProgress progress;
+  Result<LoadedModel> model = load_model(path, progress);
+  ASSERT_TRUE(model.is_ok()) << model.status().message();
+  RetileSettings settings;
+  settings.target_bytes = target_bytes;
+  Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  ASSERT_NE(retiled->stats.sharpen, 0) << "the encoder did not flag the file";
+  EXPECT_EQ(retiled->sharpen_fit.code, retiled->stats.sharpen);
+  EXPECT_LT(retiled->sharpen_fit.rms_after, retiled->sharpen_fit.rms_before);
+  ASSERT_TRUE(retiled->sharpened.has_value());
+  const SharpenedView& sharp = *retiled->sharpened;
+  // What a decoder delivers by default, with one label per face.
+  Result<IndexedMesh> delivered = decode_swg(*retiled->swg);
+  ASSERT_TRUE(delivered.is_ok()) << delivered.status().message();
+  EXPECT_EQ(sharp.mesh.triangles, delivered->triangles);
+  EXPECT_EQ(sharp.mesh.positions, delivered->positions);
+  ASSERT_EQ(sharp.labels.size(), sharp.mesh.num_triangles());
+  EXPECT_GT(sharp.mesh.num_triangles(), retiled->mesh.num_triangles());
+  EXPECT_EQ(sharp.split_faces, sharp.mesh.num_triangles() - retiled->mesh.num_triangles());
+  EXPECT_EQ(sharp.vertex_distances.size(), sharp.mesh.num_vertices());
+  EXPECT_LT(sharp.distance.symmetric.rms_pct, retiled->distance.symmetric.rms_pct);
+  // The toggle: on shows the sharpened mesh and its error, off M' as before.
+  const ShownCoding on = shown_coding(*retiled, true);
+  EXPECT_TRUE(on.sharpened);
+  EXPECT_EQ(on.mesh, &sharp.mesh);
+  EXPECT_EQ(on.vertex_distances, &sharp.vertex_distances);
+  EXPECT_EQ(on.distance->symmetric.rms_pct, sharp.distance.symmetric.rms_pct);
+  const ShownCoding off = shown_coding(*retiled, false);
+  EXPECT_FALSE(off.sharpened);
+  EXPECT_EQ(off.mesh, &retiled->mesh);
+  EXPECT_EQ(off.distance, &retiled->distance);
+}
+
+TEST(ModelPipeline, FlaggedCadModelIsShownSharpened) {
+  expect_sharpened_view((test::assets_dir() / "cad/chamfered_box.obj").string(), 2000);
+}
+
+TEST(ModelPipeline, FlaggedFandiskIsShownSharpened) {
+  SWW_REQUIRE_MODEL(path, "fandisk.obj");
+  expect_sharpened_view(path.string(), 4000);
+}
+
+TEST(ModelPipeline, UnflaggedFileHasNoSharpenedView) {
+  JobProgress progress;
+  Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  RetileSettings settings;
+  settings.target_bytes = 1500;
+  Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  if (retiled->stats.sharpen != 0) GTEST_SKIP() << "the encoder flagged the smooth torus";
+  EXPECT_FALSE(retiled->sharpened.has_value());
+  // On or off, the views show M' itself.
+  EXPECT_FALSE(shown_coding(*retiled, true).sharpened);
+  EXPECT_EQ(shown_coding(*retiled, true).mesh, &retiled->mesh);
+  EXPECT_EQ(sharpen_decode_options(true).sharpen, SharpenMode::kAuto);
+  EXPECT_EQ(sharpen_decode_options(false).sharpen, SharpenMode::kOff);
+}
+
 TEST(ModelPipeline, CancelStopsCoding) {
   JobProgress progress;
   Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);

@@ -199,6 +199,49 @@ TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   fs::remove(png);
 }
 
+// The error view of a flagged CAD model with the sharpen toggle on and off: on shows the
+// sharpened M' (more triangles, lower L2, printed in the summary), off M' as coded. Both
+// captures are kept as screenshots/view-error-sharpened.png and view-error-unsharpened.png.
+TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
+  SWW_REQUIRE_DISPLAY();
+  const fs::path model = test::assets_dir() / "cad" / "chamfered_box.obj";
+  std::array<double, 2> l2{};
+  std::array<size_t, 2> shown_triangles{};
+  for (int on = 1; on >= 0; --on) {
+    const std::string name = on ? "sharpened" : "unsharpened";
+    SCOPED_TRACE(name);
+    const fs::path png = fs::temp_directory_path() / ("sww_view_error_" + name + ".png");
+    fs::remove(png);
+    const RunResult run =
+        run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
+                   "' --view error --size 2000 --sharpen " + (on ? "auto" : "off"));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    // "retiled 1234 triangles, L ..., L2 0.05 %; sharpen flag 44, sharpened 1300 triangles,
+    // L2 0.03 %, shown sharpened"
+    std::smatch m;
+    const std::regex pattern(
+        "retiled (\\d+) triangles.*L2 ([0-9.e-]+) %; sharpen flag (\\d+), sharpened (\\d+) "
+        "triangles, L2 ([0-9.e-]+) %, shown (\\w+)");
+    ASSERT_TRUE(std::regex_search(run.output, m, pattern)) << run.output;
+    EXPECT_NE(std::stoi(m[3].str()), 0);
+    EXPECT_GT(std::stoul(m[4].str()), std::stoul(m[1].str()));
+    EXPECT_LT(std::stod(m[5].str()), std::stod(m[2].str()));
+    EXPECT_EQ(m[6].str(), name);
+    shown_triangles[static_cast<size_t>(on)] = std::stoul(m[on ? 4 : 1].str());
+    l2[static_cast<size_t>(on)] = std::stod(m[on ? 5 : 2].str());
+    Result<RgbImage> image = read_image(png.string());
+    ASSERT_TRUE(image.is_ok()) << image.status().message();
+    const ImageStats stats = view_stats(*image);
+    EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
+    EXPECT_GT(stats.distinct_colors, 50u);
+    fs::copy_file(png, kept_screenshot("error-" + name), fs::copy_options::overwrite_existing);
+    fs::remove(png);
+  }
+  // The same coding both times: the toggle only changes what is shown.
+  EXPECT_GT(shown_triangles[1], shown_triangles[0]);
+  EXPECT_LT(l2[1], l2[0]);
+}
+
 TEST(ViewerGui, UnreadableModelFailsWithAMessage) {
   SWW_REQUIRE_DISPLAY();
   const fs::path png = fs::temp_directory_path() / "sww_view_broken.png";
