@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <unordered_map>
 
@@ -21,6 +22,13 @@ double ms_since(Clock::time_point start) {
 
 Status cancelled() {
   return Status(StatusCode::kCancelled, "cancelled");
+}
+
+// Per vertex of M, its distance to `test`.
+Result<std::vector<double>> input_distances_to(const LoadedModel& model, const IndexedMesh& test) {
+  Result<SurfaceIndex> index = SurfaceIndex::build(test);
+  if (!index) return index.status();
+  return vertex_distances(model.mesh, *index);
 }
 
 // The measuring part shared by both pipelines: per-vertex distances of `test` to M and the
@@ -177,10 +185,27 @@ Result<SharpenedView> decode_sharpened(const LoadedModel& model, const std::vect
   view.split_faces =
       static_cast<size_t>(std::count(view.labels.begin(), view.labels.end(), kSplitFaceLabel));
   SWW_RETURN_IF_ERROR(measure_against(model, view.mesh, &view.vertex_distances, &view.distance));
+  Result<std::vector<double>> input = input_distances_to(model, view.mesh);
+  if (!input) return input.status();
+  view.input_distances = std::move(*input);
   return view;
 }
 
 }  // namespace
+
+double coding_error_max(const RetiledModel& retiled, bool on_input) {
+  double largest = 0.0;
+  auto take = [&largest](const std::vector<double>& distances) {
+    for (double d : distances) {
+      if (std::isfinite(d)) largest = std::max(largest, d);
+    }
+  };
+  take(on_input ? retiled.input_distances : retiled.vertex_distances);
+  if (retiled.sharpened) {
+    take(on_input ? retiled.sharpened->input_distances : retiled.sharpened->vertex_distances);
+  }
+  return largest;
+}
 
 DecodeOptions sharpen_decode_options(bool sharpen) {
   DecodeOptions options;
@@ -193,12 +218,14 @@ ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen) {
   if (sharpen && retiled.sharpened) {
     shown.mesh = &retiled.sharpened->mesh;
     shown.vertex_distances = &retiled.sharpened->vertex_distances;
+    shown.input_distances = &retiled.sharpened->input_distances;
     shown.distance = &retiled.sharpened->distance;
     shown.sharpened = true;
     return shown;
   }
   shown.mesh = &retiled.mesh;
   shown.vertex_distances = &retiled.vertex_distances;
+  shown.input_distances = &retiled.input_distances;
   shown.distance = &retiled.distance;
   return shown;
 }
@@ -297,6 +324,9 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   progress.set(0.85f, "measuring (M' vs M)");
   const Clock::time_point measure_start = Clock::now();
   SWW_RETURN_IF_ERROR(measure_against(model, out.mesh, &out.vertex_distances, &out.distance));
+  Result<std::vector<double>> input = input_distances_to(model, out.mesh);
+  if (!input) return input.status();
+  out.input_distances = std::move(*input);
   out.measure_ms = ms_since(measure_start);
   out.measured = true;
 

@@ -57,6 +57,7 @@ struct SharpenedView {
   IndexedMesh mesh;
   std::vector<uint8_t> labels;
   std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
+  std::vector<double> input_distances;   // per vertex of M, to `mesh`
   SurfaceDistance distance;              // M versus the sharpened M'
   size_t split_faces = 0;                // faces labelled kSplitFaceLabel
 };
@@ -94,7 +95,10 @@ struct RetiledModel {
   double decode_ms = 0;                  // decode_swg of `swg`
   bool measured = false;                 // false when no trial retiled
   std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
-  SurfaceDistance distance;              // M versus M'
+  // Per vertex of M, to M': the other side of the error, where M' cuts corners off M (a
+  // rounded crease shows here, not in vertex_distances, since M' has its vertices on M).
+  std::vector<double> input_distances;
+  SurfaceDistance distance;  // M versus M'
   double measure_ms = 0;
   // The encoder's sharpening decision: stats.sharpen is the header's threshold code (0: not
   // flagged) and `sharpen_fit` what it measured (its own estimate of the L2 before and after;
@@ -109,10 +113,16 @@ struct RetiledModel {
 struct ShownCoding {
   const IndexedMesh* mesh = nullptr;
   const std::vector<double>* vertex_distances = nullptr;
+  const std::vector<double>* input_distances = nullptr;
   const SurfaceDistance* distance = nullptr;
   bool sharpened = false;
 };
 ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen);
+
+// The error map's scale for a coding, mesh units: the largest finite distance of M' and, when
+// there is one, of the sharpened M', so that the toggle compares both on one scale; per vertex
+// of M' (to M), or per vertex of M (to M') when `on_input`.
+double coding_error_max(const RetiledModel& retiled, bool on_input = false);
 
 // The decode options that match the toggle: as the file says (kAuto) when on, kOff when off.
 DecodeOptions sharpen_decode_options(bool sharpen);

@@ -51,6 +51,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   adapt_signal_ = static_cast<int>(options.adapt_signal);
   auto_lift_ = options.auto_lift;
   sharpen_ = options.sharpen;
+  error_on_input_ = options.error_on_input;
   std::error_code ec;
   browser_dir_ = std::filesystem::current_path(ec).string();
   std::snprintf(save_dir_.data(), save_dir_.size(), "%s", browser_dir_.c_str());
@@ -369,22 +370,29 @@ void ViewerApp::upload_original() {
 void ViewerApp::upload_error() {
   if (!model_) return;
   const bool retiled = retiled_ && retiled_->measured;
+  const bool on_input = retiled && error_on_input_;
   const ShownCoding coding = shown();
-  const IndexedMesh& mesh = retiled ? *coding.mesh : model_->decoded;
-  const std::vector<double>& distances =
-      retiled ? *coding.vertex_distances : model_->decoded_distances;
+  const IndexedMesh& mesh = on_input ? model_->mesh : retiled ? *coding.mesh : model_->decoded;
+  const std::vector<double>& distances = on_input  ? *coding.input_distances
+                                         : retiled ? *coding.vertex_distances
+                                                   : model_->decoded_distances;
   if (!retiled) {
     error_source_ = "lossless-decoded M (12-bit) to M";
-  } else if (coding.sharpened) {
-    error_source_ = "retiled M' to M, sharpened";
-  } else if (retiled_->stats.sharpen != 0) {
-    error_source_ = "retiled M' to M, unsharpened (flagged)";
   } else {
-    error_source_ = "retiled M' to M";
+    error_source_ = on_input ? "M to retiled M'" : "retiled M' to M";
+    if (coding.sharpened) {
+      error_source_ += ", sharpened";
+    } else if (retiled_->stats.sharpen != 0) {
+      error_source_ += ", unsharpened (flagged)";
+    }
   }
   error_max_ = 0.0;
-  for (double d : distances) {
-    if (std::isfinite(d)) error_max_ = std::max(error_max_, d);
+  if (retiled) {
+    error_max_ = coding_error_max(*retiled_, on_input);
+  } else {
+    for (double d : distances) {
+      if (std::isfinite(d)) error_max_ = std::max(error_max_, d);
+    }
   }
   const std::vector<Rgba8> vertex_colors = error_vertex_colors(distances, error_max_);
   const std::vector<glm::vec3> normals = vertex_normals(mesh.positions, mesh.triangles);

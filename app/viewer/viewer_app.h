@@ -163,6 +163,7 @@ class ViewerApp {
   // Show M' sharpened as the file says (the decoder's default); false: unsharpened. A view
   // setting: it changes how the file is decoded, not the file.
   bool sharpen_ = true;
+  bool error_on_input_ = false;  // the error view colours M by its distance to M'
 
   // View state.
   ViewKind view_ = ViewKind::kOriginal;

@@ -86,6 +86,9 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
   } else if (flag == "--lift") {
     if (value != "auto" && value != "off") return bad_value(flag, "auto or off", value);
     options->auto_lift = value == "auto";
+  } else if (flag == "--error-on") {
+    if (value != "coded" && value != "input") return bad_value(flag, "coded or input", value);
+    options->error_on_input = value == "input";
   } else if (flag == "--sharpen") {
     if (value != "auto" && value != "off") return bad_value(flag, "auto or off", value);
     options->sharpen = value == "auto";
@@ -163,6 +166,7 @@ std::string viewer_usage() {
          "  --adapt-signal derived|codes  L_g derived by the decoder or sent as codes\n"
          "  --lift auto|off         fit the decoder's lift to the input (default) or none\n"
          "  --sharpen auto|off      show M' sharpened as the file says (default) or unsharpened\n"
+         "  --error-on coded|input  error view on M' (distance to M, default) or on M (to M')\n"
          "  --corners on|off        corner closing for valence 6 (off: the paper's snap rule)\n"
          "  --stream-fraction F     share of the file received in a stream capture\n"
          "  --steps N               capture the step-through after N retiling steps\n"

@@ -3,7 +3,8 @@
 //   swingwrapper-viewer [MODEL] [--screenshot PATH]
 //                       [--view original|partition|clers|error|stream|L_g] [--size BYTES]
 //                       [--snap F] [--angle-bits K|auto] [--adapt S] [--adapt-signal derived|codes]
-//                       [--lift auto|off] [--sharpen auto|off] [--stream-fraction F] [--steps N]
+//                       [--lift auto|off] [--sharpen auto|off]
+//                       [--error-on coded|input] [--stream-fraction F] [--steps N]
 //                       [--benchmark-frames N]
 #pragma once
 
@@ -42,6 +43,9 @@ struct ViewerOptions {
   bool auto_lift = true;  // the encoder fits the lift; false: no lift
   // The views and the stream show M' sharpened as the file says; false: unsharpened.
   bool sharpen = true;
+  // The error view colours M' by its vertices' distances to M; true: M by its vertices'
+  // distances to M' (where M' cuts corners off M).
+  bool error_on_input = false;
   double stream_fraction = 0.5;  // --view stream captures: the share of the file received
   int benchmark_frames = 0;      // > 0: render that many frames, print the mean time, exit
   size_t steps = 0;              // > 0: capture the step-through after that many steps

@@ -158,6 +158,12 @@ void ViewerApp::panel_view() {
   ImGui::Checkbox("wireframe", &style_.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("paths", &show_paths_);
+  if (ImGui::Checkbox("error on M (its distance to M')", &error_on_input_)) upload_error();
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the error view colours M by how far each of its vertices lies from M': where M' "
+        "cuts corners off M, e.g. a rounded crease; off: M' by its vertices' distance to M");
+  }
   if (ImGui::Button("Reset view (R)") && model_) {
     camera_.reset(glm::vec3(model_->bounds.center()),
                   static_cast<float>(model_->bounds.diagonal() * 0.5));

@@ -203,7 +203,25 @@ void expect_sharpened_view(const std::string& path, uint64_t target_bytes) {
   EXPECT_TRUE(on.sharpened);
   EXPECT_EQ(on.mesh, &sharp.mesh);
   EXPECT_EQ(on.vertex_distances, &sharp.vertex_distances);
+  EXPECT_EQ(on.input_distances, &sharp.input_distances);
   EXPECT_EQ(on.distance->symmetric.rms_pct, sharp.distance.symmetric.rms_pct);
+  // One error scale for both: the larger of their largest distances.
+  const double max_plain =
+      *std::max_element(retiled->vertex_distances.begin(), retiled->vertex_distances.end());
+  const double max_sharp =
+      *std::max_element(sharp.vertex_distances.begin(), sharp.vertex_distances.end());
+  EXPECT_DOUBLE_EQ(coding_error_max(*retiled), std::max(max_plain, max_sharp));
+  // Seen from M: M' rounds its creases off, the sharpened M' less so.
+  ASSERT_EQ(retiled->input_distances.size(), model->mesh.num_vertices());
+  ASSERT_EQ(sharp.input_distances.size(), model->mesh.num_vertices());
+  double plain_sum = 0, sharp_sum = 0;
+  for (size_t v = 0; v < model->mesh.num_vertices(); ++v) {
+    plain_sum += retiled->input_distances[v] * retiled->input_distances[v];
+    sharp_sum += sharp.input_distances[v] * sharp.input_distances[v];
+  }
+  EXPECT_LT(sharp_sum, plain_sum);
+  EXPECT_GE(coding_error_max(*retiled, true),
+            *std::max_element(sharp.input_distances.begin(), sharp.input_distances.end()));
   const ShownCoding off = shown_coding(*retiled, false);
   EXPECT_FALSE(off.sharpened);
   EXPECT_EQ(off.mesh, &retiled->mesh);

@@ -41,14 +41,16 @@ TEST(ViewerOptions, ParsesTheAdaptiveEdgeLengthAndTheLift) {
   EXPECT_EQ(options->adapt_signal, SizingSignal::kDerived);
   EXPECT_TRUE(options->auto_lift);
   EXPECT_TRUE(options->sharpen);
+  EXPECT_FALSE(options->error_on_input);
   options = parse_viewer_options({"--view", "L_g", "--adapt", "0.6", "--adapt-signal", "codes",
-                                  "--lift", "off", "--sharpen", "off"});
+                                  "--lift", "off", "--sharpen", "off", "--error-on", "input"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_EQ(options->view, ViewKind::kLengths);
   EXPECT_DOUBLE_EQ(options->adapt_strength, 0.6);
   EXPECT_EQ(options->adapt_signal, SizingSignal::kCodes);
   EXPECT_FALSE(options->auto_lift);
   EXPECT_FALSE(options->sharpen);
+  EXPECT_TRUE(options->error_on_input);
   options = parse_viewer_options({"--view", "lg"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_EQ(options->view, ViewKind::kLengths);
@@ -61,7 +63,8 @@ TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
       {"--angle-bits", "17"},  {"--angle-bits", "Auto"}, {"--size"},
       {"--frobnicate", "1"},   {"a.obj", "b.obj"},       {"--benchmark-frames", "0"},
       {"--corners", "yes"},    {"--adapt", "1.5"},       {"--adapt", "-0.1"},
-      {"--adapt-signal", "x"}, {"--lift", "on"},         {"--sharpen", "on"}};
+      {"--adapt-signal", "x"}, {"--lift", "on"},         {"--sharpen", "on"},
+      {"--error-on", "M"}};
   for (const auto& args : bad) {
     Result<ViewerOptions> options = parse_viewer_options(args);
     ASSERT_FALSE(options.is_ok()) << args.front();
