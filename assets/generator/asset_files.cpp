@@ -181,6 +181,7 @@ std::vector<AssetMesh> asset_meshes() {
       {"cad/torus_chain_g10.obj", rounded(torus_chain(10, 64))},
       {"cad/lattice_g16.obj", rounded(make_holed_plate(4, 4, 24, 0.3, 0.6))},
       {"cad/sliver_slab.obj", rounded(make_sliver_slab(96, 0.2))},
+      {"cad/bracket_g4.obj", rounded(make_hole_bracket(0.25))},
       {"broken/nonmanifold_edge.obj", make_nonmanifold_edge()},
       {"broken/bowtie_vertex.obj", make_bowtie()},
       {"broken/moebius.obj", rounded(make_moebius(12, 0.3))},

@@ -188,4 +188,59 @@ IndexedMesh make_sliver_slab(uint32_t segments, double thickness) {
   return mesh;
 }
 
+IndexedMesh make_hole_bracket(double cell) {
+  constexpr int kNx = 12, kNy = 8, kNz = 6;
+  // The filled cells: the base (y = 0) and the upright (x = 0), minus the holes, which keep a
+  // wall of at least one cell around them so that no two cells meet along an edge alone.
+  auto filled = [](int x, int y, int z) {
+    if (x < 0 || y < 0 || z < 0 || x >= kNx || y >= kNy || z >= kNz) return false;
+    if (y > 0 && x > 0) return false;
+    const bool hole_z = z == 2 || z == 3;
+    if (y == 0 && hole_z && (x == 4 || x == 5 || x == 8 || x == 9)) return false;
+    if (x == 0 && hole_z && (y == 2 || y == 3 || y == 5 || y == 6)) return false;
+    return true;
+  };
+  IndexedMesh mesh;
+  std::vector<uint32_t> index((kNx + 1) * (kNy + 1) * (kNz + 1), UINT32_MAX);
+  auto vertex = [&](const std::array<int, 3>& g) {
+    uint32_t& at = index[static_cast<size_t>((g[0] * (kNy + 1) + g[1]) * (kNz + 1) + g[2])];
+    if (at == UINT32_MAX) at = add(&mesh, glm::dvec3(g[0], g[1], g[2]) * cell);
+    return at;
+  };
+  for (int x = 0; x < kNx; ++x) {
+    for (int y = 0; y < kNy; ++y) {
+      for (int z = 0; z < kNz; ++z) {
+        if (!filled(x, y, z)) continue;
+        for (size_t axis = 0; axis < 3; ++axis) {
+          for (int side = 0; side < 2; ++side) {
+            std::array<int, 3> n = {x, y, z};
+            n[axis] += side == 0 ? -1 : 1;
+            if (filled(n[0], n[1], n[2])) continue;
+            // The face's corners in the (u, v) plane, u x v along +axis: counter-clockwise
+            // seen from outside on the + side, reversed on the - side.
+            const size_t u = (axis + 1) % 3, v = (axis + 2) % 3;
+            std::array<uint32_t, 4> q{};
+            constexpr int kDu[4] = {0, 1, 1, 0}, kDv[4] = {0, 0, 1, 1};
+            for (size_t c = 0; c < 4; ++c) {
+              std::array<int, 3> g = {x, y, z};
+              g[axis] += side;
+              g[u] += kDu[c];
+              g[v] += kDv[c];
+              q[c] = vertex(g);
+            }
+            if (side == 1) {
+              mesh.triangles.push_back({q[0], q[1], q[2]});
+              mesh.triangles.push_back({q[0], q[2], q[3]});
+            } else {
+              mesh.triangles.push_back({q[0], q[2], q[1]});
+              mesh.triangles.push_back({q[0], q[3], q[2]});
+            }
+          }
+        }
+      }
+    }
+  }
+  return mesh;
+}
+
 }  // namespace sww::assets

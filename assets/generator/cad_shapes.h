@@ -32,4 +32,11 @@ IndexedMesh make_chamfered_box(double chamfer);
 // and a few large triangles; the side is one strip. Genus 0, 4 * segments + 8 triangles.
 IndexedMesh make_sliver_slab(uint32_t segments, double thickness);
 
+// An L-shaped angle bracket with square through-holes, built on a grid of cubes of edge `cell`:
+// a base flange 12 x 1 x 6 cells (x, y, z) and an upright flange 1 x 8 x 6 cells sharing its
+// first column, each flange pierced by two holes of 2 x 2 cells (four in all: genus 4). The
+// surface is the boundary of the filled cells, two triangles per exposed cell face, vertices
+// shared; all its edges are flat or 90-degree creases.
+IndexedMesh make_hole_bracket(double cell);
+
 }  // namespace sww::assets

@@ -50,7 +50,8 @@ TEST(AssetTopology, GeneratedMeshesHaveTheirTopology) {
                                {"cad/torus_chain.obj", 3, 0, 3},
                                {"cad/torus_chain_g10.obj", 10, 0, 10},
                                {"cad/lattice_g16.obj", 16, 0, 1},
-                               {"cad/sliver_slab.obj", 0, 0, 1}};
+                               {"cad/sliver_slab.obj", 0, 0, 1},
+                               {"cad/bracket_g4.obj", 4, 0, 1}};
   for (const Expected& e : expected) {
     Result<TopologySummary> t = summarize_topology(mesh_named(e.path));
     ASSERT_TRUE(t.is_ok()) << e.path << ": " << t.status().message();
