@@ -14,3 +14,6 @@ target_link_libraries(sww_lossless_bench PRIVATE sww_compare)
 target_compile_definitions(sww_hard_inputs_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 # So does the lossless coder's table next to Draco.
 target_compile_definitions(sww_lossless_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# The sharpening bench's CAD table reads the generated parts and runs the decimation baseline.
+target_link_libraries(sww_sharpen_bench PRIVATE sww_compare)
+target_compile_definitions(sww_sharpen_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")

@@ -1,11 +1,16 @@
-// Decoding speed with and without the sharpener (geometry/sharpen.h): fandisk encoded at a few
-// sizes, each file decoded whole with sharpening as flagged and off, best of several runs;
-// prints output triangles per second and what the sharpener alone costs.
+// The sharpener (geometry/sharpen.h): first its decoding speed (fandisk encoded at a few sizes,
+// each file decoded whole with sharpening as flagged and off, best of several runs: output
+// triangles per second and what the sharpener alone costs), then its effect on generated
+// CAD-like parts (assets/cad, written by sww_make_assets) and fandisk: the symmetric L2 of the
+// file decoded unsharpened and as flagged, their ratio, and the L2 of decimation + Draco at the
+// same byte budget (compare/compare.h), as a Markdown table.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "bench_support.h"
+#include "compare/compare.h"
 #include "sww.h"
 
 namespace {
@@ -28,11 +33,69 @@ double best_decode_seconds(const std::vector<uint8_t>& file, const DecodeOptions
   return best;
 }
 
+// The symmetric L2 (% of the diagonal) of `file` decoded with `mode`, against `mesh`; < 0 on
+// failure.
+double decoded_l2_pct(const IndexedMesh& mesh, const std::vector<uint8_t>& file, SharpenMode mode,
+                      size_t* triangles) {
+  DecodeOptions options;
+  options.sharpen = mode;
+  Result<IndexedMesh> decoded = decode_swg(file, options);
+  if (!decoded.is_ok()) return -1;
+  *triangles = decoded->num_triangles();
+  Result<SurfaceDistance> d = measure_surface_distance(mesh, *decoded);
+  return d.is_ok() ? d->symmetric.rms_pct : -1;
+}
+
+// One row per size of the CAD table for `name`.
+void cad_rows(const std::string& name, const std::string& path) {
+  Result<IndexedMesh> mesh = load_mesh(path, {}, nullptr);
+  if (!bench::usable(mesh)) return;
+  for (size_t size : {2000, 4000, 8000}) {
+    TargetSizeOptions target;
+    target.target_bytes = size;
+    Result<TargetSizeResult> r = encode_to_size(*mesh, SwingWrapperEncodeSettings{}, target);
+    if (!r.is_ok()) {
+      std::printf("| %s | %zu | retiling failed: %s | | | | |\n", name.c_str(), size,
+                  r.status().message().c_str());
+      continue;
+    }
+    const std::vector<uint8_t>& file = r->best.file;
+    size_t plain_triangles = 0, sharp_triangles = 0;
+    const double plain = decoded_l2_pct(*mesh, file, SharpenMode::kOff, &plain_triangles);
+    const double sharp = decoded_l2_pct(*mesh, file, SharpenMode::kAuto, &sharp_triangles);
+    Result<BaselineResult> base = baseline_at_budget(*mesh, file.size());
+    char base_text[64] = "(no fit)";
+    if (base.is_ok()) {
+      std::snprintf(base_text, sizeof base_text, "%.4f (%zu tri)", base->measured.l2_pct,
+                    base->measured.triangles);
+    }
+    std::printf("| %s | %zu | %d | %zu -> %zu | %.4f | %.4f | %.2fx | %s |\n", name.c_str(),
+                file.size(), r->best.stats.sharpen, plain_triangles, sharp_triangles, plain, sharp,
+                plain > 0 ? sharp / plain : 0.0, base_text);
+  }
+}
+
+void cad_table() {
+  std::printf("\nsymmetric L2 in %% of the diagonal, against the input\n");
+  std::printf(
+      "| part | bytes | flag | triangles | unsharpened | sharpened | ratio | decimation + Draco "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  const std::string cad = std::string(SWW_ASSETS_DIR) + "/cad/";
+  for (const char* name :
+       {"chamfered_box", "fan_cylinder", "plate_g20", "bracket_g4", "sliver_slab"}) {
+    cad_rows(name, cad + name + ".obj");
+  }
+  cad_rows("fandisk", bench::model_path("fandisk.obj"));
+}
+
 }  // namespace
 
 int main() {
   Result<IndexedMesh> mesh = load_mesh(bench::model_path("fandisk.obj"), {}, nullptr);
-  if (!bench::usable(mesh)) return 0;
+  if (!bench::usable(mesh)) {
+    cad_table();
+    return 0;
+  }
   std::printf("%8s %8s %10s %14s %14s %12s\n", "bytes", "flag", "triangles", "Mtri/s sharp",
               "Mtri/s plain", "sharpen ms");
   for (size_t size : {2000, 8000, 32000}) {
@@ -52,5 +115,6 @@ int main() {
                 sharp_triangles, sharp > 0 ? sharp_triangles / sharp / 1e6 : 0.0,
                 plain > 0 ? plain_triangles / plain / 1e6 : 0.0, (sharp - plain) * 1e3);
   }
+  cad_table();
   return 0;
 }
