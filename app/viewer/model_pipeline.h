@@ -83,7 +83,8 @@ struct RetiledModel {
   std::optional<RetileFailure> failure;  // where sampling failed, when no trial retiled
   std::string failure_message;
   // What the views show: M' as delivered (without_holes()) and one label per delivered face,
-  // with the decoded (lifted) positions; when no trial retiled, M' as far as the failed run got.
+  // with the decoded (lifted) positions, before any sharpening (`sharpened` below); when no
+  // trial retiled, M' as far as the failed run got.
   // partition_ids name faces of the traversal mesh (RetileResult::mesh), hole faces included.
   IndexedMesh mesh;
   std::vector<Clers> labels;

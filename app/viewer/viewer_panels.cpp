@@ -223,7 +223,7 @@ void ViewerApp::panel_retile() {
     const SharpenFit& fit = retiled_->sharpen_fit;
     if (s.sharpen != 0) {
       const double degrees = std::acos(sharpen_cos_threshold(s.sharpen)) * 57.29577951308232;
-      ImGui::Text("sharpen flag set by the encoder: threshold %.1f deg", degrees);
+      ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
     } else {
       ImGui::TextDisabled("sharpen flag not set by the encoder");
     }
@@ -553,6 +553,9 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
     ImGui::TextDisabled("%s", stream_label_.c_str());
     ImGui::Text("%zu / %zu bytes, %zu triangles", stream_.bytes_received(), stream_.total_bytes(),
                 stream_.decoder().triangles().size());
+    ImGui::TextDisabled("at the end: %s", stream_.decode_options().sharpen == SharpenMode::kOff
+                                              ? "no sharpening (toggle off)"
+                                              : "sharpened when flagged");
   }
   if (retile_view && shown_failure_) {
     ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "sampling failed at step %zu",

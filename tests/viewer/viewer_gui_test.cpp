@@ -3,8 +3,9 @@
 //
 // Checks: exit status, a PNG of 1280x800 that is not blank (non-background pixels and distinct
 // colours in the 3D area), and for the clers view that the label colours' pixel shares rank
-// like the retiler's label counts printed by the viewer. Each view's capture is kept as
-// screenshots/view-NAME.png in the build tree.
+// like the retiler's label counts printed by the viewer; for the error view of a flagged CAD
+// part, that the sharpen toggle switches between the sharpened and the unsharpened M'. Each
+// view's capture is kept as screenshots/view-NAME.png in the build tree.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
