@@ -1,7 +1,7 @@
 // The viewer's work, off the UI thread: loading a model and coding it losslessly (stream demo,
 // stats, error map of the decoded mesh), and coding it with SwingWrapper at a target size
 // (codec/rate_control.h chooses L by real trials), with the partition, clers and error views and
-// the rate-distortion points of the result.
+// the rate-distortion points of the result, and M' sharpened when the encoder flagged the file.
 #pragma once
 
 #include <array>
@@ -50,6 +50,18 @@ struct RetileSettings {
   bool auto_lift = true;  // the encoder fits the lift strength; false: no lift
 };
 
+// The sharpened M' (geometry/sharpen.h) of a flagged file: what a decoder delivers by default.
+// labels are the decoder's (StreamDecoder::labels()): the Clers symbol as a number,
+// kFirstFaceLabel or kSplitFaceLabel for a part the sharpener split off and appended.
+struct SharpenedView {
+  IndexedMesh mesh;
+  std::vector<uint8_t> labels;
+  std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
+  std::vector<double> input_distances;   // per vertex of M, to `mesh`
+  SurfaceDistance distance;              // M versus the sharpened M'
+  size_t split_faces = 0;                // faces labelled kSplitFaceLabel
+};
+
 struct RetiledModel {
   RetileSettings settings;
   // The SwingWrapper coding, when a trial retiled (encoded); otherwise `failure` says why.
@@ -71,7 +83,8 @@ struct RetiledModel {
   std::optional<RetileFailure> failure;  // where sampling failed, when no trial retiled
   std::string failure_message;
   // What the views show: M' as delivered (without_holes()) and one label per delivered face,
-  // with the decoded (lifted) positions; when no trial retiled, M' as far as the failed run got.
+  // with the decoded (lifted) positions, before any sharpening (`sharpened` below); when no
+  // trial retiled, M' as far as the failed run got.
   // partition_ids name faces of the traversal mesh (RetileResult::mesh), hole faces included.
   IndexedMesh mesh;
   std::vector<Clers> labels;
@@ -83,9 +96,37 @@ struct RetiledModel {
   double decode_ms = 0;                  // decode_swg of `swg`
   bool measured = false;                 // false when no trial retiled
   std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
-  SurfaceDistance distance;              // M versus M'
+  // Per vertex of M, to M': the other side of the error, where M' cuts corners off M (a
+  // rounded crease shows here, not in vertex_distances, since M' has its vertices on M).
+  std::vector<double> input_distances;
+  SurfaceDistance distance;  // M versus M'
   double measure_ms = 0;
+  // The encoder's sharpening decision: stats.sharpen is the header's threshold code (0: not
+  // flagged) and `sharpen_fit` what it measured (its own estimate of the L2 before and after;
+  // zeros when it did not decide). `sharpened` holds the sharpened M', measured, when the file
+  // is flagged and M' was measured.
+  SharpenFit sharpen_fit;
+  std::optional<SharpenedView> sharpened;
 };
+
+// What the clers and error views show of a coding: M' sharpened when `sharpen` is on (the
+// viewer's toggle: as the encoder decided) and the file is flagged, else M' unsharpened.
+struct ShownCoding {
+  const IndexedMesh* mesh = nullptr;
+  const std::vector<double>* vertex_distances = nullptr;
+  const std::vector<double>* input_distances = nullptr;
+  const SurfaceDistance* distance = nullptr;
+  bool sharpened = false;
+};
+ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen);
+
+// The error map's scale for a coding, mesh units: the largest finite distance of M' and, when
+// there is one, of the sharpened M', so that the toggle compares both on one scale; per vertex
+// of M' (to M), or per vertex of M (to M') when `on_input`.
+double coding_error_max(const RetiledModel& retiled, bool on_input = false);
+
+// The decode options that match the toggle: as the file says (kAuto) when on, kOff when off.
+DecodeOptions sharpen_decode_options(bool sharpen);
 
 // Drops the faces flagged in `holes` (per face; shorter means the rest are kept) from `mesh`
 // and `labels` alike: the faces that close holes of M are not shown.
