@@ -40,13 +40,13 @@ if(TARGET sww_viewer_logic)
 endif()
 
 # The WebAssembly decoder against the native one (web/test/, run by node): the native side is
-# sww_decode_dump.
+# sww_decode_dump. The longest tests of the tree: their COST starts them first.
 if(SWW_BUILD_WEB)
   add_executable(sww_decode_dump web/decode_dump.cpp)
   target_link_libraries(sww_decode_dump PRIVATE sww_core)
   add_test(NAME web.WasmDecoderMatchesNative
            COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/decoder.test.mjs")
-  set_tests_properties(web.WasmDecoderMatchesNative PROPERTIES TIMEOUT 900
+  set_tests_properties(web.WasmDecoderMatchesNative PROPERTIES TIMEOUT 900 COST 1000
     ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_DECODE_DUMP=$<TARGET_FILE:sww_decode_dump>;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CORPUS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/fuzz_decode_swg;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets;SWW_MODELS_DEFAULT=${SWW_MODELS_DIR}")
   # The browser demo (web/demo) in headless Chromium, when Chromium is installed; the
   # screenshots go to <build>/web/screenshots.
@@ -55,7 +55,7 @@ if(SWW_BUILD_WEB)
   if(SWW_CHROMIUM AND SWW_PYTHON)
     add_test(NAME web.DemoStreamsInChromium
              COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/demo.test.mjs")
-    set_tests_properties(web.DemoStreamsInChromium PROPERTIES TIMEOUT 600
+    set_tests_properties(web.DemoStreamsInChromium PROPERTIES TIMEOUT 600 COST 500
       ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CHROMIUM=${SWW_CHROMIUM};SWW_PYTHON=${SWW_PYTHON};SWW_DEMO_OUT=${CMAKE_BINARY_DIR}/web/screenshots;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets;SWW_DEMO_MODEL=/usr/share/glmark2/models/bunny.obj")
   endif()
 endif()
