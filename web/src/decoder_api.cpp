@@ -34,16 +34,21 @@ struct WebMesh {
 static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
 static_assert(sizeof(sww::Triangle) == 3 * sizeof(uint32_t));
 
+// sharpen: 0 as the file says, 1 always, 2 never (sww::SharpenMode).
+sww::DecodeOptions decode_options(int sharpen) {
+  sww::DecodeOptions options;
+  if (sharpen == 1) options.sharpen = sww::SharpenMode::kOn;
+  if (sharpen == 2) options.sharpen = sww::SharpenMode::kOff;
+  return options;
+}
+
 }  // namespace
 
 extern "C" {
 
-// sharpen: 0 as the file says, 1 always, 2 never (sww::SharpenMode).
+// A stream decoder; `sharpen` as decode_options().
 EMSCRIPTEN_KEEPALIVE WebDecoder* sww_decoder_create(int sharpen) {
-  sww::DecodeOptions options;
-  if (sharpen == 1) options.sharpen = sww::SharpenMode::kOn;
-  if (sharpen == 2) options.sharpen = sww::SharpenMode::kOff;
-  return new WebDecoder(options);
+  return new WebDecoder(decode_options(sharpen));
 }
 
 EMSCRIPTEN_KEEPALIVE void sww_decoder_destroy(WebDecoder* d) {
@@ -107,11 +112,8 @@ EMSCRIPTEN_KEEPALIVE const uint8_t* sww_decoder_labels(const WebDecoder* d) {
 
 // Decodes the `size` bytes at `data` (from malloc) as one file.
 EMSCRIPTEN_KEEPALIVE WebMesh* sww_decode(int sharpen, const uint8_t* data, size_t size) {
-  sww::DecodeOptions options;
-  if (sharpen == 1) options.sharpen = sww::SharpenMode::kOn;
-  if (sharpen == 2) options.sharpen = sww::SharpenMode::kOff;
   auto* out = new WebMesh;
-  sww::Result<sww::IndexedMesh> mesh = sww::decode_swg(data, size, options);
+  sww::Result<sww::IndexedMesh> mesh = sww::decode_swg(data, size, decode_options(sharpen));
   if (mesh.is_ok()) {
     out->mesh = std::move(*mesh);
     sww::Result<sww::ContainerHeader> header = sww::parse_container_header(data, size);
