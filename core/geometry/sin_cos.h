@@ -2,7 +2,7 @@
 //
 // A .swg file must decode to the same mesh everywhere, but the C libraries' sin() and cos()
 // differ in the last bit (glibc and the musl-derived libm of WebAssembly builds disagree on
-// about 3% of the 2^16 quantized angles, and neither is always correctly rounded). These use
+// 4,004 of the 2^16 quantized angles, and neither is always correctly rounded). These use
 // only +, -, * and / on IEEE-754 doubles, which every platform rounds the same way, and
 // carry about 100 bits (double-double arithmetic) through the argument reduction and the
 // Taylor series, so the final rounding to a double is correct: the result is the double
