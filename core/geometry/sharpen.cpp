@@ -167,27 +167,84 @@ void update_face_geometry(const std::vector<glm::dvec3>& p, const std::vector<Tr
 // them.
 enum : uint8_t { kFixed = 0, kChamfer = 1, kSmooth = 2, kFlat = 3 };
 
-std::vector<uint8_t> classify_faces(const Topology& topo, const FaceGeometry& g, double cos_t) {
-  const size_t n = topo.fixed.size();
-  std::vector<uint8_t> sharp(3 * n, 0), flat(n, 0), kind(n, kFixed);
-  for (size_t c = 0; c < 3 * n; ++c) {
+struct FaceClasses {
+  std::vector<uint8_t> sharp;  // per corner: its edge is a sharper turn than the threshold
+  std::vector<uint8_t> flat;   // per face: no sharp edge, not fixed
+  std::vector<uint8_t> kind;   // per face: kFixed, kChamfer, kSmooth or kFlat
+};
+
+void set_sharp(const Topology& topo, const FaceGeometry& g, double cos_t, size_t c,
+               FaceClasses& classes) {
+  const uint32_t o = topo.opposite[c];
+  classes.sharp[c] = o != kNone && glm::dot(g.unit_normal[c / 3], g.unit_normal[o / 3]) < cos_t;
+}
+
+void set_flat(const Topology& topo, size_t f, FaceClasses& classes) {
+  const std::vector<uint8_t>& sharp = classes.sharp;
+  classes.flat[f] =
+      topo.fixed[f] == 0 && sharp[3 * f] == 0 && sharp[3 * f + 1] == 0 && sharp[3 * f + 2] == 0;
+}
+
+void set_kind(const Topology& topo, size_t f, FaceClasses& classes) {
+  if (topo.fixed[f] != 0) {
+    classes.kind[f] = kFixed;
+    return;
+  }
+  bool smooth = classes.flat[f] != 0;
+  for (size_t c = 3 * f; c < 3 * f + 3 && !smooth; ++c) {
     const uint32_t o = topo.opposite[c];
-    if (o != kNone) sharp[c] = glm::dot(g.unit_normal[c / 3], g.unit_normal[o / 3]) < cos_t;
+    smooth = o != kNone && classes.sharp[c] == 0 && classes.flat[o / 3] != 0;
   }
-  for (size_t f = 0; f < n; ++f) {
-    flat[f] =
-        topo.fixed[f] == 0 && sharp[3 * f] == 0 && sharp[3 * f + 1] == 0 && sharp[3 * f + 2] == 0;
-  }
-  for (size_t f = 0; f < n; ++f) {
-    if (topo.fixed[f] != 0) continue;
-    bool smooth = flat[f] != 0;
-    for (size_t c = 3 * f; c < 3 * f + 3 && !smooth; ++c) {
-      const uint32_t o = topo.opposite[c];
-      smooth = o != kNone && sharp[c] == 0 && flat[o / 3] != 0;
+  classes.kind[f] = classes.flat[f] != 0 ? kFlat : smooth ? kSmooth : kChamfer;
+}
+
+FaceClasses classify_faces(const Topology& topo, const FaceGeometry& g, double cos_t) {
+  const size_t n = topo.fixed.size();
+  FaceClasses classes{std::vector<uint8_t>(3 * n, 0), std::vector<uint8_t>(n, 0),
+                      std::vector<uint8_t>(n, kFixed)};
+  for (size_t c = 0; c < 3 * n; ++c) set_sharp(topo, g, cos_t, c, classes);
+  for (size_t f = 0; f < n; ++f) set_flat(topo, f, classes);
+  for (size_t f = 0; f < n; ++f) set_kind(topo, f, classes);
+  return classes;
+}
+
+// The classes again after `moved` vertices moved, as classify_faces() would find them: only
+// the faces around them turned, which changes the sharpness of their edges, the flatness of
+// those faces and their neighbours, and the kind of those and the next neighbours.
+void reclassify_faces(const Topology& topo, const FaceGeometry& g, double cos_t,
+                      const std::vector<uint32_t>& moved, FaceClasses& classes) {
+  // Each face once per list: `turned` (around a moved vertex), `near` (turned or beside one).
+  std::vector<uint8_t> seen(classes.kind.size(), 0);
+  std::vector<uint32_t> turned, near;
+  for (uint32_t v : moved) {
+    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
+      const uint32_t f = topo.star_faces[i];
+      if (seen[f] == 0) turned.push_back(f);
+      seen[f] = 1;
     }
-    kind[f] = flat[f] != 0 ? kFlat : smooth ? kSmooth : kChamfer;
   }
-  return kind;
+  for (uint32_t f : turned) {
+    near.push_back(f);
+    for (size_t c = 3 * size_t{f}; c < 3 * size_t{f} + 3; ++c) {
+      set_sharp(topo, g, cos_t, c, classes);
+      const uint32_t o = topo.opposite[c];
+      if (o == kNone) continue;
+      set_sharp(topo, g, cos_t, o, classes);
+      if (seen[o / 3] == 0) near.push_back(o / 3);
+      seen[o / 3] = 1;
+    }
+  }
+  for (uint32_t f : near) set_flat(topo, f, classes);
+  for (uint32_t f : near) {
+    if (seen[f] != 2) set_kind(topo, f, classes);
+    seen[f] = 2;
+    for (size_t c = 3 * size_t{f}; c < 3 * size_t{f} + 3; ++c) {
+      const uint32_t o = topo.opposite[c];
+      if (o == kNone || seen[o / 3] == 2) continue;
+      set_kind(topo, o / 3, classes);
+      seen[o / 3] = 2;
+    }
+  }
 }
 
 // A smooth side: a group of flat faces and its plane, the area-weighted mean of the group's
@@ -550,14 +607,15 @@ void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tri
                   double cos_t, SharpenStats& out) {
   Topology topo = build_topology(positions.size(), triangles);
   FaceGeometry geometry = face_geometry(positions, triangles, topo);
-  const std::vector<uint8_t> strips = classify_faces(topo, geometry, cos_t);
+  FaceClasses classes = classify_faces(topo, geometry, cos_t);
   const std::vector<uint32_t> moved =
-      snap_strip_vertices(positions, triangles, topo, geometry, strips, cos_t);
+      snap_strip_vertices(positions, triangles, topo, geometry, classes.kind, cos_t);
   out.snapped_vertices += moved.size();
   // Classify again on the snapped strips: faces now in a side's plane are no longer chamfers.
   update_face_geometry(positions, triangles, moved, geometry, topo);
   const FaceGeometry& snapped = geometry;
-  const std::vector<uint8_t> kind = classify_faces(topo, snapped, cos_t);
+  reclassify_faces(topo, snapped, cos_t, moved, classes);
+  const std::vector<uint8_t>& kind = classes.kind;
   const SplitPlan plan = plan_splits(positions, triangles, topo, snapped, kind, cos_t, out);
   out.split_faces += plan.splits.size();
   if (plan.splits.empty()) return;
