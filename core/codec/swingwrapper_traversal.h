@@ -498,20 +498,31 @@ class SwTraversal {
       if (offset >= 2 && v != gate.a && v != gate.b &&
           (!header_.has_dummies || boundary_.is_dummy(v) == hole)) {
         const glm::dvec3 d = positions_[v] - p.tip;
-        cands.emplace_back(glm::dot(d, d), offset);
+        const double key = glm::dot(d, d);
+        // NaN (from a damaged file) sorts last, so that the order is total on every platform.
+        cands.emplace_back(std::isnan(key) ? HUGE_VAL : key, offset);
       }
     }
-    std::sort(cands.begin(), cands.end());
+    // The rank of the tip among the candidates by distance to the prediction, then offset (a
+    // total order: offsets differ), without sorting them all: the encoder counts, the decoder
+    // selects.
     uint32_t rank = 0;
     if (!IO::kDecoding) {
-      while (rank < cands.size() && cands[rank].second != values.s_offset) ++rank;
-      if (rank == cands.size()) return Status(StatusCode::kInternal, "S tip not on the loop");
+      const auto tip = std::find_if(cands.begin(), cands.end(),
+                                    [&](const auto& c) { return c.second == values.s_offset; });
+      if (tip == cands.end()) return Status(StatusCode::kInternal, "S tip not on the loop");
+      const std::pair<double, uint32_t> key = *tip;
+      rank = static_cast<uint32_t>(
+          std::count_if(cands.begin(), cands.end(), [&](const auto& c) { return c < key; }));
     }
     io.uint(models_->s_rank, rank, Part::kConnectivity);
     if (rank >= cands.size()) {
       return corrupt("S rank " + std::to_string(rank) + " of " + std::to_string(cands.size()));
     }
-    values.s_offset = cands[rank].second;
+    if (IO::kDecoding) {
+      std::nth_element(cands.begin(), cands.begin() + rank, cands.end());
+      values.s_offset = cands[rank].second;
+    }
     return Status::ok();
   }
 
