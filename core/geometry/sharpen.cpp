@@ -30,8 +30,15 @@ struct Topology {
   std::vector<uint32_t> star_start, star_faces;  // faces around each vertex, in face order
 };
 
-// The faces around each vertex, in face order.
-void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, Topology& topo) {
+// A corner and where its edge ends.
+struct OutCorner {
+  uint32_t corner, to;
+};
+
+// The faces around each vertex, in face order, one entry per time the face holds the vertex;
+// entry i of `out` is the corner of that same entry, whose edge starts at the vertex.
+void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, Topology& topo,
+                 std::vector<OutCorner>& out) {
   const size_t n = triangles.size();
   topo.star_start.assign(num_vertices + 1, 0);
   for (const Triangle& t : triangles) {
@@ -39,31 +46,14 @@ void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, To
   }
   for (size_t v = 0; v < num_vertices; ++v) topo.star_start[v + 1] += topo.star_start[v];
   topo.star_faces.resize(3 * n);
+  out.resize(3 * n);
   std::vector<uint32_t> fill(topo.star_start.begin(), topo.star_start.end() - 1);
   for (size_t f = 0; f < n; ++f) {
-    for (uint32_t v : triangles[f]) topo.star_faces[fill[v]++] = static_cast<uint32_t>(f);
-  }
-}
-
-// A corner and where its edge ends.
-struct OutCorner {
-  uint32_t corner, to;
-};
-
-// Per vertex, the corners whose edges start there.
-void build_out_corners(size_t num_vertices, const std::vector<Triangle>& triangles,
-                       std::vector<uint32_t>& start, std::vector<OutCorner>& corners) {
-  start.assign(num_vertices + 1, 0);
-  for (const Triangle& t : triangles) {
-    for (uint32_t v : t) ++start[v + 1];
-  }
-  for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
-  corners.resize(3 * triangles.size());
-  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (size_t f = 0; f < triangles.size(); ++f) {
     const Triangle& t = triangles[f];
     for (uint32_t k = 0; k < 3; ++k) {
-      corners[fill[t[k]]++] = {static_cast<uint32_t>(3 * f + k), t[(k + 1) % 3]};
+      const uint32_t i = fill[t[k]]++;
+      topo.star_faces[i] = static_cast<uint32_t>(f);
+      out[i] = {static_cast<uint32_t>(3 * f + k), t[(k + 1) % 3]};
     }
   }
 }
@@ -99,10 +89,9 @@ Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triang
   Topology topo;
   topo.opposite.assign(3 * n, kNone);
   topo.fixed.assign(n, 0);
-  build_stars(num_vertices, triangles, topo);
-  std::vector<uint32_t> start;
   std::vector<OutCorner> corners;
-  build_out_corners(num_vertices, triangles, start, corners);
+  build_stars(num_vertices, triangles, topo, corners);
+  const std::vector<uint32_t>& start = topo.star_start;
   // When c finds its opposite o and c's face holds o's first vertex once, o's search would
   // find c: it is set here and skipped.
   std::vector<uint8_t> known(3 * n, 0);
