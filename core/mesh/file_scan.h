@@ -1,7 +1,8 @@
 // What the pre-check of mesh files (mesh_precheck.h) and our own readers share (internal to
 // mesh/): tokens, lines and numbers of text files, little- and big-endian integers of binary
-// ones, and the checks of coordinates and face indices with their messages, which name the
-// line ("line 12: vertex 7 has a NaN coordinate"). Header-only: these run per token.
+// ones (and the little-endian values the binary writers append), and the checks of coordinates and
+// face indices with their messages, which name the line ("line 12: vertex 7 has a NaN coordinate").
+// Header-only: these run per token.
 #pragma once
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -166,6 +168,15 @@ inline uint64_t read_uint(const uint8_t* p, size_t size, bool big_endian) {
     value = (value << 8) | p[k];
   }
   return value;
+}
+
+// Appends `value`'s bytes (an integer or an IEEE float) least significant first, on any host.
+template <typename T>
+void append_little_endian(std::vector<uint8_t>& out, T value) {
+  static_assert(sizeof(T) <= sizeof(uint64_t));
+  uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof(T));
+  for (size_t i = 0; i < sizeof(T); ++i) out.push_back(static_cast<uint8_t>(bits >> (8 * i)));
 }
 
 }  // namespace sww::scan

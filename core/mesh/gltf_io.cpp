@@ -14,32 +14,22 @@
 #include <map>
 #include <sstream>
 
+#include "mesh/file_scan.h"
+
 namespace sww {
 namespace {
 
-std::string str(size_t n) {
-  return std::to_string(n);
-}
-
-Status parse_error(const std::string& message) {
-  return Status(StatusCode::kParseError, message);
-}
+using scan::append_little_endian;
+using scan::parse_error;
+using scan::str;
 
 // A .glb stores chunk lengths in 32 bits and tinygltf reads at most 2^32 - 1 bytes; leave room
 // for the JSON chunk and the headers.
 constexpr size_t kMaxBufferBytes = std::numeric_limits<uint32_t>::max() - (size_t{1} << 20);
 
-template <typename T>
-void put_little_endian(std::vector<unsigned char>& out, size_t at, T value) {
-  uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof(T));
-  for (size_t i = 0; i < sizeof(T); ++i) out[at + i] = static_cast<unsigned char>(bits >> (8 * i));
-}
-
+// A little-endian unsigned integer of 1 to 4 bytes.
 uint32_t get_little_endian(const unsigned char* p, size_t bytes) {
-  uint32_t value = 0;
-  for (size_t i = 0; i < bytes; ++i) value |= static_cast<uint32_t>(p[i]) << (8 * i);
-  return value;
+  return static_cast<uint32_t>(scan::read_uint(p, bytes, false));
 }
 
 float get_float(const unsigned char* p) {
@@ -58,22 +48,22 @@ std::vector<unsigned char> pack_buffer(const IndexedMesh& mesh, bool short_indic
                                        size_t& index_offset) {
   index_offset = 12 * mesh.num_vertices();
   const size_t index_bytes = 3 * mesh.num_triangles() * (short_indices ? 2 : 4);
-  std::vector<unsigned char> data((index_offset + index_bytes + 3) / 4 * 4, 0);
-  size_t at = 0;
+  const size_t padded = (index_offset + index_bytes + 3) / 4 * 4;
+  std::vector<unsigned char> data;
+  data.reserve(padded);
   for (const glm::dvec3& p : mesh.positions) {
-    for (int k = 0; k < 3; ++k, at += 4) put_little_endian(data, at, static_cast<float>(p[k]));
+    for (int k = 0; k < 3; ++k) append_little_endian(data, static_cast<float>(p[k]));
   }
   for (const Triangle& t : mesh.triangles) {
     for (uint32_t v : t) {
       if (short_indices) {
-        put_little_endian(data, at, static_cast<uint16_t>(v));
-        at += 2;
+        append_little_endian(data, static_cast<uint16_t>(v));
       } else {
-        put_little_endian(data, at, v);
-        at += 4;
+        append_little_endian(data, v);
       }
     }
   }
+  data.resize(padded, 0);
   return data;
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "common/file_io.h"
+#include "mesh/file_scan.h"
 #include "mesh/gltf_io.h"
 #include "mesh/mesh_checks.h"
 #include "mesh/mesh_io.h"
@@ -37,20 +38,7 @@ void append_number(std::vector<uint8_t>& out, int64_t x) {
   out.insert(out.end(), buffer, r.ptr);
 }
 
-bool host_is_little_endian() {
-  const uint16_t probe = 1;
-  uint8_t first = 0;
-  std::memcpy(&first, &probe, 1);
-  return first == 1;
-}
-
-template <typename T>
-void append_little_endian(std::vector<uint8_t>& out, T value) {
-  uint8_t raw[sizeof(T)];
-  std::memcpy(raw, &value, sizeof(T));
-  static const bool little = host_is_little_endian();
-  for (size_t i = 0; i < sizeof(T); ++i) out.push_back(little ? raw[i] : raw[sizeof(T) - 1 - i]);
-}
+using scan::append_little_endian;
 
 void append_vertex_line(std::vector<uint8_t>& out, const char* prefix, const glm::dvec3& p) {
   append(out, prefix);
