@@ -42,8 +42,9 @@ endif()
 # The WebAssembly decoder against the native one (web/test/, run by node): the native side is
 # sww_decode_dump. The longest tests of the tree: their COST starts them first.
 if(SWW_BUILD_WEB)
+  find_package(nlohmann_json CONFIG REQUIRED)
   add_executable(sww_decode_dump web/decode_dump.cpp)
-  target_link_libraries(sww_decode_dump PRIVATE sww_core)
+  target_link_libraries(sww_decode_dump PRIVATE sww_core nlohmann_json::nlohmann_json)
   add_test(NAME web.WasmDecoderMatchesNative
            COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/decoder.test.mjs")
   set_tests_properties(web.WasmDecoderMatchesNative PROPERTIES TIMEOUT 900 COST 1000

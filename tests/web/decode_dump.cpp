@@ -10,58 +10,39 @@
 // "triangles", "labels"}, then the positions as doubles, the indices as uint32, the labels as
 // bytes. A file the decoder refuses gives its code and message and no lists.
 #include <cstdio>
-#include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bitstream/byte_io.h"
 #include "common/file_io.h"
 #include "sww.h"
 
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-template <class T>
-void append(std::vector<uint8_t>& out, const T* data, size_t count) {
-  const auto* bytes = reinterpret_cast<const uint8_t*>(data);
-  out.insert(out.end(), bytes, bytes + count * sizeof(T));
-}
-
 std::vector<uint8_t> dump(const sww::Status& status, bool done,
                           const std::vector<glm::dvec3>& positions,
                           const std::vector<sww::Triangle>& triangles,
                           const std::vector<uint8_t>& labels) {
-  const std::string json =
-      std::string("{\"code\":") + json_string(sww::status_code_name(status.code())) +
-      ",\"message\":" + json_string(status.message()) + ",\"done\":" + (done ? "true" : "false") +
-      ",\"vertices\":" + std::to_string(positions.size()) +
-      ",\"triangles\":" + std::to_string(triangles.size()) +
-      ",\"labels\":" + std::to_string(labels.size()) + "}";
-  std::vector<uint8_t> out;
-  const auto n = static_cast<uint32_t>(json.size());
-  const uint8_t length[4] = {static_cast<uint8_t>(n), static_cast<uint8_t>(n >> 8),
-                             static_cast<uint8_t>(n >> 16), static_cast<uint8_t>(n >> 24)};
-  append(out, length, 4);
-  append(out, json.data(), json.size());
-  append(out, &positions.data()->x, 3 * positions.size());
-  append(out, triangles.data()->data(), 3 * triangles.size());
-  append(out, labels.data(), labels.size());
-  return out;
+  const std::string json = nlohmann::json{
+      {"code", sww::status_code_name(status.code())},
+      {"message", status.message()},
+      {"done", done},
+      {"vertices", positions.size()},
+      {"triangles", triangles.size()},
+      {"labels",
+       labels.size()}}.dump();
+  sww::ByteWriter out;
+  out.put_u32(static_cast<uint32_t>(json.size()));
+  out.put_bytes(reinterpret_cast<const uint8_t*>(json.data()), json.size());
+  for (const glm::dvec3& p : positions) {
+    for (int k = 0; k < 3; ++k) out.put_f64(p[k]);
+  }
+  for (const sww::Triangle& t : triangles) {
+    for (uint32_t v : t) out.put_u32(v);
+  }
+  out.put_bytes(labels);
+  return out.take();
 }
 
 int usage() {
@@ -73,7 +54,6 @@ int usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
   bool stream = false;
   sww::DecodeOptions options;
   std::vector<std::string> files;

@@ -103,14 +103,15 @@ export class Decoder {
   get triangleCount() { return this._h ? this._m._sww_decoder_num_triangles(this._h) : 0; }
 
   // Vertex positions as 32-bit floats (x, y, z per vertex), the form WebGL takes.
-  positions() { return Float32Array.from(this.positions64()); }
+  positions() { return Float32Array.from(this._positionsView()); }
   // Vertex positions exactly as decoded (doubles), bit for bit the native decoder's.
-  positions64() {
+  positions64() { return this._positionsView().slice(); }
+  // The decoder's positions in the module's memory: valid until its next call.
+  _positionsView() {
     this._check();
     const n = 3 * this.vertexCount;
     if (n === 0) return new Float64Array(0);
-    const ptr = this._m._sww_decoder_positions(this._h);
-    return new Float64Array(this._m.HEAPF64.buffer, ptr, n).slice();
+    return new Float64Array(this._m.HEAPF64.buffer, this._m._sww_decoder_positions(this._h), n);
   }
   // Three vertex indices per triangle, from triangle `first` on (to append to what a caller
   // already has while streaming). Once a sharpened file is done its triangles are rewritten:

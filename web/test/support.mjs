@@ -1,7 +1,7 @@
 // Shared by the WebAssembly decoder's tests: where things are, the native decoder's dumps
 // (tests/web/decode_dump.cpp) and the same form built from the wasm decoder's output.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 
@@ -46,7 +46,7 @@ export function encode(mesh, args) {
 // The native decoder's dump of `bytes`: { json, positions: Buffer, indices: Buffer, labels }.
 export function nativeDump(bytes, { stream = false, sharpen = 'auto' } = {}) {
   const input = path.join(scratch, 'input.swg'), output = path.join(scratch, 'dump.bin');
-  execFileSync('/bin/sh', ['-c', 'cat > "$0"', input], { input: bytes });
+  writeFileSync(input, bytes);
   execFileSync(dumpTool, [...(stream ? ['--stream'] : []), '--sharpen', sharpen, input, output]);
   return parseDump(readFileSync(output));
 }
