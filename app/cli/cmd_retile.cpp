@@ -111,7 +111,7 @@ void run_retile(const RetileArgs& args) {
   double failed_length = 0;
   if (args.largest) {
     // The automatic mode: the largest L that works, starting from the given one.
-    Result<LargestLength> largest = find_largest_length(*mesh, options);
+    Result<LargestLength> largest = find_largest_length(*mesh, options, 12, &failure);
     if (largest.is_ok()) {
       options.edge_length = largest->edge_length;
       failed_length = largest->failed_length;

@@ -239,7 +239,7 @@ Status Growth::start_component(StepWork* work) {
   if (!mark_triangloid(surface_, scratch_, triangle_loop(path12, path23, path31), id,
                        triangloid_area_limit(), &why)) {
     f.stage = "triangloid";
-    f.reason = "the first triangle's " + why.reason;
+    f.reason = "the first triangle: " + why.reason;
     f.triangloid = why.triangloid;
     return fail(f);
   }

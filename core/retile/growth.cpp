@@ -218,6 +218,13 @@ Status Growth::grow(StepWork* work) {
   }
   const std::vector<std::pair<double, uint32_t>> near = snap_candidates(chosen, in_triangloid);
   Rejection why{"circle", "the circle misses M on both sides of the gate"};
+  if (chosen != nullptr && in_triangloid) {
+    // The snaps below overwrite this when one of them gets as far as a check.
+    why = {"sample",
+           "the sample falls inside another triangle's region and no border vertex "
+           "near it closes the gate",
+           inside};
+  }
   std::vector<uint32_t> tried;
   // 1. Corner closing: a border neighbour whose corner is ready to close, so that its vertex
   //    gets valence 6 (the paper's rule alone leaves about a quarter of the vertices irregular).

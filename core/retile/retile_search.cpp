@@ -14,7 +14,7 @@ double edge_length_for_triangles(const IndexedMesh& mesh, double triangles) {
 }
 
 Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileOptions& options,
-                                          int runs) {
+                                          int runs, RetileFailure* failure) {
   if (!(options.edge_length > 0))
     return Status(StatusCode::kInvalidArgument, "the starting L must be positive");
   LargestLength best;
@@ -22,8 +22,8 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
   auto trial = [&](double length_to_try) -> Result<bool> {
     RetileOptions o = options;
     o.edge_length = length_to_try;
-    RetileFailure failure;
-    Result<RetileResult> r = retile(mesh, o, &failure);
+    RetileFailure why;
+    Result<RetileResult> r = retile(mesh, o, &why);
     ++best.runs;
     if (r.is_ok()) {
       ok_length = length_to_try;
@@ -34,13 +34,19 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
     if (r.status().code() != StatusCode::kRetileFailure) return r.status();
     bad_length = length_to_try;
     best.failed_length = length_to_try;
-    best.failure = failure;
+    best.failure = why;
+    if (failure != nullptr) *failure = why;
     return false;
   };
   // Bracket: grow from a success, or shrink from a failure.
   Result<bool> first = trial(options.edge_length);
   if (!first.is_ok()) return first.status();
-  const double floor_length = options.edge_length / 1024;
+  // The search goes no finer than L / 1024 nor than about kLargestSearchTriangles triangles
+  // (16 times the input's when that is more): each halving quadruples the work.
+  const double finest_triangles =
+      std::max(kLargestSearchTriangles, 16.0 * static_cast<double>(mesh.num_triangles()));
+  const double floor_length =
+      std::max(options.edge_length / 1024, edge_length_for_triangles(mesh, finest_triangles));
   while (best.runs < runs) {
     if (ok_length > 0 && bad_length > 0) break;
     const double next = ok_length > 0 ? ok_length * 2 : bad_length / 2;
@@ -49,9 +55,11 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
     if (!t.is_ok()) return t.status();
   }
   if (ok_length == 0) {
-    return Status(StatusCode::kRetileFailure, "no edge length down to " +
-                                                  std::to_string(floor_length) +
-                                                  " retiles the mesh: " + best.failure.message());
+    return Status(StatusCode::kRetileFailure,
+                  "no edge length down to " + std::to_string(bad_length) + " (about " +
+                      std::to_string(std::lround(4 * surface_area(mesh) /
+                                                 (std::sqrt(3.0) * bad_length * bad_length))) +
+                      " triangles) retiles the mesh: " + best.failure.message());
   }
   // Bisect (geometrically) between the largest success and the smallest failure.
   while (best.runs < runs && bad_length > 0 && bad_length / ok_length > 1.02) {

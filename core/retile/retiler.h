@@ -229,7 +229,9 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
 // The automatic mode: the largest L (within a few percent) at which `mesh` retiles, by
 // doubling options.edge_length while retiling succeeds and bisecting between the last success
 // and the first failure, `runs` retilings in all. kRetileFailure when no L down to
-// options.edge_length / 1024 works.
+// options.edge_length / 1024, nor down to the L of kLargestSearchTriangles triangles (or 16
+// times the input's, when more), works: the message names the finest L tried.
+constexpr double kLargestSearchTriangles = 1 << 20;
 struct LargestLength {
   double edge_length = 0;    // the largest L that worked
   double failed_length = 0;  // the smallest L found to fail (0 when none did)
@@ -237,8 +239,9 @@ struct LargestLength {
   RetileFailure failure;     // why failed_length failed
   int runs = 0;
 };
+// `failure`, when given, receives the last failure's report (also when no L works).
 Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileOptions& options,
-                                          int runs = 12);
+                                          int runs = 12, RetileFailure* failure = nullptr);
 
 // The seed vertex of attempt `attempt` (0 = options.seed_vertex or vertex 0), spread over the
 // vertex numbering so that retries start far from each other.

@@ -131,6 +131,25 @@ TEST_F(Cli, CornerClosingCanBeTurnedOff) {
   EXPECT_NE(bad.err.find("--corners"), std::string::npos) << bad.err;
 }
 
+// A --largest search that finds no workable L stops at a bounded finest L (not at L / 1024,
+// which took minutes here) and reports the last failure, in --json and on stderr.
+TEST_F(Cli, LargestSearchThatFailsReportsItsLastFailure) {
+  const std::string in = asset("cad/thin_plate_g12.obj");
+  CliRun r = run("retile " + in + " -o " + tmp("p.obj") + " --triangles 500 --largest --json");
+  if (r.exit_code == 0)
+    GTEST_SKIP() << "the thin plate now retiles: this test needs an input no L retiles";
+  EXPECT_NE(r.err.find("no edge length down to"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("triangles) retiles the mesh: retiling stopped at step"), std::string::npos)
+      << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& f = j["failure"];
+  EXPECT_FALSE(f["stage"].get<std::string>().empty());
+  EXPECT_FALSE(f["reason"].get<std::string>().empty());
+  EXPECT_GT(f["step"].get<int64_t>(), 0);
+  EXPECT_NE(r.err.find(f["reason"].get<std::string>()), std::string::npos);
+  EXPECT_FALSE(fs::exists(tmp("p.obj")));
+}
+
 TEST_F(Cli, TargetSize) {
   SWW_REQUIRE_MODEL(path, "spot.obj");
   CliRun enc = run("encode " + path.string() + " -o " + tmp("s.swg") + " --size 1500 --json");
