@@ -16,6 +16,7 @@
 //   geometry/dihedral.h         kMinAngleBits, kMaxAngleBits: the range of angle bits
 //   geometry/lift.h             the decoder's lift: apply_lift(), lift_strength(), kLiftSteps
 //   geometry/sharpen.h          the decoder's sharpener: sharpen_mesh(), SharpenStats
+//   geometry/denoise.h          the decoder's denoiser: denoise_mesh(), denoise_params()
 //   codec/lossless_codec.h      encode_lossless(), LosslessEncodeOptions and Stats,
 //                               read_lossless_header(), kMaxQuantizationBits
 //   codec/swingwrapper_codec.h  encode_swingwrapper(), SwingWrapperEncodeOptions and Stats,
@@ -46,6 +47,7 @@
 #include "common/status.h"
 #include "compare/compare.h"
 #include "edgebreaker/clers.h"
+#include "geometry/denoise.h"
 #include "geometry/dihedral.h"
 #include "geometry/lift.h"
 #include "geometry/sharpen.h"

@@ -33,6 +33,7 @@ struct EncodeArgs {
   SizingOptions adapt;
   std::string lift = "auto";     // auto, off, or a strength in (0, 1)
   std::string sharpen = "auto";  // auto (decided by measuring against the input) or off
+  std::string denoise = "auto";  // the same
 };
 
 // What the encoder measured when deciding the sharpening (decode applies it when applied).
@@ -45,6 +46,24 @@ nlohmann::json sharpen_json(const SwingWrapperEncoding& e) {
     j["l2_before"] = e.sharpen.rms_before;
     j["l2_after"] = e.sharpen.rms_after;
     j["l2_gain"] = e.sharpen.rms_after > 0 ? e.sharpen.rms_before / e.sharpen.rms_after : 1.0;
+  }
+  return j;
+}
+
+// The same for the denoising (geometry/denoise.h).
+nlohmann::json denoise_json(const SwingWrapperEncoding& e) {
+  const uint8_t code = e.stats.denoise;
+  nlohmann::json j = {{"applied", code != 0}, {"code", code}};
+  if (code != 0) {
+    const DenoiseParams p = denoise_params(code);
+    j["sigma"] = p.sigma;
+    j["normal_iterations"] = p.normal_iterations;
+    j["vertex_iterations"] = p.vertex_iterations;
+  }
+  if (e.denoise.rms_before > 0) {
+    j["l2_before"] = e.denoise.rms_before;
+    j["l2_after"] = e.denoise.rms_after;
+    j["l2_gain"] = e.denoise.rms_after > 0 ? e.denoise.rms_before / e.denoise.rms_after : 1.0;
   }
   return j;
 }
@@ -159,6 +178,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
   settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
   set_lift(args.paper ? "off" : args.lift, &settings);
   settings.auto_sharpen = !args.paper && args.sharpen == "auto";
+  settings.auto_denoise = !args.paper && args.denoise == "auto";
   if (args.paper) {
     settings.codec.clers_context = SwClersContext::kOrder2;
     settings.codec.angle_prediction = SwAnglePrediction::kZero;
@@ -225,6 +245,7 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
                         {"angle_bits", s.angle_bits},
                         {"lift", lift_strength(s.lift)},
                         {"sharpen", sharpen_json(encoding)},
+                        {"denoise", denoise_json(encoding)},
                         {"triangles", s.triangles},
                         {"vertices", s.vertices},
                         {"components", s.components},
@@ -316,9 +337,14 @@ void setup_encode(CLI::App& app) {
                   "distance to the input, default) or off")
       ->check(CLI::IsMember({"auto", "off"}))
       ->capture_default_str();
+  cmd->add_option("--denoise", args->denoise,
+                  "The angles' quantization noise filtered out after decoding, creases kept: "
+                  "auto (flagged when it lowers the L2 distance to the input, default) or off")
+      ->check(CLI::IsMember({"auto", "off"}))
+      ->capture_default_str();
   cmd->add_flag("--paper", args->paper,
                 "The paper's coder: 180-degree prediction, clers contexts by previous symbols, "
-                "no lift, no sharpening");
+                "no lift, no sharpening, no denoising");
   cmd->add_option("--threads", args->threads,
                   "Threads for the --size trials (0: two when two cores are free; same file)")
       ->check(CLI::Range(0, 64))

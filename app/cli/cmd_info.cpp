@@ -59,6 +59,7 @@ void run_info(const InfoArgs& args) {
     j["angle_bits"] = h->angle_bits;
     j["lift"] = lift_strength(h->lift);
     j["sharpen"] = h->sharpen;
+    j["denoise"] = h->denoise;
     j["clers_context"] = clers_context_name(h->clers_context);
     j["angle_prediction"] = prediction_name(h->angle_prediction);
     j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
@@ -92,9 +93,10 @@ void run_info(const InfoArgs& args) {
   if (args.json) return print_json(j);
   std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), file->size(),
               container_mode_name(view->mode()), static_cast<int>(view->version()));
-  for (const char* key : {"triangles", "vertices", "components", "holes", "angle_bits", "lift",
-                          "sharpen", "clers_context", "angle_prediction", "quantization_bits",
-                          "quantization_step", "header_bytes", "payload_bytes"}) {
+  for (const char* key :
+       {"triangles", "vertices", "components", "holes", "angle_bits", "lift", "sharpen", "denoise",
+        "clers_context", "angle_prediction", "quantization_bits", "quantization_step",
+        "header_bytes", "payload_bytes"}) {
     if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
   }
   std::printf("  %-18s %.3f\n", "bits/triangle", j["bits_per_triangle"]["total"].get<double>());

@@ -18,6 +18,7 @@
 #include "common/checks.h"
 #include "common/numeric.h"
 #include "geometry/lift.h"
+#include "geometry/sharpen.h"
 #include "mesh/mesh_measures.h"
 
 namespace sww {
@@ -149,8 +150,8 @@ double paper_edge_length(double area, size_t target_bytes) {
 
 Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
                       const RetileResult& retiled, SwingWrapperEncodeOptions& codec,
-                      SharpenFit* sharpen) {
-  if (!settings.auto_lift && !settings.auto_sharpen) return Status::ok();
+                      SharpenFit* sharpen, DenoiseFit* denoise) {
+  if (!settings.auto_lift && !settings.auto_sharpen && !settings.auto_denoise) return Status::ok();
   Result<SurfaceProbe> probe = SurfaceProbe::build(mesh);
   if (!probe.is_ok()) return probe.status();
   // What the decoder delivers before its last steps, lifted in place once the lift is known.
@@ -160,6 +161,12 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
     apply_lift(delivered.positions, delivered.triangles, codec.lift);
     *sharpen = fit_sharpen_code(*probe, delivered);
     codec.sharpen = sharpen->code;
+  }
+  if (settings.auto_denoise) {
+    if (!settings.auto_sharpen) apply_lift(delivered.positions, delivered.triangles, codec.lift);
+    sharpen_mesh(delivered.positions, delivered.triangles, codec.sharpen);
+    *denoise = fit_denoise_code(*probe, delivered);
+    codec.denoise = denoise->code;
   }
   return Status::ok();
 }
@@ -184,7 +191,7 @@ Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
   SwingWrapperEncoding out;
   SwingWrapperEncodeOptions codec = settings.codec;
   codec.angle_bits = options.angle_bits;
-  SWW_RETURN_IF_ERROR(fit_last_steps(mesh, settings, *retiled, codec, &out.sharpen));
+  SWW_RETURN_IF_ERROR(fit_last_steps(mesh, settings, *retiled, codec, &out.sharpen, &out.denoise));
   Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, codec, &out.stats);
   if (!file.is_ok()) return file.status();
   out.file = std::move(*file);
@@ -212,6 +219,11 @@ SwingWrapperEncodeSettings trial_settings(const IndexedMesh& mesh,
   if (settings.auto_sharpen) {
     run.auto_sharpen = false;
     run.codec.sharpen = 1;
+  }
+  // And the denoising code, after the sharpening.
+  if (settings.auto_denoise) {
+    run.auto_denoise = false;
+    run.codec.denoise = 1;
   }
   if (settings.auto_angle_bits) {
     run.auto_angle_bits = false;
@@ -330,7 +342,8 @@ Status fit_best_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSett
   SwingWrapperEncodeOptions codec = run.codec;
   codec.angle_bits = best.stats.angle_bits;
   if (settings.auto_lift) codec.lift = 0;
-  SWW_RETURN_IF_ERROR(fit_last_steps(mesh, settings, best.retiled, codec, &best.sharpen));
+  SWW_RETURN_IF_ERROR(
+      fit_last_steps(mesh, settings, best.retiled, codec, &best.sharpen, &best.denoise));
   Result<std::vector<uint8_t>> file = encode_swingwrapper(best.retiled, codec, &best.stats);
   if (!file.is_ok()) return file.status();
   best.file = std::move(*file);
@@ -453,7 +466,7 @@ Result<TargetSizeResult> encode_to_size(
   }
   // The closest trial, or why there is none.
   if (out.best.file.empty()) return no_retiling(out, options, search.first_failure);
-  if (settings.auto_lift || settings.auto_sharpen) {
+  if (settings.auto_lift || settings.auto_sharpen || settings.auto_denoise) {
     SWW_RETURN_IF_ERROR(fit_best_last_steps(mesh, settings, run, out.best));
   }
   if (!out.within_tolerance) out.note = size_note(out, options);

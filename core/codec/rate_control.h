@@ -46,6 +46,8 @@ struct SwingWrapperEncodeSettings {
   // Decide the sharpening threshold by measuring against the input (codec/sharpen_fit.h),
   // after the lift; false: codec.sharpen as given.
   bool auto_sharpen = true;
+  // Decide the denoising code the same way, after the sharpening; false: codec.denoise as given.
+  bool auto_denoise = true;
 };
 
 // One retiling plus encoding at a given L.
@@ -64,14 +66,16 @@ struct SwingWrapperEncoding {
   SwingWrapperEncodeStats stats;
   double requested_length = 0;  // the L given to the retiler (stats.edge_length is the derived L)
   SharpenFit sharpen;           // what the sharpening decision measured (zeros when not decided)
+  DenoiseFit denoise;           // and the denoising decision
 };
 
 // The decoder's last steps for a retiling of `mesh`, fitted as `settings` asks (auto_lift,
-// auto_sharpen; the others keep codec's values): the lift strength, then the sharpening
-// threshold on the lifted mesh, both against one SurfaceProbe of `mesh`.
+// auto_sharpen, auto_denoise; the others keep codec's values): the lift strength, the
+// sharpening threshold on the lifted mesh, then the denoising code on the sharpened one, all
+// against one SurfaceProbe of `mesh`.
 Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings& settings,
                       const RetileResult& retiled, SwingWrapperEncodeOptions& codec,
-                      SharpenFit* sharpen);
+                      SharpenFit* sharpen, DenoiseFit* denoise);
 
 // Retiles `mesh` at settings.retile.edge_length (or the automatic k) and encodes it.
 // kRetileFailure when L does not fit the shape.

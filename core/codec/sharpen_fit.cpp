@@ -34,10 +34,27 @@ SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decode
   return fit;
 }
 
-IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen) {
+DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded) {
+  DenoiseFit fit;
+  fit.rms_before = fit.rms_after = symmetric_rms(probe, decoded);
+  for (uint8_t code : kDenoiseCandidates) {
+    IndexedMesh smooth = decoded;
+    denoise_mesh(smooth.positions, smooth.triangles, code);
+    const double after = symmetric_rms(probe, smooth);
+    // The candidates grow stronger: past the best one the error only grows.
+    if (!(after < fit.rms_after)) break;
+    fit.rms_after = after;
+    fit.code = code;
+  }
+  return fit;
+}
+
+IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen,
+                         uint8_t denoise) {
   IndexedMesh m = without_holes(retiled);
   apply_lift(m.positions, m.triangles, lift);
   sharpen_mesh(m.positions, m.triangles, sharpen);
+  denoise_mesh(m.positions, m.triangles, denoise);
   return m;
 }
 

@@ -1,12 +1,13 @@
-// The encoder's decision on sharpening (geometry/sharpen.h): it sharpens the mesh the decoder
-// will have (M' without its hole faces, lifted as the header says) at each of a few thresholds,
-// measures the symmetric L2 distance to M of each (SurfaceProbe's estimate on about 20,000
-// samples a side), and keeps the best threshold only when it
-// beats the unsharpened mesh.
+// The encoder's decisions on sharpening (geometry/sharpen.h) and denoising (geometry/denoise.h):
+// it sharpens the mesh the decoder will have (M' without its hole faces, lifted as the header
+// says) at each of a few thresholds, measures the symmetric L2 distance to M of each
+// (SurfaceProbe's estimate on about 20,000 samples a side), and keeps the best threshold only
+// when it beats the unsharpened mesh; then the same for the denoising codes on that mesh.
 #pragma once
 
 #include <cstdint>
 
+#include "geometry/denoise.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
@@ -27,7 +28,23 @@ constexpr uint8_t kSharpenCandidates[] = {33, 44, 55, 66, 88, 108};
 // probe's M.
 SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
-// The mesh a decoder delivers for `retiled` with these lift and sharpening codes.
-IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen);
+// The denoising decision (geometry/denoise.h), the same way, on the lifted and sharpened mesh.
+struct DenoiseFit {
+  uint8_t code = 0;  // the header's code, 0: leave the flag off
+  double rms_before = 0, rms_after = 0;
+};
+
+// The codes tried: (σ, normal passes, vertex passes) = (0.3, 1, 3), (0.5, 1, 3), (0.4, 2, 5),
+// (0.6, 2, 5) and (0.5, 3, 10): from light ones that suit scans to strong ones for CAD parts,
+// in that order; the search stops at the first that does not beat the one before.
+constexpr uint8_t kDenoiseCandidates[] = {denoise_code(3, 1, 0), denoise_code(5, 1, 0),
+                                          denoise_code(4, 2, 1), denoise_code(6, 2, 1),
+                                          denoise_code(5, 3, 2)};
+
+DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
+
+// The mesh a decoder delivers for `retiled` with these lift, sharpening and denoising codes.
+IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen,
+                         uint8_t denoise = 0);
 
 }  // namespace sww

@@ -17,12 +17,14 @@
 //           SwAnglePrediction)
 //           and bit 3: an adaptive edge length (geometry/sizing.h) whose five bytes follow
 //   u8      angle bits k (kMinAngleBits..kMaxAngleBits), and bit 7: a lift strength follows,
-//           bit 6: a sharpening threshold follows
+//           bit 6: a sharpening threshold follows, bit 5: a denoising code follows
 //   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
 //   [u8 with angle-bits bit 7: the lift strength code 1..255 (geometry/lift.h), applied to
 //           the decoded positions once the last face is in]
 //   [u8 with angle-bits bit 6: the sharpening threshold code 1..255 (geometry/sharpen.h),
 //           applied to the decoded (and lifted) mesh once the last face is in]
+//   [u8 with angle-bits bit 5: the denoising code (geometry/denoise.h, low nibble non-zero),
+//           applied last]
 //   varint  vertices, faces, components of M'
 //   range-coded body, per component:
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
@@ -89,6 +91,8 @@ struct SwingWrapperEncodeOptions {
   uint8_t lift = 0;
   // The sharpening threshold code for the header (geometry/sharpen.h), 0: none.
   uint8_t sharpen = 0;
+  // The denoising code for the header (geometry/denoise.h), 0: none.
+  uint8_t denoise = 0;
 };
 
 struct SwingWrapperEncodeStats {
@@ -107,6 +111,7 @@ struct SwingWrapperEncodeStats {
   int angle_bits = 0;
   uint8_t lift = 0;     // the lift strength code in the header
   uint8_t sharpen = 0;  // the sharpening threshold code in the header
+  uint8_t denoise = 0;  // the denoising code in the header
 };
 
 // Encodes a finished retiling into a whole .swg file. Replays the decoder while encoding and
@@ -136,6 +141,10 @@ struct SwingWrapperHeader {
   // The sharpening threshold code (geometry/sharpen.h; bit 6 of the angle-bits byte, then one
   // byte after the lift's): applied after the lift; 0 (no bit, no byte) keeps M' unsharpened.
   uint8_t sharpen = 0;
+  // The denoising code (geometry/denoise.h; bit 5 of the angle-bits byte, then one byte after
+  // the sharpening's): the last step, on the lifted and sharpened mesh; 0 (no bit, no byte)
+  // keeps M' as it is.
+  uint8_t denoise = 0;
   uint64_t vertices = 0, faces = 0, components = 0;
   size_t header_bytes = 0;  // bytes of the payload header
 };
@@ -152,9 +161,10 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h);
 // Decodes a SwingWrapper payload (without the container header) fed in chunks of any size.
 // After each feed(), triangles() holds every face decoded so far (all three of its vertices are
 // known as soon as it is decoded), in traversal order; their number never decreases. Errors
-// are sticky. Once the last face is in, the lift and then the sharpener (as `options` and the
-// header say) run on the visible faces: positions() gains the new vertices and triangles()
-// becomes the sharpened list, whose first faces may differ from the partial ones.
+// are sticky. Once the last face is in, the lift, the sharpener (as `options` and the header
+// say) and the denoiser (as the header says) run on the visible faces: positions() gains the
+// new vertices and triangles() becomes the sharpened list, whose first faces may differ from
+// the partial ones.
 class SwingWrapperPayloadDecoder final : public PayloadDecoder {
  public:
   explicit SwingWrapperPayloadDecoder(size_t payload_size, const DecodeOptions& options = {});

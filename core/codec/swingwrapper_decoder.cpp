@@ -11,6 +11,7 @@
 #include "codec/payload_feed.h"
 #include "codec/swingwrapper_codec.h"
 #include "codec/swingwrapper_traversal.h"
+#include "geometry/denoise.h"
 #include "geometry/lift.h"
 #include "geometry/sharpen.h"
 
@@ -40,7 +41,9 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   std::vector<Triangle> sharp_triangles;
   std::vector<uint8_t> sharp_labels;
 
-  bool has_last_steps() const { return header.lift != 0 || sharpen_code != 0; }
+  bool has_last_steps() const {
+    return header.lift != 0 || sharpen_code != 0 || header.denoise != 0;
+  }
 
   Status fail(Status status) {
     phase = Phase::kFailed;
@@ -53,7 +56,7 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   void finish();
 };
 
-// The decoder's last steps, once every face is in: the lift, then the sharpener.
+// The decoder's last steps, once every face is in: the lift, the sharpener, the denoiser.
 void SwingWrapperPayloadDecoder::State::finish() {
   const SwTraversal& t = *traversal;
   sharpen_code = header.sharpen;
@@ -68,6 +71,8 @@ void SwingWrapperPayloadDecoder::State::finish() {
       sharp_labels = t.visible_labels();
       sharp_labels.resize(sharp_triangles.size(), kSplitFaceLabel);
     }
+    denoise_mesh(final_positions, sharpen_code != 0 ? sharp_triangles : t.visible_triangles(),
+                 header.denoise);
   }
   phase = Phase::kDone;
 }

@@ -70,6 +70,7 @@ Result<SwingWrapperHeader> make_header(const RetileResult& result,
   header.sizing = result.sizing;
   header.lift = options.lift;
   header.sharpen = options.sharpen;
+  header.denoise = options.denoise;
   SWW_RETURN_IF_ERROR(check_sizing_params(header.sizing, StatusCode::kInvalidArgument)
                           .with_context("swingwrapper encode"));
   header.vertices = result.mesh.num_vertices();
@@ -189,6 +190,7 @@ SwingWrapperEncodeStats encode_stats(const RetileResult& result,
   stats.zero_residuals = traversal.zero_residuals();
   stats.lift = options.lift;
   stats.sharpen = options.sharpen;
+  stats.denoise = options.denoise;
   stats.edge_length = traversal.edge_length();
   stats.angle_bits = options.angle_bits;
   return stats;

@@ -7,6 +7,7 @@
 #include "codec/swingwrapper_codec.h"
 #include "common/checks.h"
 #include "common/invalid_index.h"
+#include "geometry/denoise.h"
 #include "geometry/dihedral.h"
 
 namespace sww {
@@ -19,6 +20,8 @@ constexpr size_t kFirstVertexBytes = 36;
 constexpr uint8_t kLiftFlag = 0x80;
 // Bit 6 of the angle-bits byte: a sharpening threshold byte follows (after the lift's).
 constexpr uint8_t kSharpenFlag = 0x40;
+// Bit 5 of the angle-bits byte: a denoising code byte follows (after the sharpening's).
+constexpr uint8_t kDenoiseFlag = 0x20;
 
 Status corrupt(const std::string& message) {
   return Status(StatusCode::kCorruptData, "swingwrapper: " + message);
@@ -41,7 +44,8 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h) {
       static_cast<uint8_t>(h.clers_context) | (static_cast<uint8_t>(h.angle_prediction) << 4) |
       (h.sizing.enabled() ? 0x08 : 0) | (h.has_dummies ? 0x40 : 0) | (h.has_holes ? 0x80 : 0)));
   w.put_u8(static_cast<uint8_t>(h.angle_bits | (h.lift != 0 ? kLiftFlag : 0) |
-                                (h.sharpen != 0 ? kSharpenFlag : 0)));
+                                (h.sharpen != 0 ? kSharpenFlag : 0) |
+                                (h.denoise != 0 ? kDenoiseFlag : 0)));
   if (h.sizing.enabled()) {
     for (uint8_t b :
          {h.sizing.strength, h.sizing.range, h.sizing.reference, h.sizing.grading, h.sizing.rule})
@@ -49,6 +53,7 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h) {
   }
   if (h.lift != 0) w.put_u8(h.lift);
   if (h.sharpen != 0) w.put_u8(h.sharpen);
+  if (h.denoise != 0) w.put_u8(h.denoise);
   w.put_varint(h.vertices);
   w.put_varint(h.faces);
   w.put_varint(h.components);
@@ -76,6 +81,11 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   Result<uint8_t> sharpen =
       flagged_code(reader, (*bits & kSharpenFlag) != 0, "sharpening threshold");
   if (!sharpen.is_ok()) return sharpen.status();
+  Result<uint8_t> denoise = flagged_code(reader, (*bits & kDenoiseFlag) != 0, "denoising code");
+  if (!denoise.is_ok()) return denoise.status();
+  if (*denoise != 0 && !valid_denoise_code(*denoise)) {
+    return corrupt("header: denoising code " + std::to_string(*denoise) + " has no strength");
+  }
   Result<uint64_t> counts[3] = {reader.get_varint("vertex count"), 0u, 0u};
   if (counts[0].is_ok()) counts[1] = reader.get_varint("face count");
   if (counts[0].is_ok() && counts[1].is_ok()) counts[2] = reader.get_varint("component count");
@@ -102,9 +112,10 @@ Result<SwingWrapperHeader> parse_swingwrapper_header(const uint8_t* payload, siz
   SWW_RETURN_IF_ERROR(check_sizing_params(sizing).with_context("swingwrapper: header"));
   h.clers_context = static_cast<SwClersContext>(clers_context);
   h.angle_prediction = static_cast<SwAnglePrediction>(prediction);
-  h.angle_bits = *bits & ~(kLiftFlag | kSharpenFlag);
+  h.angle_bits = *bits & ~(kLiftFlag | kSharpenFlag | kDenoiseFlag);
   h.lift = *lift;
   h.sharpen = *sharpen;
+  h.denoise = *denoise;
   h.sizing = sizing;
   h.vertices = *counts[0];
   h.faces = *counts[1];

@@ -29,52 +29,6 @@ namespace {
 
 constexpr uint8_t kCode = 55;  // about 25 degrees
 
-// The cube [-1, 1]^3, each face an n x n grid.
-IndexedMesh cube(uint32_t n) {
-  IndexedMesh m;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (double sign : {-1.0, 1.0}) {
-      const auto base = static_cast<uint32_t>(m.positions.size());
-      for (uint32_t i = 0; i <= n; ++i) {
-        for (uint32_t j = 0; j <= n; ++j) {
-          glm::dvec3 p(0.0);
-          p[axis] = sign;
-          p[(axis + 1) % 3] = -1 + 2.0 * i / n;
-          p[(axis + 2) % 3] = -1 + 2.0 * j / n;
-          m.positions.push_back(p);
-        }
-      }
-      for (uint32_t i = 0; i < n; ++i) {
-        for (uint32_t j = 0; j < n; ++j) {
-          const uint32_t v = base + i * (n + 1) + j;
-          if (sign > 0) {
-            m.triangles.push_back({v, v + n + 1, v + n + 2});
-            m.triangles.push_back({v, v + n + 2, v + 1});
-          } else {
-            m.triangles.push_back({v, v + n + 2, v + n + 1});
-            m.triangles.push_back({v, v + 1, v + n + 2});
-          }
-        }
-      }
-    }
-  }
-  // Weld the copies along the cube's edges (their coordinates are computed alike, so equal).
-  std::map<std::array<double, 3>, uint32_t> index;
-  IndexedMesh welded;
-  std::vector<uint32_t> remap;
-  for (const glm::dvec3& p : m.positions) {
-    auto [it, added] = index.emplace(std::array<double, 3>{p.x, p.y, p.z},
-                                     static_cast<uint32_t>(welded.positions.size()));
-    if (added) welded.positions.push_back(p);
-    remap.push_back(it->second);
-  }
-  for (Triangle t : m.triangles) {
-    for (uint32_t& v : t) v = remap[v];
-    welded.triangles.push_back(t);
-  }
-  return welded;
-}
-
 // A closed cylinder of radius 1 and height 2 around z, `segments` around, caps as fans.
 IndexedMesh cylinder(uint32_t segments) {
   IndexedMesh m;
@@ -108,11 +62,7 @@ std::vector<uint8_t> encode_with(const RetileResult& r, uint8_t lift, uint8_t sh
   return file.is_ok() ? *file : std::vector<uint8_t>{};
 }
 
-bool same_mesh(const IndexedMesh& a, const IndexedMesh& b) {
-  return a.triangles == b.triangles && a.positions.size() == b.positions.size() &&
-         std::memcmp(a.positions.data(), b.positions.data(),
-                     a.positions.size() * sizeof(glm::dvec3)) == 0;
-}
+using test::same_mesh;
 
 // The RMS distance from points along `edges` (pairs of end points) to `mesh`.
 double edge_rms(const IndexedMesh& mesh,
@@ -160,7 +110,7 @@ void expect_closed_genus(const IndexedMesh& m, int64_t genus) {
 }
 
 TEST(Sharpen, CubeEdgesComeBackAndFacesStayFlat) {
-  const RetileResult r = retile_or_die(cube(4), 1500);
+  const RetileResult r = retile_or_die(test::grid_cube(4), 1500);
   const double L = r.edge_length;
   const IndexedMesh before = decoded_mesh(r, 0, 0), after = decoded_mesh(r, 0, kCode);
   const double rounded = edge_rms(before, cube_edges());
@@ -218,7 +168,7 @@ TEST(Sharpen, KeepsTheGenusOfATorusAndLeavesItSmooth) {
 }
 
 TEST(Sharpen, DecoderAppliesTheHeadersThresholdBitForBit) {
-  const RetileResult r = retile_or_die(cube(4), 1200);
+  const RetileResult r = retile_or_die(test::grid_cube(4), 1200);
   const std::vector<uint8_t> file = encode_with(r, 20, kCode);
   Result<ContainerView> view = parse_container(file.data(), file.size());
   ASSERT_TRUE(view.is_ok());
@@ -249,7 +199,7 @@ TEST(Sharpen, DecoderAppliesTheHeadersThresholdBitForBit) {
 }
 
 TEST(Sharpen, FilesWithoutTheFlagDecodeAsBefore) {
-  const RetileResult r = retile_or_die(cube(4), 800);
+  const RetileResult r = retile_or_die(test::grid_cube(4), 800);
   const std::vector<uint8_t> plain = encode_with(r, 0, 0);
   Result<IndexedMesh> decoded = decode_swg(plain);
   ASSERT_TRUE(decoded.is_ok());
@@ -257,7 +207,7 @@ TEST(Sharpen, FilesWithoutTheFlagDecodeAsBefore) {
 }
 
 TEST(Sharpen, FlagWithoutThresholdIsCorrupt) {
-  const RetileResult r = retile_or_die(cube(4), 800);
+  const RetileResult r = retile_or_die(test::grid_cube(4), 800);
   std::vector<uint8_t> file = encode_with(r, 0, kCode);
   Result<ContainerView> view = parse_container(file.data(), file.size());
   ASSERT_TRUE(view.is_ok());
@@ -276,7 +226,7 @@ TEST(Sharpen, FlagWithoutThresholdIsCorrupt) {
 }
 
 TEST(Sharpen, DamagedFlaggedFilesFailCleanly) {
-  const RetileResult r = retile_or_die(cube(3), 500);
+  const RetileResult r = retile_or_die(test::grid_cube(3), 500);
   const std::vector<uint8_t> file = encode_with(r, 10, kCode);
   for (size_t n = 0; n < file.size(); ++n) {
     EXPECT_FALSE(decode_swg(file.data(), n).is_ok()) << "prefix of " << n << " bytes";
@@ -295,7 +245,7 @@ TEST(Sharpen, EncoderLeavesASmoothShapeAloneOrBetter) {
   ASSERT_TRUE(sphere_probe.is_ok()) << sphere_probe.status().message();
   const SharpenFit fit = fit_sharpen_code(*sphere_probe, without_holes(r));
   EXPECT_LE(fit.rms_after, fit.rms_before);
-  const IndexedMesh box = cube(4);
+  const IndexedMesh box = test::grid_cube(4);
   Result<SurfaceProbe> box_probe = SurfaceProbe::build(box);
   ASSERT_TRUE(box_probe.is_ok());
   const SharpenFit cad = fit_sharpen_code(*box_probe, without_holes(retile_or_die(box, 1200)));

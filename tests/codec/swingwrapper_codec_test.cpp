@@ -307,7 +307,7 @@ TEST(SwingWrapperBadInput, CorruptBytesNeverCrash) {
 TEST(SwingWrapperBadInput, HeaderChecks) {
   const std::vector<uint8_t> file = encode_or_die(tetrahedron_retiling(100));
   // Unknown format byte, angle bits out of range, huge counts.
-  const std::vector<std::pair<size_t, uint8_t>> edits = {{0, 0x7f}, {1, 1}, {1, 40}, {3, 0x7f}};
+  const std::vector<std::pair<size_t, uint8_t>> edits = {{0, 0x7f}, {1, 1}, {1, 17}, {3, 0x7f}};
   const StatusCode expected[] = {StatusCode::kUnsupported, StatusCode::kCorruptData,
                                  StatusCode::kCorruptData, StatusCode::kCorruptData};
   for (size_t i = 0; i < edits.size(); ++i) {
@@ -315,8 +315,8 @@ TEST(SwingWrapperBadInput, HeaderChecks) {
     ASSERT_FALSE(decoded.is_ok()) << "edit " << i;
     EXPECT_EQ(decoded.status().code(), expected[i]) << decoded.status().message();
   }
-  EXPECT_EQ(decode_swg(rewrap(file, 1, 40)).status().message(),
-            "swingwrapper: header: angle bits must be in 2..16, got 40");
+  EXPECT_EQ(decode_swg(rewrap(file, 1, 17)).status().message(),
+            "swingwrapper: header: angle bits must be in 2..16, got 17");
   // A header claiming billions of faces in a few bytes.
   std::vector<uint8_t> payload = {0x21, 8,    0x84, 0x80, 0x80, 0x80, 0x08,
                                   0x88, 0x80, 0x80, 0x80, 0x10, 1};

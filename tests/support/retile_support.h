@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "retile/retiler.h"
 
 namespace sww::test {
@@ -16,6 +18,13 @@ inline RetileResult retile_or_die(const IndexedMesh& mesh, double triangles) {
   Result<RetileResult> r = retile(mesh, options);
   EXPECT_TRUE(r.is_ok()) << r.status().message();
   return r.is_ok() ? std::move(*r) : RetileResult{};
+}
+
+// Whether two meshes have the same faces and every position bit for bit.
+inline bool same_mesh(const IndexedMesh& a, const IndexedMesh& b) {
+  return a.triangles == b.triangles && a.positions.size() == b.positions.size() &&
+         std::memcmp(a.positions.data(), b.positions.data(),
+                     a.positions.size() * sizeof(glm::dvec3)) == 0;
 }
 
 }  // namespace sww::test

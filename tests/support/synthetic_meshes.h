@@ -2,6 +2,7 @@
 // components). Header-only so that every suite can use them.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -57,6 +58,52 @@ inline IndexedMesh make_square(double x0, double y0, double x1, double y1, doubl
     }
   }
   return mesh;
+}
+
+// The cube [-1, 1]^3, each face an n x n grid.
+inline IndexedMesh grid_cube(uint32_t n) {
+  IndexedMesh m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      const auto base = static_cast<uint32_t>(m.positions.size());
+      for (uint32_t i = 0; i <= n; ++i) {
+        for (uint32_t j = 0; j <= n; ++j) {
+          glm::dvec3 p(0.0);
+          p[axis] = sign;
+          p[(axis + 1) % 3] = -1 + 2.0 * i / n;
+          p[(axis + 2) % 3] = -1 + 2.0 * j / n;
+          m.positions.push_back(p);
+        }
+      }
+      for (uint32_t i = 0; i < n; ++i) {
+        for (uint32_t j = 0; j < n; ++j) {
+          const uint32_t v = base + i * (n + 1) + j;
+          if (sign > 0) {
+            m.triangles.push_back({v, v + n + 1, v + n + 2});
+            m.triangles.push_back({v, v + n + 2, v + 1});
+          } else {
+            m.triangles.push_back({v, v + n + 2, v + n + 1});
+            m.triangles.push_back({v, v + 1, v + n + 2});
+          }
+        }
+      }
+    }
+  }
+  // Weld the copies along the cube's edges (their coordinates are computed alike, so equal).
+  std::map<std::array<double, 3>, uint32_t> index;
+  IndexedMesh welded;
+  std::vector<uint32_t> remap;
+  for (const glm::dvec3& p : m.positions) {
+    auto [it, added] = index.emplace(std::array<double, 3>{p.x, p.y, p.z},
+                                     static_cast<uint32_t>(welded.positions.size()));
+    if (added) welded.positions.push_back(p);
+    remap.push_back(it->second);
+  }
+  for (Triangle t : m.triangles) {
+    for (uint32_t& v : t) v = remap[v];
+    welded.triangles.push_back(t);
+  }
+  return welded;
 }
 
 // An octahedron subdivided `levels` times and projected on the unit sphere; genus 0, closed.

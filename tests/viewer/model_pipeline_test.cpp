@@ -229,7 +229,7 @@ void expect_sharpened_view(const std::string& path, uint64_t target_bytes) {
 }
 
 TEST(ModelPipeline, FlaggedCadModelIsShownSharpened) {
-  expect_sharpened_view((test::assets_dir() / "cad/chamfered_box.obj").string(), 2000);
+  expect_sharpened_view((test::assets_dir() / "cad/fan_cylinder.obj").string(), 2000);
 }
 
 TEST(ModelPipeline, FlaggedFandiskIsShownSharpened) {

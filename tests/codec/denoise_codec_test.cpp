@@ -1,0 +1,130 @@
+// The denoiser in the stream: the header carries the code, the decoder applies it last (whole
+// and byte by byte, bit for bit what the encoder's replay gives), a damaged code is refused, and
+// the encoder flags it where it lowers the error: on a CAD part (fandisk) by a fifth.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "bitstream/container.h"
+#include "codec/rate_control.h"
+#include "codec/sharpen_fit.h"
+#include "codec/stream_decoder.h"
+#include "codec/swingwrapper_codec.h"
+#include "geometry/denoise.h"
+#include "mesh/mesh_io.h"
+#include "metrics/surface_distance.h"
+#include "support/retile_support.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+constexpr uint8_t kCode = denoise_code(5, 2, 1);
+
+std::vector<uint8_t> encode_with(const RetileResult& r, uint8_t lift, uint8_t sharpen,
+                                 uint8_t denoise) {
+  SwingWrapperEncodeOptions options;
+  options.angle_bits = 8;
+  options.lift = lift;
+  options.sharpen = sharpen;
+  options.denoise = denoise;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(r, options);
+  EXPECT_TRUE(file.is_ok()) << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
+}
+
+std::vector<uint8_t> payload_of(const std::vector<uint8_t>& file) {
+  Result<ContainerView> view = parse_container(file.data(), file.size());
+  EXPECT_TRUE(view.is_ok());
+  if (!view.is_ok()) return {};
+  return std::vector<uint8_t>(view->payload, view->payload + view->payload_size);
+}
+
+TEST(DenoiseCodec, DecoderAppliesTheHeadersCodeLastBitForBit) {
+  const RetileResult r = test::retile_or_die(test::grid_cube(4), 1200);
+  for (uint8_t sharpen : {uint8_t{0}, uint8_t{55}}) {
+    const std::vector<uint8_t> file = encode_with(r, 20, sharpen, kCode);
+    const std::vector<uint8_t> payload = payload_of(file);
+    Result<SwingWrapperHeader> h =
+        parse_swingwrapper_header(payload.data(), payload.size(), payload.size());
+    ASSERT_TRUE(h.is_ok()) << h.status().message();
+    EXPECT_EQ(h->denoise, kCode);
+    EXPECT_EQ(h->sharpen, sharpen);
+    EXPECT_EQ(h->angle_bits, 8);
+    Result<IndexedMesh> decoded = decode_swg(file);
+    ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+    const IndexedMesh expected = decoded_mesh(r, 20, sharpen, kCode);
+    EXPECT_TRUE(test::same_mesh(*decoded, expected));
+    EXPECT_FALSE(test::same_mesh(*decoded, decoded_mesh(r, 20, sharpen, 0)))
+        << "the code moved the vertices";
+    StreamDecoder stream;
+    for (uint8_t byte : file) ASSERT_TRUE(stream.feed(&byte, 1).is_ok());
+    ASSERT_TRUE(stream.done());
+    EXPECT_TRUE(test::same_mesh(stream.mesh(), expected));
+    EXPECT_EQ(file.size(), encode_with(r, 20, sharpen, 0).size() + 1)
+        << "the flag costs one header byte";
+  }
+}
+
+TEST(DenoiseCodec, DamagedCodesAreRefused) {
+  const RetileResult r = test::retile_or_die(test::grid_cube(4), 800);
+  std::vector<uint8_t> payload = payload_of(encode_with(r, 0, 0, kCode));
+  ASSERT_NE(payload[1] & 0x20, 0);
+  for (uint8_t bad : {uint8_t{0}, uint8_t{0x30}}) {
+    std::vector<uint8_t> damaged = payload;
+    damaged[2] = bad;
+    Result<SwingWrapperHeader> h =
+        parse_swingwrapper_header(damaged.data(), damaged.size(), damaged.size());
+    ASSERT_FALSE(h.is_ok()) << "code " << int(bad);
+    EXPECT_EQ(h.status().code(), StatusCode::kCorruptData);
+    EXPECT_NE(h.status().message().find("denois"), std::string::npos) << h.status().message();
+  }
+  Result<SwingWrapperHeader> cut = parse_swingwrapper_header(payload.data(), 2, payload.size());
+  ASSERT_FALSE(cut.is_ok());
+  EXPECT_EQ(cut.status().code(), StatusCode::kTruncated);
+}
+
+double l2(const IndexedMesh& input, const IndexedMesh& decoded) {
+  Result<SurfaceDistance> d = measure_surface_distance(input, decoded);
+  EXPECT_TRUE(d.is_ok()) << d.status().message();
+  return d.is_ok() ? d->symmetric.rms : 0;
+}
+
+// Measured at 4,000 B (k = 6, sharpened): 0.0321 % of the diagonal without the denoiser,
+// 0.0256 % with it (0.80x). The noise of the angles is most of the error on the flat parts.
+TEST(DenoiseCodec, FlaggedOnACadPartAndLowersItsError) {
+  SWW_REQUIRE_MODEL(path, "fandisk.obj");
+  Result<IndexedMesh> input = load_mesh(path.string(), {}, nullptr);
+  ASSERT_TRUE(input.is_ok()) << input.status().message();
+  SwingWrapperEncodeSettings settings;
+  TargetSizeOptions target;
+  target.target_bytes = 4000;
+  Result<TargetSizeResult> r = encode_to_size(*input, settings, target);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const SwingWrapperEncodeStats& s = r->best.stats;
+  ASSERT_NE(s.denoise, 0) << "fandisk gains from the denoiser";
+  EXPECT_LT(r->best.denoise.rms_after, r->best.denoise.rms_before);
+  Result<IndexedMesh> decoded = decode_swg(r->best.file);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  EXPECT_TRUE(
+      test::same_mesh(*decoded, decoded_mesh(r->best.retiled, s.lift, s.sharpen, s.denoise)));
+  const double with = l2(*input, *decoded);
+  const double without = l2(*input, decoded_mesh(r->best.retiled, s.lift, s.sharpen, 0));
+  EXPECT_LT(with, 0.88 * without) << with << " against " << without;
+}
+
+TEST(DenoiseCodec, SmoothSphereGetsNoWorse) {
+  const IndexedMesh sphere = test::sphere(4);
+  SwingWrapperEncodeSettings settings;
+  settings.retile.edge_length = edge_length_for_triangles(sphere, 600);
+  Result<SwingWrapperEncoding> e = encode_mesh_swingwrapper(sphere, settings);
+  ASSERT_TRUE(e.is_ok()) << e.status().message();
+  EXPECT_LE(e->denoise.rms_after, e->denoise.rms_before);
+  if (e->stats.denoise == 0) {
+    EXPECT_EQ(e->denoise.rms_after, e->denoise.rms_before);
+  }
+}
+
+}  // namespace
+}  // namespace sww
