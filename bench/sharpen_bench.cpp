@@ -2,8 +2,9 @@
 // each file decoded whole with sharpening as flagged and off, best of several runs: output
 // triangles per second and what the sharpener alone costs), then its effect on generated
 // CAD-like parts (assets/cad, written by sww_make_assets) and fandisk: the symmetric L2 of the
-// file decoded unsharpened and as flagged, their ratio, and the L2 of decimation + Draco at the
-// same byte budget (compare/compare.h), as a Markdown table.
+// file decoded after the lift, after the sharpening and after the denoising (the file as
+// decoded), the last against the first, and the L2 of decimation + Draco at the same byte
+// budget (compare/compare.h), as a Markdown table.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -33,16 +34,9 @@ double best_decode_seconds(const std::vector<uint8_t>& file, const DecodeOptions
   return best;
 }
 
-// The symmetric L2 (% of the diagonal) of `file` decoded with `mode`, against `mesh`; < 0 on
-// failure.
-double decoded_l2_pct(const IndexedMesh& mesh, const std::vector<uint8_t>& file, SharpenMode mode,
-                      size_t* triangles) {
-  DecodeOptions options;
-  options.sharpen = mode;
-  Result<IndexedMesh> decoded = decode_swg(file, options);
-  if (!decoded.is_ok()) return -1;
-  *triangles = decoded->num_triangles();
-  Result<SurfaceDistance> d = measure_surface_distance(mesh, *decoded);
+// The symmetric L2 (% of the diagonal) of `decoded` against `mesh`; < 0 on failure.
+double l2_pct(const IndexedMesh& mesh, const IndexedMesh& decoded) {
+  Result<SurfaceDistance> d = measure_surface_distance(mesh, decoded);
   return d.is_ok() ? d->symmetric.rms_pct : -1;
 }
 
@@ -60,26 +54,32 @@ void cad_rows(const std::string& name, const std::string& path) {
       continue;
     }
     const std::vector<uint8_t>& file = r->best.file;
-    size_t plain_triangles = 0, sharp_triangles = 0;
-    const double plain = decoded_l2_pct(*mesh, file, SharpenMode::kOff, &plain_triangles);
-    const double sharp = decoded_l2_pct(*mesh, file, SharpenMode::kAuto, &sharp_triangles);
+    const SwingWrapperEncodeStats& st = r->best.stats;
+    // The decoder's last steps one after the other: lifted, sharpened, denoised (the file).
+    const IndexedMesh lifted = decoded_mesh(r->best.retiled, st.lift, 0, 0);
+    const IndexedMesh sharpened = decoded_mesh(r->best.retiled, st.lift, st.sharpen, 0);
+    Result<IndexedMesh> delivered = decode_swg(file);
+    if (!delivered.is_ok()) continue;
+    const double plain = l2_pct(*mesh, lifted), sharp = l2_pct(*mesh, sharpened);
+    const double last = l2_pct(*mesh, *delivered);
     Result<BaselineResult> base = baseline_at_budget(*mesh, file.size());
     char base_text[64] = "(no fit)";
     if (base.is_ok()) {
       std::snprintf(base_text, sizeof base_text, "%.4f (%zu tri)", base->measured.l2_pct,
                     base->measured.triangles);
     }
-    std::printf("| %s | %zu | %d | %zu -> %zu | %.4f | %.4f | %.2fx | %s |\n", name.c_str(),
-                file.size(), r->best.stats.sharpen, plain_triangles, sharp_triangles, plain, sharp,
-                plain > 0 ? sharp / plain : 0.0, base_text);
+    std::printf("| %s | %zu | %d / %d | %zu -> %zu | %.4f | %.4f | %.4f | %.2fx | %s |\n",
+                name.c_str(), file.size(), st.sharpen, st.denoise, lifted.num_triangles(),
+                sharpened.num_triangles(), plain, sharp, last, plain > 0 ? last / plain : 0.0,
+                base_text);
   }
 }
 
 void cad_table() {
   std::printf("\nsymmetric L2 in %% of the diagonal, against the input\n");
   std::printf(
-      "| part | bytes | flag | triangles | unsharpened | sharpened | ratio | decimation + Draco "
-      "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+      "| part | bytes | flags | triangles | unsharpened | sharpened | denoised | ratio | "
+      "decimation + Draco |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::string cad = std::string(SWW_ASSETS_DIR) + "/cad/";
   for (const char* name :
        {"chamfered_box", "fan_cylinder", "plate_g20", "bracket_g4", "sliver_slab"}) {

@@ -15,6 +15,7 @@
 #include "codec/lossless_codec.h"
 #include "codec/swingwrapper_codec.h"
 #include "common/file_io.h"
+#include "geometry/denoise.h"
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
 #include "support/synthetic_meshes.h"
@@ -57,9 +58,11 @@ bool add_lossless(const fs::path& out, const std::string& name, const IndexedMes
   return add_file(out, name, *file);
 }
 
-// `adapt`: the adaptive edge length's strength (0: uniform L); `lift`: the lift code (0: none).
+// `adapt`: the adaptive edge length's strength (0: uniform L); `lift`, `sharpen`, `denoise`:
+// the last steps' codes (0: none).
 bool add_swingwrapper(const fs::path& out, const std::string& name, const IndexedMesh& mesh,
-                      double edge_length, double adapt = 0, uint8_t lift = 0) {
+                      double edge_length, double adapt = 0, uint8_t lift = 0, uint8_t sharpen = 0,
+                      uint8_t denoise = 0) {
   RetileOptions options;
   options.edge_length = edge_length;
   options.adapt.strength = adapt;
@@ -72,6 +75,8 @@ bool add_swingwrapper(const fs::path& out, const std::string& name, const Indexe
   SwingWrapperEncodeOptions encode;
   encode.angle_bits = options.angle_bits;
   encode.lift = lift;
+  encode.sharpen = sharpen;
+  encode.denoise = denoise;
   Result<std::vector<uint8_t>> file = encode_swingwrapper(*retiled, encode);
   if (!file.is_ok()) {
     std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
@@ -113,5 +118,7 @@ int main(int argc, char** argv) {
   ok &= add_swingwrapper(out, "torus_L03.swg", test::torus(30, 14), 0.3);
   ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, 1.0);
   ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, 0, 80);
+  ok &= add_swingwrapper(out, "cube_L03_sharpen_denoise.swg", test::grid_cube(4), 0.3, 0, 20, 55,
+                         denoise_code(5, 2, 1));
   return ok ? 0 : 1;
 }

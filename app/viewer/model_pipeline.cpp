@@ -291,6 +291,7 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   out.note = coded->note;
   out.stats = coded->best.stats;
   out.sharpen_fit = coded->best.sharpen;
+  out.denoise_fit = coded->best.denoise;
   out.requested_length = coded->best.requested_length;
   out.swg = std::make_shared<const std::vector<uint8_t>>(std::move(coded->best.file));
   SWW_RETURN_IF_ERROR(show_encoding(coded->best.retiled, &out));
@@ -313,7 +314,8 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
                   "the SwingWrapper .swg decodes to " + std::to_string(decoded->num_triangles()) +
                       " triangles, M' has " + std::to_string(out.mesh.num_triangles()));
   }
-  // The views and the measures show what the receiver gets: the decoded positions, lifted.
+  // The views and the measures show what the receiver gets: the decoded positions, lifted and
+  // denoised as the file says.
   if (decoded->positions.size() == out.mesh.positions.size() &&
       decoded->triangles == out.mesh.triangles) {
     out.mesh.positions = std::move(decoded->positions);

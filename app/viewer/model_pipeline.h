@@ -106,6 +106,7 @@ struct RetiledModel {
   // zeros when it did not decide). `sharpened` holds the sharpened M', measured, when the file
   // is flagged and M' was measured.
   SharpenFit sharpen_fit;
+  DenoiseFit denoise_fit;  // what the denoising decision measured
   std::optional<SharpenedView> sharpened;
 };
 

@@ -681,7 +681,8 @@ std::string ViewerApp::summary() const {
       out << ", L " << retiled_->stats.edge_length << ", " << retiled_->stats.total_bytes
           << " bytes (target " << retiled_->settings.target_bytes << ")";
       if (retiled_->measured) out << ", L2 " << retiled_->distance.symmetric.rms_pct << " %";
-      out << "; sharpen flag " << static_cast<int>(retiled_->stats.sharpen);
+      out << "; sharpen flag " << static_cast<int>(retiled_->stats.sharpen) << ", denoise code "
+          << static_cast<int>(retiled_->stats.denoise);
       if (retiled_->sharpened) {
         out << ", sharpened " << retiled_->sharpened->mesh.num_triangles() << " triangles, L2 "
             << retiled_->sharpened->distance.symmetric.rms_pct << " %";

@@ -232,6 +232,20 @@ void ViewerApp::panel_retile() {
       ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
                           100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
     }
+    // The denoiser follows the file whatever the toggle: both meshes shown have it.
+    const DenoiseFit& noise = retiled_->denoise_fit;
+    if (s.denoise != 0) {
+      const DenoiseParams p = denoise_params(s.denoise);
+      ImGui::Text("denoised (sigma %.1f, %d + %d passes)", p.sigma, p.normal_iterations,
+                  p.vertex_iterations);
+    } else {
+      ImGui::TextDisabled("denoise flag not set by the encoder");
+    }
+    if (noise.rms_before > 0) {
+      const double diag = std::max(model_->bounds.diagonal(), 1e-300);
+      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
+                          100.0 * noise.rms_before / diag, 100.0 * noise.rms_after / diag);
+    }
     ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
                 100.0 * s.edge_length / std::max(model_->bounds.diagonal(), 1e-300), s.angle_bits);
     if (retiled_->sizing.enabled()) {

@@ -205,7 +205,7 @@ TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
 // captures are kept as screenshots/view-error-sharpened.png and view-error-unsharpened.png.
 TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
   SWW_REQUIRE_DISPLAY();
-  const fs::path model = test::assets_dir() / "cad" / "chamfered_box.obj";
+  const fs::path model = test::assets_dir() / "cad" / "fan_cylinder.obj";
   std::array<double, 2> l2{};
   std::array<size_t, 2> shown_triangles{};
   for (int on = 1; on >= 0; --on) {
@@ -217,12 +217,12 @@ TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
         run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
                    "' --view error --size 2000 --sharpen " + (on ? "auto" : "off"));
     ASSERT_EQ(run.exit_code, 0) << run.output;
-    // "retiled 1234 triangles, L ..., L2 0.05 %; sharpen flag 44, sharpened 1300 triangles,
-    // L2 0.03 %, shown sharpened"
+    // "retiled 1234 triangles, L ..., L2 0.05 %; sharpen flag 44, denoise code 5, sharpened
+    // 1300 triangles, L2 0.03 %, shown sharpened"
     std::smatch m;
     const std::regex pattern(
-        "retiled (\\d+) triangles.*L2 ([0-9.e-]+) %; sharpen flag (\\d+), sharpened (\\d+) "
-        "triangles, L2 ([0-9.e-]+) %, shown (\\w+)");
+        "retiled (\\d+) triangles.*L2 ([0-9.e-]+) %; sharpen flag (\\d+), denoise code \\d+, "
+        "sharpened (\\d+) triangles, L2 ([0-9.e-]+) %, shown (\\w+)");
     ASSERT_TRUE(std::regex_search(run.output, m, pattern)) << run.output;
     EXPECT_NE(std::stoi(m[3].str()), 0);
     EXPECT_GT(std::stoul(m[4].str()), std::stoul(m[1].str()));
