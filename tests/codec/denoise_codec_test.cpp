@@ -114,6 +114,38 @@ TEST(DenoiseCodec, FlaggedOnACadPartAndLowersItsError) {
   EXPECT_LT(with, 0.88 * without) << with << " against " << without;
 }
 
+// Issue 12's bits goal: at about 7,000 triangles of the bunny, 5-bit angles with the lift and
+// the denoiser cost at most 1.7 bits per triangle in all for an L2 no worse than the 6-bit coder
+// without them (2.09 bits). Measured: 1.66 bits, 0.0900 % against 0.0943 % of the diagonal.
+TEST(DenoiseCodec, FiveBitAnglesWithLastStepsBeatSixBitsBelowOnePointSevenBits) {
+  SWW_REQUIRE_MODEL(path, "glmark2-bunny.obj");
+  Result<IndexedMesh> input = load_mesh(path.string(), {}, nullptr);
+  ASSERT_TRUE(input.is_ok()) << input.status().message();
+  auto encode = [&](int bits, bool last_steps) {
+    SwingWrapperEncodeSettings settings;
+    settings.retile.edge_length = 0.054;
+    settings.auto_angle_bits = false;
+    settings.retile.angle_bits = bits;
+    settings.auto_lift = settings.auto_sharpen = settings.auto_denoise = last_steps;
+    Result<SwingWrapperEncoding> e = encode_mesh_swingwrapper(*input, settings);
+    EXPECT_TRUE(e.is_ok()) << e.status().message();
+    return e;
+  };
+  Result<SwingWrapperEncoding> six = encode(6, false), five = encode(5, true);
+  ASSERT_TRUE(six.is_ok() && five.is_ok());
+  const auto bits_per_triangle = [](const SwingWrapperEncoding& e) {
+    return 8.0 * static_cast<double>(e.file.size()) / static_cast<double>(e.stats.triangles);
+  };
+  EXPECT_GT(five->stats.triangles, 6500u);
+  EXPECT_LT(five->stats.triangles, 8000u);
+  EXPECT_LE(bits_per_triangle(*five), 1.7);
+  EXPECT_GT(bits_per_triangle(*six), 2.0);
+  EXPECT_NE(five->stats.denoise, 0);
+  Result<IndexedMesh> a = decode_swg(six->file), b = decode_swg(five->file);
+  ASSERT_TRUE(a.is_ok() && b.is_ok());
+  EXPECT_LT(l2(*input, *b), l2(*input, *a));
+}
+
 TEST(DenoiseCodec, SmoothSphereGetsNoWorse) {
   const IndexedMesh sphere = test::sphere(4);
   SwingWrapperEncodeSettings settings;
