@@ -37,12 +37,17 @@ SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decode
 DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded) {
   DenoiseFit fit;
   fit.rms_before = fit.rms_after = symmetric_rms(probe, decoded);
+  int misses = 0;
   for (uint8_t code : kDenoiseCandidates) {
     IndexedMesh smooth = decoded;
     denoise_mesh(smooth.positions, smooth.triangles, code);
     const double after = symmetric_rms(probe, smooth);
-    // The candidates grow stronger: past the best one the error only grows.
-    if (!(after < fit.rms_after)) break;
+    // The candidates grow stronger: two misses in a row end the search.
+    if (!(after < fit.rms_after)) {
+      if (++misses == 2) break;
+      continue;
+    }
+    misses = 0;
     fit.rms_after = after;
     fit.code = code;
   }

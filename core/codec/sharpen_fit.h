@@ -35,11 +35,12 @@ struct DenoiseFit {
 };
 
 // The codes tried: (σ, normal passes, vertex passes) = (0.3, 1, 3), (0.5, 1, 3), (0.4, 2, 5),
-// (0.6, 2, 5) and (0.5, 3, 10): from light ones that suit scans to strong ones for CAD parts,
-// in that order; the search stops at the first that does not beat the one before.
-constexpr uint8_t kDenoiseCandidates[] = {denoise_code(3, 1, 0), denoise_code(5, 1, 0),
-                                          denoise_code(4, 2, 1), denoise_code(6, 2, 1),
-                                          denoise_code(5, 3, 2)};
+// (0.6, 2, 5), (0.5, 3, 10), (0.6, 4, 20) and (0.8, 3, 20): from light ones that suit scans
+// to strong ones for CAD parts, in that order; the search stops after two in a row that do not
+// beat the best so far.
+constexpr uint8_t kDenoiseCandidates[] = {
+    denoise_code(3, 1, 0), denoise_code(5, 1, 0), denoise_code(4, 2, 1), denoise_code(6, 2, 1),
+    denoise_code(5, 3, 2), denoise_code(6, 4, 3), denoise_code(8, 3, 3)};
 
 DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
