@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <system_error>
+#include <thread>
 
 #include "metrics/triangle_bvh.h"
 
@@ -67,8 +69,6 @@ SurfaceProbe& SurfaceProbe::operator=(SurfaceProbe&&) noexcept = default;
 SurfaceProbe::~SurfaceProbe() = default;
 
 double SurfaceProbe::symmetric_error(const IndexedMesh& test) const {
-  Result<TriangleBvh> test_bvh = TriangleBvh::build(test);
-  if (!test_bvh.is_ok()) return HUGE_VAL;
   const auto mean_square = [](const auto& each_sample, const TriangleBvh& to) {
     double sum = 0, weight = 0;
     uint32_t hint = 0;
@@ -81,13 +81,29 @@ double SurfaceProbe::symmetric_error(const IndexedMesh& test) const {
     });
     return weight > 0 ? sum / weight : 0.0;
   };
-  const double from_test =
-      mean_square([&](const auto& visit) { visit_samples(test, visit); }, *bvh_);
-  const double from_original = mean_square(
-      [&](const auto& visit) {
-        for (const Sample& s : samples_) visit(s.point, s.weight);
-      },
-      *test_bvh);
+  // The two directions on two threads when one can be started: each is the same sequential sum
+  // on either, so the result does not depend on it.
+  double from_test = 0;
+  const auto test_to_original = [&] {
+    from_test = mean_square([&](const auto& visit) { visit_samples(test, visit); }, *bvh_);
+  };
+  std::thread worker;
+  try {
+    worker = std::thread(test_to_original);
+  } catch (const std::system_error&) {
+    test_to_original();
+  }
+  Result<TriangleBvh> test_bvh = TriangleBvh::build(test);
+  double from_original = HUGE_VAL;
+  if (test_bvh.is_ok()) {
+    from_original = mean_square(
+        [&](const auto& visit) {
+          for (const Sample& s : samples_) visit(s.point, s.weight);
+        },
+        *test_bvh);
+  }
+  if (worker.joinable()) worker.join();
+  if (!test_bvh.is_ok()) return HUGE_VAL;
   return std::max(from_test, from_original);
 }
 

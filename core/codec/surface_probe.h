@@ -7,6 +7,8 @@
 // per triangle of every n-th triangle): a cheap, deterministic stand-in for the Metro-style
 // measure (metrics/surface_distance.h) that is close enough to rank candidates; the same M-side
 // samples serve every candidate, so their comparison does not see sampling noise from M's side.
+// The two directions run on two threads (one more is started per call, when it can be); each
+// is a sequential sum either way, so the value does not depend on the threads.
 #pragma once
 
 #include <array>
