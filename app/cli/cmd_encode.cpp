@@ -36,17 +36,21 @@ struct EncodeArgs {
   std::string denoise = "auto";  // the same
 };
 
+// The encoder's own L2 estimates before and after a last step, when it decided it.
+void add_fit_estimate(const LastStepFit& fit, nlohmann::json* j) {
+  if (!(fit.rms_before > 0)) return;
+  (*j)["l2_before"] = fit.rms_before;
+  (*j)["l2_after"] = fit.rms_after;
+  (*j)["l2_gain"] = fit.rms_after > 0 ? fit.rms_before / fit.rms_after : 1.0;
+}
+
 // What the encoder measured when deciding the sharpening (decode applies it when applied).
 nlohmann::json sharpen_json(const SwingWrapperEncoding& e) {
   const uint8_t code = e.stats.sharpen;
   nlohmann::json j = {{"applied", code != 0},
                       {"threshold_degrees",
                        code != 0 ? 2 * std::asin(code / 256.0) * 180 / 3.14159265358979 : 0.0}};
-  if (e.sharpen.rms_before > 0) {
-    j["l2_before"] = e.sharpen.rms_before;
-    j["l2_after"] = e.sharpen.rms_after;
-    j["l2_gain"] = e.sharpen.rms_after > 0 ? e.sharpen.rms_before / e.sharpen.rms_after : 1.0;
-  }
+  add_fit_estimate(e.sharpen, &j);
   return j;
 }
 
@@ -60,11 +64,7 @@ nlohmann::json denoise_json(const SwingWrapperEncoding& e) {
     j["normal_iterations"] = p.normal_iterations;
     j["vertex_iterations"] = p.vertex_iterations;
   }
-  if (e.denoise.rms_before > 0) {
-    j["l2_before"] = e.denoise.rms_before;
-    j["l2_after"] = e.denoise.rms_after;
-    j["l2_gain"] = e.denoise.rms_after > 0 ? e.denoise.rms_before / e.denoise.rms_after : 1.0;
-  }
+  add_fit_estimate(e.denoise, &j);
   return j;
 }
 

@@ -220,20 +220,21 @@ void ViewerApp::panel_retile() {
   }
   if (model_ && retiled_ && retiled_->encoded) {
     const SwingWrapperEncodeStats& s = retiled_->stats;
-    const SharpenFit& fit = retiled_->sharpen_fit;
+    const double diag = std::max(model_->bounds.diagonal(), 1e-300);
+    // The encoder's own L2 estimates before and after a last step, when it decided it.
+    const auto show_estimate = [diag](const LastStepFit& fit) {
+      if (!(fit.rms_before > 0)) return;
+      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
+                          100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
+    };
     if (s.sharpen != 0) {
       const double degrees = std::acos(sharpen_cos_threshold(s.sharpen)) * 57.29577951308232;
       ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
     } else {
       ImGui::TextDisabled("sharpen flag not set by the encoder");
     }
-    if (fit.rms_before > 0) {
-      const double diag = std::max(model_->bounds.diagonal(), 1e-300);
-      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
-                          100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
-    }
+    show_estimate(retiled_->sharpen_fit);
     // The denoiser follows the file whatever the toggle: both meshes shown have it.
-    const DenoiseFit& noise = retiled_->denoise_fit;
     if (s.denoise != 0) {
       const DenoiseParams p = denoise_params(s.denoise);
       ImGui::Text("denoised (sigma %.1f, %d + %d passes)", p.sigma, p.normal_iterations,
@@ -241,13 +242,9 @@ void ViewerApp::panel_retile() {
     } else {
       ImGui::TextDisabled("denoise flag not set by the encoder");
     }
-    if (noise.rms_before > 0) {
-      const double diag = std::max(model_->bounds.diagonal(), 1e-300);
-      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
-                          100.0 * noise.rms_before / diag, 100.0 * noise.rms_after / diag);
-    }
+    show_estimate(retiled_->denoise_fit);
     ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
-                100.0 * s.edge_length / std::max(model_->bounds.diagonal(), 1e-300), s.angle_bits);
+                100.0 * s.edge_length / diag, s.angle_bits);
     if (retiled_->sizing.enabled()) {
       ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min_, length_max_,
                   retiled_->sizing.signalled() ? "signalled" : "derived");

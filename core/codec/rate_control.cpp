@@ -157,13 +157,13 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
   // What the decoder delivers before its last steps, lifted in place once the lift is known.
   IndexedMesh delivered = without_holes(retiled);
   if (settings.auto_lift) codec.lift = fit_lift_code(*probe, delivered);
+  if (!settings.auto_sharpen && !settings.auto_denoise) return Status::ok();
+  apply_lift(delivered.positions, delivered.triangles, codec.lift);
   if (settings.auto_sharpen) {
-    apply_lift(delivered.positions, delivered.triangles, codec.lift);
     *sharpen = fit_sharpen_code(*probe, delivered);
     codec.sharpen = sharpen->code;
   }
   if (settings.auto_denoise) {
-    if (!settings.auto_sharpen) apply_lift(delivered.positions, delivered.triangles, codec.lift);
     sharpen_mesh(delivered.positions, delivered.triangles, codec.sharpen);
     *denoise = fit_denoise_code(*probe, delivered);
     codec.denoise = denoise->code;

@@ -15,11 +15,13 @@ namespace sww {
 struct RetileResult;
 class SurfaceProbe;
 
-struct SharpenFit {
-  uint8_t code = 0;       // the threshold code for the header, 0: leave the flag off
-  double rms_before = 0;  // symmetric L2 of the unsharpened mesh against M (the probe's estimate)
-  double rms_after = 0;   // and of the chosen one (rms_before when code is 0)
+// What a decision on one of the decoder's last steps measured.
+struct LastStepFit {
+  uint8_t code = 0;       // the step's code for the header, 0: leave its flag off
+  double rms_before = 0;  // symmetric L2 of the mesh without the step against M (the probe's)
+  double rms_after = 0;   // and with the chosen code (rms_before when code is 0)
 };
+using SharpenFit = LastStepFit;  // code: the sharpening threshold
 
 // The thresholds tried, as codes (about 15, 20, 25, 30, 40 and 50 degrees).
 constexpr uint8_t kSharpenCandidates[] = {33, 44, 55, 66, 88, 108};
@@ -29,10 +31,7 @@ constexpr uint8_t kSharpenCandidates[] = {33, 44, 55, 66, 88, 108};
 SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
 // The denoising decision (geometry/denoise.h), the same way, on the lifted and sharpened mesh.
-struct DenoiseFit {
-  uint8_t code = 0;  // the header's code, 0: leave the flag off
-  double rms_before = 0, rms_after = 0;
-};
+using DenoiseFit = LastStepFit;  // code: the denoising code
 
 // The codes tried: (σ, normal passes, vertex passes) = (0.3, 1, 3), (0.5, 1, 3), (0.4, 2, 5),
 // (0.6, 2, 5), (0.5, 3, 10), (0.6, 4, 20) and (0.8, 3, 20): from light ones that suit scans
