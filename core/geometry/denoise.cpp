@@ -4,33 +4,13 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "geometry/vertex_stars.h"
+
 namespace sww {
 namespace {
 
-// The faces at each vertex, in the order of the triangle list (compressed rows).
-struct VertexFaces {
-  std::vector<uint32_t> start, faces;
-  const uint32_t* begin(uint32_t v) const { return faces.data() + start[v]; }
-  const uint32_t* end(uint32_t v) const { return faces.data() + start[v + 1]; }
-};
-
-VertexFaces vertex_faces(size_t num_vertices, const std::vector<Triangle>& triangles) {
-  VertexFaces vf;
-  vf.start.assign(num_vertices + 1, 0);
-  for (const Triangle& t : triangles) {
-    for (uint32_t v : t) ++vf.start[v + 1];
-  }
-  for (size_t v = 0; v < num_vertices; ++v) vf.start[v + 1] += vf.start[v];
-  vf.faces.resize(vf.start[num_vertices]);
-  std::vector<uint32_t> fill(vf.start.begin(), vf.start.end() - 1);
-  for (size_t f = 0; f < triangles.size(); ++f) {
-    for (uint32_t v : triangles[f]) vf.faces[fill[v]++] = static_cast<uint32_t>(f);
-  }
-  return vf;
-}
-
 // One pass of the bilateral filter: each normal becomes the weighted mean of those around it.
-void filter_normals(const std::vector<Triangle>& triangles, const VertexFaces& vf,
+void filter_normals(const std::vector<Triangle>& triangles, const VertexStars& vf,
                     const std::vector<double>& area, double inv_sigma2,
                     const std::vector<glm::dvec3>& normal, std::vector<glm::dvec3>& filtered) {
   for (size_t i = 0; i < triangles.size(); ++i) {
@@ -72,7 +52,7 @@ void denoise_mesh(std::vector<glm::dvec3>& positions, const std::vector<Triangle
     }
   }
   const DenoiseParams p = denoise_params(code);
-  const VertexFaces vf = vertex_faces(n, triangles);
+  const VertexStars vf = vertex_stars(n, triangles);
 
   std::vector<glm::dvec3> normal(num_faces), filtered(num_faces);
   std::vector<double> area(num_faces);

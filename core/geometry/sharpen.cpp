@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <utility>
 
+#include "geometry/vertex_stars.h"
+
 namespace sww {
 namespace {
 
@@ -39,23 +41,13 @@ struct OutCorner {
 // entry i of `out` is the corner of that same entry, whose edge starts at the vertex.
 void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, Topology& topo,
                  std::vector<OutCorner>& out) {
-  const size_t n = triangles.size();
-  topo.star_start.assign(num_vertices + 1, 0);
-  for (const Triangle& t : triangles) {
-    for (uint32_t v : t) ++topo.star_start[v + 1];
+  VertexStars stars = vertex_stars(num_vertices, triangles, true);
+  out.resize(3 * triangles.size());
+  for (uint32_t c = 0; c < out.size(); ++c) {
+    out[stars.slot[c]] = {c, triangles[c / 3][(c % 3 + 1) % 3]};
   }
-  for (size_t v = 0; v < num_vertices; ++v) topo.star_start[v + 1] += topo.star_start[v];
-  topo.star_faces.resize(3 * n);
-  out.resize(3 * n);
-  std::vector<uint32_t> fill(topo.star_start.begin(), topo.star_start.end() - 1);
-  for (size_t f = 0; f < n; ++f) {
-    const Triangle& t = triangles[f];
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t i = fill[t[k]]++;
-      topo.star_faces[i] = static_cast<uint32_t>(f);
-      out[i] = {static_cast<uint32_t>(3 * f + k), t[(k + 1) % 3]};
-    }
-  }
+  topo.star_start = std::move(stars.start);
+  topo.star_faces = std::move(stars.faces);
 }
 
 // How many times vertex v appears in t (1 unless t is degenerate).
