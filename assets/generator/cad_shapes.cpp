@@ -59,9 +59,13 @@ IndexedMesh make_holed_plate(uint32_t nx, uint32_t ny, uint32_t hole_segments, d
         rim_bottom[k] = add(&mesh, {x, y, 0.0});
       }
       // Top and bottom: merge the corner loop and the rim by angle (4 + n triangles each).
+      // Corner c fans to the rim points within 45 degrees of its own direction, so that every
+      // rim segment it reaches faces it (the rim is visible from a corner up to
+      // acos(radius / 0.707) > 45 degrees either way); the triangle between two corners stands
+      // on the rim point at their edge's midpoint direction.
       uint32_t c = 0, r = 0;
       while (c < 4 || r < n) {
-        const double next_corner = -0.75 * kPi + (c + 1) * 0.5 * kPi;
+        const double next_corner = -0.75 * kPi + (c + 0.5) * 0.5 * kPi;
         const uint32_t corner = corner_ids[c % 4];
         if (r < n && (c == 4 || rim_angle[r + 1] <= next_corner)) {
           mesh.triangles.push_back({top[corner], rim_top[(r + 1) % n], rim_top[r]});

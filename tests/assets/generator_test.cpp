@@ -118,6 +118,55 @@ TEST(AssetQuality, ClosedSurfacesAreSmoothAndWellShaped) {
   }
 }
 
+// The CAD-like shapes are real solids: no two faces across an edge fold back onto each other,
+// and the plates' top faces cover the top once (their areas add up to the cells minus the
+// holes' polygons; overlapping fans, which fold the surface, add more).
+TEST(AssetQuality, CadShapesDoNotFoldOntoThemselves) {
+  for (const char* path : {"cad/plate_g20.obj", "cad/thin_plate_g12.obj", "cad/lattice_g16.obj",
+                           "cad/fan_cylinder.obj", "cad/chamfered_box.obj", "cad/sliver_slab.obj",
+                           "cad/bracket_g4.obj", "cad/torus_chain.obj"}) {
+    const IndexedMesh& mesh = mesh_named(path);
+    std::vector<glm::dvec3> normals;
+    for (const Triangle& t : mesh.triangles) {
+      const glm::dvec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                      mesh.positions[t[2]] - mesh.positions[t[0]]);
+      normals.push_back(glm::length(n) > 0 ? glm::normalize(n) : n);
+    }
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_face;
+    size_t folds = 0;
+    for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+        auto it = edge_face.find({b, a});
+        if (it == edge_face.end()) {
+          edge_face[{a, b}] = f;
+        } else if (glm::dot(normals[f], normals[it->second]) < -0.99) {
+          ++folds;
+        }
+      }
+    }
+    EXPECT_EQ(folds, 0u) << path;
+  }
+  struct Plate {
+    const char* path;
+    double cells, segments, radius, thickness;
+  };
+  for (const Plate& plate : {Plate{"cad/plate_g20.obj", 20, 16, 0.3, 0.15},
+                             Plate{"cad/thin_plate_g12.obj", 12, 32, 0.4, 0.04},
+                             Plate{"cad/lattice_g16.obj", 16, 24, 0.3, 0.6}}) {
+    const IndexedMesh& mesh = mesh_named(plate.path);
+    double top = 0;
+    for (const Triangle& t : mesh.triangles) {
+      const glm::dvec3 p[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
+      if (p[0].z == plate.thickness && p[1].z == plate.thickness && p[2].z == plate.thickness)
+        top += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    }
+    const double hole =
+        0.5 * plate.segments * plate.radius * plate.radius * std::sin(2 * M_PI / plate.segments);
+    EXPECT_NEAR(top, plate.cells * (1 - hole), 1e-4) << plate.path;
+  }
+}
+
 TEST(AssetBroken, BrokenMeshesAreBrokenAsNamed) {
   Result<TopologySummary> edge = summarize_topology(mesh_named("broken/nonmanifold_edge.obj"));
   ASSERT_FALSE(edge.is_ok());

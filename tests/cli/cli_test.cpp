@@ -134,18 +134,23 @@ TEST_F(Cli, CornerClosingCanBeTurnedOff) {
 // A --largest search that finds no workable L stops at a bounded finest L (not at L / 1024,
 // which took minutes here) and reports the last failure, in --json and on stderr.
 TEST_F(Cli, LargestSearchThatFailsReportsItsLastFailure) {
-  const std::string in = asset("cad/thin_plate_g12.obj");
+  // A tetrahedron 1e-7 across before a unit one: no L down to the search's floor fits the first
+  // component, so every trial fails and the search reports the last one.
+  const std::string in = tmp("two.obj");
+  std::ofstream(in) << "v 0 0 0\nv 1e-7 0 0\nv 0 1e-7 0\nv 0 0 1e-7\n"
+                       "v 2 0 0\nv 3 0 0\nv 2 1 0\nv 2 0 1\n"
+                       "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 5 7 6\nf 5 6 8\nf 5 8 7\nf 6 7 8\n";
   CliRun r = run("retile " + in + " -o " + tmp("p.obj") + " --triangles 500 --largest --json");
-  if (r.exit_code == 0)
-    GTEST_SKIP() << "the thin plate now retiles: this test needs an input no L retiles";
+  ASSERT_NE(r.exit_code, 0) << r.out;
   EXPECT_NE(r.err.find("no edge length down to"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("triangles) retiles the mesh: retiling stopped at step"), std::string::npos)
+  EXPECT_NE(r.err.find("triangles) retiles the mesh: retiling stopped at step 0 (start)"),
+            std::string::npos)
       << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const nlohmann::json& f = j["failure"];
-  EXPECT_FALSE(f["stage"].get<std::string>().empty());
-  EXPECT_FALSE(f["reason"].get<std::string>().empty());
-  EXPECT_GT(f["step"].get<int64_t>(), 0);
+  EXPECT_EQ(f["stage"].get<std::string>(), "start");
+  EXPECT_NE(f["reason"].get<std::string>().find("L is too large"), std::string::npos);
+  EXPECT_EQ(f["step"].get<int64_t>(), 0);
   EXPECT_NE(r.err.find(f["reason"].get<std::string>()), std::string::npos);
   EXPECT_FALSE(fs::exists(tmp("p.obj")));
 }
