@@ -241,11 +241,52 @@ bool PathTracer::graph_path(VH a, VH b, std::vector<PathNode>* out) {
 
 // Splits the crossed edges in order; every path becomes a chain of mesh edges. False when the
 // result does not join up or visits a vertex twice (it would pinch the triangloid).
+//
+// Several nodes may lie on one edge (a fallback path that runs along it): each split shortens
+// the edge, so a node goes onto the piece of its edge that holds it now, between the vertices
+// that this path's earlier splits put on the edge (or its ends).
 bool PathTracer::commit_path(VH a, VH b, const std::vector<PathNode>& nodes, std::vector<VH>* out) {
   SurfaceMesh& m = surface_.mesh();
+  struct Cut {
+    int edge;  // the node's edge as it was before this path's splits
+    double t;
+    VH vertex;
+  };
+  std::vector<std::pair<VH, VH>> ends(nodes.size());
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (nodes[i].vertex.is_valid()) continue;
+    const HH h0 = m.halfedge_handle(nodes[i].edge, 0);
+    ends[i] = {m.from_vertex_handle(h0), m.to_vertex_handle(h0)};
+  }
+  std::vector<Cut> cuts;
   out->assign(1, a);
-  for (const PathNode& node : nodes) {
-    const VH v = node.vertex.is_valid() ? node.vertex : surface_.split_edge_at(node.edge, node.t);
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const PathNode& node = nodes[i];
+    VH v = node.vertex;
+    if (!v.is_valid()) {
+      double t_lo = 0, t_hi = 1;
+      VH lo = ends[i].first, hi = ends[i].second;
+      for (const Cut& cut : cuts) {
+        if (cut.edge != node.edge.idx()) continue;
+        if (cut.t <= node.t && cut.t >= t_lo) {
+          t_lo = cut.t;
+          lo = cut.vertex;
+        } else if (cut.t > node.t && cut.t <= t_hi) {
+          t_hi = cut.t;
+          hi = cut.vertex;
+        }
+      }
+      if (lo == hi) {
+        v = lo;
+      } else {
+        const HH piece = m.find_halfedge(lo, hi);
+        if (!piece.is_valid()) return false;
+        const EH e = m.edge_handle(piece);
+        const double s = t_hi > t_lo ? (node.t - t_lo) / (t_hi - t_lo) : 0.0;
+        v = surface_.split_edge_at(e, m.halfedge_handle(e, 0) == piece ? s : 1 - s);
+      }
+      cuts.push_back({node.edge.idx(), node.t, v});
+    }
     if (v != out->back()) out->push_back(v);
   }
   if (b != out->back()) out->push_back(b);

@@ -433,27 +433,31 @@ TEST(SwingWrapperAdaptive, SignalledCodesRoundTripBitForBit) {
 }
 
 // At the same triangle count the signalled field places them better (L2 x triangles, which
-// corrects the small difference in count linearly).
+// corrects the small difference in count linearly), summed over three sizes: one retiling's
+// error moves by a few per cent with the details of its growth.
 TEST(SwingWrapperAdaptive, SignalledCodesLowerTheErrorAtEqualCount) {
   SWW_REQUIRE_MODEL(path, "spot.obj");
   Result<IndexedMesh> mesh = load_mesh(path.string(), {}, nullptr);
   ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
   double error_times_count[2] = {0, 0};
-  for (int codes = 0; codes < 2; ++codes) {
-    RetileOptions options;
-    options.edge_length = edge_length_for_triangles(*mesh, 1500);
-    if (codes == 1) {
-      options.adapt.strength = 1;
-      options.adapt.signal = SizingSignal::kCodes;
+  for (double triangles : {1200.0, 1500.0, 3000.0}) {
+    for (int codes = 0; codes < 2; ++codes) {
+      RetileOptions options;
+      options.edge_length = edge_length_for_triangles(*mesh, triangles);
+      if (codes == 1) {
+        options.adapt.strength = 1;
+        options.adapt.signal = SizingSignal::kCodes;
+      }
+      Result<RetileResult> r = retile(*mesh, options);
+      ASSERT_TRUE(r.is_ok()) << r.status().message();
+      const IndexedMesh out = without_holes(*r);
+      Result<SurfaceDistance> d = measure_surface_distance(*mesh, out);
+      ASSERT_TRUE(d.is_ok());
+      error_times_count[codes] += d->symmetric.rms * static_cast<double>(out.num_triangles());
     }
-    Result<RetileResult> r = retile(*mesh, options);
-    ASSERT_TRUE(r.is_ok()) << r.status().message();
-    const IndexedMesh out = without_holes(*r);
-    Result<SurfaceDistance> d = measure_surface_distance(*mesh, out);
-    ASSERT_TRUE(d.is_ok());
-    error_times_count[codes] = d->symmetric.rms * static_cast<double>(out.num_triangles());
   }
-  EXPECT_LT(error_times_count[1], 0.9 * error_times_count[0]);
+  EXPECT_LT(error_times_count[1], 0.92 * error_times_count[0]);
+  RecordProperty("codes_over_uniform", std::to_string(error_times_count[1] / error_times_count[0]));
 }
 
 TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {

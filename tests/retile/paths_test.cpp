@@ -2,6 +2,8 @@
 // along M's boundary with dummy-vertex holes, and always a chain of mesh edges.
 #include "retile/paths.h"
 
+#include <algorithm>
+
 #include "retile/retile_test_meshes.h"
 #include "support/test_support.h"
 
@@ -67,6 +69,37 @@ TEST(Paths, AcrossFlatMIsTheStraightSegment) {
   for (VH v : path) {
     const glm::dvec3 x = fx.surface.point(v) - pa;
     EXPECT_NEAR(length(x - glm::dot(x, dir) * dir), 0.0, 1e-9);
+  }
+}
+
+// A fallback path may run along an edge of M through several of its Steiner points: each is
+// split onto the piece of the edge that holds it after the splits before it.
+TEST(Paths, CommitsSeveralPointsOnOneEdgeInOrder) {
+  for (bool from_a : {true, false}) {
+    Fixture fx;
+    const SurfaceMesh& m = fx.surface.mesh();
+    const VH a = at(3, 3), x = at(4, 3);
+    const HH ax = m.find_halfedge(a, x);
+    ASSERT_TRUE(ax.is_valid());
+    const EH e = m.edge_handle(ax);
+    const bool a_first = m.halfedge_handle(e, 0) == ax;  // t runs from a to x
+    // Points at a quarter, half and three quarters of the way from a, in the path's order.
+    std::vector<double> along = {0.25, 0.5, 0.75};
+    if (!from_a) std::reverse(along.begin(), along.end());
+    std::vector<PathNode> nodes;
+    for (double s : along) nodes.push_back({VH(), e, a_first ? s : 1 - s});
+    const VH start = from_a ? a : x, end = from_a ? x : a;
+    std::vector<VH> path;
+    ASSERT_TRUE(fx.tracer.commit_path(start, end, nodes, &path));
+    ASSERT_EQ(path.size(), 5u);
+    EXPECT_EQ(path.front(), start);
+    EXPECT_EQ(path.back(), end);
+    expect_edge_chain(fx.surface, path);
+    const glm::dvec3 pa = fx.surface.point(a), px = fx.surface.point(x);
+    for (size_t k = 0; k < 3; ++k) {
+      EXPECT_NEAR(length(fx.surface.point(path[k + 1]) - (pa + along[k] * (px - pa))), 0.0, 1e-12)
+          << k;
+    }
   }
 }
 

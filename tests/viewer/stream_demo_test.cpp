@@ -94,13 +94,13 @@ TEST(StreamDemo, PlaysASwingWrapperFile) {
 
 TEST(StreamDemo, EndsSharpenedOrNotAsItsOptionsSay) {
   Result<IndexedMesh> mesh =
-      load_mesh((test::assets_dir() / "cad/chamfered_box.obj").string(), LoadOptions{}, nullptr);
+      load_mesh((test::assets_dir() / "cad/fan_cylinder.obj").string(), LoadOptions{}, nullptr);
   ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
   TargetSizeOptions target;
-  target.target_bytes = 2000;
+  target.target_bytes = 1000;
   Result<TargetSizeResult> coded = encode_to_size(*mesh, SwingWrapperEncodeSettings{}, target);
   ASSERT_TRUE(coded.is_ok()) << coded.status().message();
-  ASSERT_NE(coded->best.stats.sharpen, 0) << "the encoder did not flag the chamfered box";
+  ASSERT_NE(coded->best.stats.sharpen, 0) << "the encoder did not flag the fan cylinder";
   auto file = std::make_shared<const std::vector<uint8_t>>(coded->best.file);
   for (SharpenMode mode : {SharpenMode::kAuto, SharpenMode::kOff}) {
     SCOPED_TRACE(static_cast<int>(mode));
