@@ -96,6 +96,9 @@ Status Growth::step(RetileStep* info) {
     }
   }
   if (work.done && status.is_ok()) {
+    step_tips_.push_back(work.starts_component || !work.marks_triangloid ? -2
+                         : work.snapped_to >= 0                          ? work.snapped_to
+                                                : RetileOptions::Avoid::kNewTip);
     sync_sizing();
     ++progress_.steps;
     ++progress_.stats.labels[static_cast<size_t>(grown_.labels.back())];
@@ -350,10 +353,18 @@ const std::vector<glm::dvec3>* Growth::reachable_near(const glm::dvec3& point, d
   return &reachable_;
 }
 
+bool Growth::avoided(int64_t tip) const {
+  for (const RetileOptions::Avoid& a : options_.avoid) {
+    if (a.step == progress_.steps && a.tip == tip) return true;
+  }
+  return false;
+}
+
 // Tries the triangle across the gate with border vertex w as its tip (once per step).
 bool Growth::try_snap(uint32_t w, StepWork* work, Rejection* why, std::vector<uint32_t>* tried) {
   if (std::find(tried->begin(), tried->end(), w) != tried->end()) return false;
   tried->push_back(w);
+  if (avoided(w)) return false;
   // Through the node next to the gate when w has one there (the last such), else its first.
   const std::vector<uint32_t> nodes = boundary_.nodes_of_vertex(w);
   uint32_t node = nodes.front();
@@ -388,6 +399,7 @@ void Growth::try_corner_closing(const Candidate* chosen, StepWork* work, Rejecti
 
 bool Growth::try_new_vertex(const GateFrame& frame, const Candidate& chosen, StepWork* work,
                             Rejection* why) {
+  if (avoided(RetileOptions::Avoid::kNewTip)) return false;
   const uint32_t code = quantizer_.quantize(tip_angle(frame, chosen.point));
   // A tip on M's boundary stands where the boundary is: quantized height in the bisecting
   // plane and offset along the gate.

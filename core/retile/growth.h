@@ -112,6 +112,7 @@ class Growth {
 
   const Progress& progress() const { return progress_; }
   const GrownMesh& grown() const { return grown_; }
+  const std::vector<int64_t>& step_tips() const { return step_tips_; }
   const ActiveBoundary& boundary() const { return boundary_; }
   const Surface& surface() const { return surface_; }
   const EdgePaths& paths() const { return paths_; }
@@ -190,6 +191,9 @@ class Growth {
   Components components_;
   GrownMesh grown_;
   Progress progress_;
+  std::vector<int64_t> step_tips_;  // see Retiler::step_tips()
+  // Whether options_.avoid forbids `tip` (a border vertex or Avoid::kNewTip) at this step.
+  bool avoided(int64_t tip) const;
 };
 
 }  // namespace sww::retiling

@@ -82,6 +82,11 @@ uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int
 
 namespace {
 
+// A failed run is replayed up to kRepairs times, each with one more choice forbidden among the
+// kRepairDepth latest steps around its failing gate.
+constexpr int kRepairs = 12;
+constexpr size_t kRepairDepth = 6;
+
 Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& options,
                                  RetileFailure* failure);
 
@@ -121,10 +126,46 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
 
 namespace {
 
+// The choices of the latest steps (at most kRepairDepth) whose triangles touch the failing
+// gate's ends, most recent first: the ones a repair forbids in turn.
+std::vector<RetileOptions::Avoid> choices_around(const Retiler& retiler,
+                                                 const RetileFailure& failure) {
+  std::vector<RetileOptions::Avoid> choices;
+  if (failure.gate_a == kInvalidIndex) return choices;
+  const std::vector<Triangle>& triangles = retiler.triangles();
+  const std::vector<int64_t>& tips = retiler.step_tips();
+  for (size_t f = std::min(triangles.size(), tips.size()); f-- > 0;) {
+    const Triangle& t = triangles[f];
+    const bool touches = std::find(t.begin(), t.end(), failure.gate_a) != t.end() ||
+                         std::find(t.begin(), t.end(), failure.gate_b) != t.end();
+    if (!touches || tips[f] == -2) continue;
+    choices.push_back({f, tips[f]});
+    if (choices.size() >= kRepairDepth) break;
+  }
+  return choices;
+}
+
 Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& options,
                                  RetileFailure* failure) {
   Status first_error;
   const int attempts = std::max(1, options.attempts);
+  // One run; `done` is set when it ends the search (a result, a cancel or a bad input).
+  std::unique_ptr<Retiler> last;
+  auto run_once = [&](const RetileOptions& run, bool* done) -> Result<RetileResult> {
+    Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
+    *done = true;
+    if (!retiler.is_ok()) return retiler.status();
+    last = std::move(*retiler);
+    const Status status = last->run();
+    if (status.is_ok()) return last->result();
+    if (status.code() == StatusCode::kCancelled) return status;
+    *done = false;
+    if (first_error.is_ok()) {
+      first_error = status;
+      if (failure != nullptr && last->failure() != nullptr) *failure = *last->failure();
+    }
+    return status;
+  };
   // kAuto runs as kDummyFans first (Retiler::create); the patches only when every seed failed
   // and the mesh has holes at all.
   auto with_seeds = [&](HoleMode holes) -> Result<RetileResult> {
@@ -132,15 +173,25 @@ Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& o
       RetileOptions run = options;
       run.seed_vertex = attempt_seed(mesh, options, attempt);
       run.holes = holes;
-      Result<std::unique_ptr<Retiler>> retiler = Retiler::create(mesh, run);
-      if (!retiler.is_ok()) return retiler.status();
-      const Status status = (*retiler)->run();
-      if (status.is_ok()) return (*retiler)->result();
-      if (status.code() == StatusCode::kCancelled) return status;
-      if (first_error.is_ok()) {
-        first_error = status;
-        if (failure != nullptr && (*retiler)->failure() != nullptr)
-          *failure = *(*retiler)->failure();
+      bool done = false;
+      Result<RetileResult> r = run_once(run, &done);
+      if (done) return r;
+      // Repairs: the run is replayed with one choice near the failing gate forbidden; a replay
+      // that gets past the failure keeps its choice and goes on from its own failure.
+      RetileFailure at = last->failure() != nullptr ? *last->failure() : RetileFailure{};
+      std::vector<RetileOptions::Avoid> choices = choices_around(*last, at);
+      for (int repair = 0; repair < kRepairs && !choices.empty(); ++repair) {
+        RetileOptions trial = run;
+        trial.avoid.push_back(choices.front());
+        choices.erase(choices.begin());
+        r = run_once(trial, &done);
+        if (done) return r;
+        const RetileFailure* now = last->failure();
+        if (now != nullptr && now->step > at.step) {
+          run = trial;
+          at = *now;
+          choices = choices_around(*last, at);
+        }
       }
       // Failures of the start itself (L too large for a component) do not depend on the seed
       // much; still try the others, they are cheap when they fail early.

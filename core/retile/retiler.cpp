@@ -151,6 +151,9 @@ const std::vector<Triangle>& Retiler::triangles() const {
 const std::vector<Clers>& Retiler::face_labels() const {
   return growth_->grown().labels;
 }
+const std::vector<int64_t>& Retiler::step_tips() const {
+  return growth_->step_tips();
+}
 std::vector<uint8_t> Retiler::hole_faces() const {
   return growth_->hole_faces();
 }

@@ -80,6 +80,15 @@ struct RetileOptions {
   // true has no effect on the result.
   std::function<bool(size_t triangles)> on_progress;
   size_t progress_steps = 1000;
+  // Choices a run must not make: at step `step`, no snap onto border vertex `tip`, or no new
+  // vertex when `tip` is kNewTip. retile() fills this when it repairs a failed run (see
+  // retile()); a run without it follows the rules alone. The decoder does not care.
+  struct Avoid {
+    static constexpr int64_t kNewTip = -1;
+    size_t step = 0;
+    int64_t tip = kNewTip;
+  };
+  std::vector<Avoid> avoid;
 };
 
 // Why and where retiling stopped.
@@ -193,6 +202,9 @@ class Retiler {
   const std::vector<glm::dvec3>& positions() const;
   const std::vector<Triangle>& triangles() const;
   const std::vector<Clers>& face_labels() const;
+  // Per step so far: the border vertex it snapped onto, RetileOptions::Avoid::kNewTip for a new
+  // vertex, or -2 for a step with no choice (a component's first triangle, a hole's).
+  const std::vector<int64_t>& step_tips() const;
   // Per face so far: 1 where it closes a hole of M (see RetileResult::hole_faces).
   std::vector<uint8_t> hole_faces() const;
   // The partition so far: M split along the committed paths, triangloid per face (-1: none yet).

@@ -3,6 +3,7 @@
 // that says where (a gate or a face of M, and a point next to M). The cases that retile today are
 // pinned as such, so that a change that loses one is seen. Times are the bench's
 // (bench/hard_inputs_bench.cpp), not asserted here.
+#include <algorithm>
 #include <cstdio>
 #include <glm/geometric.hpp>
 #include <string>
@@ -82,11 +83,68 @@ TEST_P(HardInputs, RetilesClosedWithItsGenusOrReportsWhere) {
   std::printf("report: %s\n", failure.message().c_str());
 }
 
+// A run that fails (here the fourth seed of the genus-20 plate at 8,000 triangles, at its
+// 14th step) is repaired by replays that forbid one choice near the failing gate: retile()
+// returns M' closed and of the plate's genus from the same seed.
+TEST(HardInputRepairs, AFailedRunIsRepairedByReplay) {
+  const IndexedMesh mesh = cad("plate_g20");
+  ASSERT_FALSE(mesh.triangles.empty());
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, 8000);
+  options.seed_vertex = attempt_seed(mesh, options, 1);
+  options.attempts = 1;
+  Result<std::unique_ptr<Retiler>> plain = Retiler::create(mesh, options);
+  ASSERT_TRUE(plain.is_ok());
+  ASSERT_EQ((*plain)->run().code(), StatusCode::kRetileFailure)
+      << "the plain run retiles now: this test needs one that fails";
+  Result<RetileResult> r = retile(mesh, options);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const Shape output = shape_of(without_holes(*r));
+  EXPECT_TRUE(output.closed);
+  EXPECT_EQ(output.genus, 20);
+}
+
+// A forbidden choice changes that step, or stops the run there when the step has no other,
+// and no earlier step.
+TEST(HardInputRepairs, AvoidedChoiceChangesItsStepOnly) {
+  const IndexedMesh mesh = cad("torus_chain");
+  ASSERT_FALSE(mesh.triangles.empty());
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, 1000);
+  Result<std::unique_ptr<Retiler>> plain = Retiler::create(mesh, options);
+  ASSERT_TRUE(plain.is_ok());
+  ASSERT_TRUE((*plain)->run().is_ok());
+  const std::vector<int64_t> tips = (*plain)->step_tips();
+  ASSERT_GT(tips.size(), 300u);
+  size_t changed_steps = 0;
+  for (size_t step = 50; step <= 300; step += 50) {
+    RetileOptions avoiding = options;
+    avoiding.avoid.push_back({step, tips[step]});
+    Result<std::unique_ptr<Retiler>> other = Retiler::create(mesh, avoiding);
+    ASSERT_TRUE(other.is_ok());
+    const Status status = (*other)->run();
+    const std::vector<int64_t>& changed = (*other)->step_tips();
+    ASSERT_GE(changed.size(), step);
+    EXPECT_TRUE(
+        std::equal(tips.begin(), tips.begin() + static_cast<std::ptrdiff_t>(step), changed.begin()))
+        << step;
+    if (changed.size() == step) {  // no other choice: the run stops at this step
+      ASSERT_EQ(status.code(), StatusCode::kRetileFailure) << step;
+      EXPECT_EQ((*other)->failure()->step, step);
+    } else {
+      EXPECT_NE(changed[step], tips[step]) << step;
+      ++changed_steps;
+    }
+  }
+  EXPECT_GE(changed_steps, 2u);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Cad, HardInputs,
-    testing::Values(HardCase{"plate_g20", 1000, false}, HardCase{"plate_g20", 3000, false},
+    testing::Values(HardCase{"plate_g20", 1000, false}, HardCase{"plate_g20", 3000, true},
                     HardCase{"plate_g20", 8000, true}, HardCase{"thin_plate_g12", 1000, false},
-                    HardCase{"thin_plate_g12", 8000, false}, HardCase{"fan_cylinder", 1000, true},
+                    HardCase{"thin_plate_g12", 8000, false},
+                    HardCase{"thin_plate_g12", 20000, true}, HardCase{"fan_cylinder", 1000, true},
                     HardCase{"fan_cylinder", 8000, true}, HardCase{"chamfered_box", 1000, true},
                     HardCase{"chamfered_box", 8000, true},  // ran for minutes once
                     HardCase{"chamfered_box", 20000, true}, HardCase{"torus_chain", 1000, true},

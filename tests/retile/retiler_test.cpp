@@ -379,10 +379,24 @@ TEST(Retiler, ReportsAHandleThinnerThanL) {
   expect_failure_report(test::torus(96, 16, 1.0, 0.08), 0.45);
 }
 
-TEST(Retiler, ReportsAThinPlate) {
-  IndexedMesh plate = test::sphere(4);
-  for (glm::dvec3& p : plate.positions) p.z *= 0.01;
-  expect_failure_report(plate, 0.6);
+// A lens 0.02 thick and 2 across at L = 0.6: the first run folds a triangle over the rim, and a
+// replay that forbids a choice next to it closes the lens (see retile()).
+TEST(Retiler, ThinLensIsRepaired) {
+  IndexedMesh lens = test::sphere(4);
+  for (glm::dvec3& p : lens.positions) p.z *= 0.01;
+  RetileOptions options;
+  options.edge_length = 0.6;
+  options.attempts = 1;
+  Result<std::unique_ptr<Retiler>> plain = Retiler::create(lens, options);
+  ASSERT_TRUE(plain.is_ok());
+  ASSERT_EQ((*plain)->run().code(), StatusCode::kRetileFailure)
+      << "the plain run retiles now: this test needs one that fails";
+  Result<RetileResult> r = retile(lens, options);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const auto topology = topology_of(r->mesh);
+  EXPECT_EQ(topology.genus, 0);
+  EXPECT_EQ(topology.num_boundary_loops, 0u);
+  EXPECT_GE(r->mesh.num_triangles(), 8u);
 }
 
 TEST(Retiler, ReportsAHoleWiderThanTheMesh) {
