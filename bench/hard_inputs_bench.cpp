@@ -21,9 +21,9 @@
 
 namespace {
 
-constexpr const char* kAssets[] = {"plate_g20",     "thin_plate_g12",  "lattice_g16",
-                                   "torus_chain",   "torus_chain_g10", "fan_cylinder",
-                                   "chamfered_box", "sliver_slab"};
+constexpr const char* kAssets[] = {"plate_g20",    "thin_plate_g12", "plate_g22",
+                                   "lattice_g16",  "torus_chain",    "torus_chain_g10",
+                                   "fan_cylinder", "chamfered_box",  "sliver_slab"};
 constexpr double kTriangles[] = {300, 1000, 3000, 8000, 20000};
 
 // The genus of `mesh` and whether it is closed; false when it is not a manifold.

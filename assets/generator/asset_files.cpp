@@ -175,6 +175,8 @@ std::vector<AssetMesh> asset_meshes() {
       // CAD-like inputs (cad_shapes.h): handles, thin walls, slivers, large flat faces.
       {"cad/plate_g20.obj", rounded(make_holed_plate(5, 4, 16, 0.3, 0.15))},
       {"cad/thin_plate_g12.obj", rounded(make_holed_plate(4, 3, 32, 0.4, 0.04))},
+      // The density of a CAD export of a part with 22 holes (64 segments per hole).
+      {"cad/plate_g22.obj", rounded(make_holed_plate(11, 2, 64, 0.3, 0.25))},
       {"cad/fan_cylinder.obj", rounded(make_fan_cylinder(64, 2.0))},
       {"cad/chamfered_box.obj", rounded(make_chamfered_box(0.1))},
       {"cad/torus_chain.obj", rounded(torus_chain(3))},

@@ -1,10 +1,17 @@
 // The components of M and the first triangle of each (see components.h and growth.h).
 #include "retile/components.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <functional>
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
 #include <limits>
 #include <queue>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "common/numeric.h"
 #include "retile/growth.h"
@@ -123,6 +130,143 @@ Components find_components(const Surface& surface, uint32_t seed_vertex, size_t 
     components.seeds.push_back(best);
   }
   return components;
+}
+
+namespace {
+
+// The creases of M in a grid of cells `cell` wide, for distance queries within one cell.
+class CreaseGrid {
+ public:
+  // Edges next to the faces that close M's holes (from `real_faces` on) are no creases: the
+  // seeds keep away from those by themselves (find_components).
+  CreaseGrid(const Surface& surface, size_t real_faces, double cell)
+      : surface_(surface), cell_(cell) {
+    const SurfaceMesh& m = surface.mesh();
+    const double cos_limit = std::cos(kSeedCreaseDegrees * 3.14159265358979323846 / 180);
+    for (EH e : m.edges()) {
+      const HH h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+      const FH f0 = m.face_handle(h0), f1 = m.face_handle(h1);
+      if (!f0.is_valid() || !f1.is_valid()) continue;
+      if (surface.original_face(f0) >= real_faces || surface.original_face(f1) >= real_faces)
+        continue;
+      if (glm::dot(surface.face_normal(f0), surface.face_normal(f1)) >= cos_limit) continue;
+      const glm::dvec3 a = surface.point(m.from_vertex_handle(h0)),
+                       b = surface.point(m.to_vertex_handle(h0));
+      const glm::ivec3 lo = key(glm::min(a, b)), hi = key(glm::max(a, b));
+      for (int x = lo.x; x <= hi.x; ++x) {
+        for (int y = lo.y; y <= hi.y; ++y) {
+          for (int z = lo.z; z <= hi.z; ++z) cells_[pack({x, y, z})].push_back(e.idx());
+        }
+      }
+      any_ = true;
+    }
+  }
+  bool empty() const { return !any_; }
+  // The distance from p to the nearest crease, or `cell_` when none is nearer.
+  double distance(const glm::dvec3& p) const {
+    const SurfaceMesh& m = surface_.mesh();
+    const glm::ivec3 c = key(p);
+    double best = cell_;
+    for (int x = c.x - 1; x <= c.x + 1; ++x) {
+      for (int y = c.y - 1; y <= c.y + 1; ++y) {
+        for (int z = c.z - 1; z <= c.z + 1; ++z) {
+          const auto it = cells_.find(pack({x, y, z}));
+          if (it == cells_.end()) continue;
+          for (int ei : it->second) {
+            const HH h = m.halfedge_handle(EH(ei), 0);
+            const glm::dvec3 a = surface_.point(m.from_vertex_handle(h)),
+                             b = surface_.point(m.to_vertex_handle(h));
+            const glm::dvec3 d = b - a;
+            const double len2 = glm::dot(d, d);
+            const double t = len2 > 0 ? std::clamp(glm::dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+            best = std::min(best, length(p - (a + t * d)));
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+ private:
+  glm::ivec3 key(const glm::dvec3& p) const {
+    return glm::ivec3(static_cast<int>(std::floor(p.x / cell_)),
+                      static_cast<int>(std::floor(p.y / cell_)),
+                      static_cast<int>(std::floor(p.z / cell_)));
+  }
+  static uint64_t pack(const glm::ivec3& k) {
+    auto u = [](int v) { return static_cast<uint64_t>(static_cast<uint32_t>(v) & 0x1fffffu); };
+    return u(k.x) | (u(k.y) << 21) | (u(k.z) << 42);
+  }
+  const Surface& surface_;
+  double cell_;
+  bool any_ = false;
+  std::unordered_map<uint64_t, std::vector<int>> cells_;
+};
+
+}  // namespace
+
+void move_seeds_off_creases(Surface& surface, Components* components, size_t real_faces, bool fans,
+                            double target_length) {
+  const double reach = kSeedCreaseDistance * target_length;
+  if (!(reach > 0)) return;
+  const CreaseGrid creases(surface, real_faces, reach);
+  if (creases.empty()) return;
+  const SurfaceMesh& m = surface.mesh();
+  auto usable = [&](FH f) {
+    if (surface.original_face(f) >= real_faces) return false;
+    if (!fans) return true;
+    for (VH v : m.fv_range(f)) {
+      if (m.is_boundary(v)) return false;
+    }
+    return true;
+  };
+  for (VH& seed : components->seeds) {
+    double best_distance = creases.distance(surface.point(seed));
+    if (best_distance >= reach) continue;
+    // Candidate points of each face: its centroid and a point next to each of its corners (a
+    // CAD face's corners are often the points farthest from its edges). The seed's number
+    // picks one of the first kSeedChoices candidates that keep the distance, and how far from
+    // the corner: on a part made of repeated cells the nearest such point is the same place in
+    // every cell, and the runs from different seeds would all be one run shifted.
+    const auto pick = static_cast<uint32_t>(seed.idx());
+    const double near_corner = 0.02 + 0.1 * static_cast<double>((pick * 2654435761u) >> 24) / 255.0;
+    struct Spot {
+      FH face;
+      glm::dvec3 point;
+    };
+    Spot best{FH(), glm::dvec3(0.0)};
+    std::vector<Spot> far;
+    std::vector<FH> queue;
+    std::unordered_set<int> seen;
+    for (FH f : m.vf_range(seed)) {
+      if (seen.insert(f.idx()).second) queue.push_back(f);
+    }
+    for (size_t i = 0; i < queue.size() && i < kSeedSearchFaces && far.size() < kSeedChoices; ++i) {
+      const FH f = queue[i];
+      if (usable(f)) {
+        std::array<glm::dvec3, 3> q;
+        size_t k = 0;
+        for (VH v : m.fv_range(f)) q[k++] = surface.point(v);
+        const glm::dvec3 c = (q[0] + q[1] + q[2]) / 3.0;
+        for (const glm::dvec3& x :
+             {c, q[0] + near_corner * 3.0 * (c - q[0]), q[1] + near_corner * 3.0 * (c - q[1]),
+              q[2] + near_corner * 3.0 * (c - q[2])}) {
+          const double d = creases.distance(x);
+          if (d >= reach) {
+            far.push_back({f, x});
+          } else if (d > best_distance) {
+            best_distance = d;
+            best = {f, x};
+          }
+        }
+      }
+      for (FH g : m.ff_range(f)) {
+        if (seen.insert(g.idx()).second) queue.push_back(g);
+      }
+    }
+    const Spot& spot = far.empty() ? best : far[pick % far.size()];
+    if (spot.face.is_valid()) seed = surface.insert_point(spot.point, EH(), spot.face);
+  }
 }
 
 namespace {

@@ -25,4 +25,18 @@ struct Components {
 Components find_components(const Surface& surface, uint32_t seed_vertex, size_t real_faces,
                            size_t real_vertices, bool fans, double target_length);
 
+// Where M has creases (faces meeting at more than kSeedCreaseDegrees), a seed within
+// kSeedCreaseDistance L of one moves into one of the nearest kSeedChoices faces of its
+// component (by adjacency, at most kSeedSearchFaces away) whose centroids keep that distance
+// from every crease, the seed's number choosing the face and the point in it; with no such
+// face, to the centroid of the farthest from the creases that the search met. The first
+// triangles of a component then lie on one smooth part of M, not folded over an edge of a CAD
+// part. The point becomes a vertex of M (a face split). Seeds on smooth M stay where they are.
+constexpr double kSeedCreaseDegrees = 60;
+constexpr double kSeedCreaseDistance = 1.5;
+constexpr size_t kSeedSearchFaces = 20000;
+constexpr size_t kSeedChoices = 16;
+void move_seeds_off_creases(Surface& surface, Components* components, size_t real_faces, bool fans,
+                            double target_length);
+
 }  // namespace sww::retiling

@@ -49,6 +49,7 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
       components_(find_components(surface_, options.seed_vertex, real_faces, real_vertices, fans,
                                   options.edge_length)) {
   if (fans) fans_.init_loops(table, real_vertices);
+  move_seeds_off_creases(surface_, &components_, real_faces, fans, options.edge_length);
   // Retiler::create checked the options; a field it could not build stays uniform.
   const Result<SizingParams> params = sizing_params(options.adapt, options.edge_length);
   if (params.is_ok()) sizing_params_ = *params;

@@ -83,9 +83,13 @@ uint32_t attempt_seed(const IndexedMesh& mesh, const RetileOptions& options, int
 namespace {
 
 // A failed run is replayed up to kRepairs times, each with one more choice forbidden among the
-// kRepairDepth latest steps around its failing gate.
+// kRepairDepth latest steps around its failing gate, while the replays' steps add up to at
+// most kRepairWork times the failed run's plus kRepairSteps (late failures on large inputs get
+// fewer replays).
 constexpr int kRepairs = 12;
 constexpr size_t kRepairDepth = 6;
+constexpr size_t kRepairWork = 4;
+constexpr size_t kRepairSteps = 50000;
 
 Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& options,
                                  RetileFailure* failure);
@@ -180,12 +184,15 @@ Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& o
       // that gets past the failure keeps its choice and goes on from its own failure.
       RetileFailure at = last->failure() != nullptr ? *last->failure() : RetileFailure{};
       std::vector<RetileOptions::Avoid> choices = choices_around(*last, at);
-      for (int repair = 0; repair < kRepairs && !choices.empty(); ++repair) {
+      const size_t budget = kRepairWork * at.step + kRepairSteps;
+      size_t spent = 0;
+      for (int repair = 0; repair < kRepairs && !choices.empty() && spent < budget; ++repair) {
         RetileOptions trial = run;
         trial.avoid.push_back(choices.front());
         choices.erase(choices.begin());
         r = run_once(trial, &done);
         if (done) return r;
+        spent += last->steps_taken();
         const RetileFailure* now = last->failure();
         if (now != nullptr && now->step > at.step) {
           run = trial;

@@ -45,6 +45,7 @@ TEST(AssetTopology, GeneratedMeshesHaveTheirTopology) {
                                {"two_spheres.obj", 0, 0, 2},
                                {"cad/plate_g20.obj", 20, 0, 1},
                                {"cad/thin_plate_g12.obj", 12, 0, 1},
+                               {"cad/plate_g22.obj", 22, 0, 1},
                                {"cad/fan_cylinder.obj", 0, 0, 1},
                                {"cad/chamfered_box.obj", 0, 0, 1},
                                {"cad/torus_chain.obj", 3, 0, 3},
@@ -122,9 +123,9 @@ TEST(AssetQuality, ClosedSurfacesAreSmoothAndWellShaped) {
 // and the plates' top faces cover the top once (their areas add up to the cells minus the
 // holes' polygons; overlapping fans, which fold the surface, add more).
 TEST(AssetQuality, CadShapesDoNotFoldOntoThemselves) {
-  for (const char* path : {"cad/plate_g20.obj", "cad/thin_plate_g12.obj", "cad/lattice_g16.obj",
-                           "cad/fan_cylinder.obj", "cad/chamfered_box.obj", "cad/sliver_slab.obj",
-                           "cad/bracket_g4.obj", "cad/torus_chain.obj"}) {
+  for (const char* path : {"cad/plate_g20.obj", "cad/thin_plate_g12.obj", "cad/plate_g22.obj",
+                           "cad/lattice_g16.obj", "cad/fan_cylinder.obj", "cad/chamfered_box.obj",
+                           "cad/sliver_slab.obj", "cad/bracket_g4.obj", "cad/torus_chain.obj"}) {
     const IndexedMesh& mesh = mesh_named(path);
     std::vector<glm::dvec3> normals;
     for (const Triangle& t : mesh.triangles) {
@@ -153,6 +154,7 @@ TEST(AssetQuality, CadShapesDoNotFoldOntoThemselves) {
   };
   for (const Plate& plate : {Plate{"cad/plate_g20.obj", 20, 16, 0.3, 0.15},
                              Plate{"cad/thin_plate_g12.obj", 12, 32, 0.4, 0.04},
+                             Plate{"cad/plate_g22.obj", 22, 64, 0.3, 0.25},
                              Plate{"cad/lattice_g16.obj", 16, 24, 0.3, 0.6}}) {
     const IndexedMesh& mesh = mesh_named(plate.path);
     double top = 0;

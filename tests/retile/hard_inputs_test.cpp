@@ -83,15 +83,14 @@ TEST_P(HardInputs, RetilesClosedWithItsGenusOrReportsWhere) {
   std::printf("report: %s\n", failure.message().c_str());
 }
 
-// A run that fails (here the fourth seed of the genus-20 plate at 8,000 triangles, at its
-// 14th step) is repaired by replays that forbid one choice near the failing gate: retile()
-// returns M' closed and of the plate's genus from the same seed.
+// A run that fails (here the first seed of the genus-20 plate at 3,000 triangles, L a little
+// above its thickness, after 1,287 steps) is repaired by replays that forbid one choice near
+// the failing gate: retile() returns M' closed and of the plate's genus from the same seed.
 TEST(HardInputRepairs, AFailedRunIsRepairedByReplay) {
   const IndexedMesh mesh = cad("plate_g20");
   ASSERT_FALSE(mesh.triangles.empty());
   RetileOptions options;
-  options.edge_length = edge_length_for_triangles(mesh, 8000);
-  options.seed_vertex = attempt_seed(mesh, options, 1);
+  options.edge_length = edge_length_for_triangles(mesh, 3000);
   options.attempts = 1;
   Result<std::unique_ptr<Retiler>> plain = Retiler::create(mesh, options);
   ASSERT_TRUE(plain.is_ok());
@@ -144,15 +143,18 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(HardCase{"plate_g20", 1000, false}, HardCase{"plate_g20", 3000, true},
                     HardCase{"plate_g20", 8000, true}, HardCase{"thin_plate_g12", 1000, false},
                     HardCase{"thin_plate_g12", 8000, false},
-                    HardCase{"thin_plate_g12", 20000, true}, HardCase{"fan_cylinder", 1000, true},
+                    HardCase{"thin_plate_g12", 20000, true},
+                    // Genus 22 at a third of its triangles.
+                    HardCase{"plate_g22", 1953, true}, HardCase{"fan_cylinder", 1000, true},
                     HardCase{"fan_cylinder", 8000, true}, HardCase{"chamfered_box", 1000, true},
                     HardCase{"chamfered_box", 8000, true},  // ran for minutes once
                     HardCase{"chamfered_box", 20000, true}, HardCase{"torus_chain", 1000, true},
                     HardCase{"torus_chain", 3000, true},
                     // Genus 10 at a third of its triangles.
                     HardCase{"torus_chain_g10", 2560, true}, HardCase{"lattice_g16", 565, false},
-                    HardCase{"lattice_g16", 1500, true}, HardCase{"lattice_g16", 3000, true},
-                    HardCase{"sliver_slab", 1000, true}, HardCase{"sliver_slab", 8000, true}),
+                    HardCase{"lattice_g16", 1000, true}, HardCase{"lattice_g16", 1500, true},
+                    HardCase{"lattice_g16", 3000, true}, HardCase{"sliver_slab", 1000, true},
+                    HardCase{"sliver_slab", 8000, true}),
     [](const testing::TestParamInfo<HardCase>& param) {
       return std::string(param.param.name) + "_" +
              std::to_string(static_cast<int>(param.param.triangles));

@@ -379,9 +379,10 @@ TEST(Retiler, ReportsAHandleThinnerThanL) {
   expect_failure_report(test::torus(96, 16, 1.0, 0.08), 0.45);
 }
 
-// A lens 0.02 thick and 2 across at L = 0.6: the first run folds a triangle over the rim, and a
-// replay that forbids a choice next to it closes the lens (see retile()).
-TEST(Retiler, ThinLensIsRepaired) {
+// A lens 0.02 thick and 2 across at L = 0.6: from vertex 0, on its rim, the first triangles
+// fold over the rim and the run fails; the seed moves off the rim's crease towards the middle of
+// a side (move_seeds_off_creases), and one run closes the lens.
+TEST(Retiler, ThinLensRetilesFromASeedOffItsRim) {
   IndexedMesh lens = test::sphere(4);
   for (glm::dvec3& p : lens.positions) p.z *= 0.01;
   RetileOptions options;
@@ -389,14 +390,15 @@ TEST(Retiler, ThinLensIsRepaired) {
   options.attempts = 1;
   Result<std::unique_ptr<Retiler>> plain = Retiler::create(lens, options);
   ASSERT_TRUE(plain.is_ok());
-  ASSERT_EQ((*plain)->run().code(), StatusCode::kRetileFailure)
-      << "the plain run retiles now: this test needs one that fails";
-  Result<RetileResult> r = retile(lens, options);
+  ASSERT_TRUE((*plain)->run().is_ok()) << (*plain)->failure()->message();
+  Result<RetileResult> r = (*plain)->result();
   ASSERT_TRUE(r.is_ok()) << r.status().message();
-  const auto topology = topology_of(r->mesh);
+  const TopologyInfo topology = topology_of(r->mesh);
   EXPECT_EQ(topology.genus, 0);
   EXPECT_EQ(topology.num_boundary_loops, 0u);
   EXPECT_GE(r->mesh.num_triangles(), 8u);
+  const glm::dvec3 first = r->first_vertices[0][0];
+  EXPECT_LT(std::hypot(first.x, first.y), 1 - 1.5 * 0.6 + 1e-9) << "the seed stays on the rim";
 }
 
 TEST(Retiler, ReportsAHoleWiderThanTheMesh) {
