@@ -135,6 +135,8 @@ Status show_encoding(const RetileResult& retiled, RetiledModel* out) {
   out->paths = partition_boundaries(out->partition, out->partition_ids);
   out->histogram = clers_histogram(out->labels);
   out->retile_stats = retiled.stats;
+  out->seed_vertex = retiled.seed_vertex;
+  out->avoided = retiled.avoided;
   out->sizing = retiled.sizing;
   out->reference_curvature = retiled.reference_curvature;
   Result<std::vector<double>> lengths = vertex_edge_lengths(retiled);

@@ -77,6 +77,10 @@ struct RetiledModel {
   // centred on, for a step-through with the same field.
   SizingParams sizing;
   double reference_curvature = 0;
+  // The run that retiled it (its seed and the choices its repairs avoided), for a step-through
+  // of that same run.
+  uint32_t seed_vertex = kInvalidIndex;
+  std::vector<RetileOptions::Avoid> avoided;
   // Per face of `mesh`: the mean L_g of its vertices over L (edge_lengths.h); all 1 for a
   // uniform L, empty when no trial retiled.
   std::vector<double> face_length_ratios;

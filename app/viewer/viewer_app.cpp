@@ -88,6 +88,9 @@ RetileOptions ViewerApp::step_through_options() const {
   if (retiled_ && retiled_->encoded) {
     options.edge_length = retiled_->requested_length;
     options.angle_bits = retiled_->stats.angle_bits;
+    // The run that retiled it: its seed and its repairs' choices.
+    options.seed_vertex = retiled_->seed_vertex;
+    options.avoid = retiled_->avoided;
     // The coding's field, centred where the coding centred it.
     if (retiled_->sizing.enabled() && retiled_->reference_curvature > 0) {
       options.adapt.strength = retiled_->settings.adapt_strength;

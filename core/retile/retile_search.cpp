@@ -161,7 +161,14 @@ Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& o
     if (!retiler.is_ok()) return retiler.status();
     last = std::move(*retiler);
     const Status status = last->run();
-    if (status.is_ok()) return last->result();
+    if (status.is_ok()) {
+      Result<RetileResult> result = last->result();
+      if (result.is_ok()) {
+        result->seed_vertex = run.seed_vertex;
+        result->avoided = run.avoid;
+      }
+      return result;
+    }
     if (status.code() == StatusCode::kCancelled) return status;
     *done = false;
     if (first_error.is_ok()) {

@@ -164,6 +164,10 @@ struct RetileResult {
   std::vector<int8_t> sizing_codes;
   // Per gate grown: the field's curvature estimate (κ L)² where it had one (see sizing.h).
   std::vector<double> sizing_estimates;
+  // The run that made it: its seed vertex and the choices it avoided (retile()'s repairs). A
+  // Retiler created with these and the same options replays it step by step.
+  uint32_t seed_vertex = kInvalidIndex;
+  std::vector<RetileOptions::Avoid> avoided;
 };
 
 // The retiling so far, as an observer (the viewer's step-through) sees it: filled in one place,

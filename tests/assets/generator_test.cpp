@@ -82,36 +82,47 @@ TEST(AssetTopology, SummaryOfTinyMeshes) {
   EXPECT_EQ(torus->genus, 1);
 }
 
+// Per edge shared by two faces, the dot product of their unit normals.
+std::vector<double> normal_dots_across_edges(const IndexedMesh& mesh) {
+  std::vector<glm::dvec3> normals;
+  for (const Triangle& t : mesh.triangles) {
+    const glm::dvec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                    mesh.positions[t[2]] - mesh.positions[t[0]]);
+    normals.push_back(glm::length(n) > 0 ? glm::normalize(n) : n);
+  }
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_face;
+  std::vector<double> dots;
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+      auto it = edge_face.find({b, a});
+      if (it == edge_face.end()) {
+        edge_face[{a, b}] = f;
+      } else {
+        dots.push_back(glm::dot(normals[f], normals[it->second]));
+      }
+    }
+  }
+  return dots;
+}
+
 // Smooth enough to be retiled: neighbouring normals within a few degrees, no slivers.
 TEST(AssetQuality, ClosedSurfacesAreSmoothAndWellShaped) {
   for (const char* path :
        {"torus_g1.obj", "torus_g2.obj", "torus_g3.obj", "sphere_3holes.obj", "two_spheres.obj"}) {
     const IndexedMesh& mesh = mesh_named(path);
-    std::vector<glm::dvec3> normals;
     double min_angle = 180.0;
     for (const Triangle& t : mesh.triangles) {
       const glm::dvec3 p[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
-      normals.push_back(glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0])));
       for (int k = 0; k < 3; ++k) {
         const glm::dvec3 u = glm::normalize(p[(k + 1) % 3] - p[k]);
         const glm::dvec3 v = glm::normalize(p[(k + 2) % 3] - p[k]);
         min_angle = std::min(min_angle, std::acos(glm::dot(u, v)) * 180.0 / M_PI);
       }
     }
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_face;
     double max_bend = 0.0;
-    for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
-        auto it = edge_face.find({b, a});
-        if (it == edge_face.end()) {
-          edge_face[{a, b}] = f;
-          continue;
-        }
-        const double c = std::clamp(glm::dot(normals[f], normals[it->second]), -1.0, 1.0);
-        max_bend = std::max(max_bend, std::acos(c) * 180.0 / M_PI);
-      }
-    }
+    for (double c : normal_dots_across_edges(mesh))
+      max_bend = std::max(max_bend, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
     EXPECT_GT(min_angle, 20.0) << path;
     EXPECT_LT(max_bend, 25.0) << path;
     RecordProperty(std::string(path) + "_min_angle_deg", std::to_string(min_angle));
@@ -126,27 +137,9 @@ TEST(AssetQuality, CadShapesDoNotFoldOntoThemselves) {
   for (const char* path : {"cad/plate_g20.obj", "cad/thin_plate_g12.obj", "cad/plate_g22.obj",
                            "cad/lattice_g16.obj", "cad/fan_cylinder.obj", "cad/chamfered_box.obj",
                            "cad/sliver_slab.obj", "cad/bracket_g4.obj", "cad/torus_chain.obj"}) {
-    const IndexedMesh& mesh = mesh_named(path);
-    std::vector<glm::dvec3> normals;
-    for (const Triangle& t : mesh.triangles) {
-      const glm::dvec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                      mesh.positions[t[2]] - mesh.positions[t[0]]);
-      normals.push_back(glm::length(n) > 0 ? glm::normalize(n) : n);
-    }
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_face;
-    size_t folds = 0;
-    for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
-        auto it = edge_face.find({b, a});
-        if (it == edge_face.end()) {
-          edge_face[{a, b}] = f;
-        } else if (glm::dot(normals[f], normals[it->second]) < -0.99) {
-          ++folds;
-        }
-      }
-    }
-    EXPECT_EQ(folds, 0u) << path;
+    const std::vector<double> dots = normal_dots_across_edges(mesh_named(path));
+    const auto folds = std::count_if(dots.begin(), dots.end(), [](double c) { return c < -0.99; });
+    EXPECT_EQ(folds, 0) << path;
   }
   struct Plate {
     const char* path;

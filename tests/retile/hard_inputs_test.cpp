@@ -101,6 +101,17 @@ TEST(HardInputRepairs, AFailedRunIsRepairedByReplay) {
   const Shape output = shape_of(without_holes(*r));
   EXPECT_TRUE(output.closed);
   EXPECT_EQ(output.genus, 20);
+  EXPECT_FALSE(r->avoided.empty());
+  // The result names its run: a Retiler given its seed and avoided choices replays it (the
+  // viewer's step-through does so).
+  RetileOptions replay = options;
+  replay.seed_vertex = r->seed_vertex;
+  replay.avoid = r->avoided;
+  Result<std::unique_ptr<Retiler>> again = Retiler::create(mesh, replay);
+  ASSERT_TRUE(again.is_ok());
+  ASSERT_TRUE((*again)->run().is_ok());
+  EXPECT_EQ((*again)->triangles(), r->mesh.triangles);
+  EXPECT_EQ((*again)->positions(), r->mesh.positions);
 }
 
 // A forbidden choice changes that step, or stops the run there when the step has no other,
