@@ -158,16 +158,40 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
   IndexedMesh delivered = without_holes(retiled);
   if (settings.auto_lift) codec.lift = fit_lift_code(*probe, delivered);
   if (!settings.auto_sharpen && !settings.auto_denoise) return Status::ok();
-  apply_lift(delivered.positions, delivered.triangles, codec.lift);
-  if (settings.auto_sharpen) {
-    *sharpen = fit_sharpen_code(*probe, delivered);
-    codec.sharpen = sharpen->code;
+  // The sharpening and denoising decisions after a lift (code `lift`), and the L2 they leave.
+  struct Finish {
+    SharpenFit sharpen;
+    DenoiseFit denoise;
+    double rms = 0;
+  };
+  auto finish = [&](IndexedMesh m, uint8_t lift) {
+    Finish f;
+    apply_lift(m.positions, m.triangles, lift);
+    f.sharpen.code = codec.sharpen;
+    if (settings.auto_sharpen) f.sharpen = fit_sharpen_code(*probe, m);
+    f.rms = f.sharpen.code != 0 ? f.sharpen.rms_after : f.sharpen.rms_before;
+    f.denoise.code = codec.denoise;
+    if (settings.auto_denoise) {
+      sharpen_mesh(m.positions, m.triangles, f.sharpen.code);
+      f.denoise = fit_denoise_code(*probe, m);
+      if (f.denoise.code != 0) f.rms = f.denoise.rms_after;
+    }
+    return f;
+  };
+  Finish best = finish(delivered, codec.lift);
+  // The lift is fitted to the rounded mesh; where sharpening restores creases it can cost more
+  // than it gains there: without it, when that ends closer to M.
+  if (settings.auto_lift && codec.lift != 0 && best.sharpen.code != 0) {
+    Finish unlifted = finish(delivered, 0);
+    if (unlifted.rms < best.rms) {
+      best = unlifted;
+      codec.lift = 0;
+    }
   }
-  if (settings.auto_denoise) {
-    sharpen_mesh(delivered.positions, delivered.triangles, codec.sharpen);
-    *denoise = fit_denoise_code(*probe, delivered);
-    codec.denoise = denoise->code;
-  }
+  if (settings.auto_sharpen) *sharpen = best.sharpen;
+  if (settings.auto_denoise) *denoise = best.denoise;
+  codec.sharpen = best.sharpen.code;
+  codec.denoise = best.denoise.code;
   return Status::ok();
 }
 

@@ -9,6 +9,7 @@
 #include "codec/rate_control.h"
 #include "codec/sharpen_fit.h"
 #include "codec/stream_decoder.h"
+#include "codec/surface_probe.h"
 #include "codec/swingwrapper_codec.h"
 #include "geometry/denoise.h"
 #include "mesh/mesh_io.h"
@@ -112,6 +113,40 @@ TEST(DenoiseCodec, FlaggedOnACadPartAndLowersItsError) {
   const double with = l2(*input, *decoded);
   const double without = l2(*input, decoded_mesh(r->best.retiled, s.lift, s.sharpen, 0));
   EXPECT_LT(with, 0.88 * without) << with << " against " << without;
+}
+
+// With sharpening flagged the encoder weighs its last steps with the lift and without it, and
+// keeps what ends closer to M: the file's choice is the better of the two by the probe. Fandisk
+// at 1,000 B: 0.133% with the lift against 0.128% without before this choice; 0.103% now.
+TEST(DenoiseCodec, LiftIsDroppedWhenTheSharpenedPartIsCloserWithoutIt) {
+  SWW_REQUIRE_MODEL(path, "fandisk.obj");
+  Result<IndexedMesh> input = load_mesh(path.string(), {}, nullptr);
+  ASSERT_TRUE(input.is_ok()) << input.status().message();
+  Result<SurfaceProbe> probe = SurfaceProbe::build(*input);
+  ASSERT_TRUE(probe.is_ok());
+  for (size_t bytes : {1000u, 4000u}) {
+    SCOPED_TRACE(bytes);
+    SwingWrapperEncodeSettings settings;
+    TargetSizeOptions target;
+    target.target_bytes = bytes;
+    Result<TargetSizeResult> r = encode_to_size(*input, settings, target);
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    const SwingWrapperEncodeStats& s = r->best.stats;
+    ASSERT_NE(s.sharpen, 0) << "fandisk is sharpened";
+    const double chosen =
+        probe->symmetric_error(decoded_mesh(r->best.retiled, s.lift, s.sharpen, s.denoise));
+    // The other branch, decided the same way: lift 0 if the file has a lift, else the fitted one.
+    SwingWrapperEncodeOptions other;
+    SwingWrapperEncodeSettings refit = settings;
+    refit.auto_lift = s.lift == 0;
+    other.lift = 0;
+    SharpenFit sharpen;
+    DenoiseFit denoise;
+    ASSERT_TRUE(fit_last_steps(*input, refit, r->best.retiled, other, &sharpen, &denoise).is_ok());
+    const double alternative = probe->symmetric_error(
+        decoded_mesh(r->best.retiled, other.lift, other.sharpen, other.denoise));
+    EXPECT_LE(chosen, alternative * (1 + 1e-9)) << "lift " << int{s.lift};
+  }
 }
 
 // Issue 12's bits goal: at about 7,000 triangles of the bunny, 5-bit angles with the lift and
