@@ -2,9 +2,9 @@
 // each file decoded whole with sharpening as flagged and off, best of several runs: output
 // triangles per second and what the sharpener alone costs), then its effect on generated
 // CAD-like parts (assets/cad, written by sww_make_assets) and fandisk: the symmetric L2 of the
-// file decoded after the lift, after the sharpening and after the denoising (the file as
-// decoded), the last against the first, and the L2 of decimation + Draco at the same byte
-// budget (compare/compare.h), as a Markdown table.
+// same retiling with the lift fitted alone (no sharpening), the file after its sharpening and
+// after its denoising (the file as decoded), the last against the first, and the L2 of decimation +
+// Draco at the same byte budget (compare/compare.h), as a Markdown table.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -55,8 +55,18 @@ void cad_rows(const std::string& name, const std::string& path) {
     }
     const std::vector<uint8_t>& file = r->best.file;
     const SwingWrapperEncodeStats& st = r->best.stats;
-    // The decoder's last steps one after the other: lifted, sharpened, denoised (the file).
-    const IndexedMesh lifted = decoded_mesh(r->best.retiled, st.lift, 0, 0);
+    // Unsharpened: the same retiling with the lift the encoder fits when it neither sharpens
+    // nor denoises (a file that sharpens may drop the lift); then the file's own steps,
+    // sharpened and denoised (the file as decoded).
+    SwingWrapperEncodeSettings lift_only;
+    lift_only.auto_sharpen = false;
+    lift_only.auto_denoise = false;
+    SwingWrapperEncodeOptions codec;
+    SharpenFit no_sharpen;
+    DenoiseFit no_denoise;
+    if (!fit_last_steps(*mesh, lift_only, r->best.retiled, codec, &no_sharpen, &no_denoise).is_ok())
+      continue;
+    const IndexedMesh lifted = decoded_mesh(r->best.retiled, codec.lift, 0, 0);
     const IndexedMesh sharpened = decoded_mesh(r->best.retiled, st.lift, st.sharpen, 0);
     Result<IndexedMesh> delivered = decode_swg(file);
     if (!delivered.is_ok()) continue;
