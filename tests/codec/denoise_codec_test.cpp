@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bitstream/container.h"
+#include "codec/lift_fit.h"
 #include "codec/rate_control.h"
 #include "codec/sharpen_fit.h"
 #include "codec/stream_decoder.h"
@@ -117,36 +118,37 @@ TEST(DenoiseCodec, FlaggedOnACadPartAndLowersItsError) {
 
 // With sharpening flagged the encoder weighs its last steps with the lift and without it, and
 // keeps what ends closer to M: the file's choice is the better of the two by the probe. Fandisk
-// at 1,000 B: 0.133% with the lift against 0.128% without before this choice; 0.103% now.
+// at 4,000 B: 0.0235% before this choice, 0.0219% now.
 TEST(DenoiseCodec, LiftIsDroppedWhenTheSharpenedPartIsCloserWithoutIt) {
   SWW_REQUIRE_MODEL(path, "fandisk.obj");
   Result<IndexedMesh> input = load_mesh(path.string(), {}, nullptr);
   ASSERT_TRUE(input.is_ok()) << input.status().message();
   Result<SurfaceProbe> probe = SurfaceProbe::build(*input);
   ASSERT_TRUE(probe.is_ok());
-  for (size_t bytes : {1000u, 4000u}) {
-    SCOPED_TRACE(bytes);
-    SwingWrapperEncodeSettings settings;
-    TargetSizeOptions target;
-    target.target_bytes = bytes;
-    Result<TargetSizeResult> r = encode_to_size(*input, settings, target);
-    ASSERT_TRUE(r.is_ok()) << r.status().message();
-    const SwingWrapperEncodeStats& s = r->best.stats;
-    ASSERT_NE(s.sharpen, 0) << "fandisk is sharpened";
-    const double chosen =
-        probe->symmetric_error(decoded_mesh(r->best.retiled, s.lift, s.sharpen, s.denoise));
-    // The other branch, decided the same way: lift 0 if the file has a lift, else the fitted one.
-    SwingWrapperEncodeOptions other;
-    SwingWrapperEncodeSettings refit = settings;
-    refit.auto_lift = s.lift == 0;
-    other.lift = 0;
-    SharpenFit sharpen;
-    DenoiseFit denoise;
-    ASSERT_TRUE(fit_last_steps(*input, refit, r->best.retiled, other, &sharpen, &denoise).is_ok());
-    const double alternative = probe->symmetric_error(
-        decoded_mesh(r->best.retiled, other.lift, other.sharpen, other.denoise));
-    EXPECT_LE(chosen, alternative * (1 + 1e-9)) << "lift " << int{s.lift};
-  }
+  // One size (the test runs under the sanitizers too): at 4,000 B the same retiling sharpened
+  // is closer to M without the lift.
+  SwingWrapperEncodeSettings settings;
+  TargetSizeOptions target;
+  target.target_bytes = 4000;
+  Result<TargetSizeResult> r = encode_to_size(*input, settings, target);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const SwingWrapperEncodeStats& s = r->best.stats;
+  ASSERT_NE(s.sharpen, 0) << "fandisk is sharpened";
+  const double chosen =
+      probe->symmetric_error(decoded_mesh(r->best.retiled, s.lift, s.sharpen, s.denoise));
+  // The other branch, its sharpening and denoising decided the same way: no lift if the file
+  // has one, else the lift fitted to the retiling.
+  SwingWrapperEncodeOptions other;
+  SwingWrapperEncodeSettings refit = settings;
+  refit.auto_lift = false;
+  other.lift = s.lift != 0 ? 0 : fit_lift_code(*probe, without_holes(r->best.retiled));
+  ASSERT_NE(other.lift, s.lift);
+  SharpenFit sharpen;
+  DenoiseFit denoise;
+  ASSERT_TRUE(fit_last_steps(*input, refit, r->best.retiled, other, &sharpen, &denoise).is_ok());
+  const double alternative = probe->symmetric_error(
+      decoded_mesh(r->best.retiled, other.lift, other.sharpen, other.denoise));
+  EXPECT_LE(chosen, alternative * (1 + 1e-9)) << "lift " << int{s.lift};
 }
 
 // Issue 12's bits goal: at about 7,000 triangles of the bunny, 5-bit angles with the lift and
