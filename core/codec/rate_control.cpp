@@ -180,8 +180,9 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
   };
   Finish best = finish(delivered, codec.lift);
   // The lift is fitted to the rounded mesh; where sharpening restores creases it can cost more
-  // than it gains there: without it, when that ends closer to M.
-  if (settings.auto_lift && codec.lift != 0 && best.sharpen.code != 0) {
+  // than it gains there: without it, when that ends closer to M (both branches measured, so
+  // only when the encoder decides the sharpening).
+  if (settings.auto_lift && settings.auto_sharpen && codec.lift != 0 && best.sharpen.code != 0) {
     Finish unlifted = finish(delivered, 0);
     if (unlifted.rms < best.rms) {
       best = unlifted;

@@ -26,10 +26,11 @@ Components find_components(const Surface& surface, uint32_t seed_vertex, size_t 
                            size_t real_vertices, bool fans, double target_length);
 
 // Where M has creases (faces meeting at more than kSeedCreaseDegrees), a seed within
-// kSeedCreaseDistance L of one moves into one of the nearest kSeedChoices faces of its
-// component (by adjacency, at most kSeedSearchFaces away) whose centroids keep that distance
-// from every crease, the seed's number choosing the face and the point in it; with no such
-// face, to the centroid of the farthest from the creases that the search met. The first
+// kSeedCreaseDistance L of one moves to a point of a nearby face of its component (by
+// adjacency, at most kSeedSearchFaces away): each face offers its centroid and a point next to
+// each corner, and the seed's number chooses among the first kSeedChoices points that keep
+// that distance from every crease (and how near its corner a point lies); with none, the point
+// farthest from the creases that the search met. The first
 // triangles of a component then lie on one smooth part of M, not folded over an edge of a CAD
 // part. The point becomes a vertex of M (a face split). Seeds on smooth M stay where they are.
 constexpr double kSeedCreaseDegrees = 60;

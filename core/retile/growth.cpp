@@ -97,8 +97,9 @@ Status Growth::step(RetileStep* info) {
     }
   }
   if (work.done && status.is_ok()) {
-    step_tips_.push_back(work.starts_component || !work.marks_triangloid ? -2
-                         : work.snapped_to >= 0                          ? work.snapped_to
+    step_tips_.push_back(work.starts_component || !work.marks_triangloid
+                             ? RetileOptions::Avoid::kNoChoice
+                         : work.snapped_to >= 0 ? work.snapped_to
                                                 : RetileOptions::Avoid::kNewTip);
     sync_sizing();
     ++progress_.steps;

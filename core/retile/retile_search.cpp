@@ -142,7 +142,7 @@ std::vector<RetileOptions::Avoid> choices_around(const Retiler& retiler,
     const Triangle& t = triangles[f];
     const bool touches = std::find(t.begin(), t.end(), failure.gate_a) != t.end() ||
                          std::find(t.begin(), t.end(), failure.gate_b) != t.end();
-    if (!touches || tips[f] == -2) continue;
+    if (!touches || tips[f] == RetileOptions::Avoid::kNoChoice) continue;
     choices.push_back({f, tips[f]});
     if (choices.size() >= kRepairDepth) break;
   }

@@ -85,6 +85,7 @@ struct RetileOptions {
   // retile()); a run without it follows the rules alone. The decoder does not care.
   struct Avoid {
     static constexpr int64_t kNewTip = -1;
+    static constexpr int64_t kNoChoice = -2;  // Retiler::step_tips() of a step with no choice
     size_t step = 0;
     int64_t tip = kNewTip;
   };
@@ -207,7 +208,7 @@ class Retiler {
   const std::vector<Triangle>& triangles() const;
   const std::vector<Clers>& face_labels() const;
   // Per step so far: the border vertex it snapped onto, RetileOptions::Avoid::kNewTip for a new
-  // vertex, or -2 for a step with no choice (a component's first triangle, a hole's).
+  // vertex, or Avoid::kNoChoice for a step with none (a component's first triangle, a hole's).
   const std::vector<int64_t>& step_tips() const;
   // Per face so far: 1 where it closes a hole of M (see RetileResult::hole_faces).
   std::vector<uint8_t> hole_faces() const;

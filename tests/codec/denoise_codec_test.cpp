@@ -93,16 +93,20 @@ double l2(const IndexedMesh& input, const IndexedMesh& decoded) {
   return d.is_ok() ? d->symmetric.rms : 0;
 }
 
+// A CAD part at 4,000 B with the encoder's own choices (every last step decided).
+Result<TargetSizeResult> encode_at_4000(const IndexedMesh& input) {
+  TargetSizeOptions target;
+  target.target_bytes = 4000;
+  return encode_to_size(input, SwingWrapperEncodeSettings{}, target);
+}
+
 // Measured at 4,000 B (k = 6, sharpened): 0.0321 % of the diagonal without the denoiser,
 // 0.0256 % with it (0.80x). The noise of the angles is most of the error on the flat parts.
 TEST(DenoiseCodec, FlaggedOnACadPartAndLowersItsError) {
   SWW_REQUIRE_MODEL(path, "fandisk.obj");
   Result<IndexedMesh> input = load_mesh(path.string(), {}, nullptr);
   ASSERT_TRUE(input.is_ok()) << input.status().message();
-  SwingWrapperEncodeSettings settings;
-  TargetSizeOptions target;
-  target.target_bytes = 4000;
-  Result<TargetSizeResult> r = encode_to_size(*input, settings, target);
+  Result<TargetSizeResult> r = encode_at_4000(*input);
   ASSERT_TRUE(r.is_ok()) << r.status().message();
   const SwingWrapperEncodeStats& s = r->best.stats;
   ASSERT_NE(s.denoise, 0) << "fandisk gains from the denoiser";
@@ -127,10 +131,7 @@ TEST(DenoiseCodec, LiftIsDroppedWhenTheSharpenedPartIsCloserWithoutIt) {
   ASSERT_TRUE(probe.is_ok());
   // One size (the test runs under the sanitizers too): at 4,000 B the same retiling sharpened
   // is closer to M without the lift.
-  SwingWrapperEncodeSettings settings;
-  TargetSizeOptions target;
-  target.target_bytes = 4000;
-  Result<TargetSizeResult> r = encode_to_size(*input, settings, target);
+  Result<TargetSizeResult> r = encode_at_4000(*input);
   ASSERT_TRUE(r.is_ok()) << r.status().message();
   const SwingWrapperEncodeStats& s = r->best.stats;
   ASSERT_NE(s.sharpen, 0) << "fandisk is sharpened";
@@ -139,7 +140,7 @@ TEST(DenoiseCodec, LiftIsDroppedWhenTheSharpenedPartIsCloserWithoutIt) {
   // The other branch, its sharpening and denoising decided the same way: no lift if the file
   // has one, else the lift fitted to the retiling.
   SwingWrapperEncodeOptions other;
-  SwingWrapperEncodeSettings refit = settings;
+  SwingWrapperEncodeSettings refit;
   refit.auto_lift = false;
   other.lift = s.lift != 0 ? 0 : fit_lift_code(*probe, without_holes(r->best.retiled));
   ASSERT_NE(other.lift, s.lift);
