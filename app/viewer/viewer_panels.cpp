@@ -228,8 +228,10 @@ void ViewerApp::panel_retile() {
                           100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
     };
     if (s.sharpen != 0) {
-      const double degrees = std::acos(sharpen_cos_threshold(s.sharpen)) * 57.29577951308232;
+      const double degrees =
+          std::acos(sharpen_cos_threshold(sharpen_threshold_code(s.sharpen))) * 57.29577951308232;
       ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
+      ImGui::TextDisabled("passes: %s", sharpen_plan_name(sharpen_plan(s.sharpen)));
     } else {
       ImGui::TextDisabled("sharpen flag not set by the encoder");
     }

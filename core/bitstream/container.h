@@ -31,8 +31,13 @@ namespace sww {
 
 constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
 // Version 2: lossless payloads choose their parallelograms per vertex (codec/lossless_codec.h);
-// SwingWrapper payloads are the same in both versions (their new fields are flagged).
-constexpr uint8_t kFormatVersion = 2;
+// SwingWrapper payloads are the same in versions 1 and 2 (their new fields are flagged).
+// Version 3: a SwingWrapper payload's sharpening byte is a plan of crease and face-split passes
+// (geometry/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
+// are the same in versions 2 and 3.
+constexpr uint8_t kFormatVersion = 3;
+// The first version whose SwingWrapper sharpening byte is a plan (SharpenPlan).
+constexpr uint8_t kFirstSharpenPlanVersion = 3;
 // The first version whose lossless payloads this decoder reads: version 1's averaged every
 // parallelogram, and its files are refused with kUnsupported rather than misread.
 constexpr uint8_t kFirstLosslessVersion = 2;

@@ -243,7 +243,7 @@ SwingWrapperEncodeSettings trial_settings(const IndexedMesh& mesh,
   // So is the sharpening threshold, after the lift.
   if (settings.auto_sharpen) {
     run.auto_sharpen = false;
-    run.codec.sharpen = 1;
+    run.codec.sharpen = kDefaultSharpenCode;
   }
   // And the denoising code, after the sharpening.
   if (settings.auto_denoise) {

@@ -20,17 +20,22 @@ double symmetric_rms(const SurfaceProbe& probe, const IndexedMesh& test) {
 SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded) {
   SharpenFit fit;
   fit.rms_before = fit.rms_after = symmetric_rms(probe, decoded);
-  for (uint8_t code : kSharpenCandidates) {
+  const auto measure = [&](uint8_t code) {
     IndexedMesh sharp = decoded;
     SharpenStats stats;
     sharpen_mesh(sharp.positions, sharp.triangles, code, &stats);
-    if (stats.split_faces == 0 && stats.snapped_vertices == 0) continue;
+    if (stats.split_faces == 0 && stats.snapped_vertices == 0) return;
     const double after = symmetric_rms(probe, sharp);
     if (after < fit.rms_after) {
       fit.rms_after = after;
       fit.code = code;
     }
-  }
+  };
+  for (uint8_t threshold : kSharpenThresholds)
+    measure(sharpen_code(threshold, kSharpenDefaultPlan));
+  if (fit.code == 0) return fit;
+  const uint8_t threshold = sharpen_threshold_code(fit.code);
+  for (SharpenPlan plan : kSharpenOtherPlans) measure(sharpen_code(threshold, plan));
   return fit;
 }
 

@@ -1,13 +1,15 @@
 // The encoder's decisions on sharpening (geometry/sharpen.h) and denoising (geometry/denoise.h):
 // it sharpens the mesh the decoder will have (M' without its hole faces, lifted as the header
-// says) at each of a few thresholds, measures the symmetric L2 distance to M of each
-// (SurfaceProbe's estimate on about 20,000 samples a side), and keeps the best threshold only
-// when it beats the unsharpened mesh; then the same for the denoising codes on that mesh.
+// says) at each of a few thresholds with the default plan, then with the other plans at the best
+// threshold, measures the symmetric L2 distance to M of each (SurfaceProbe's estimate on about
+// 20,000 samples a side), and keeps the best code only when it beats the unsharpened mesh; then
+// the same for the denoising codes on that mesh.
 #pragma once
 
 #include <cstdint>
 
 #include "geometry/denoise.h"
+#include "geometry/sharpen.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww {
@@ -21,13 +23,16 @@ struct LastStepFit {
   double rms_before = 0;  // symmetric L2 of the mesh without the step against M (the probe's)
   double rms_after = 0;   // and with the chosen code (rms_before when code is 0)
 };
-using SharpenFit = LastStepFit;  // code: the sharpening threshold
+using SharpenFit = LastStepFit;  // code: the sharpening code (threshold and plan)
 
-// The thresholds tried, as codes (about 15, 20, 25, 30, 40 and 50 degrees).
-constexpr uint8_t kSharpenCandidates[] = {33, 44, 55, 66, 88, 108};
+// The thresholds tried, as threshold codes (about 14, 20, 25, 29, 40 and 50 degrees), with the
+// default plan; then the other plans at the best of them.
+constexpr uint8_t kSharpenThresholds[] = {32, 44, 56, 64, 88, 108};
+constexpr SharpenPlan kSharpenDefaultPlan = SharpenPlan::kCreasesThenFaces;
+constexpr SharpenPlan kSharpenOtherPlans[] = {SharpenPlan::kTwoCreasesThenFaces,
+                                              SharpenPlan::kTwoCreases, SharpenPlan::kCreases};
 
-// The best threshold for `decoded` (as the decoder has it before sharpening) against the
-// probe's M.
+// The best code for `decoded` (as the decoder has it before sharpening) against the probe's M.
 SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
 
 // The denoising decision (geometry/denoise.h), the same way, on the lifted and sharpened mesh.

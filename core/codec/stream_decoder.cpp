@@ -62,7 +62,8 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
       }
       payload_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
     } else if (header_.mode == ContainerMode::kSwingWrapper) {
-      payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size, options_);
+      payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size, options_,
+                                                              header_.version);
     } else {
       return fail(Status(StatusCode::kUnsupported, std::string("mode ") +
                                                        container_mode_name(header_.mode) +

@@ -17,11 +17,12 @@
 //           SwAnglePrediction)
 //           and bit 3: an adaptive edge length (geometry/sizing.h) whose five bytes follow
 //   u8      angle bits k (kMinAngleBits..kMaxAngleBits), and bit 7: a lift strength follows,
-//           bit 6: a sharpening threshold follows, bit 5: a denoising code follows
+//           bit 6: a sharpening code follows, bit 5: a denoising code follows
 //   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
 //   [u8 with angle-bits bit 7: the lift strength code 1..255 (geometry/lift.h), applied to
 //           the decoded positions once the last face is in]
-//   [u8 with angle-bits bit 6: the sharpening threshold code 1..255 (geometry/sharpen.h),
+//   [u8 with angle-bits bit 6: the sharpening code (geometry/sharpen.h): from format version 3
+//           a threshold and a plan of passes (4..255), before it a face-split threshold 1..255,
 //           applied to the decoded (and lifted) mesh once the last face is in]
 //   [u8 with angle-bits bit 5: the denoising code (geometry/denoise.h, low nibble non-zero),
 //           applied last]
@@ -51,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "bitstream/container.h"
 #include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "edgebreaker/clers.h"
@@ -89,7 +91,7 @@ struct SwingWrapperEncodeOptions {
   SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
   // The lift strength code for the header (geometry/lift.h), 0: none.
   uint8_t lift = 0;
-  // The sharpening threshold code for the header (geometry/sharpen.h), 0: none.
+  // The sharpening code for the header (geometry/sharpen.h: threshold and plan), 0: none.
   uint8_t sharpen = 0;
   // The denoising code for the header (geometry/denoise.h), 0: none.
   uint8_t denoise = 0;
@@ -110,7 +112,7 @@ struct SwingWrapperEncodeStats {
   double edge_length = 0;
   int angle_bits = 0;
   uint8_t lift = 0;     // the lift strength code in the header
-  uint8_t sharpen = 0;  // the sharpening threshold code in the header
+  uint8_t sharpen = 0;  // the sharpening code in the header
   uint8_t denoise = 0;  // the denoising code in the header
 };
 
@@ -138,8 +140,8 @@ struct SwingWrapperHeader {
   // The lift strength code (geometry/lift.h; bit 7 of the angle-bits byte, then one byte after
   // the sizing parameters): the decoder's last step; 0 (no bit, no byte) keeps M' as decoded.
   uint8_t lift = 0;
-  // The sharpening threshold code (geometry/sharpen.h; bit 6 of the angle-bits byte, then one
-  // byte after the lift's): applied after the lift; 0 (no bit, no byte) keeps M' unsharpened.
+  // The sharpening code (geometry/sharpen.h; bit 6 of the angle-bits byte, then one byte after
+  // the lift's): applied after the lift; 0 (no bit, no byte) keeps M' unsharpened.
   uint8_t sharpen = 0;
   // The denoising code (geometry/denoise.h; bit 5 of the angle-bits byte, then one byte after
   // the sharpening's): the last step, on the lifted and sharpened mesh; 0 (no bit, no byte)
@@ -167,7 +169,10 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h);
 // the partial ones.
 class SwingWrapperPayloadDecoder final : public PayloadDecoder {
  public:
-  explicit SwingWrapperPayloadDecoder(size_t payload_size, const DecodeOptions& options = {});
+  // `version`: the container's format version, which says how the sharpening byte reads
+  // (geometry/sharpen.h: a plan from version 3, face splits before).
+  explicit SwingWrapperPayloadDecoder(size_t payload_size, const DecodeOptions& options = {},
+                                      uint8_t version = kFormatVersion);
   ~SwingWrapperPayloadDecoder() override;
   SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept;
   SwingWrapperPayloadDecoder& operator=(SwingWrapperPayloadDecoder&&) noexcept;
@@ -183,7 +188,7 @@ class SwingWrapperPayloadDecoder final : public PayloadDecoder {
   const std::vector<uint8_t>& labels() const override;
   // L as derived from the first component (0 before it is decoded).
   double edge_length() const;
-  // The threshold code the sharpener ran with once done (0: it did not run).
+  // The code the sharpener ran with once done (0: it did not run).
   uint8_t sharpened_with() const;
 
  private:

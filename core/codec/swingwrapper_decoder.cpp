@@ -34,6 +34,8 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   SwingWrapperHeader header;
   std::optional<SwTraversal> traversal;
   DecodeOptions options;
+  uint8_t version = kFormatVersion;
+  bool face_splits() const { return version < kFirstSharpenPlanVersion; }
   // Once done with a lift or sharpening: the positions after them, and with sharpening
   // (sharpen_code != 0) its faces.
   uint8_t sharpen_code = 0;
@@ -61,13 +63,19 @@ void SwingWrapperPayloadDecoder::State::finish() {
   const SwTraversal& t = *traversal;
   sharpen_code = header.sharpen;
   if (options.sharpen == SharpenMode::kOff) sharpen_code = 0;
-  if (options.sharpen == SharpenMode::kOn && sharpen_code == 0) sharpen_code = kDefaultSharpenCode;
+  if (options.sharpen == SharpenMode::kOn && sharpen_code == 0) {
+    sharpen_code = face_splits() ? kDefaultFaceSplitCode : kDefaultSharpenCode;
+  }
   if (has_last_steps()) {
     final_positions = t.positions();
     apply_lift(final_positions, t.visible_triangles(), header.lift);
     if (sharpen_code != 0) {
       sharp_triangles = t.visible_triangles();
-      sharpen_mesh(final_positions, sharp_triangles, sharpen_code);
+      if (face_splits()) {
+        sharpen_face_splits(final_positions, sharp_triangles, sharpen_code);
+      } else {
+        sharpen_mesh(final_positions, sharp_triangles, sharpen_code);
+      }
       sharp_labels = t.visible_labels();
       sharp_labels.resize(sharp_triangles.size(), kSplitFaceLabel);
     }
@@ -91,6 +99,10 @@ Status SwingWrapperPayloadDecoder::State::read_header() {
     return fail(h.status());
   }
   header = *h;
+  if (!face_splits() && header.sharpen != 0 && !valid_sharpen_code(header.sharpen)) {
+    return fail(
+        corrupt("header: sharpening code " + std::to_string(header.sharpen) + " has no threshold"));
+  }
   body_offset = header.header_bytes;
   traversal.emplace(header);
   // Counts are bounded by the payload, but a streamed header may promise a payload that never
@@ -151,10 +163,12 @@ Status SwingWrapperPayloadDecoder::State::read_body() {
 }
 
 SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(size_t payload_size,
-                                                       const DecodeOptions& options)
+                                                       const DecodeOptions& options,
+                                                       uint8_t version)
     : state_(std::make_unique<State>()) {
   state_->payload_size = payload_size;
   state_->options = options;
+  state_->version = version;
 }
 SwingWrapperPayloadDecoder::~SwingWrapperPayloadDecoder() = default;
 SwingWrapperPayloadDecoder::SwingWrapperPayloadDecoder(SwingWrapperPayloadDecoder&&) noexcept =

@@ -13,6 +13,7 @@
 #include "codec/swingwrapper_codec.h"
 #include "codec/swingwrapper_traversal.h"
 #include "common/checks.h"
+#include "geometry/sharpen.h"
 #include "retile/retiler.h"
 
 namespace sww {
@@ -28,6 +29,11 @@ Status check_options(const SwingWrapperEncodeOptions& options) {
   SWW_RETURN_IF_ERROR(check_in_range(static_cast<uint8_t>(options.clers_context), 0,
                                      kNumSwClersContexts - 1, "clers context")
                           .with_context("swingwrapper encode"));
+  if (options.sharpen != 0 && !valid_sharpen_code(options.sharpen)) {
+    return Status(StatusCode::kInvalidArgument,
+                  "swingwrapper encode: sharpening code " + std::to_string(options.sharpen) +
+                      " has no threshold (geometry/sharpen.h: bits 2-7)");
+  }
   return check_in_range(static_cast<uint8_t>(options.angle_prediction), 0,
                         kNumSwAnglePredictions - 1, "angle prediction")
       .with_context("swingwrapper encode");

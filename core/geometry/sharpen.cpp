@@ -339,17 +339,28 @@ bool meet_three(const Side& a, const Side& b, const Side& c, glm::dvec3& x) {
   return true;
 }
 
-// Whether triangle (a, b, c) faces the way of `normal` (a unit vector), within kMinTurnCos.
+// Whether triangle (a, b, c) faces the way of `normal` (a unit vector), within kMinTurnCos,
+// and (with min_shape > 0) has twice its area at least min_shape times its longest edge
+// squared: format version 3 refuses near-degenerate parts, which version 2 did not look for.
 bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                  const glm::dvec3& normal) {
+                  const glm::dvec3& normal, double min_shape = 0.0) {
   const glm::dvec3 n = glm::cross(b - a, c - a);
   const double length = std::sqrt(glm::dot(n, n));
-  return length > 0 && glm::dot(n, normal) > kMinTurnCos * length;
+  if (!(length > 0 && glm::dot(n, normal) > kMinTurnCos * length)) return false;
+  if (min_shape > 0) {
+    const double longest =
+        std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+    if (!(length >= min_shape * longest)) return false;
+  }
+  return true;
 }
+
+// The min_shape of format version 3's passes.
+constexpr double kMinPartShape = 1e-6;
 
 // Whether splitting face t at x keeps it within reach and turns none of its three parts over.
 bool valid_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
-                 const glm::dvec3& centroid, const glm::dvec3& x) {
+                 const glm::dvec3& centroid, const glm::dvec3& x, double min_shape) {
   double longest = 0;
   for (uint32_t k = 0; k < 3; ++k) {
     const glm::dvec3 e = p[t[(k + 1) % 3]] - p[t[k]];
@@ -358,7 +369,7 @@ bool valid_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm:
   const glm::dvec3 d = x - centroid;
   if (!(glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest)) return false;
   for (uint32_t k = 0; k < 3; ++k) {
-    if (!keeps_facing(p[t[k]], p[t[(k + 1) % 3]], x, normal)) return false;
+    if (!keeps_facing(p[t[k]], p[t[(k + 1) % 3]], x, normal, min_shape)) return false;
   }
   return true;
 }
@@ -371,13 +382,14 @@ struct Split {
 
 // Tries the corner of the three heaviest sides, then the line of the two heaviest.
 bool place_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
-                 const glm::dvec3& centroid, const std::vector<Side>& sides, Split& split) {
+                 const glm::dvec3& centroid, const std::vector<Side>& sides, double min_shape,
+                 Split& split) {
   size_t used = 0;
   if (sides.size() >= 3 && meet_three(sides[0], sides[1], sides[2], split.point) &&
-      valid_split(p, t, normal, centroid, split.point)) {
+      valid_split(p, t, normal, centroid, split.point, min_shape)) {
     used = 3;
   } else if (meet_two(sides[0], sides[1], centroid, split.point) &&
-             valid_split(p, t, normal, centroid, split.point)) {
+             valid_split(p, t, normal, centroid, split.point, min_shape)) {
     used = 2;
   }
   if (used == 0) return false;
@@ -423,7 +435,7 @@ bool nearest_plane(const SideSet& sides, const glm::dvec3& x, Side& plane) {
 // see, if that is within reach (false when it stays).
 bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                  const Topology& topo, const std::vector<uint8_t>& kind, uint32_t v, SideSet& sides,
-                 glm::dvec3& target) {
+                 glm::dvec3& target, Side* chosen = nullptr) {
   sides.clear();
   double shortest = HUGE_VAL;
   bool chamfer = false;
@@ -443,6 +455,7 @@ bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& 
   const double d = glm::dot(plane.unit, p[v]) - plane.offset;
   if (!(d * d <= kMaxSnapEdges * kMaxSnapEdges * shortest)) return false;
   target = p[v] - d * plane.unit;
+  if (chosen != nullptr) *chosen = plane;
   return true;
 }
 
@@ -453,7 +466,8 @@ bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& 
 std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
                                           const std::vector<Triangle>& triangles,
                                           const Topology& topo, const FaceGeometry& g,
-                                          const std::vector<uint8_t>& kind, double cos_t) {
+                                          const std::vector<uint8_t>& kind, double cos_t,
+                                          double min_shape) {
   const auto num_vertices = static_cast<uint32_t>(p.size());
   std::vector<std::pair<uint32_t, glm::dvec3>> moves;
   SideSet sides(g, cos_t);
@@ -468,7 +482,7 @@ std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
     bool ok = true;
     for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1] && ok; ++i) {
       const Triangle& t = triangles[topo.star_faces[i]];
-      ok = keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]]);
+      ok = keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]], min_shape);
     }
     if (ok) {
       moved.push_back(v);
@@ -491,7 +505,7 @@ struct SplitPlan {
 
 SplitPlan plan_splits(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                       const Topology& topo, const FaceGeometry& g, const std::vector<uint8_t>& kind,
-                      double cos_t, SharpenStats& stats) {
+                      double cos_t, double min_shape, SharpenStats& stats) {
   SplitPlan plan;
   plan.split_of.assign(triangles.size(), kNone);
   SideSet sides(g, cos_t);
@@ -508,7 +522,8 @@ SplitPlan plan_splits(const std::vector<glm::dvec3>& p, const std::vector<Triang
     }
     if (sides.size() < 2) continue;
     Split split;
-    if (!place_split(p, triangles[f], g.unit_normal[f], g.centroid[f], sides.by_weight(), split)) {
+    if (!place_split(p, triangles[f], g.unit_normal[f], g.centroid[f], sides.by_weight(), min_shape,
+                     split)) {
       continue;
     }
     plan.split_of[f] = static_cast<uint32_t>(plan.splits.size());
@@ -553,7 +568,8 @@ glm::dvec3 unit_or_zero(const glm::dvec3& v) {
 //        u                  u
 size_t flip_feature_edges(const std::vector<glm::dvec3>& p, std::vector<Triangle>& triangles,
                           const std::vector<Triangle>& original, const Topology& topo,
-                          const SplitPlan& plan, const std::vector<uint32_t>& part) {
+                          const SplitPlan& plan, const std::vector<uint32_t>& part,
+                          double min_shape) {
   size_t flips = 0;
   for (size_t c = 0; c < topo.opposite.size(); ++c) {
     const uint32_t o = topo.opposite[c];
@@ -569,7 +585,8 @@ size_t flip_feature_edges(const std::vector<glm::dvec3>& p, std::vector<Triangle
     const uint32_t x = triangles[part[c]][2], y = triangles[part[o]][2];
     const glm::dvec3 before = unit_or_zero(unit_or_zero(glm::cross(p[w] - p[u], p[x] - p[u])) +
                                            unit_or_zero(glm::cross(p[u] - p[w], p[y] - p[w])));
-    if (!keeps_facing(p[u], p[y], p[x], before) || !keeps_facing(p[y], p[w], p[x], before)) {
+    if (!keeps_facing(p[u], p[y], p[x], before, min_shape) ||
+        !keeps_facing(p[y], p[w], p[x], before, min_shape)) {
       continue;
     }
     triangles[part[c]] = {u, y, x};
@@ -583,26 +600,274 @@ size_t flip_feature_edges(const std::vector<glm::dvec3>& p, std::vector<Triangle
 
 namespace {
 
-// One pass: classify the faces, snap the strips, classify again, split, then flip.
+// One pass: classify the faces, snap the strips, classify again, split, then flip; min_shape
+// as keeps_facing() takes it.
 void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
-                  double cos_t, SharpenStats& out) {
+                  double cos_t, double min_shape, SharpenStats& out) {
   Topology topo = build_topology(positions.size(), triangles);
   FaceGeometry geometry = face_geometry(positions, triangles, topo);
   FaceClasses classes = classify_faces(topo, geometry, cos_t);
   const std::vector<uint32_t> moved =
-      snap_strip_vertices(positions, triangles, topo, geometry, classes.kind, cos_t);
+      snap_strip_vertices(positions, triangles, topo, geometry, classes.kind, cos_t, min_shape);
   out.snapped_vertices += moved.size();
   // Classify again on the snapped strips: faces now in a side's plane are no longer chamfers.
   update_face_geometry(positions, triangles, moved, geometry, topo);
   const FaceGeometry& snapped = geometry;
   reclassify_faces(topo, snapped, cos_t, moved, classes);
   const std::vector<uint8_t>& kind = classes.kind;
-  const SplitPlan plan = plan_splits(positions, triangles, topo, snapped, kind, cos_t, out);
+  const SplitPlan plan =
+      plan_splits(positions, triangles, topo, snapped, kind, cos_t, min_shape, out);
   out.split_faces += plan.splits.size();
   if (plan.splits.empty()) return;
   const std::vector<Triangle> original = triangles;
   const std::vector<uint32_t> part = apply_splits(positions, triangles, plan);
-  out.flipped_edges += flip_feature_edges(positions, triangles, original, topo, plan, part);
+  out.flipped_edges +=
+      flip_feature_edges(positions, triangles, original, topo, plan, part, min_shape);
+}
+
+}  // namespace
+
+void sharpen_face_splits(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
+                         uint8_t code, SharpenStats* stats) {
+  SharpenStats local;
+  SharpenStats& out = stats != nullptr ? *stats : local;
+  out = SharpenStats{};
+  if (code == 0 || triangles.empty()) return;
+  const double cos_t = sharpen_cos_threshold(code);
+  // A second pass finds the chamfer faces the first one left (strips two wide, faces that saw
+  // one plane only) among the snapped vertices and split parts.
+  for (int pass = 0; pass < kPasses; ++pass) sharpen_pass(positions, triangles, cos_t, 0.0, out);
+}
+
+namespace {
+
+// Strip vertices and the plane each went onto (see snap_target()); a vertex whose move would
+// turn a face over stays where it is, unlabelled.
+struct StripLabels {
+  std::vector<uint8_t> labelled;  // per vertex
+  std::vector<Side> plane;        // per vertex, valid where labelled
+};
+
+StripLabels label_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                                 const Topology& topo, const FaceGeometry& g,
+                                 const std::vector<uint8_t>& kind, double cos_t,
+                                 SharpenStats& out) {
+  const auto nv = static_cast<uint32_t>(p.size());
+  StripLabels labels{std::vector<uint8_t>(nv, 0), std::vector<Side>(nv)};
+  // The targets come from the positions before any move; the moves go in vertex order.
+  std::vector<glm::dvec3> target(nv);
+  SideSet sides(g, cos_t);
+  for (uint32_t v = 0; v < nv; ++v) {
+    labels.labelled[v] =
+        snap_target(p, triangles, topo, kind, v, sides, target[v], &labels.plane[v]) ? 1 : 0;
+  }
+  for (uint32_t v = 0; v < nv; ++v) {
+    if (labels.labelled[v] == 0) continue;
+    const glm::dvec3 old = p[v];
+    p[v] = target[v];
+    bool ok = true;
+    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1] && ok; ++i) {
+      const Triangle& t = triangles[topo.star_faces[i]];
+      ok =
+          keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]], kMinPartShape);
+    }
+    if (ok) {
+      ++out.snapped_vertices;
+    } else {
+      p[v] = old;
+      labels.labelled[v] = 0;
+    }
+  }
+  return labels;
+}
+
+// The crease points: per corner, the index in `points` of the point its edge is cut at (the
+// same for both corners of the edge), or kNone. An edge is cut when its ends went onto planes
+// that meet at more than the threshold angle, at the point of the planes' line nearest to its
+// midpoint, if that is within the edge's length of the midpoint.
+struct CreasePoints {
+  std::vector<uint32_t> point_of;
+  std::vector<glm::dvec3> points;
+};
+
+CreasePoints crease_points(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                           const Topology& topo, const StripLabels& labels, double cos_t) {
+  CreasePoints cp{std::vector<uint32_t>(3 * triangles.size(), kNone), {}};
+  for (uint32_t c = 0; c < cp.point_of.size(); ++c) {
+    const uint32_t o = topo.opposite[c];
+    if (o == kNone || o < c) continue;
+    const Triangle& t = triangles[c / 3];
+    const uint32_t u = t[c % 3], w = t[(c % 3 + 1) % 3];
+    if (labels.labelled[u] == 0 || labels.labelled[w] == 0) continue;
+    const Side& a = labels.plane[u];
+    const Side& b = labels.plane[w];
+    if (!(glm::dot(a.unit, b.unit) < cos_t)) continue;
+    const glm::dvec3 mid = 0.5 * (p[u] + p[w]);
+    glm::dvec3 x;
+    if (!meet_two(a, b, mid, x)) continue;
+    const glm::dvec3 e = p[w] - p[u], d = x - mid;
+    if (!(glm::dot(d, d) <= glm::dot(e, e))) continue;
+    cp.point_of[c] = cp.point_of[o] = static_cast<uint32_t>(cp.points.size());
+    cp.points.push_back(x);
+  }
+  return cp;
+}
+
+// Ids in a cut: below num_vertices a vertex, then the crease points, then kCenter.
+constexpr uint32_t kCenter = kNone - 1;
+
+// Face f cut along its crease points (none: no parts). One cut edge: two parts; two: the
+// vertex between them alone, the other two with the shorter diagonal; three (a corner): six
+// parts around a centre.
+// `nv`: the vertices before the pass (crease point i has id nv + i).
+void cut_face(const std::vector<glm::dvec3>& p, uint32_t nv, const Triangle& t, uint32_t f,
+              const CreasePoints& cp, std::vector<Triangle>& parts) {
+  parts.clear();
+  std::array<uint32_t, 3> e{};
+  int cuts = 0;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const uint32_t i = cp.point_of[3 * f + k];
+    e[k] = i == kNone ? kNone : nv + i;
+    cuts += i != kNone ? 1 : 0;
+  }
+  const auto at = [&](uint32_t id) { return id < nv ? p[id] : cp.points[id - nv]; };
+  if (cuts == 1) {
+    uint32_t k = 0;
+    while (e[k] == kNone) ++k;
+    parts.push_back({t[k], e[k], t[(k + 2) % 3]});
+    parts.push_back({e[k], t[(k + 1) % 3], t[(k + 2) % 3]});
+  } else if (cuts == 2) {
+    uint32_t k = 0;  // edges k and k + 1 are cut, around t[k + 1]
+    while (e[k] == kNone || e[(k + 1) % 3] == kNone) ++k;
+    const uint32_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+    const uint32_t x = e[k], y = e[(k + 1) % 3];
+    parts.push_back({x, b, y});
+    const glm::dvec3 d1 = at(a) - at(y), d2 = at(x) - at(c);
+    if (glm::dot(d1, d1) <= glm::dot(d2, d2)) {
+      parts.push_back({a, x, y});
+      parts.push_back({a, y, c});
+    } else {
+      parts.push_back({a, x, c});
+      parts.push_back({x, y, c});
+    }
+  } else if (cuts == 3) {
+    for (uint32_t k = 0; k < 3; ++k) {
+      parts.push_back({t[k], e[k], kCenter});
+      parts.push_back({t[k], kCenter, e[(k + 2) % 3]});
+    }
+  }
+}
+
+// A corner face's centre: where the planes of its three vertices meet, if they make a corner
+// within reach of the face, else the mean of its three crease points.
+glm::dvec3 corner_center(const std::vector<glm::dvec3>& p, const Triangle& t, uint32_t f,
+                         const FaceGeometry& g, const StripLabels& labels, const CreasePoints& cp) {
+  glm::dvec3 x;
+  if (meet_three(labels.plane[t[0]], labels.plane[t[1]], labels.plane[t[2]], x)) {
+    double longest = 0;
+    for (uint32_t k = 0; k < 3; ++k) {
+      const glm::dvec3 e = p[t[(k + 1) % 3]] - p[t[k]];
+      longest = std::max(longest, glm::dot(e, e));
+    }
+    const glm::dvec3 d = x - g.centroid[f];
+    if (glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest) return x;
+  }
+  const std::vector<uint32_t>& at = cp.point_of;
+  return (cp.points[at[3 * f]] + cp.points[at[3 * f + 1]] + cp.points[at[3 * f + 2]]) / 3.0;
+}
+
+bool is_corner(const CreasePoints& cp, uint32_t f) {
+  return cp.point_of[3 * f] != kNone && cp.point_of[3 * f + 1] != kNone &&
+         cp.point_of[3 * f + 2] != kNone;
+}
+
+// Drops the crease points of every face that is fixed or whose parts would turn over against
+// it, until no face has such parts (each round drops at least one point, so this ends).
+void drop_folding_cuts(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                       const Topology& topo, const FaceGeometry& g, const StripLabels& labels,
+                       CreasePoints& cp) {
+  const auto nv = static_cast<uint32_t>(p.size());
+  std::vector<Triangle> parts;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (uint32_t f = 0; f < triangles.size(); ++f) {
+      cut_face(p, nv, triangles[f], f, cp, parts);
+      if (parts.empty()) continue;
+      const glm::dvec3 center =
+          is_corner(cp, f) ? corner_center(p, triangles[f], f, g, labels, cp) : glm::dvec3(0.0);
+      const auto at = [&](uint32_t id) {
+        return id == kCenter ? center : id < nv ? p[id] : cp.points[id - nv];
+      };
+      bool ok = topo.fixed[f] == 0;
+      for (size_t i = 0; i < parts.size() && ok; ++i) {
+        ok = keeps_facing(at(parts[i][0]), at(parts[i][1]), at(parts[i][2]), g.unit_normal[f],
+                          kMinPartShape);
+      }
+      if (ok) continue;
+      for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+        if (cp.point_of[c] == kNone) continue;
+        cp.point_of[topo.opposite[c]] = kNone;
+        cp.point_of[c] = kNone;
+        changed = true;
+      }
+    }
+  }
+}
+
+// Cuts the faces: crease points that are used and corner centres become vertices (in face
+// order), each cut face keeps its slot for its first part and the others are appended.
+void commit_cuts(std::vector<glm::dvec3>& p, std::vector<Triangle>& triangles,
+                 const FaceGeometry& g, const StripLabels& labels, const CreasePoints& cp,
+                 SharpenStats& out) {
+  const auto nv = static_cast<uint32_t>(p.size());
+  const auto num_faces = static_cast<uint32_t>(triangles.size());
+  std::vector<uint32_t> vertex_of(cp.points.size(), kNone);
+  std::vector<Triangle> parts;
+  for (uint32_t f = 0; f < num_faces; ++f) {
+    cut_face(p, nv, triangles[f], f, cp, parts);
+    if (parts.empty()) continue;
+    ++out.split_faces;
+    uint32_t center = kNone;
+    if (is_corner(cp, f)) {
+      const glm::dvec3 x = corner_center(p, triangles[f], f, g, labels, cp);
+      center = static_cast<uint32_t>(p.size());
+      p.push_back(x);
+    }
+    const auto vertex = [&](uint32_t id) {
+      if (id == kCenter) return center;
+      if (id < nv) return id;
+      uint32_t& v = vertex_of[id - nv];
+      if (v == kNone) {
+        v = static_cast<uint32_t>(p.size());
+        p.push_back(cp.points[id - nv]);
+      }
+      return v;
+    };
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const Triangle q{vertex(parts[i][0]), vertex(parts[i][1]), vertex(parts[i][2])};
+      if (i == 0) {
+        triangles[f] = q;
+      } else {
+        triangles.push_back(q);
+      }
+    }
+  }
+}
+
+// One crease pass: classify, put the strip vertices onto their planes, cut the edges between
+// two planes at the planes' line and the faces along those cuts.
+void crease_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles, double cos_t,
+                 SharpenStats& out) {
+  Topology topo = build_topology(positions.size(), triangles);
+  const FaceGeometry g = face_geometry(positions, triangles, topo);  // marks faces without area
+  const FaceClasses classes = classify_faces(topo, g, cos_t);
+  out.chamfer_faces += static_cast<size_t>(
+      std::count(classes.kind.begin(), classes.kind.end(), static_cast<uint8_t>(kChamfer)));
+  const StripLabels labels =
+      label_strip_vertices(positions, triangles, topo, g, classes.kind, cos_t, out);
+  CreasePoints cp = crease_points(positions, triangles, topo, labels, cos_t);
+  drop_folding_cuts(positions, triangles, topo, g, labels, cp);
+  commit_cuts(positions, triangles, g, labels, cp, out);
 }
 
 }  // namespace
@@ -612,11 +877,14 @@ void sharpen_mesh(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tri
   SharpenStats local;
   SharpenStats& out = stats != nullptr ? *stats : local;
   out = SharpenStats{};
-  if (code == 0 || triangles.empty()) return;
-  const double cos_t = sharpen_cos_threshold(code);
-  // A second pass finds the chamfer faces the first one left (strips two wide, faces that saw
-  // one plane only) among the snapped vertices and split parts.
-  for (int pass = 0; pass < kPasses; ++pass) sharpen_pass(positions, triangles, cos_t, out);
+  if (!valid_sharpen_code(code) || triangles.empty()) return;
+  const double cos_t = sharpen_cos_threshold(sharpen_threshold_code(code));
+  for (const SharpenPass pass : sharpen_passes(sharpen_plan(code))) {
+    if (pass == SharpenPass::kCreases) crease_pass(positions, triangles, cos_t, out);
+    if (pass == SharpenPass::kFaceSplits) {
+      sharpen_pass(positions, triangles, cos_t, kMinPartShape, out);
+    }
+  }
 }
 
 }  // namespace sww

@@ -24,11 +24,11 @@ bool contains(const std::string& text, const std::string& part) {
 
 TEST(Container, GoldenHeader) {
   const std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, {1, 2, 3});
-  // The CRC field covers bytes 4..11 and the payload: crc32(02 01 00 00 03 00 00 00 01 02 03).
-  const std::vector<uint8_t> expected = {'S', 'W', 'G',  0x1A, 2,    1,    0, 0, 3, 0,
-                                         0,   0,   0x81, 0x20, 0x3C, 0x47, 1, 2, 3};
+  // The CRC field covers bytes 4..11 and the payload: crc32(03 01 00 00 03 00 00 00 01 02 03).
+  const std::vector<uint8_t> expected = {'S', 'W', 'G',  0x1A, 3,    1,    0, 0, 3, 0,
+                                         0,   0,   0x41, 0xFF, 0xB2, 0x86, 1, 2, 3};
   EXPECT_EQ(file, expected);
-  EXPECT_EQ(crc32_update(crc32(file.data() + 4, 8), file.data() + 16, 3), 0x473C2081u);
+  EXPECT_EQ(crc32_update(crc32(file.data() + 4, 8), file.data() + 16, 3), 0x86B2FF41u);
 }
 
 TEST(Container, HeaderAndBodyWrapAsTheirConcatenation) {
@@ -127,7 +127,7 @@ TEST(Container, FutureAndZeroVersion) {
   file[4] = 7;
   Result<ContainerView> view = parse_container(file.data(), file.size());
   EXPECT_EQ(view.status().code(), StatusCode::kUnsupported);
-  EXPECT_EQ(view.status().message(), "format version 7 is newer than this decoder (2)");
+  EXPECT_EQ(view.status().message(), "format version 7 is newer than this decoder (3)");
   file[4] = 0;
   EXPECT_EQ(parse_container(file.data(), file.size()).status().code(), StatusCode::kUnsupported);
 }

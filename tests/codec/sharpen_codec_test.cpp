@@ -13,11 +13,13 @@
 #include <map>
 
 #include "bitstream/container.h"
+#include "bitstream/crc32.h"
 #include "codec/rate_control.h"
 #include "codec/sharpen_fit.h"
 #include "codec/stream_decoder.h"
 #include "codec/surface_probe.h"
 #include "codec/swingwrapper_codec.h"
+#include "geometry/lift.h"
 #include "geometry/sharpen.h"
 #include "mesh/mesh_validate.h"
 #include "metrics/triangle_bvh.h"
@@ -28,7 +30,7 @@
 namespace sww {
 namespace {
 
-constexpr uint8_t kCode = 55;  // about 25 degrees
+constexpr uint8_t kCode = sharpen_code(56, SharpenPlan::kCreasesThenFaces);  // about 25 degrees
 
 // A closed cylinder of radius 1 and height 2 around z, `segments` around, caps as fans.
 IndexedMesh cylinder(uint32_t segments) {
@@ -141,9 +143,10 @@ TEST(Sharpen, CubeEdgesComeBackAndFacesStayFlat) {
   rounded /= runs;
   sharp /= runs;
   EXPECT_GT(rounded, 0.2) << "the retiling rounds the edges";
-  // Measured: 0.29 L rounded, 0.14 L sharpened on average (faces two wide along the edges keep
-  // part of the rounding, and a few vertices next to the corners stay up to 0.27 L inside).
-  EXPECT_LT(sharp, 0.16) << "rounded by " << rounded << " L";
+  // Measured: 0.29 L rounded, 0.12 L sharpened on average (0.14 L with version 2's face splits;
+  // faces two wide along the edges keep part of the rounding, and a few vertices next to the
+  // corners stay inside).
+  EXPECT_LT(sharp, 0.13) << "rounded by " << rounded << " L";
   EXPECT_LT(sharp, 0.55 * rounded) << "rounded by " << rounded << " L";
   EXPECT_LT(flat, 0.03);
   RecordProperty("sharp_edge_rms_over_L", std::to_string(sharp));
@@ -163,10 +166,10 @@ TEST(Sharpen, CylinderRimsComeBack) {
   }
   const double rounded = edge_rms(before, rims);
   const double sharp = edge_rms(after, rims);
-  // Measured: 0.31 L rounded, 0.20 L sharpened (0.21 L before strip vertices were snapped and
-  // a second pass added).
-  EXPECT_LT(sharp, 0.70 * rounded) << "rounded by " << rounded / L << " L";
-  EXPECT_LT(sharp, 0.25 * L) << "rounded by " << rounded / L << " L";
+  // Measured: 0.28 L rounded, 0.11 L sharpened (0.20 L with version 2's two face-split
+  // passes, which left gaps between the split faces along the rims).
+  EXPECT_LT(sharp, 0.50 * rounded) << "rounded by " << rounded / L << " L";
+  EXPECT_LT(sharp, 0.15 * L) << "rounded by " << rounded / L << " L";
   // The caps stay flat.
   for (const glm::dvec3& p : after.positions) {
     if (p.x * p.x + p.y * p.y < 0.8) {
@@ -174,6 +177,8 @@ TEST(Sharpen, CylinderRimsComeBack) {
     }
   }
   expect_closed_genus(after, 0);
+  RecordProperty("rim_rms_over_L", std::to_string(sharp / L));
+  RecordProperty("rounded_rim_rms_over_L", std::to_string(rounded / L));
 }
 
 TEST(Sharpen, KeepsTheGenusOfATorusAndLeavesItSmooth) {
@@ -183,7 +188,9 @@ TEST(Sharpen, KeepsTheGenusOfATorusAndLeavesItSmooth) {
   SharpenStats stats;
   IndexedMesh m = without_holes(r);
   sharpen_mesh(m.positions, m.triangles, kCode, &stats);
-  EXPECT_LT(stats.split_faces, m.num_triangles() / 100) << "a smooth torus has few chamfer faces";
+  // Measured: 22 chamfer faces over both passes, 18 faces cut (a crease cut is two faces).
+  EXPECT_LT(stats.chamfer_faces, m.num_triangles() / 50) << "a smooth torus has few chamfer faces";
+  EXPECT_LT(stats.split_faces, m.num_triangles() / 50) << "and few are cut";
 }
 
 TEST(Sharpen, DecoderAppliesTheHeadersThresholdBitForBit) {
@@ -242,6 +249,72 @@ TEST(Sharpen, FlagWithoutThresholdIsCorrupt) {
   Result<SwingWrapperHeader> cut = parse_swingwrapper_header(payload.data(), 2, payload.size());
   ASSERT_FALSE(cut.is_ok());
   EXPECT_EQ(cut.status().code(), StatusCode::kTruncated);
+}
+
+// A SwingWrapper file with `payload` in a container of format `version` (its CRC made again).
+std::vector<uint8_t> rewrap(const std::vector<uint8_t>& payload, uint8_t version) {
+  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, payload);
+  file[4] = version;
+  const uint32_t crc = crc32_update(crc32(file.data() + 4, 8), file.data() + kContainerHeaderSize,
+                                    file.size() - kContainerHeaderSize);
+  for (int i = 0; i < 4; ++i) file[12 + i] = static_cast<uint8_t>(crc >> (8 * i));
+  return file;
+}
+
+std::vector<uint8_t> payload_of(const std::vector<uint8_t>& file) {
+  Result<ContainerView> view = parse_container(file.data(), file.size());
+  EXPECT_TRUE(view.is_ok());
+  if (!view.is_ok()) return {};
+  return std::vector<uint8_t>(view->payload, view->payload + view->payload_size);
+}
+
+// Format version 2 read the sharpening byte as a threshold for two face-split passes; such files
+// decode as they did, whatever the byte would mean as a plan.
+TEST(Sharpen, VersionTwoFilesKeepTheirFaceSplits) {
+  const RetileResult r = retile_or_die(test::grid_cube(4), 1200);
+  constexpr uint8_t kVersionTwoCode = 66;  // 30 degrees there; here threshold 64, two creases
+  const std::vector<uint8_t> payload = payload_of(encode_with(r, 20, kVersionTwoCode));
+  Result<IndexedMesh> old_file = decode_swg(rewrap(payload, 2));
+  ASSERT_TRUE(old_file.is_ok()) << old_file.status().message();
+  IndexedMesh expected = without_holes(r);
+  apply_lift(expected.positions, expected.triangles, 20);
+  sharpen_face_splits(expected.positions, expected.triangles, kVersionTwoCode);
+  EXPECT_TRUE(same_mesh(*old_file, expected));
+  Result<IndexedMesh> new_file = decode_swg(rewrap(payload, kFormatVersion));
+  ASSERT_TRUE(new_file.is_ok()) << new_file.status().message();
+  EXPECT_TRUE(same_mesh(*new_file, decoded_mesh(r, 20, kVersionTwoCode)));
+  EXPECT_FALSE(same_mesh(*new_file, *old_file)) << "the two sharpeners differ on a cube";
+  // --sharpen on without a flag: each version's default.
+  DecodeOptions on;
+  on.sharpen = SharpenMode::kOn;
+  const std::vector<uint8_t> plain = payload_of(encode_with(r, 20, 0));
+  Result<IndexedMesh> old_on = decode_swg(rewrap(plain, 2), on);
+  ASSERT_TRUE(old_on.is_ok());
+  IndexedMesh old_default = without_holes(r);
+  apply_lift(old_default.positions, old_default.triangles, 20);
+  sharpen_face_splits(old_default.positions, old_default.triangles, kDefaultFaceSplitCode);
+  EXPECT_TRUE(same_mesh(*old_on, old_default));
+}
+
+// From version 3 the byte's bits 2-7 are the threshold: codes 1 to 3 have none.
+TEST(Sharpen, PlanWithoutThresholdIsCorrupt) {
+  const RetileResult r = retile_or_die(test::grid_cube(4), 800);
+  std::vector<uint8_t> payload = payload_of(encode_with(r, 0, kCode));
+  ASSERT_NE(payload[1] & 0x40, 0);
+  payload[2] = static_cast<uint8_t>(SharpenPlan::kTwoCreases);
+  Result<IndexedMesh> decoded = decode_swg(rewrap(payload, kFormatVersion));
+  ASSERT_FALSE(decoded.is_ok());
+  EXPECT_EQ(decoded.status().code(), StatusCode::kCorruptData);
+  EXPECT_NE(decoded.status().message().find("sharpening code 2 has no threshold"),
+            std::string::npos)
+      << decoded.status().message();
+  // The same byte was a threshold in version 2.
+  EXPECT_TRUE(decode_swg(rewrap(payload, 2)).is_ok());
+  // The encoder refuses it too.
+  SwingWrapperEncodeOptions options;
+  options.sharpen = 3;
+  Result<std::vector<uint8_t>> encoded = encode_swingwrapper(r, options);
+  EXPECT_EQ(encoded.status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(Sharpen, DamagedFlaggedFilesFailCleanly) {

@@ -51,13 +51,13 @@ uint32_t crc(const std::vector<uint8_t>& bytes) {
 // Golden values: size and CRC-32 of each whole file. A format change updates them in the same
 // commit (print them with the disabled PrintGolden test).
 constexpr size_t kTorusSize = 2151;
-constexpr uint32_t kTorusCrc = 0xFB474316u;
+constexpr uint32_t kTorusCrc = 0xB95DF2BEu;
 constexpr size_t kSphereQ16Size = 1234;
-constexpr uint32_t kSphereQ16Crc = 0x75CACEDAu;
+constexpr uint32_t kSphereQ16Crc = 0x1A6CC614u;
 constexpr size_t kHolesSize = 3768;
-constexpr uint32_t kHolesCrc = 0x15465D4Au;
+constexpr uint32_t kHolesCrc = 0x2E87B5D3u;
 constexpr size_t kSwingWrapperSize = 137;
-constexpr uint32_t kSwingWrapperCrc = 0x2D38628Bu;
+constexpr uint32_t kSwingWrapperCrc = 0xCD445626u;
 
 TEST(Determinism, SameBytesOnEveryRun) {
   const Encoded first = encode_fixed_inputs();
