@@ -433,9 +433,24 @@ bool nearest_plane(const SideSet& sides, const glm::dvec3& x, Side& plane) {
 
 // Where vertex v of a chamfer face goes: onto the nearest plane of the sides its chamfer faces
 // see, if that is within reach (false when it stays).
+// How far a strip vertex may move onto a corner, in shortest chamfer edges around it: a
+// corner farther than that is one of curved sides that only seem to meet.
+constexpr double kMaxCornerEdges = 1.0;
+
+// A strip vertex whose three heaviest sides meet in a corner near it (crease passes).
+struct CornerCandidate {
+  glm::dvec3 point{0.0};
+  std::array<Side, 3> planes;
+  double distance2 = HUGE_VAL;  // from the vertex to the point, squared
+  double shortest2 = 0;         // the vertex's shortest chamfer edge, squared
+};
+
+// With `corner`: when the three heaviest sides each weigh at least kMinSnapWeight of the
+// heaviest and meet in a corner within kMaxCornerEdges of v, that corner (distance2 stays
+// HUGE_VAL otherwise).
 bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                  const Topology& topo, const std::vector<uint8_t>& kind, uint32_t v, SideSet& sides,
-                 glm::dvec3& target, Side* chosen = nullptr) {
+                 glm::dvec3& target, Side* chosen = nullptr, CornerCandidate* corner = nullptr) {
   sides.clear();
   double shortest = HUGE_VAL;
   bool chamfer = false;
@@ -456,6 +471,17 @@ bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& 
   if (!(d * d <= kMaxSnapEdges * kMaxSnapEdges * shortest)) return false;
   target = p[v] - d * plane.unit;
   if (chosen != nullptr) *chosen = plane;
+  if (corner != nullptr && sides.size() >= 3) {
+    const std::vector<Side>& heaviest = sides.by_weight();
+    glm::dvec3 x;
+    if (heaviest[2].weight >= kMinSnapWeight * heaviest[0].weight &&
+        meet_three(heaviest[0], heaviest[1], heaviest[2], x)) {
+      const glm::dvec3 e = x - p[v];
+      if (glm::dot(e, e) <= kMaxCornerEdges * kMaxCornerEdges * shortest) {
+        *corner = {x, {heaviest[0], heaviest[1], heaviest[2]}, glm::dot(e, e), shortest};
+      }
+    }
+  }
   return true;
 }
 
@@ -641,25 +667,61 @@ void sharpen_face_splits(std::vector<glm::dvec3>& positions, std::vector<Triangl
 
 namespace {
 
-// Strip vertices and the plane each went onto (see snap_target()); a vertex whose move would
-// turn a face over stays where it is, unlabelled.
+// Strip vertices and the plane each went onto (see snap_target()), or the corner of three; a
+// vertex whose move would turn a face over stays where it is, unlabelled.
 struct StripLabels {
   std::vector<uint8_t> labelled;  // per vertex
   std::vector<Side> plane;        // per vertex, valid where labelled
+  std::vector<uint32_t> corner;   // per vertex: its entry in `corners`, or kNone
+  std::vector<std::array<Side, 3>> corners;
 };
+
+// Of the vertices whose sides meet in a corner, the nearest to its corner takes it, in order of
+// that distance (ties by vertex); a corner within two of its shortest chamfer edges of one
+// already taken is the same corner. Returns the vertices that take one.
+std::vector<uint32_t> take_corners(const std::vector<CornerCandidate>& candidates) {
+  std::vector<uint32_t> order;
+  for (uint32_t v = 0; v < candidates.size(); ++v) {
+    if (candidates[v].distance2 < HUGE_VAL) order.push_back(v);
+  }
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return candidates[a].distance2 < candidates[b].distance2 ||
+           (candidates[a].distance2 == candidates[b].distance2 && a < b);
+  });
+  std::vector<uint32_t> taken;
+  for (uint32_t v : order) {
+    const CornerCandidate& c = candidates[v];
+    bool same = false;
+    for (uint32_t w : taken) {
+      const glm::dvec3 d = candidates[w].point - c.point;
+      same = same || glm::dot(d, d) <= 4 * c.shortest2;
+    }
+    if (!same) taken.push_back(v);
+  }
+  return taken;
+}
 
 StripLabels label_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                                  const Topology& topo, const FaceGeometry& g,
                                  const std::vector<uint8_t>& kind, double cos_t,
                                  SharpenStats& out) {
   const auto nv = static_cast<uint32_t>(p.size());
-  StripLabels labels{std::vector<uint8_t>(nv, 0), std::vector<Side>(nv)};
+  StripLabels labels{
+      std::vector<uint8_t>(nv, 0), std::vector<Side>(nv), std::vector<uint32_t>(nv, kNone), {}};
   // The targets come from the positions before any move; the moves go in vertex order.
   std::vector<glm::dvec3> target(nv);
+  std::vector<CornerCandidate> candidates(nv);
   SideSet sides(g, cos_t);
   for (uint32_t v = 0; v < nv; ++v) {
     labels.labelled[v] =
-        snap_target(p, triangles, topo, kind, v, sides, target[v], &labels.plane[v]) ? 1 : 0;
+        snap_target(p, triangles, topo, kind, v, sides, target[v], &labels.plane[v], &candidates[v])
+            ? 1
+            : 0;
+  }
+  for (uint32_t v : take_corners(candidates)) {
+    target[v] = candidates[v].point;
+    labels.corner[v] = static_cast<uint32_t>(labels.corners.size());
+    labels.corners.push_back(candidates[v].planes);
   }
   for (uint32_t v = 0; v < nv; ++v) {
     if (labels.labelled[v] == 0) continue;
@@ -676,6 +738,7 @@ StripLabels label_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<T
     } else {
       p[v] = old;
       labels.labelled[v] = 0;
+      labels.corner[v] = kNone;
     }
   }
   return labels;
@@ -699,6 +762,8 @@ CreasePoints crease_points(const std::vector<glm::dvec3>& p, const std::vector<T
     const Triangle& t = triangles[c / 3];
     const uint32_t u = t[c % 3], w = t[(c % 3 + 1) % 3];
     if (labels.labelled[u] == 0 || labels.labelled[w] == 0) continue;
+    // A corner vertex lies on its three planes: its edges are not cut.
+    if (labels.corner[u] != kNone || labels.corner[w] != kNone) continue;
     const Side& a = labels.plane[u];
     const Side& b = labels.plane[w];
     if (!(glm::dot(a.unit, b.unit) < cos_t)) continue;

@@ -9,11 +9,13 @@
 // smooth region beside them. The vertices of those triangles move onto the planes of the smooth
 // regions beside them, and new vertices go where those planes meet. Two kinds of pass do it:
 //   - a crease pass (format version 3): each strip vertex goes onto the nearest of its sides'
-//     planes and remembers it; every edge whose two ends went onto planes that meet at more
-//     than the threshold angle is cut where the two planes' line passes nearest its midpoint,
-//     and each face is cut along its cut edges (one: two parts; two: three; three, a corner:
-//     six around the point where its three planes meet). The recovered edge is the chain of
-//     cut points, joined through the faces, with no gap between two faces;
+//     planes and remembers it, or, where its three heaviest sides meet in a corner within its
+//     shortest chamfer edge, onto that corner (only the vertex nearest to it, for each corner);
+//     every edge whose two ends went onto planes that meet at more than the threshold angle is
+//     cut where the two planes' line passes nearest its midpoint (a corner vertex's edges are
+//     not), and each face is cut along its cut edges (one: two parts; two: three; three: six
+//     around the point where its vertices' three planes meet). The recovered edge is the chain
+//     of cut points, joined through the faces, with no gap between two faces;
 //   - a face-split pass (format version 2, then as the last pass of some plans): each chamfer
 //     triangle is split at a new vertex placed where the planes of the smooth regions around it
 //     meet (the line of two planes, at the point nearest the triangle's centroid; the point of
