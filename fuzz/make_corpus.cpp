@@ -16,6 +16,7 @@
 #include "codec/swingwrapper_codec.h"
 #include "common/file_io.h"
 #include "geometry/denoise.h"
+#include "geometry/sharpen.h"
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
 #include "support/synthetic_meshes.h"
@@ -118,7 +119,13 @@ int main(int argc, char** argv) {
   ok &= add_swingwrapper(out, "torus_L03.swg", test::torus(30, 14), 0.3);
   ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, 1.0);
   ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, 0, 80);
+  // Written by format version 2 (face splits; this program now writes the version 3 file of
+  // the same name): the committed one stays as it was, for the version 2 path.
   ok &= add_swingwrapper(out, "cube_L03_sharpen_denoise.swg", test::grid_cube(4), 0.3, 0, 20, 55,
+                         denoise_code(5, 2, 1));
+  // Version 3: crease passes (two, then a face-split pass) and corners.
+  ok &= add_swingwrapper(out, "cube_L03_creases_v3.swg", test::grid_cube(4), 0.3, 0, 20,
+                         sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces),
                          denoise_code(5, 2, 1));
   return ok ? 0 : 1;
 }

@@ -847,34 +847,41 @@ bool is_corner(const CreasePoints& cp, uint32_t f) {
 }
 
 // Drops the crease points of every face that is fixed or whose parts would turn over against
-// it, until no face has such parts (each round drops at least one point, so this ends).
+// it. A face across a dropped point is looked at again, once per such edge, so the work is
+// linear in the faces.
 void drop_folding_cuts(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                        const Topology& topo, const FaceGeometry& g, const StripLabels& labels,
                        CreasePoints& cp) {
   const auto nv = static_cast<uint32_t>(p.size());
+  std::vector<uint32_t> queue;  // the cut faces in face order, then the faces to look at again
+  for (uint32_t f = 0; f < triangles.size(); ++f) {
+    if (cp.point_of[3 * f] != kNone || cp.point_of[3 * f + 1] != kNone ||
+        cp.point_of[3 * f + 2] != kNone) {
+      queue.push_back(f);
+    }
+  }
   std::vector<Triangle> parts;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (uint32_t f = 0; f < triangles.size(); ++f) {
-      cut_face(p, nv, triangles[f], f, cp, parts);
-      if (parts.empty()) continue;
-      const glm::dvec3 center =
-          is_corner(cp, f) ? corner_center(p, triangles[f], f, g, labels, cp) : glm::dvec3(0.0);
-      const auto at = [&](uint32_t id) {
-        return id == kCenter ? center : id < nv ? p[id] : cp.points[id - nv];
-      };
-      bool ok = topo.fixed[f] == 0;
-      for (size_t i = 0; i < parts.size() && ok; ++i) {
-        ok = keeps_facing(at(parts[i][0]), at(parts[i][1]), at(parts[i][2]), g.unit_normal[f],
-                          kMinPartShape);
-      }
-      if (ok) continue;
-      for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
-        if (cp.point_of[c] == kNone) continue;
-        cp.point_of[topo.opposite[c]] = kNone;
-        cp.point_of[c] = kNone;
-        changed = true;
-      }
+  for (size_t i = 0; i < queue.size(); ++i) {
+    const uint32_t f = queue[i];
+    cut_face(p, nv, triangles[f], f, cp, parts);
+    if (parts.empty()) continue;
+    const glm::dvec3 center =
+        is_corner(cp, f) ? corner_center(p, triangles[f], f, g, labels, cp) : glm::dvec3(0.0);
+    const auto at = [&](uint32_t id) {
+      return id == kCenter ? center : id < nv ? p[id] : cp.points[id - nv];
+    };
+    bool ok = topo.fixed[f] == 0;
+    for (size_t k = 0; k < parts.size() && ok; ++k) {
+      ok = keeps_facing(at(parts[k][0]), at(parts[k][1]), at(parts[k][2]), g.unit_normal[f],
+                        kMinPartShape);
+    }
+    if (ok) continue;
+    for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      if (cp.point_of[c] == kNone) continue;
+      const uint32_t o = topo.opposite[c];
+      cp.point_of[o] = kNone;
+      cp.point_of[c] = kNone;
+      queue.push_back(o / 3);
     }
   }
 }
