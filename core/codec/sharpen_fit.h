@@ -25,12 +25,13 @@ struct LastStepFit {
 };
 using SharpenFit = LastStepFit;  // code: the sharpening code (threshold and plan)
 
-// The thresholds tried, as threshold codes (about 14, 20, 25, 29, 40 and 50 degrees), with the
-// default plan; then the other plans at the best of them.
-constexpr uint8_t kSharpenThresholds[] = {32, 44, 56, 64, 88, 108};
+// The thresholds tried, as threshold codes (about 14, 18, 22, 29, 40 and 48 degrees), with
+// the default plan; then the other plans at the best of them.
+constexpr uint8_t kSharpenThresholds[] = {32, 40, 48, 64, 88, 104};
 constexpr SharpenPlan kSharpenDefaultPlan = SharpenPlan::kCreasesThenFaces;
 constexpr SharpenPlan kSharpenOtherPlans[] = {SharpenPlan::kTwoCreasesThenFaces,
-                                              SharpenPlan::kTwoCreases, SharpenPlan::kCreases};
+                                              SharpenPlan::kTwoCreases, SharpenPlan::kCreases,
+                                              SharpenPlan::kFaceSplits};
 
 // The best code for `decoded` (as the decoder has it before sharpening) against the probe's M.
 SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decoded);

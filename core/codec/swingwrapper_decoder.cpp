@@ -100,8 +100,8 @@ Status SwingWrapperPayloadDecoder::State::read_header() {
   }
   header = *h;
   if (!face_splits() && header.sharpen != 0 && !valid_sharpen_code(header.sharpen)) {
-    return fail(
-        corrupt("header: sharpening code " + std::to_string(header.sharpen) + " has no threshold"));
+    return fail(corrupt("header: sharpening code " + std::to_string(header.sharpen) +
+                        " has no threshold or no plan"));
   }
   body_offset = header.header_bytes;
   traversal.emplace(header);

@@ -32,7 +32,7 @@ Status check_options(const SwingWrapperEncodeOptions& options) {
   if (options.sharpen != 0 && !valid_sharpen_code(options.sharpen)) {
     return Status(StatusCode::kInvalidArgument,
                   "swingwrapper encode: sharpening code " + std::to_string(options.sharpen) +
-                      " has no threshold (geometry/sharpen.h: bits 2-7)");
+                      " has no threshold or no plan (geometry/sharpen.h)");
   }
   return check_in_range(static_cast<uint8_t>(options.angle_prediction), 0,
                         kNumSwAnglePredictions - 1, "angle prediction")

@@ -64,31 +64,34 @@ inline double sharpen_cos_threshold(uint8_t code) {
   return 1.0 - 2.0 * s * s;
 }
 
-// A version 3 code: bits 2-7 the threshold (its threshold code is code & 0xFC, so 4 to 252 in
-// steps of about 1.8 degrees), bits 0-1 the plan.
+// A version 3 code: bits 3-7 the threshold (its threshold code is code & 0xF8, so 8 to 248 in
+// steps of about 3.6 degrees), bits 0-2 the plan (0 to 4; 5 to 7 are corrupt).
 enum class SharpenPlan : uint8_t {
   kCreasesThenFaces = 0,     // a crease pass, then a face-split pass
   kTwoCreasesThenFaces = 1,  // two crease passes, then a face-split pass
   kTwoCreases = 2,           // two crease passes
   kCreases = 3,              // one crease pass
+  kFaceSplits = 4,           // two face-split passes (version 2's, refusing slivers)
 };
+constexpr uint8_t kNumSharpenPlans = 5;
 enum class SharpenPass : uint8_t { kCreases, kFaceSplits };
 
 constexpr uint8_t sharpen_code(uint8_t threshold_code, SharpenPlan plan) {
-  return static_cast<uint8_t>((threshold_code & 0xFC) | static_cast<uint8_t>(plan));
+  return static_cast<uint8_t>((threshold_code & 0xF8) | static_cast<uint8_t>(plan));
 }
 constexpr uint8_t sharpen_threshold_code(uint8_t code) {
-  return code & 0xFC;
+  return code & 0xF8;
 }
 constexpr SharpenPlan sharpen_plan(uint8_t code) {
-  return static_cast<SharpenPlan>(code & 3);
+  return static_cast<SharpenPlan>(code & 7);
 }
-// Whether a version 3 code has a threshold (codes 1-3 have none).
+// Whether a version 3 code has a threshold and a plan.
 constexpr bool valid_sharpen_code(uint8_t code) {
-  return sharpen_threshold_code(code) != 0;
+  return sharpen_threshold_code(code) != 0 && (code & 7) < kNumSharpenPlans;
 }
 
-// "crease + face-split", "2 crease + face-split", "2 crease" or "crease" (passes).
+// "crease + face-split", "2 crease + face-split", "2 crease", "crease" or "2 face-split"
+// (passes).
 inline const char* sharpen_plan_name(SharpenPlan plan) {
   switch (plan) {
     case SharpenPlan::kCreasesThenFaces:
@@ -98,12 +101,14 @@ inline const char* sharpen_plan_name(SharpenPlan plan) {
     case SharpenPlan::kTwoCreases:
       return "2 crease";
     case SharpenPlan::kCreases:
+      return "crease";
+    case SharpenPlan::kFaceSplits:
       break;
   }
-  return "crease";
+  return "2 face-split";
 }
 
-// The passes of a plan, in order (up to three; kCreases ends the list early).
+// The passes of a valid plan, in order (up to three).
 struct SharpenPasses {
   SharpenPass pass[3];
   int count;
@@ -120,9 +125,11 @@ constexpr SharpenPasses sharpen_passes(SharpenPlan plan) {
     case SharpenPlan::kTwoCreases:
       return {{P::kCreases, P::kCreases, P::kCreases}, 2};
     case SharpenPlan::kCreases:
+      return {{P::kCreases, P::kCreases, P::kCreases}, 1};
+    case SharpenPlan::kFaceSplits:
       break;
   }
-  return {{P::kCreases, P::kCreases, P::kCreases}, 1};
+  return {{P::kFaceSplits, P::kFaceSplits, P::kFaceSplits}, 2};
 }
 
 // The code a decoder told to sharpen a file without one uses: θ about 29 degrees, a crease

@@ -296,25 +296,33 @@ TEST(Sharpen, VersionTwoFilesKeepTheirFaceSplits) {
   EXPECT_TRUE(same_mesh(*old_on, old_default));
 }
 
-// From version 3 the byte's bits 2-7 are the threshold: codes 1 to 3 have none.
+// From version 3 the byte's bits 3-7 are the threshold and bits 0-2 the plan: codes below 8
+// have no threshold, and plans 5 to 7 do not exist.
 TEST(Sharpen, PlanWithoutThresholdIsCorrupt) {
   const RetileResult r = retile_or_die(test::grid_cube(4), 800);
-  std::vector<uint8_t> payload = payload_of(encode_with(r, 0, kCode));
-  ASSERT_NE(payload[1] & 0x40, 0);
-  payload[2] = static_cast<uint8_t>(SharpenPlan::kTwoCreases);
-  Result<IndexedMesh> decoded = decode_swg(rewrap(payload, kFormatVersion));
-  ASSERT_FALSE(decoded.is_ok());
-  EXPECT_EQ(decoded.status().code(), StatusCode::kCorruptData);
-  EXPECT_NE(decoded.status().message().find("sharpening code 2 has no threshold"),
-            std::string::npos)
-      << decoded.status().message();
-  // The same byte was a threshold in version 2.
-  EXPECT_TRUE(decode_swg(rewrap(payload, 2)).is_ok());
-  // The encoder refuses it too.
-  SwingWrapperEncodeOptions options;
-  options.sharpen = 3;
-  Result<std::vector<uint8_t>> encoded = encode_swingwrapper(r, options);
-  EXPECT_EQ(encoded.status().code(), StatusCode::kInvalidArgument);
+  const std::vector<uint8_t> flagged = payload_of(encode_with(r, 0, kCode));
+  ASSERT_NE(flagged[1] & 0x40, 0);
+  for (const uint8_t code :
+       {uint8_t{2}, uint8_t{7},
+        static_cast<uint8_t>(sharpen_code(64, SharpenPlan::kFaceSplits) + 1)}) {
+    SCOPED_TRACE(static_cast<int>(code));
+    std::vector<uint8_t> payload = flagged;
+    payload[2] = code;
+    Result<IndexedMesh> decoded = decode_swg(rewrap(payload, kFormatVersion));
+    ASSERT_FALSE(decoded.is_ok());
+    EXPECT_EQ(decoded.status().code(), StatusCode::kCorruptData);
+    EXPECT_NE(decoded.status().message().find("sharpening code " + std::to_string(code) +
+                                              " has no threshold or no plan"),
+              std::string::npos)
+        << decoded.status().message();
+    // The same byte was a threshold in version 2.
+    EXPECT_TRUE(decode_swg(rewrap(payload, 2)).is_ok());
+    // The encoder refuses it too.
+    SwingWrapperEncodeOptions options;
+    options.sharpen = code;
+    Result<std::vector<uint8_t>> encoded = encode_swingwrapper(r, options);
+    EXPECT_EQ(encoded.status().code(), StatusCode::kInvalidArgument);
+  }
 }
 
 TEST(Sharpen, DamagedFlaggedFilesFailCleanly) {
