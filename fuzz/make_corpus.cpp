@@ -119,10 +119,9 @@ int main(int argc, char** argv) {
   ok &= add_swingwrapper(out, "torus_L03.swg", test::torus(30, 14), 0.3);
   ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, 1.0);
   ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, 0, 80);
-  // Written by format version 2 (face splits; this program now writes the version 3 file of
-  // the same name): the committed one stays as it was, for the version 2 path.
-  ok &= add_swingwrapper(out, "cube_L03_sharpen_denoise.swg", test::grid_cube(4), 0.3, 0, 20, 55,
-                         denoise_code(5, 2, 1));
+  // cube_L03_sharpen_denoise.swg, the same cube with face-split code 55, was written by format
+  // version 2, whose sharpening byte was a threshold alone: the committed file stays, for the
+  // version 2 path (in version 3, 55 names no plan).
   // Version 3: crease passes (two, then a face-split pass) and corners.
   ok &= add_swingwrapper(out, "cube_L03_creases_v3.swg", test::grid_cube(4), 0.3, 0, 20,
                          sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces),
