@@ -13,6 +13,7 @@
 #include "codec/surface_probe.h"
 #include "codec/swingwrapper_codec.h"
 #include "geometry/denoise.h"
+#include "geometry/sharpen.h"
 #include "mesh/mesh_io.h"
 #include "metrics/surface_distance.h"
 #include "support/retile_support.h"
@@ -45,7 +46,7 @@ std::vector<uint8_t> payload_of(const std::vector<uint8_t>& file) {
 
 TEST(DenoiseCodec, DecoderAppliesTheHeadersCodeLastBitForBit) {
   const RetileResult r = test::retile_or_die(test::grid_cube(4), 1200);
-  for (uint8_t sharpen : {uint8_t{0}, uint8_t{55}}) {
+  for (uint8_t sharpen : {uint8_t{0}, sharpen_code(56, SharpenPlan::kCreasesThenFaces)}) {
     const std::vector<uint8_t> file = encode_with(r, 20, sharpen, kCode);
     const std::vector<uint8_t> payload = payload_of(file);
     Result<SwingWrapperHeader> h =
