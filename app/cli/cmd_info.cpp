@@ -59,6 +59,16 @@ void run_info(const InfoArgs& args) {
     j["angle_bits"] = h->angle_bits;
     j["lift"] = lift_strength(h->lift);
     j["sharpen"] = h->sharpen;
+    if (h->sharpen != 0) {
+      // The byte's meaning changed with format version 3 (geometry/sharpen.h).
+      const bool plan = view->version() >= kFirstSharpenPlanVersion;
+      const uint8_t threshold = plan ? sharpen_threshold_code(h->sharpen) : h->sharpen;
+      j["sharpen_degrees"] = std::acos(sharpen_cos_threshold(threshold)) * 57.29577951308232;
+      j["sharpen_passes"] = !plan ? "2 face-split"
+                            : valid_sharpen_code(h->sharpen)
+                                ? sharpen_plan_name(sharpen_plan(h->sharpen))
+                                : "none (no such plan: the file is corrupt)";
+    }
     j["denoise"] = h->denoise;
     j["clers_context"] = clers_context_name(h->clers_context);
     j["angle_prediction"] = prediction_name(h->angle_prediction);
@@ -94,9 +104,9 @@ void run_info(const InfoArgs& args) {
   std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), file->size(),
               container_mode_name(view->mode()), static_cast<int>(view->version()));
   for (const char* key :
-       {"triangles", "vertices", "components", "holes", "angle_bits", "lift", "sharpen", "denoise",
-        "clers_context", "angle_prediction", "quantization_bits", "quantization_step",
-        "header_bytes", "payload_bytes"}) {
+       {"triangles", "vertices", "components", "holes", "angle_bits", "lift", "sharpen",
+        "sharpen_degrees", "sharpen_passes", "denoise", "clers_context", "angle_prediction",
+        "quantization_bits", "quantization_step", "header_bytes", "payload_bytes"}) {
     if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
   }
   std::printf("  %-18s %.3f\n", "bits/triangle", j["bits_per_triangle"]["total"].get<double>());

@@ -193,6 +193,30 @@ TEST_F(Cli, LiftStrength) {
   EXPECT_NE(bad.err.find("--lift"), std::string::npos) << bad.err;
 }
 
+// --sharpen: the encoder flags it on a part with creases, info names its threshold and passes,
+// decode --sharpen off gives the unsharpened mesh.
+TEST_F(Cli, SharpeningIsReportedAndCanBeTurnedOff) {
+  CliRun enc = run("encode " + asset("cad/chamfered_box.obj") + " -o " + tmp("t.swg") +
+                   " --length 0.3 --json");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  ASSERT_TRUE(nlohmann::json::parse(enc.out)["sharpen"]["applied"].get<bool>()) << enc.out;
+  CliRun info = run("info " + tmp("t.swg") + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const nlohmann::json i = nlohmann::json::parse(info.out);
+  EXPECT_GT(i["sharpen_degrees"].get<double>(), 5.0);
+  EXPECT_LT(i["sharpen_degrees"].get<double>(), 60.0);
+  EXPECT_FALSE(i["sharpen_passes"].get<std::string>().empty());
+  CliRun text = run("info " + tmp("t.swg"));
+  EXPECT_NE(text.out.find("sharpen_passes"), std::string::npos) << text.out;
+  CliRun on = run("decode " + tmp("t.swg") + " -o " + tmp("on.obj") + " --json");
+  CliRun off = run("decode " + tmp("t.swg") + " -o " + tmp("off.obj") + " --sharpen off --json");
+  ASSERT_EQ(on.exit_code, 0) << on.err;
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_GT(nlohmann::json::parse(on.out)["triangles"].get<size_t>(),
+            nlohmann::json::parse(off.out)["triangles"].get<size_t>())
+      << "the sharpener cuts faces";
+}
+
 // Progress goes to a terminal only: with stderr redirected to a file there is none, and the
 // trials' file is the same on one thread or two.
 TEST_F(Cli, TargetSizeQuietOffATerminalAndSameOnAnyThreads) {
