@@ -358,14 +358,37 @@ bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
 // The min_shape of format version 3's passes.
 constexpr double kMinPartShape = 1e-6;
 
-// Whether splitting face t at x keeps it within reach and turns none of its three parts over.
-bool valid_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
-                 const glm::dvec3& centroid, const glm::dvec3& x, double min_shape) {
+// The squared length of face t's longest edge.
+double longest_edge2(const std::vector<glm::dvec3>& p, const Triangle& t) {
   double longest = 0;
   for (uint32_t k = 0; k < 3; ++k) {
     const glm::dvec3 e = p[t[(k + 1) % 3]] - p[t[k]];
     longest = std::max(longest, glm::dot(e, e));
   }
+  return longest;
+}
+
+// Moves vertex v to `target` unless a face around it would turn over against its normal in `g`
+// (or, with min_shape > 0, become a sliver, see keeps_facing()); true when it moved.
+bool move_keeping_faces(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
+                        const Topology& topo, const FaceGeometry& g, uint32_t v,
+                        const glm::dvec3& target, double min_shape) {
+  const glm::dvec3 old = p[v];
+  p[v] = target;
+  for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
+    const Triangle& t = triangles[topo.star_faces[i]];
+    if (!keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]], min_shape)) {
+      p[v] = old;
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether splitting face t at x keeps it within reach and turns none of its three parts over.
+bool valid_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
+                 const glm::dvec3& centroid, const glm::dvec3& x, double min_shape) {
+  const double longest = longest_edge2(p, t);
   const glm::dvec3 d = x - centroid;
   if (!(glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest)) return false;
   for (uint32_t k = 0; k < 3; ++k) {
@@ -431,8 +454,6 @@ bool nearest_plane(const SideSet& sides, const glm::dvec3& x, Side& plane) {
   return true;
 }
 
-// Where vertex v of a chamfer face goes: onto the nearest plane of the sides its chamfer faces
-// see, if that is within reach (false when it stays).
 // How far a strip vertex may move onto a corner, in shortest chamfer edges around it: a
 // corner farther than that is one of curved sides that only seem to meet.
 constexpr double kMaxCornerEdges = 1.0;
@@ -445,7 +466,9 @@ struct CornerCandidate {
   double shortest2 = 0;         // the vertex's shortest chamfer edge, squared
 };
 
-// With `corner`: when the three heaviest sides each weigh at least kMinSnapWeight of the
+// Where vertex v of a chamfer face goes: onto the nearest plane of the sides its chamfer faces
+// see, if that is within reach (false when it stays); with `chosen`, that plane. With
+// `corner`: when the three heaviest sides each weigh at least kMinSnapWeight of the
 // heaviest and meet in a corner within kMaxCornerEdges of v, that corner (distance2 stays
 // HUGE_VAL otherwise).
 bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
@@ -503,18 +526,7 @@ std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
   }
   std::vector<uint32_t> moved;
   for (const auto& [v, target] : moves) {
-    const glm::dvec3 old = p[v];
-    p[v] = target;
-    bool ok = true;
-    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1] && ok; ++i) {
-      const Triangle& t = triangles[topo.star_faces[i]];
-      ok = keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]], min_shape);
-    }
-    if (ok) {
-      moved.push_back(v);
-    } else {
-      p[v] = old;
-    }
+    if (move_keeping_faces(p, triangles, topo, g, v, target, min_shape)) moved.push_back(v);
   }
   return moved;
 }
@@ -725,18 +737,9 @@ StripLabels label_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<T
   }
   for (uint32_t v = 0; v < nv; ++v) {
     if (labels.labelled[v] == 0) continue;
-    const glm::dvec3 old = p[v];
-    p[v] = target[v];
-    bool ok = true;
-    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1] && ok; ++i) {
-      const Triangle& t = triangles[topo.star_faces[i]];
-      ok =
-          keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]], kMinPartShape);
-    }
-    if (ok) {
+    if (move_keeping_faces(p, triangles, topo, g, v, target[v], kMinPartShape)) {
       ++out.snapped_vertices;
     } else {
-      p[v] = old;
       labels.labelled[v] = 0;
       labels.corner[v] = kNone;
     }
@@ -829,13 +832,8 @@ glm::dvec3 corner_center(const std::vector<glm::dvec3>& p, const Triangle& t, ui
                          const FaceGeometry& g, const StripLabels& labels, const CreasePoints& cp) {
   glm::dvec3 x;
   if (meet_three(labels.plane[t[0]], labels.plane[t[1]], labels.plane[t[2]], x)) {
-    double longest = 0;
-    for (uint32_t k = 0; k < 3; ++k) {
-      const glm::dvec3 e = p[t[(k + 1) % 3]] - p[t[k]];
-      longest = std::max(longest, glm::dot(e, e));
-    }
     const glm::dvec3 d = x - g.centroid[f];
-    if (glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest) return x;
+    if (glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest_edge2(p, t)) return x;
   }
   const std::vector<uint32_t>& at = cp.point_of;
   return (cp.points[at[3 * f]] + cp.points[at[3 * f + 1]] + cp.points[at[3 * f + 2]]) / 3.0;

@@ -17,6 +17,7 @@
 #include "mesh/mesh_io.h"
 #include "metrics/surface_distance.h"
 #include "support/retile_support.h"
+#include "support/swg_files.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
@@ -37,12 +38,7 @@ std::vector<uint8_t> encode_with(const RetileResult& r, uint8_t lift, uint8_t sh
   return file.is_ok() ? *file : std::vector<uint8_t>{};
 }
 
-std::vector<uint8_t> payload_of(const std::vector<uint8_t>& file) {
-  Result<ContainerView> view = parse_container(file.data(), file.size());
-  EXPECT_TRUE(view.is_ok());
-  if (!view.is_ok()) return {};
-  return std::vector<uint8_t>(view->payload, view->payload + view->payload_size);
-}
+using test::payload_of;
 
 TEST(DenoiseCodec, DecoderAppliesTheHeadersCodeLastBitForBit) {
   const RetileResult r = test::retile_or_die(test::grid_cube(4), 1200);

@@ -13,7 +13,6 @@
 #include <map>
 
 #include "bitstream/container.h"
-#include "bitstream/crc32.h"
 #include "codec/rate_control.h"
 #include "codec/sharpen_fit.h"
 #include "codec/stream_decoder.h"
@@ -25,6 +24,7 @@
 #include "metrics/triangle_bvh.h"
 #include "retile/retiler.h"
 #include "support/retile_support.h"
+#include "support/swg_files.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {
@@ -251,22 +251,12 @@ TEST(Sharpen, FlagWithoutThresholdIsCorrupt) {
   EXPECT_EQ(cut.status().code(), StatusCode::kTruncated);
 }
 
-// A SwingWrapper file with `payload` in a container of format `version` (its CRC made again).
+// A SwingWrapper file with `payload` in a container of format `version`.
 std::vector<uint8_t> rewrap(const std::vector<uint8_t>& payload, uint8_t version) {
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kSwingWrapper, payload);
-  file[4] = version;
-  const uint32_t crc = crc32_update(crc32(file.data() + 4, 8), file.data() + kContainerHeaderSize,
-                                    file.size() - kContainerHeaderSize);
-  for (int i = 0; i < 4; ++i) file[12 + i] = static_cast<uint8_t>(crc >> (8 * i));
-  return file;
+  return test::rewrap(ContainerMode::kSwingWrapper, payload, version);
 }
 
-std::vector<uint8_t> payload_of(const std::vector<uint8_t>& file) {
-  Result<ContainerView> view = parse_container(file.data(), file.size());
-  EXPECT_TRUE(view.is_ok());
-  if (!view.is_ok()) return {};
-  return std::vector<uint8_t>(view->payload, view->payload + view->payload_size);
-}
+using test::payload_of;
 
 // Format version 2 read the sharpening byte as a threshold for two face-split passes; such files
 // decode as they did, whatever the byte would mean as a plan.

@@ -12,13 +12,14 @@
 #include <iterator>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "bitstream/container.h"
-#include "bitstream/crc32.h"
 #include "codec/lossless_codec.h"
 #include "codec/swingwrapper_codec.h"
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
+#include "support/swg_files.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
@@ -293,10 +294,7 @@ TEST(StreamDecoder, EarlierLosslessVersionIsRefused) {
   for (const Sample& s : samples()) {
     std::vector<uint8_t> old = s.file;
     old[4] = kFirstLosslessVersion - 1;
-    // The CRC field (bytes 12..15, little-endian) covers bytes 4..11 and the payload.
-    const uint32_t crc = crc32_update(crc32(old.data() + 4, 8), old.data() + kContainerHeaderSize,
-                                      old.size() - kContainerHeaderSize);
-    for (int k = 0; k < 4; ++k) old[12 + k] = static_cast<uint8_t>(crc >> (8 * k));
+    old = test::with_valid_crc(std::move(old));
     Result<IndexedMesh> decoded = decode_swg(old);
     if (s.mode == ContainerMode::kLossless) {
       ASSERT_FALSE(decoded.is_ok()) << s.name;
@@ -367,13 +365,7 @@ std::vector<uint8_t> read_file(const std::filesystem::path& path) {
 }
 
 // The file with its CRC field made to match the bytes present, as the stream fuzzer does.
-std::vector<uint8_t> with_valid_crc(std::vector<uint8_t> file) {
-  if (file.size() < kContainerHeaderSize) return file;
-  const uint32_t crc = crc32_update(crc32(file.data() + 4, 8), file.data() + kContainerHeaderSize,
-                                    file.size() - kContainerHeaderSize);
-  for (size_t i = 0; i < 4; ++i) file[12 + i] = static_cast<uint8_t>(crc >> (8 * i));
-  return file;
-}
+using test::with_valid_crc;
 
 // Streamed in chunks of 3, `file` ends as decode_swg() does: the same mesh, or a failure (a
 // Status with a message, or a stream still waiting for bytes).

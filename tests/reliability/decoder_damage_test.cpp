@@ -8,20 +8,14 @@
 #include <vector>
 
 #include "bitstream/container.h"
-#include "bitstream/crc32.h"
 #include "codec/stream_decoder.h"
 #include "reliability_util.h"
+#include "support/swg_files.h"
 
 namespace sww {
 namespace {
 
-std::vector<uint8_t> fix_crc(std::vector<uint8_t> file) {
-  if (file.size() < kContainerHeaderSize) return file;
-  const uint32_t crc = crc32_update(crc32(file.data() + 4, 8), file.data() + kContainerHeaderSize,
-                                    file.size() - kContainerHeaderSize);
-  for (size_t i = 0; i < 4; ++i) file[12 + i] = static_cast<uint8_t>(crc >> (8 * i));
-  return file;
-}
+using test::with_valid_crc;
 
 // A decode either fails with a message or returns a well-formed mesh.
 void expect_clean(const std::vector<uint8_t>& file, const std::string& what) {
@@ -61,7 +55,7 @@ void expect_every_flip_is_clean(const std::vector<uint8_t>& file) {
     Result<IndexedMesh> raw = decode_swg(damaged);
     EXPECT_FALSE(raw.is_ok()) << "bit " << bit;
     if (bit / 8 >= 12 && bit / 8 < 16) continue;  // the CRC field itself
-    expect_clean(fix_crc(damaged), "bit " + std::to_string(bit) + " with the CRC fixed");
+    expect_clean(with_valid_crc(damaged), "bit " + std::to_string(bit) + " with the CRC fixed");
   }
 }
 
@@ -89,7 +83,7 @@ void expect_every_byte_extreme_is_clean(const std::vector<uint8_t>& file) {
     for (uint8_t value : {uint8_t{0}, uint8_t{0xFF}}) {
       std::vector<uint8_t> damaged = file;
       damaged[i] = value;
-      expect_clean(fix_crc(damaged), "byte " + std::to_string(i));
+      expect_clean(with_valid_crc(damaged), "byte " + std::to_string(i));
     }
   }
 }
