@@ -436,12 +436,11 @@ constexpr double kMinSnapWeight = 0.34;
 // Passes of classifying, snapping, splitting and flipping.
 constexpr int kPasses = 2;
 
-// The plane nearest to x among the (up to three) heaviest sides that weigh at least
-// kMinSnapWeight of the heaviest (a lone flat face inside a strip is no side); false if there
-// are fewer than two sides.
-bool nearest_plane(const SideSet& sides, const glm::dvec3& x, Side& plane) {
-  if (sides.size() < 2) return false;
-  const std::vector<Side>& heaviest = sides.by_weight();
+// The plane nearest to x among the (up to three) heaviest of `heaviest` (sides by decreasing
+// weight, SideSet::by_weight()) that weigh at least kMinSnapWeight of the heaviest (a lone flat
+// face inside a strip is no side); false if there are fewer than two sides.
+bool nearest_plane(const std::vector<Side>& heaviest, const glm::dvec3& x, Side& plane) {
+  if (heaviest.size() < 2) return false;
   double best = HUGE_VAL;
   const double light = kMinSnapWeight * heaviest[0].weight;
   for (size_t s = 0; s < heaviest.size() && s < 3 && heaviest[s].weight >= light; ++s) {
@@ -488,14 +487,15 @@ bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& 
       if (w != v) shortest = std::min(shortest, glm::dot(e, e));
     }
   }
+  if (!chamfer || sides.size() < 2) return false;
+  const std::vector<Side>& heaviest = sides.by_weight();
   Side plane;
-  if (!chamfer || !nearest_plane(sides, p[v], plane)) return false;
+  if (!nearest_plane(heaviest, p[v], plane)) return false;
   const double d = glm::dot(plane.unit, p[v]) - plane.offset;
   if (!(d * d <= kMaxSnapEdges * kMaxSnapEdges * shortest)) return false;
   target = p[v] - d * plane.unit;
   if (chosen != nullptr) *chosen = plane;
-  if (corner != nullptr && sides.size() >= 3) {
-    const std::vector<Side>& heaviest = sides.by_weight();
+  if (corner != nullptr && heaviest.size() >= 3) {
     glm::dvec3 x;
     if (heaviest[2].weight >= kMinSnapWeight * heaviest[0].weight &&
         meet_three(heaviest[0], heaviest[1], heaviest[2], x)) {
