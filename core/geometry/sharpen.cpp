@@ -239,8 +239,16 @@ struct Side {
 // The sides around a chamfer face, gathered face by face.
 class SideSet {
  public:
-  SideSet(const FaceGeometry& g, double cos_t)
-      : g_(g), cos_t_(cos_t), stamp_of_(g.area2.size(), 0) {}
+  SideSet(const FaceGeometry& g, size_t num_vertices, double cos_t)
+      : g_(g), cos_t_(cos_t), stamp_of_(g.area2.size(), 0), vertex_stamp_of_(num_vertices, 0) {}
+
+  // Whether vertex v is new to this set (its star then has to be gathered; a star gathered
+  // again adds nothing, every face of it having been seen).
+  bool first_visit(uint32_t v) {
+    if (vertex_stamp_of_[v] == stamp_) return false;
+    vertex_stamp_of_[v] = stamp_;
+    return true;
+  }
 
   void add(uint32_t face) {
     if (stamp_of_[face] == stamp_) return;
@@ -304,7 +312,8 @@ class SideSet {
   }
 
   uint32_t stamp_ = 1;
-  std::vector<uint32_t> stamp_of_;  // per face, the stamp of the set that last saw it
+  std::vector<uint32_t> stamp_of_;         // per face, the stamp of the set that last saw it
+  std::vector<uint32_t> vertex_stamp_of_;  // per vertex, the same for first_visit()
   std::vector<std::pair<uint32_t, uint32_t>> members_;  // (face, side) of each face kept
   std::vector<Side> sides_;
   mutable std::vector<Side> sorted_;  // by_weight()'s result
@@ -313,6 +322,7 @@ class SideSet {
 void add_star_sides(const Topology& topo, const std::vector<uint8_t>& kind, const Triangle& t,
                     SideSet& sides) {
   for (uint32_t v : t) {
+    if (!sides.first_visit(v)) continue;
     for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
       if (kind[topo.star_faces[i]] == kFlat) sides.add(topo.star_faces[i]);
     }
@@ -519,7 +529,7 @@ std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
                                           double min_shape) {
   const auto num_vertices = static_cast<uint32_t>(p.size());
   std::vector<std::pair<uint32_t, glm::dvec3>> moves;
-  SideSet sides(g, cos_t);
+  SideSet sides(g, num_vertices, cos_t);
   for (uint32_t v = 0; v < num_vertices; ++v) {
     glm::dvec3 target;
     if (snap_target(p, triangles, topo, kind, v, sides, target)) moves.emplace_back(v, target);
@@ -546,7 +556,7 @@ SplitPlan plan_splits(const std::vector<glm::dvec3>& p, const std::vector<Triang
                       double cos_t, double min_shape, SharpenStats& stats) {
   SplitPlan plan;
   plan.split_of.assign(triangles.size(), kNone);
-  SideSet sides(g, cos_t);
+  SideSet sides(g, p.size(), cos_t);
   for (size_t f = 0; f < triangles.size(); ++f) {
     if (kind[f] != kChamfer) continue;
     ++stats.chamfer_faces;
@@ -682,33 +692,39 @@ namespace {
 // Strip vertices and the plane each went onto (see snap_target()), or the corner of three; a
 // vertex whose move would turn a face over stays where it is, unlabelled.
 struct StripLabels {
-  std::vector<uint8_t> labelled;  // per vertex
-  std::vector<Side> plane;        // per vertex, valid where labelled
-  std::vector<uint32_t> corner;   // per vertex: its entry in `corners`, or kNone
-  std::vector<std::array<Side, 3>> corners;
+  std::vector<uint8_t> labelled;   // per vertex
+  std::vector<uint8_t> corner;     // per vertex: it went onto a corner
+  std::vector<uint32_t> plane_of;  // per vertex: its entry in `planes`, or kNone
+  std::vector<Side> planes;
+
+  // Vertex v's plane (valid where labelled).
+  const Side& plane(uint32_t v) const {
+    static const Side none;
+    return plane_of[v] == kNone ? none : planes[plane_of[v]];
+  }
 };
 
 // Of the vertices whose sides meet in a corner, the nearest to its corner takes it, in order of
 // that distance (ties by vertex); a corner within two of its shortest chamfer edges of one
 // already taken is the same corner. Returns the vertices that take one.
-std::vector<uint32_t> take_corners(const std::vector<CornerCandidate>& candidates) {
-  std::vector<uint32_t> order;
-  for (uint32_t v = 0; v < candidates.size(); ++v) {
-    if (candidates[v].distance2 < HUGE_VAL) order.push_back(v);
-  }
+// `candidates` holds (vertex, candidate) in vertex order; the result indexes it.
+std::vector<uint32_t> take_corners(
+    const std::vector<std::pair<uint32_t, CornerCandidate>>& candidates) {
+  std::vector<uint32_t> order(candidates.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    return candidates[a].distance2 < candidates[b].distance2 ||
-           (candidates[a].distance2 == candidates[b].distance2 && a < b);
+    const double da = candidates[a].second.distance2, db = candidates[b].second.distance2;
+    return da < db || (da == db && a < b);
   });
   std::vector<uint32_t> taken;
-  for (uint32_t v : order) {
-    const CornerCandidate& c = candidates[v];
+  for (uint32_t i : order) {
+    const CornerCandidate& c = candidates[i].second;
     bool same = false;
-    for (uint32_t w : taken) {
-      const glm::dvec3 d = candidates[w].point - c.point;
+    for (uint32_t j : taken) {
+      const glm::dvec3 d = candidates[j].second.point - c.point;
       same = same || glm::dot(d, d) <= 4 * c.shortest2;
     }
-    if (!same) taken.push_back(v);
+    if (!same) taken.push_back(i);
   }
   return taken;
 }
@@ -718,30 +734,37 @@ StripLabels label_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<T
                                  const std::vector<uint8_t>& kind, double cos_t,
                                  SharpenStats& out) {
   const auto nv = static_cast<uint32_t>(p.size());
-  StripLabels labels{
-      std::vector<uint8_t>(nv, 0), std::vector<Side>(nv), std::vector<uint32_t>(nv, kNone), {}};
-  // The targets come from the positions before any move; the moves go in vertex order.
-  std::vector<glm::dvec3> target(nv);
-  std::vector<CornerCandidate> candidates(nv);
-  SideSet sides(g, cos_t);
+  StripLabels labels{std::vector<uint8_t>(nv, 0),
+                     std::vector<uint8_t>(nv, 0),
+                     std::vector<uint32_t>(nv, kNone),
+                     {}};
+  // The targets come from the positions before any move; the moves go in vertex order. Only
+  // strip vertices have a target (in the order of `labels.planes`) or a corner candidate.
+  std::vector<std::pair<uint32_t, glm::dvec3>> targets;
+  std::vector<std::pair<uint32_t, CornerCandidate>> candidates;
+  SideSet sides(g, nv, cos_t);
   for (uint32_t v = 0; v < nv; ++v) {
-    labels.labelled[v] =
-        snap_target(p, triangles, topo, kind, v, sides, target[v], &labels.plane[v], &candidates[v])
-            ? 1
-            : 0;
+    glm::dvec3 target;
+    Side plane;
+    CornerCandidate corner;
+    if (!snap_target(p, triangles, topo, kind, v, sides, target, &plane, &corner)) continue;
+    labels.labelled[v] = 1;
+    labels.plane_of[v] = static_cast<uint32_t>(labels.planes.size());
+    labels.planes.push_back(plane);
+    targets.emplace_back(v, target);
+    if (corner.distance2 < HUGE_VAL) candidates.emplace_back(v, corner);
   }
-  for (uint32_t v : take_corners(candidates)) {
-    target[v] = candidates[v].point;
-    labels.corner[v] = static_cast<uint32_t>(labels.corners.size());
-    labels.corners.push_back(candidates[v].planes);
+  for (uint32_t i : take_corners(candidates)) {
+    const uint32_t v = candidates[i].first;
+    targets[labels.plane_of[v]].second = candidates[i].second.point;
+    labels.corner[v] = 1;
   }
-  for (uint32_t v = 0; v < nv; ++v) {
-    if (labels.labelled[v] == 0) continue;
-    if (move_keeping_faces(p, triangles, topo, g, v, target[v], kMinPartShape)) {
+  for (const auto& [v, target] : targets) {
+    if (move_keeping_faces(p, triangles, topo, g, v, target, kMinPartShape)) {
       ++out.snapped_vertices;
     } else {
       labels.labelled[v] = 0;
-      labels.corner[v] = kNone;
+      labels.corner[v] = 0;
     }
   }
   return labels;
@@ -766,9 +789,9 @@ CreasePoints crease_points(const std::vector<glm::dvec3>& p, const std::vector<T
     const uint32_t u = t[c % 3], w = t[(c % 3 + 1) % 3];
     if (labels.labelled[u] == 0 || labels.labelled[w] == 0) continue;
     // A corner vertex lies on its three planes: its edges are not cut.
-    if (labels.corner[u] != kNone || labels.corner[w] != kNone) continue;
-    const Side& a = labels.plane[u];
-    const Side& b = labels.plane[w];
+    if (labels.corner[u] != 0 || labels.corner[w] != 0) continue;
+    const Side& a = labels.plane(u);
+    const Side& b = labels.plane(w);
     if (!(glm::dot(a.unit, b.unit) < cos_t)) continue;
     const glm::dvec3 mid = 0.5 * (p[u] + p[w]);
     glm::dvec3 x;
@@ -831,7 +854,7 @@ void cut_face(const std::vector<glm::dvec3>& p, uint32_t nv, const Triangle& t, 
 glm::dvec3 corner_center(const std::vector<glm::dvec3>& p, const Triangle& t, uint32_t f,
                          const FaceGeometry& g, const StripLabels& labels, const CreasePoints& cp) {
   glm::dvec3 x;
-  if (meet_three(labels.plane[t[0]], labels.plane[t[1]], labels.plane[t[2]], x)) {
+  if (meet_three(labels.plane(t[0]), labels.plane(t[1]), labels.plane(t[2]), x)) {
     const glm::dvec3 d = x - g.centroid[f];
     if (glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest_edge2(p, t)) return x;
   }
