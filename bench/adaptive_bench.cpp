@@ -66,6 +66,12 @@ std::vector<Variant> variants() {
   v.push_back({"estimator smoothed", o});
   o.exponent = sww::SizingExponent::kSixth;
   v.push_back({"smoothed, exponent -1/6", o});
+  // The signalled variants (their codes aim at M's own curvature; retile() centres them).
+  o = base;
+  o.signal = sww::SizingSignal::kCodes;
+  v.push_back({"codes", o});
+  o.signal = sww::SizingSignal::kCombined;
+  v.push_back({"combined (derived + codes)", o});
   // SWW_VARIANTS=a,b keeps the variants whose name contains one of them.
   const char* only = std::getenv("SWW_VARIANTS");
   if (only == nullptr || *only == '\0') return v;
@@ -157,7 +163,8 @@ void equal_count(const char* model) {
       RetileOptions adaptive = options;
       adaptive.edge_length = uniform_result.edge_length;
       adaptive.adapt = v.adapt;
-      adaptive.adapt.reference_curvature = kappa;
+      // kCodes centres on M's median curvature, which retile() picks when none is given.
+      if (v.adapt.signal != sww::SizingSignal::kCodes) adaptive.adapt.reference_curvature = kappa;
       const CountRun a = at_count(*input, adaptive, target);
       if (!a.ok) {
         std::printf("  %-32s failed\n", v.name);

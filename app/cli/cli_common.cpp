@@ -42,10 +42,12 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
   cmd->add_option("--adapt-signal", adapt->signal,
                   "With --adapt: where L_g comes from: derived (from the decoded curvature, no "
                   "side information) or codes (the encoder sends one code per vertex, -1, 0 or "
-                  "+1 grading steps, chosen from the input's own curvature)")
+                  "+1 grading steps, chosen from the input's own curvature) or combined (the "
+                  "derived length corrected by such codes)")
       ->transform(CLI::CheckedTransformer(
           std::map<std::string, SizingSignal>{{"derived", SizingSignal::kDerived},
-                                              {"codes", SizingSignal::kCodes}},
+                                              {"codes", SizingSignal::kCodes},
+                                              {"combined", SizingSignal::kCombined}},
           CLI::ignore_case))
       ->capture_default_str();
 }
@@ -57,7 +59,7 @@ nlohmann::json adapt_json(const RetileResult& r) {
   const double median = l[l.size() / 2];
   const double unit = r.edge_length > 0 ? r.edge_length : 1;
   return {{"strength", r.sizing.strength / 100.0},
-          {"signal", r.sizing.signalled() ? "codes" : "derived"},
+          {"signal", r.sizing.signal_name()},
           {"range", r.sizing.enabled() ? r.sizing.range / 10.0 : 1.0},
           {"grading", 1 + r.sizing.grading / 64.0},
           {"reference_curvature", r.reference_curvature},

@@ -81,8 +81,12 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     }
     options->adapt_strength = *strength;
   } else if (flag == "--adapt-signal") {
-    if (value != "derived" && value != "codes") return bad_value(flag, "derived or codes", value);
-    options->adapt_signal = value == "codes" ? SizingSignal::kCodes : SizingSignal::kDerived;
+    if (value != "derived" && value != "codes" && value != "combined") {
+      return bad_value(flag, "derived, codes or combined", value);
+    }
+    options->adapt_signal = value == "codes"      ? SizingSignal::kCodes
+                            : value == "combined" ? SizingSignal::kCombined
+                                                  : SizingSignal::kDerived;
   } else if (flag == "--lift") {
     if (value != "auto" && value != "off") return bad_value(flag, "auto or off", value);
     options->auto_lift = value == "auto";
@@ -163,7 +167,8 @@ std::string viewer_usage() {
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
          "  --adapt S               adaptive edge length, strength 0..1 (default 0: uniform L)\n"
-         "  --adapt-signal derived|codes  L_g derived by the decoder or sent as codes\n"
+         "  --adapt-signal derived|codes|combined  L_g derived by the decoder, sent as codes, or "
+         "both\n"
          "  --lift auto|off         fit the decoder's lift to the input (default) or none\n"
          "  --sharpen auto|off      show M' sharpened as the file says (default) or unsharpened\n"
          "  --error-on coded|input  error view on M' (distance to M, default) or on M (to M')\n"

@@ -202,7 +202,8 @@ void ViewerApp::panel_retile() {
         "curved; 0: uniform L (the paper's)");
   }
   ImGui::BeginDisabled(adapt_strength_ <= 0.0f);
-  static const char* const kSignals[] = {"derived (no side info)", "codes (one per C vertex)"};
+  static const char* const kSignals[] = {"derived (no side info)", "codes (one per C vertex)",
+                                         "combined (derived + codes)"};
   changed |= ImGui::Combo("L_g signal", &adapt_signal_, kSignals, IM_ARRAYSIZE(kSignals));
   ImGui::EndDisabled();
   changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
@@ -249,7 +250,7 @@ void ViewerApp::panel_retile() {
                 100.0 * s.edge_length / diag, s.angle_bits);
     if (retiled_->sizing.enabled()) {
       ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min_, length_max_,
-                  retiled_->sizing.signalled() ? "signalled" : "derived");
+                  retiled_->sizing.signal_name());
     }
     ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled_->trials.size());
   } else if (model_) {

@@ -31,7 +31,8 @@
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
 //                      first vertices (the retiler rounded them to float)
 //     per further face the clers symbol (a 3-bit tree per context), then
-//       C   with a signalled sizing field (SizingSignal::kCodes), its code first (0..2 for
+//       C   with a signalled sizing field (SizingSignal kCodes, kCombined), its code first (0..2
+//       for
 //           -1..1, context: the previous code), which sets L_g and the tip's height; then
 //           the angle code's residual against the prediction, modulo 2^k, as a signed integer
 //           (zero flag = "the prediction is within tolerance", sign, magnitude), contexts by

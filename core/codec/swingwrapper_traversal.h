@@ -332,7 +332,7 @@ class SwTraversal {
       boundary_.mark_dummy(v);
       return boundary_.apply_c(v);
     }
-    if (header_.sizing.signalled()) SWW_RETURN_IF_ERROR(code_sizing(io, gate, values));
+    if (header_.sizing.signalled()) SWW_RETURN_IF_ERROR(code_sizing(io, values));
     SWW_RETURN_IF_ERROR(code_angle(io, p, values));
     if (header_.has_dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
     positions_.push_back(quantizer_.place_tip(p.frame, tip_height(gate_height_, values.height_code),
@@ -421,13 +421,13 @@ class SwTraversal {
 
   // A signalled field's code, which sets L_g (and the tip's height) for this C vertex.
   template <class IO>
-  Status code_sizing(IO& io, const ActiveBoundary::Gate& gate, FaceValues& values) {
+  Status code_sizing(IO& io, FaceValues& values) {
     uint32_t symbol = static_cast<uint32_t>(values.sizing_code + 1);
     io.tree(models_->sizing_code[last_sizing_symbol_], symbol, Part::kSizing);
     if (symbol > 2) return corrupt("sizing code " + std::to_string(symbol) + " is not 0..2");
     values.sizing_code = static_cast<int32_t>(symbol) - 1;
     last_sizing_symbol_ = symbol;
-    gate_length_ = sizing_.coded_length(gate.a, gate.b, values.sizing_code);
+    gate_length_ = sizing_.coded_length(gate_length_, values.sizing_code);  // from gate_length()
     gate_height_ = SizingField::height_of(gate_length_);
     return Status::ok();
   }

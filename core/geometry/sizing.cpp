@@ -60,7 +60,7 @@ Status check_sizing_params(const SizingParams& p, StatusCode code) {
   SWW_RETURN_IF_ERROR(
       check_in_range(p.grading, kMinSizingGrading, kMaxSizingGrading, "sizing grading", code));
   const int exponent = p.rule & 3, estimator = (p.rule >> 2) & 3;
-  if (exponent > 2 || estimator > 2 || (p.rule >> 4) > 1) {
+  if (exponent > 2 || estimator > 2 || (p.rule >> 4) > 2) {
     return Status(code, "sizing rule " + std::to_string(p.rule) + " is unknown");
   }
   return Status::ok();
@@ -217,14 +217,18 @@ double SizingField::estimate(uint32_t a, uint32_t b, uint32_t behind) const {
 }
 
 double SizingField::target_length(double x) const {
-  const double y = std::clamp(x / reference_, 1 / kMaxRatio, kMaxRatio);
+  return target_length(x, reference_);
+}
+
+double SizingField::target_length(double x, double reference) const {
+  const double y = std::clamp(x / reference, 1 / kMaxRatio, kMaxRatio);
   const double ratio = field_ratio(y, static_cast<SizingExponent>(params_.rule & 3));
   return edge_length_ * (1 + strength_ * (ratio - 1));
 }
 
 double SizingField::gate_length(uint32_t a, uint32_t b, uint32_t behind) {
   if (!params_.enabled()) return edge_length_;
-  if (params_.signalled()) return base_length(a, b);
+  if (params_.signalled() && !params_.combined()) return base_length(a, b);
   // The neighbours' lengths: the field moves from them by at most the grading factor.
   const double base = (vertex_length(a) + vertex_length(b)) / 2;
   double length = base;
@@ -239,16 +243,14 @@ double SizingField::base_length(uint32_t a, uint32_t b) const {
   return std::clamp(base, edge_length_ * lo_, edge_length_ * hi_);
 }
 
-double SizingField::coded_length(uint32_t a, uint32_t b, int code) const {
-  const double base = (vertex_length(a) + vertex_length(b)) / 2;
+double SizingField::coded_length(double base, int code) const {
   const double length = code > 0 ? base * grading_ : code < 0 ? base / grading_ : base;
   return std::clamp(length, edge_length_ * lo_, edge_length_ * hi_);
 }
 
-int SizingField::code_for(uint32_t a, uint32_t b, double target) const {
+int SizingField::code_for(double base, double target) const {
   // Past the range's ends a code would move nothing: aim at the nearest end.
   const double reachable = std::clamp(target, edge_length_ * lo_, edge_length_ * hi_);
-  const double base = base_length(a, b);
   const double off = std::log(reachable / base) / std::log(grading_);
   if (off > kCodeDeadZone) return 1;
   if (off < -kCodeDeadZone) return -1;

@@ -38,7 +38,14 @@ struct SizingParams {
   uint8_t rule =
       0;  // bits 0-1 the exponent (SizingExponent), 2-3 SizingEstimator, 4-5 SizingSignal
   bool enabled() const { return strength != 0; }
-  bool signalled() const { return enabled() && ((rule >> 4) & 3) == 1; }
+  // Whether the stream carries a code per C vertex (SizingSignal kCodes or kCombined).
+  bool signalled() const { return enabled() && (((rule >> 4) & 3) == 1 || ((rule >> 4) & 3) == 2); }
+  // Whether those codes correct the derived field (kCombined) rather than the neighbours' mean.
+  bool combined() const { return enabled() && ((rule >> 4) & 3) == 2; }
+  // The signal's name: "derived", "codes" or "combined".
+  const char* signal_name() const {
+    return combined() ? "combined" : signalled() ? "codes" : "derived";
+  }
 };
 
 constexpr uint8_t kMaxSizingStrength = 100;
@@ -64,6 +71,11 @@ enum class SizingSignal : uint8_t {
   // (retile/surface_curvature.h) towards the field h ∝ κ^-e; the decoder reads it before the
   // angle. The rule's exponent applies; its estimator is not used.
   kCodes = 1,
+  // The derived field corrected by a code per C vertex: L_g = (the kDerived length) · g^code,
+  // clamped to the range; the encoder picks each code as for kCodes, from M's own curvature
+  // (centred on M's median, which only the encoder needs), and the header's reference centres
+  // the derived part as for kDerived.
+  kCombined = 2,
 };
 
 // kCorruptData (or `code`) naming the first field out of range; strength 0 is always valid.
@@ -77,6 +89,9 @@ struct SizingOptions {
   double range = 2;                // 1.1..8
   double grading = 1.25;           // 1.016..2
   double reference_curvature = 0;  // > 0
+  // kCombined: the curvature of M that its codes' target is centred on (the encoder's alone;
+  // not in the header). 0: reference_curvature.
+  double code_reference_curvature = 0;
   SizingExponent exponent = SizingExponent::kThird;
   SizingEstimator estimator = SizingEstimator::kGateAndBehind;
   SizingSignal signal = SizingSignal::kDerived;
@@ -118,13 +133,16 @@ class SizingField {
   // The field's target for an estimate x = (κ L)²: L (1 + s ((x / x_ref)^(-e/2) - 1)), before
   // grading and clamping.
   double target_length(double x) const;
-  // kCodes: the gate vertices' mean length, clamped to the range (L_g for code 0), and L_g for
-  // a code in -1..1. gate_length() is base_length() with kCodes.
+  // The same for a reference x_ref of the encoder's own (kCombined's codes).
+  double target_length(double x, double reference) const;
+  // kCodes: the gate vertices' mean length, clamped to the range (L_g for code 0). With codes,
+  // gate_length() is the base that a code in -1..1 moves by grading steps: base_length() with
+  // kCodes, the derived length with kCombined; coded_length() is L_g for a code.
   double base_length(uint32_t a, uint32_t b) const;
-  double coded_length(uint32_t a, uint32_t b, int code) const;
+  double coded_length(double base, int code) const;
   // The code for a target length: ±1 when the target is more than 0.8 grading steps above or
   // below the base length, else 0 (the encoder's choice; the decoder only reads codes).
-  int code_for(uint32_t a, uint32_t b, double target) const;
+  int code_for(double base, double target) const;
   // L_g as the C tip's height, the expression both sides use.
   static double height_of(double length);
 

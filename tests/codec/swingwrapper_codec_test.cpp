@@ -432,6 +432,33 @@ TEST(SwingWrapperAdaptive, SignalledCodesRoundTripBitForBit) {
   }
 }
 
+// The combined variant: the derived field, corrected by one code per C vertex towards M's own
+// curvature. The decoder derives the same field and applies the same codes.
+TEST(SwingWrapperAdaptive, CombinedCodesCorrectTheDerivedFieldBitForBit) {
+  IndexedMesh ellipsoid = test::sphere(5);
+  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
+  RetileOptions options = adaptive_options(ellipsoid, 1500);
+  Result<RetileResult> derived = retile(ellipsoid, options);
+  options.adapt.signal = SizingSignal::kCombined;
+  Result<RetileResult> r = retile(ellipsoid, options);
+  ASSERT_TRUE(derived.is_ok()) << derived.status().message();
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_TRUE(r->sizing.combined());
+  EXPECT_STREQ(r->sizing.signal_name(), "combined");
+  EXPECT_EQ(r->reference_curvature, derived->reference_curvature);  // the same centre
+  ASSERT_EQ(r->sizing_codes.size(), r->angle_codes.size());
+  size_t moves = 0;
+  for (int8_t code : r->sizing_codes) moves += code != 0 ? 1 : 0;
+  EXPECT_GT(moves, 10u) << "the derived estimate misses M's curvature in places";
+  EXPECT_LT(moves, r->sizing_codes.size() / 2);
+  EXPECT_NE(r->c_lengths, derived->c_lengths);
+  expect_round_trip(*r);
+  SwingWrapperEncodeStats stats;
+  const std::vector<uint8_t> file = encode_or_die(*r, {}, &stats);
+  EXPECT_GT(stats.sizing_bytes, 0u);
+  expect_streams_byte_by_byte(file);
+}
+
 // At the same triangle count the signalled field places them better (L2 x triangles, which
 // corrects the small difference in count linearly), summed over three sizes: one retiling's
 // error moves by a few per cent with the details of its growth.
@@ -468,7 +495,7 @@ TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {
   ASSERT_TRUE(decode_swg(file).is_ok());
   // Payload bytes 2..6: strength, range, reference, grading, rule.
   const std::vector<std::pair<size_t, uint8_t>> edits = {
-      {2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0}, {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}, {6, 0x20}};
+      {2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0}, {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}, {6, 0x30}};
   for (const auto& [at, value] : edits) {
     Result<IndexedMesh> decoded = decode_swg(rewrap(file, at, value));
     ASSERT_FALSE(decoded.is_ok()) << "byte " << at << " = " << int{value};

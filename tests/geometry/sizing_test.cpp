@@ -56,7 +56,8 @@ TEST(Sizing, ParamsOutOfRangeAreRejected) {
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 0; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 65; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 3; }).code(), StatusCode::kCorruptData);
-  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x20; }).code(), StatusCode::kCorruptData);
+  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x30; }).code(), StatusCode::kCorruptData);
+  EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x20; }).is_ok());  // kCombined
   SizingOptions o;
   o.strength = 1;
   EXPECT_EQ(sizing_params(o, 1).status().code(), StatusCode::kInvalidArgument);  // no reference
