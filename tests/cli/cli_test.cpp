@@ -131,6 +131,24 @@ TEST_F(Cli, CornerClosingCanBeTurnedOff) {
   EXPECT_NE(bad.err.find("--corners"), std::string::npos) << bad.err;
 }
 
+// --adapt-signal names the field's source in --json, and the combined one's file decodes.
+TEST_F(Cli, AdaptSignalIsReported) {
+  const std::string in = asset("torus_g2.obj");
+  for (const char* signal : {"derived", "codes", "combined"}) {
+    CliRun r = run("encode " + in + " -o " + tmp("a.swg") + " --size 1500 --json --adapt 1 " +
+                   "--adapt-signal " + signal);
+    ASSERT_EQ(r.exit_code, 0) << signal << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["adapt"]["signal"].get<std::string>(), signal);
+    CliRun d = run("decode " + tmp("a.swg") + " -o " + tmp("a.obj"));
+    EXPECT_EQ(d.exit_code, 0) << signal << ": " << d.err;
+  }
+  CliRun bad = run("retile " + in + " -o " + tmp("a.obj") + " --triangles 900 --adapt 1 " +
+                   "--adapt-signal both");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--adapt-signal"), std::string::npos) << bad.err;
+}
+
 // A --largest search that finds no workable L stops at a bounded finest L (not at L / 1024,
 // which took minutes here) and reports the last failure, in --json and on stderr.
 TEST_F(Cli, LargestSearchThatFailsReportsItsLastFailure) {

@@ -51,6 +51,9 @@ TEST(ViewerOptions, ParsesTheAdaptiveEdgeLengthAndTheLift) {
   EXPECT_FALSE(options->auto_lift);
   EXPECT_FALSE(options->sharpen);
   EXPECT_TRUE(options->error_on_input);
+  options = parse_viewer_options({"--adapt-signal", "combined"});
+  ASSERT_TRUE(options.is_ok()) << options.status().message();
+  EXPECT_EQ(options->adapt_signal, SizingSignal::kCombined);
   options = parse_viewer_options({"--view", "lg"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_EQ(options->view, ViewKind::kLengths);
