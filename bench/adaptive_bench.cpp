@@ -72,6 +72,14 @@ std::vector<Variant> variants() {
   v.push_back({"codes", o});
   o.signal = sww::SizingSignal::kCombined;
   v.push_back({"combined (derived + codes)", o});
+  // The angle step matched to L_g.
+  o = base;
+  o.match_angle_step = true;
+  v.push_back({"matched angles", o});
+  o.signal = sww::SizingSignal::kCodes;
+  v.push_back({"codes, matched angles", o});
+  o.signal = sww::SizingSignal::kCombined;
+  v.push_back({"combined, matched angles", o});
   // SWW_VARIANTS=a,b keeps the variants whose name contains one of them.
   const char* only = std::getenv("SWW_VARIANTS");
   if (only == nullptr || *only == '\0') return v;

@@ -50,6 +50,12 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
                                               {"combined", SizingSignal::kCombined}},
           CLI::ignore_case))
       ->capture_default_str();
+  cmd->add_option("--adapt-angles", adapt->match_angle_step,
+                  "With --adapt: each angle's step fixed (k bits) or matched to L_g (k + 1 bits "
+                  "where L_g >= 1.19 L, k - 1 where L_g <= 0.84 L)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, bool>{{"fixed", false}, {"matched", true}}, CLI::ignore_case))
+      ->default_str("fixed");
 }
 
 nlohmann::json adapt_json(const RetileResult& r) {
@@ -60,6 +66,7 @@ nlohmann::json adapt_json(const RetileResult& r) {
   const double unit = r.edge_length > 0 ? r.edge_length : 1;
   return {{"strength", r.sizing.strength / 100.0},
           {"signal", r.sizing.signal_name()},
+          {"angles", r.sizing.matched_angles() ? "matched" : "fixed"},
           {"range", r.sizing.enabled() ? r.sizing.range / 10.0 : 1.0},
           {"grading", 1 + r.sizing.grading / 64.0},
           {"reference_curvature", r.reference_curvature},

@@ -32,7 +32,9 @@ namespace swingwrapper_internal {
 
 constexpr uint32_t kNoSymbol = kNumClersSymbols;
 constexpr uint32_t kSymbolContexts = 30 * (kNumClersSymbols + 1);
-constexpr uint32_t kResidualContexts = 5 * 3;
+// 5 sizes of the previous residual x 3 prediction neighbour counts, per angle bits of the
+// gate (k - 1, k, k + 1: matched angles; k alone otherwise).
+constexpr uint32_t kResidualContexts = 5 * 3 * 3;
 
 struct SwModels {
   BitTreeModel<1> hole[3];  // behind the gate: not a hole, a hole; a component's first face
@@ -144,6 +146,13 @@ class SwTraversal {
  public:
   SwTraversal(const SwingWrapperHeader& header)
       : header_(header), quantizer_(header.angle_bits), boundary_(false) {
+    if (header.sizing.matched_angles()) {
+      // The gates' quantizers for k - 1 and k + 1 (within the bits' range).
+      for (int d : {-1, 1}) {
+        const int bits = std::clamp(header.angle_bits + d, kMinAngleBits, kMaxAngleBits);
+        other_quantizers_.emplace_back(bits);
+      }
+    }
     boundary_.enable_opposites();
     models_ = std::make_unique<SwModels>();
   }
@@ -269,6 +278,24 @@ class SwTraversal {
       gate_length_ = edge_length_;
       gate_height_ = height_;
     }
+    gate_quantizer_ = 0;
+    if (header_.sizing.matched_angles()) {
+      const int bits = matched_angle_bits(gate_length_, edge_length_, header_.angle_bits);
+      gate_quantizer_ = bits < header_.angle_bits ? 1 : bits > header_.angle_bits ? 2 : 0;
+    }
+  }
+
+  // Quantizer i: 0 for k bits, 1 and 2 for k - 1 and k + 1 (matched angles).
+  const AngleQuantizer& quantizer(int i) const {
+    return i == 0 ? quantizer_ : other_quantizers_[static_cast<size_t>(i - 1)];
+  }
+  const AngleQuantizer& gate_quantizer() const { return quantizer(gate_quantizer_); }
+  // A code of quantizer `from` as the nearest code of the gate's.
+  uint32_t in_gate_bits(uint32_t code, int from) const {
+    const AngleQuantizer& q = gate_quantizer();
+    return from == gate_quantizer_ || quantizer(from).bits() == q.bits()
+               ? code
+               : q.quantize(quantizer(from).angle(code));
   }
 
   // The face's symbol, after its hole flag with dummy-vertex holes. Returns whether the face
@@ -335,8 +362,9 @@ class SwTraversal {
     if (header_.sizing.signalled()) SWW_RETURN_IF_ERROR(code_sizing(io, values));
     SWW_RETURN_IF_ERROR(code_angle(io, p, values));
     if (header_.has_dummies) SWW_RETURN_IF_ERROR(code_height(io, gate, values));
-    positions_.push_back(quantizer_.place_tip(p.frame, tip_height(gate_height_, values.height_code),
-                                              values.angle_code) +
+    positions_.push_back(gate_quantizer().place_tip(p.frame,
+                                                    tip_height(gate_height_, values.height_code),
+                                                    values.angle_code) +
                          tip_lateral(gate_height_, values.lateral_code) * p.frame.e);
     sizing_.set_vertex_length(v, gate_length_);
     return boundary_.apply_c(v);
@@ -368,13 +396,13 @@ class SwTraversal {
       case SwAnglePrediction::kZero:
         break;
       case SwAnglePrediction::kPrevious:
-        p.code = last_code_;
+        p.code = in_gate_bits(last_code_, last_quantizer_);
         break;
       case SwAnglePrediction::kNeighbours:
         p.code = neighbour_prediction(gate, &p.neighbours);
         break;
     }
-    p.tip = quantizer_.place_tip(p.frame, gate_height_, p.code);
+    p.tip = gate_quantizer().place_tip(p.frame, gate_height_, p.code);
     return p;
   }
 
@@ -395,8 +423,8 @@ class SwTraversal {
       ++count;
     }
     *used = count;
-    if (count == 0) return last_code_;
-    return quantizer_.quantize(sum / count);
+    if (count == 0) return in_gate_bits(last_code_, last_quantizer_);
+    return gate_quantizer().quantize(sum / count);
   }
 
   // Where the predicted tip falls relative to the L and R tips, with the previous symbol.
@@ -434,7 +462,7 @@ class SwTraversal {
 
   template <class IO>
   Status code_angle(IO& io, const Prediction& p, FaceValues& values) {
-    const int bits = header_.angle_bits;
+    const int bits = gate_quantizer().bits();
     const uint32_t mask = (1u << bits) - 1;
     const int32_t half = 1 << (bits - 1);
     int32_t residual = 0;
@@ -443,7 +471,9 @@ class SwTraversal {
           static_cast<int32_t>((values.angle_code - p.code + static_cast<uint32_t>(half)) & mask) -
           half;
     }
-    io.sint(models_->residual[residual_context(p)], residual, Part::kGeometry);
+    // The gate's bits pick the contexts' group (k alone: the first).
+    const uint32_t group = static_cast<uint32_t>(gate_quantizer_);
+    io.sint(models_->residual[residual_context(p) + 15 * group], residual, Part::kGeometry);
     if (residual < -half || residual >= half) {
       return corrupt("angle residual " + std::to_string(residual) + " exceeds " +
                      std::to_string(bits) + " bits");
@@ -451,6 +481,7 @@ class SwTraversal {
     values.angle_code = (p.code + static_cast<uint32_t>(residual)) & mask;
     prev_residual_ = residual;
     last_code_ = values.angle_code;
+    last_quantizer_ = gate_quantizer_;
     if (residual == 0) ++zero_residuals_;
     return Status::ok();
   }
@@ -527,7 +558,10 @@ class SwTraversal {
   }
 
   SwingWrapperHeader header_;
-  AngleQuantizer quantizer_;
+  AngleQuantizer quantizer_;                      // k bits
+  std::vector<AngleQuantizer> other_quantizers_;  // matched angles: k - 1 and k + 1
+  int gate_quantizer_ = 0;  // the current gate's, as quantizer() takes it (set_gate_length())
+  int last_quantizer_ = 0;  // last_code_'s
   ActiveBoundary boundary_;
   std::unique_ptr<SwModels> models_;
   uint32_t last_sizing_symbol_ = 1;  // the previous sizing code's symbol (1: code 0)

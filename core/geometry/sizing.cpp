@@ -8,6 +8,7 @@
 
 #include "common/checks.h"
 #include "common/numeric.h"
+#include "geometry/dihedral.h"
 
 namespace sww {
 namespace {
@@ -60,10 +61,17 @@ Status check_sizing_params(const SizingParams& p, StatusCode code) {
   SWW_RETURN_IF_ERROR(
       check_in_range(p.grading, kMinSizingGrading, kMaxSizingGrading, "sizing grading", code));
   const int exponent = p.rule & 3, estimator = (p.rule >> 2) & 3;
-  if (exponent > 2 || estimator > 2 || (p.rule >> 4) > 2) {
+  if (exponent > 2 || estimator > 2 || ((p.rule >> 4) & 3) > 2 || (p.rule & 0x80) != 0) {
     return Status(code, "sizing rule " + std::to_string(p.rule) + " is unknown");
   }
   return Status::ok();
+}
+
+int matched_angle_bits(double length, double edge_length, int k) {
+  const double r = length / edge_length;
+  const double r4 = (r * r) * (r * r);
+  const int bits = r4 >= 2 ? k + 1 : 2 * r4 <= 1 ? k - 1 : k;
+  return std::clamp(bits, kMinAngleBits, kMaxAngleBits);
 }
 
 uint8_t sizing_reference_code(double x) {
@@ -111,9 +119,9 @@ Result<SizingParams> sizing_params(const SizingOptions& o, double edge_length) {
   p.grading = static_cast<uint8_t>(std::lround((o.grading - 1) * 64));
   const double kl = o.reference_curvature * edge_length;
   p.reference = sizing_reference_code(kl * kl);
-  p.rule = static_cast<uint8_t>(static_cast<uint8_t>(o.exponent) |
-                                (static_cast<uint8_t>(o.estimator) << 2) |
-                                (static_cast<uint8_t>(o.signal) << 4));
+  p.rule = static_cast<uint8_t>(
+      static_cast<uint8_t>(o.exponent) | (static_cast<uint8_t>(o.estimator) << 2) |
+      (static_cast<uint8_t>(o.signal) << 4) | (o.match_angle_step ? 0x40 : 0));
   SWW_RETURN_IF_ERROR(check_sizing_params(p, StatusCode::kInvalidArgument));
   return p;
 }

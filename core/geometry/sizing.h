@@ -35,13 +35,16 @@ struct SizingParams {
   uint8_t range = 20;     // r = range / 10 = h_max / h_min, kMinSizingRange..kMaxSizingRange
   uint8_t reference = 0;  // x_ref = 2^((reference - 160) / 8), 1..255
   uint8_t grading = 16;   // g = 1 + grading / 64: L_g within a factor g of its gate's lengths
-  uint8_t rule =
-      0;  // bits 0-1 the exponent (SizingExponent), 2-3 SizingEstimator, 4-5 SizingSignal
+  // bits 0-1 the exponent (SizingExponent), 2-3 SizingEstimator, 4-5 SizingSignal, 6 the angle
+  // step matched to L_g (matched_angle_bits()); bit 7 is 0
+  uint8_t rule = 0;
   bool enabled() const { return strength != 0; }
   // Whether the stream carries a code per C vertex (SizingSignal kCodes or kCombined).
   bool signalled() const { return enabled() && (((rule >> 4) & 3) == 1 || ((rule >> 4) & 3) == 2); }
   // Whether those codes correct the derived field (kCombined) rather than the neighbours' mean.
   bool combined() const { return enabled() && ((rule >> 4) & 3) == 2; }
+  // Whether each C vertex's angle bits follow its L_g (matched_angle_bits()).
+  bool matched_angles() const { return enabled() && (rule & 0x40) != 0; }
   // The signal's name: "derived", "codes" or "combined".
   const char* signal_name() const {
     return combined() ? "combined" : signalled() ? "codes" : "derived";
@@ -78,6 +81,14 @@ enum class SizingSignal : uint8_t {
   kCombined = 2,
 };
 
+// With matched angles, the bits of a C vertex's angle whose gate has length `length` (before a
+// signalled code moves it), for k bits at L: k + 1 when length^4 >= 2 L^4, k - 1 when
+// length^4 <= L^4 / 2, else k, within kMinAngleBits..kMaxAngleBits. The step so follows
+// (L / L_g)^2 to within a factor of 2^(1/2): a tip's error (∝ L_g · step) weighs by the area
+// it moves (∝ L_g^2), its bits go as -log2(step), and the error per bit is the same everywhere
+// when the step is ∝ L_g^-2. Comparisons only, so that it is exact everywhere.
+int matched_angle_bits(double length, double edge_length, int k);
+
 // kCorruptData (or `code`) naming the first field out of range; strength 0 is always valid.
 Status check_sizing_params(const SizingParams& params, StatusCode code = StatusCode::kCorruptData);
 
@@ -92,6 +103,7 @@ struct SizingOptions {
   // kCombined: the curvature of M that its codes' target is centred on (the encoder's alone;
   // not in the header). 0: reference_curvature.
   double code_reference_curvature = 0;
+  bool match_angle_step = false;  // SizingParams::matched_angles()
   SizingExponent exponent = SizingExponent::kThird;
   SizingEstimator estimator = SizingEstimator::kGateAndBehind;
   SizingSignal signal = SizingSignal::kDerived;

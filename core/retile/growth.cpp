@@ -53,6 +53,12 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
   // Retiler::create checked the options; a field it could not build stays uniform.
   const Result<SizingParams> params = sizing_params(options.adapt, options.edge_length);
   if (params.is_ok()) sizing_params_ = *params;
+  if (sizing_params_.matched_angles()) {
+    for (int d : {-1, 1}) {
+      other_quantizers_.emplace_back(
+          std::clamp(options.angle_bits + d, kMinAngleBits, kMaxAngleBits));
+    }
+  }
   if (sizing_params_.signalled()) {
     curvature_ = std::make_unique<SurfaceCurvature>(surface_mesh, real_vertices,
                                                     options.edge_length, options.edge_length);
@@ -174,8 +180,14 @@ void Growth::size_gate(const ActiveBoundary::Gate& gate) {
   const double x = sizing_.estimate(gate.a, gate.b, gate.behind);
   if (x >= 0) grown_.estimates.push_back(x);
   scale_ = uniform_;
+  gate_quantizer_ = 0;
   if (!sizing_.params().enabled()) return;
   double l = sizing_.gate_length(gate.a, gate.b, gate.behind);
+  if (sizing_.params().matched_angles()) {
+    // From the length before a code moves it, as the decoder can.
+    const int bits = matched_angle_bits(l, sizing_.edge_length(), options_.angle_bits);
+    gate_quantizer_ = bits < options_.angle_bits ? 1 : bits > options_.angle_bits ? 2 : 0;
+  }
   if (curvature_) {
     // The signalled field: the code towards M's own curvature at the gate's midpoint.
     const double at = curvature_->at((grown_.positions[gate.a] + grown_.positions[gate.b]) / 2.0);
@@ -406,7 +418,10 @@ void Growth::try_corner_closing(const Candidate* chosen, StepWork* work, Rejecti
 bool Growth::try_new_vertex(const GateFrame& frame, const Candidate& chosen, StepWork* work,
                             Rejection* why) {
   if (avoided(RetileOptions::Avoid::kNewTip)) return false;
-  const uint32_t code = quantizer_.quantize(tip_angle(frame, chosen.point));
+  const AngleQuantizer& quantizer =
+      gate_quantizer_ == 0 ? quantizer_
+                           : other_quantizers_[static_cast<size_t>(gate_quantizer_ - 1)];
+  const uint32_t code = quantizer.quantize(tip_angle(frame, chosen.point));
   // A tip on M's boundary stands where the boundary is: quantized height in the bisecting
   // plane and offset along the gate.
   uint32_t height_code = 0;
@@ -418,7 +433,7 @@ bool Growth::try_new_vertex(const GateFrame& frame, const Candidate& chosen, Ste
                                                glm::dot(x, frame.w) * glm::dot(x, frame.w)));
     lateral_code = tip_lateral_code(h, glm::dot(x, frame.e));
   }
-  const glm::dvec3 decoded = quantizer_.place_tip(frame, tip_height(h, height_code), code) +
+  const glm::dvec3 decoded = quantizer.place_tip(frame, tip_height(h, height_code), code) +
                              tip_lateral(h, lateral_code) * frame.e;
   const VH vh = surface_.insert_point(chosen.point, chosen.edge, chosen.face);
   if (surface_.sample_of(vh) >= 0) return false;

@@ -459,6 +459,35 @@ TEST(SwingWrapperAdaptive, CombinedCodesCorrectTheDerivedFieldBitForBit) {
   expect_streams_byte_by_byte(file);
 }
 
+// Matched angles: each C vertex's angle takes one bit more or fewer where its L_g is far from L,
+// on both sides alike, with each of the three signals.
+TEST(SwingWrapperAdaptive, MatchedAngleStepRoundTripsBitForBit) {
+  IndexedMesh ellipsoid = test::sphere(5);
+  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
+  for (SizingSignal signal :
+       {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kCombined}) {
+    RetileOptions options = adaptive_options(ellipsoid, 1500);
+    options.adapt.signal = signal;
+    options.adapt.range = 3;  // L_g reaches past 2^(1/4) L either way
+    Result<RetileResult> fixed = retile(ellipsoid, options);
+    options.adapt.match_angle_step = true;
+    Result<RetileResult> r = retile(ellipsoid, options);
+    ASSERT_TRUE(fixed.is_ok()) << fixed.status().message();
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    ASSERT_TRUE(r->sizing.matched_angles());
+    size_t finer = 0, coarser = 0;
+    for (double l : r->c_lengths) {
+      const int bits = matched_angle_bits(l, r->edge_length, options.angle_bits);
+      finer += bits > options.angle_bits ? 1 : 0;
+      coarser += bits < options.angle_bits ? 1 : 0;
+    }
+    EXPECT_GT(finer + coarser, 10u) << "some gates should change their bits";
+    EXPECT_NE(r->mesh.positions, fixed->mesh.positions);
+    expect_round_trip(*r);
+    expect_streams_byte_by_byte(encode_or_die(*r));
+  }
+}
+
 // At the same triangle count the signalled field places them better (L2 x triangles, which
 // corrects the small difference in count linearly), summed over three sizes: one retiling's
 // error moves by a few per cent with the details of its growth.

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "geometry/dihedral.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {
@@ -58,6 +59,8 @@ TEST(Sizing, ParamsOutOfRangeAreRejected) {
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 3; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x30; }).code(), StatusCode::kCorruptData);
   EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x20; }).is_ok());  // kCombined
+  EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x40; }).is_ok());  // matched angles
+  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x80; }).code(), StatusCode::kCorruptData);
   SizingOptions o;
   o.strength = 1;
   EXPECT_EQ(sizing_params(o, 1).status().code(), StatusCode::kInvalidArgument);  // no reference
@@ -66,6 +69,30 @@ TEST(Sizing, ParamsOutOfRangeAreRejected) {
   EXPECT_EQ(sizing_params(o, 1).status().code(), StatusCode::kInvalidArgument);
   o.strength = 0;
   EXPECT_FALSE(sizing_params(o, 1)->enabled());
+}
+
+// One bit more from L_g = 2^(1/4) L, one fewer from 2^(-1/4) L, within the bits' range.
+TEST(Sizing, MatchedAngleBits) {
+  const double q = std::sqrt(std::sqrt(2.0));  // 2^(1/4), rounded
+  EXPECT_EQ(matched_angle_bits(1.0, 1.0, 6), 6);
+  EXPECT_EQ(matched_angle_bits(1.1, 1.0, 6), 6);
+  EXPECT_EQ(matched_angle_bits(0.9, 1.0, 6), 6);
+  EXPECT_EQ(matched_angle_bits(1.2 * 0.5, 0.5, 6), 7);
+  EXPECT_EQ(matched_angle_bits(0.8 * 0.5, 0.5, 6), 5);
+  EXPECT_EQ(matched_angle_bits(1.02 * q, 1.0, 6), 7);
+  EXPECT_EQ(matched_angle_bits(0.98 * q, 1.0, 6), 6);
+  EXPECT_EQ(matched_angle_bits(2.8, 1.0, 6), 7);  // one bit at most
+  EXPECT_EQ(matched_angle_bits(0.3, 1.0, kMinAngleBits), kMinAngleBits);
+  EXPECT_EQ(matched_angle_bits(3.0, 1.0, kMaxAngleBits), kMaxAngleBits);
+  SizingOptions o;
+  o.strength = 1;
+  o.reference_curvature = 1;
+  o.match_angle_step = true;
+  Result<SizingParams> p = sizing_params(o, 0.1);
+  ASSERT_TRUE(p.is_ok()) << p.status().message();
+  EXPECT_TRUE(p->matched_angles());
+  o.match_angle_step = false;
+  EXPECT_FALSE(sizing_params(o, 0.1)->matched_angles());
 }
 
 TEST(Sizing, UniformWhenOff) {
