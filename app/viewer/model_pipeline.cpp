@@ -243,6 +243,7 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   codec.auto_angle_bits = settings.auto_angle_bits;
   codec.retile.adapt.strength = settings.adapt_strength;
   codec.retile.adapt.signal = settings.adapt_signal;
+  codec.retile.adapt.match_angle_step = settings.adapt_matched_angles;
   codec.auto_lift = settings.auto_lift;
   codec.codec.lift = 0;
   TargetSizeOptions target;

@@ -47,7 +47,8 @@ struct RetileSettings {
   // L_g comes from (derived by the decoder, or one signalled code per C vertex).
   double adapt_strength = 0;
   SizingSignal adapt_signal = SizingSignal::kDerived;
-  bool auto_lift = true;  // the encoder fits the lift strength; false: no lift
+  bool adapt_matched_angles = false;  // the angle step matched to L_g (SizingOptions)
+  bool auto_lift = true;              // the encoder fits the lift strength; false: no lift
 };
 
 // The sharpened M' (geometry/sharpen.h) of a flagged file: what a decoder delivers by default.

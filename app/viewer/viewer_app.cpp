@@ -49,6 +49,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   angle_bits_ = options.angle_bits;
   adapt_strength_ = static_cast<float>(options.adapt_strength);
   adapt_signal_ = static_cast<int>(options.adapt_signal);
+  adapt_matched_angles_ = options.adapt_matched_angles;
   auto_lift_ = options.auto_lift;
   sharpen_ = options.sharpen;
   error_on_input_ = options.error_on_input;
@@ -77,6 +78,7 @@ RetileSettings ViewerApp::current_settings() const {
   s.angle_bits = angle_bits_;
   s.adapt_strength = adapt_strength_;
   s.adapt_signal = static_cast<SizingSignal>(adapt_signal_);
+  s.adapt_matched_angles = adapt_matched_angles_;
   s.auto_lift = auto_lift_;
   return s;
 }
@@ -95,6 +97,7 @@ RetileOptions ViewerApp::step_through_options() const {
     if (retiled_->sizing.enabled() && retiled_->reference_curvature > 0) {
       options.adapt.strength = retiled_->settings.adapt_strength;
       options.adapt.signal = retiled_->settings.adapt_signal;
+      options.adapt.match_angle_step = retiled_->settings.adapt_matched_angles;
       options.adapt.reference_curvature = retiled_->reference_curvature;
     }
     return options;

@@ -87,6 +87,9 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     options->adapt_signal = value == "codes"      ? SizingSignal::kCodes
                             : value == "combined" ? SizingSignal::kCombined
                                                   : SizingSignal::kDerived;
+  } else if (flag == "--adapt-angles") {
+    if (value != "fixed" && value != "matched") return bad_value(flag, "fixed or matched", value);
+    options->adapt_matched_angles = value == "matched";
   } else if (flag == "--lift") {
     if (value != "auto" && value != "off") return bad_value(flag, "auto or off", value);
     options->auto_lift = value == "auto";
@@ -169,6 +172,7 @@ std::string viewer_usage() {
          "  --adapt S               adaptive edge length, strength 0..1 (default 0: uniform L)\n"
          "  --adapt-signal derived|codes|combined  L_g derived by the decoder, sent as codes, or "
          "both\n"
+         "  --adapt-angles fixed|matched  each angle's step fixed or matched to L_g\n"
          "  --lift auto|off         fit the decoder's lift to the input (default) or none\n"
          "  --sharpen auto|off      show M' sharpened as the file says (default) or unsharpened\n"
          "  --error-on coded|input  error view on M' (distance to M, default) or on M (to M')\n"

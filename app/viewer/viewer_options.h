@@ -40,6 +40,7 @@ struct ViewerOptions {
   int angle_bits = 8;
   double adapt_strength = 0;  // the adaptive edge length's strength 0..1 (0: uniform L)
   SizingSignal adapt_signal = SizingSignal::kDerived;
+  bool adapt_matched_angles = false;
   bool auto_lift = true;  // the encoder fits the lift; false: no lift
   // The views and the stream show M' sharpened as the file says; false: unsharpened.
   bool sharpen = true;

@@ -205,6 +205,10 @@ void ViewerApp::panel_retile() {
   static const char* const kSignals[] = {"derived (no side info)", "codes (one per C vertex)",
                                          "combined (derived + codes)"};
   changed |= ImGui::Combo("L_g signal", &adapt_signal_, kSignals, IM_ARRAYSIZE(kSignals));
+  changed |= ImGui::Checkbox("angle step matched to L_g", &adapt_matched_angles_);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("one angle bit more where L_g >= 1.19 L, one fewer where L_g <= 0.84 L");
+  }
   ImGui::EndDisabled();
   changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
   if (ImGui::IsItemHovered()) {

@@ -51,9 +51,11 @@ TEST(ViewerOptions, ParsesTheAdaptiveEdgeLengthAndTheLift) {
   EXPECT_FALSE(options->auto_lift);
   EXPECT_FALSE(options->sharpen);
   EXPECT_TRUE(options->error_on_input);
-  options = parse_viewer_options({"--adapt-signal", "combined"});
+  options = parse_viewer_options({"--adapt-signal", "combined", "--adapt-angles", "matched"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_EQ(options->adapt_signal, SizingSignal::kCombined);
+  EXPECT_TRUE(options->adapt_matched_angles);
+  EXPECT_FALSE(parse_viewer_options({"--adapt-angles", "on"}).is_ok());
   options = parse_viewer_options({"--view", "lg"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
   EXPECT_EQ(options->view, ViewKind::kLengths);
