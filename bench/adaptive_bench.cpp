@@ -72,6 +72,11 @@ std::vector<Variant> variants() {
   v.push_back({"codes", o});
   o.signal = sww::SizingSignal::kCombined;
   v.push_back({"combined (derived + codes)", o});
+  o = base;
+  o.signal = sww::SizingSignal::kDerivedSteps;
+  v.push_back({"steps", o});
+  o.match_angle_step = true;
+  v.push_back({"steps, matched angles", o});
   // The angle step matched to L_g.
   o = base;
   o.match_angle_step = true;
@@ -194,7 +199,7 @@ void equal_bytes(const char* model, size_t bytes) {
   std::printf("%s at %zu bytes:\n", model, bytes);
   std::vector<Variant> all = {{"uniform", SizingOptions{}}};
   for (const Variant& v : variants()) all.push_back(v);
-  double uniform_l2 = 0;
+  double uniform_l2 = 0, uniform_l2_bytes = 0;
   for (const Variant& v : all) {
     sww::SwingWrapperEncodeSettings settings;
     settings.retile.adapt = v.adapt;
@@ -206,11 +211,18 @@ void equal_bytes(const char* model, size_t bytes) {
       continue;
     }
     const double l2 = l2_pct(*input, r->best.retiled);
-    if (v.adapt.strength == 0) uniform_l2 = l2;
+    // L2 x bytes corrects the rate control's few per cent of miss (L2 goes about as 1 / bytes).
+    const double l2_bytes = l2 * static_cast<double>(r->best.file.size());
+    if (v.adapt.strength == 0) {
+      uniform_l2 = l2;
+      uniform_l2_bytes = l2_bytes;
+    }
     std::printf(
-        "  %-32s %6zu B (%zu trials%s)  %6zu tris  L2 %.4f%%  ratio %.3f  valence6 %.1f%%\n",
+        "  %-32s %6zu B (%zu trials%s)  %6zu tris  L2 %.4f%%  ratio %.3f  L2 x bytes %.3f  "
+        "valence6 %.1f%%\n",
         v.name, r->best.file.size(), r->trials.size(), r->within_tolerance ? "" : ", MISSED",
         r->best.retiled.mesh.num_triangles(), l2, uniform_l2 > 0 ? l2 / uniform_l2 : 0,
+        uniform_l2_bytes > 0 ? l2_bytes / uniform_l2_bytes : 0,
         100 * r->best.retiled.stats.valence6_fraction);
     std::fflush(stdout);
   }

@@ -43,11 +43,13 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
                   "With --adapt: where L_g comes from: derived (from the decoded curvature, no "
                   "side information) or codes (the encoder sends one code per vertex, -1, 0 or "
                   "+1 grading steps, chosen from the input's own curvature) or combined (the "
-                  "derived length corrected by such codes)")
+                  "derived length corrected by such codes) or steps (derived, in whole grading "
+                  "steps)")
       ->transform(CLI::CheckedTransformer(
           std::map<std::string, SizingSignal>{{"derived", SizingSignal::kDerived},
                                               {"codes", SizingSignal::kCodes},
-                                              {"combined", SizingSignal::kCombined}},
+                                              {"combined", SizingSignal::kCombined},
+                                              {"steps", SizingSignal::kDerivedSteps}},
           CLI::ignore_case))
       ->capture_default_str();
   cmd->add_option("--adapt-angles", adapt->match_angle_step,

@@ -81,11 +81,12 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     }
     options->adapt_strength = *strength;
   } else if (flag == "--adapt-signal") {
-    if (value != "derived" && value != "codes" && value != "combined") {
-      return bad_value(flag, "derived, codes or combined", value);
+    if (value != "derived" && value != "codes" && value != "combined" && value != "steps") {
+      return bad_value(flag, "derived, codes, combined or steps", value);
     }
     options->adapt_signal = value == "codes"      ? SizingSignal::kCodes
                             : value == "combined" ? SizingSignal::kCombined
+                            : value == "steps"    ? SizingSignal::kDerivedSteps
                                                   : SizingSignal::kDerived;
   } else if (flag == "--adapt-angles") {
     if (value != "fixed" && value != "matched") return bad_value(flag, "fixed or matched", value);
@@ -170,8 +171,8 @@ std::string viewer_usage() {
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
          "  --adapt S               adaptive edge length, strength 0..1 (default 0: uniform L)\n"
-         "  --adapt-signal derived|codes|combined  L_g derived by the decoder, sent as codes, or "
-         "both\n"
+         "  --adapt-signal derived|codes|combined|steps  L_g derived by the decoder, sent as "
+         "codes, both, or derived in whole steps\n"
          "  --adapt-angles fixed|matched  each angle's step fixed or matched to L_g\n"
          "  --lift auto|off         fit the decoder's lift to the input (default) or none\n"
          "  --sharpen auto|off      show M' sharpened as the file says (default) or unsharpened\n"

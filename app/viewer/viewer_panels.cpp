@@ -203,7 +203,8 @@ void ViewerApp::panel_retile() {
   }
   ImGui::BeginDisabled(adapt_strength_ <= 0.0f);
   static const char* const kSignals[] = {"derived (no side info)", "codes (one per C vertex)",
-                                         "combined (derived + codes)"};
+                                         "combined (derived + codes)",
+                                         "steps (derived, whole steps)"};
   changed |= ImGui::Combo("L_g signal", &adapt_signal_, kSignals, IM_ARRAYSIZE(kSignals));
   changed |= ImGui::Checkbox("angle step matched to L_g", &adapt_matched_angles_);
   if (ImGui::IsItemHovered()) {

@@ -61,7 +61,7 @@ Status check_sizing_params(const SizingParams& p, StatusCode code) {
   SWW_RETURN_IF_ERROR(
       check_in_range(p.grading, kMinSizingGrading, kMaxSizingGrading, "sizing grading", code));
   const int exponent = p.rule & 3, estimator = (p.rule >> 2) & 3;
-  if (exponent > 2 || estimator > 2 || ((p.rule >> 4) & 3) > 2 || (p.rule & 0x80) != 0) {
+  if (exponent > 2 || estimator > 2 || (p.rule & 0x80) != 0) {
     return Status(code, "sizing rule " + std::to_string(p.rule) + " is unknown");
   }
   return Status::ok();
@@ -242,6 +242,16 @@ double SizingField::gate_length(uint32_t a, uint32_t b, uint32_t behind) {
   double length = base;
   const double x = estimate(a, b, behind);
   last_estimate_ = x;
+  if (params_.derived_steps()) {
+    if (x < 0) return base_length(a, b);
+    // A step when the target is past g^0.8 of the base either way: ratio^5 against g^4.
+    const double lo = edge_length_ * lo_, hi = edge_length_ * hi_;
+    const double ratio = std::clamp(target_length(x), lo, hi) / base;
+    const double g2 = grading_ * grading_, g4 = g2 * g2;
+    const double r2 = ratio * ratio, r5 = r2 * r2 * ratio;
+    const int code = r5 > g4 ? 1 : r5 * g4 < 1 ? -1 : 0;
+    return coded_length(base, code);
+  }
   if (x >= 0) length = std::clamp(target_length(x), base / grading_, base * grading_);
   return std::clamp(length, edge_length_ * lo_, edge_length_ * hi_);
 }

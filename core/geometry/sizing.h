@@ -45,9 +45,11 @@ struct SizingParams {
   bool combined() const { return enabled() && ((rule >> 4) & 3) == 2; }
   // Whether each C vertex's angle bits follow its L_g (matched_angle_bits()).
   bool matched_angles() const { return enabled() && (rule & 0x40) != 0; }
-  // The signal's name: "derived", "codes" or "combined".
+  // Whether L_g moves in whole grading steps from the derived estimate (kDerivedSteps).
+  bool derived_steps() const { return enabled() && ((rule >> 4) & 3) == 3; }
+  // The signal's name: "derived", "codes", "combined" or "steps".
   const char* signal_name() const {
-    return combined() ? "combined" : signalled() ? "codes" : "derived";
+    return combined() ? "combined" : signalled() ? "codes" : derived_steps() ? "steps" : "derived";
   }
 };
 
@@ -79,6 +81,11 @@ enum class SizingSignal : uint8_t {
   // (centred on M's median, which only the encoder needs), and the header's reference centres
   // the derived part as for kDerived.
   kCombined = 2,
+  // The derived field in grading steps, with no side information: L_g is the gate vertices'
+  // mean length, or one grading step shorter or longer when the decoded estimate's target lies
+  // more than 0.8 steps away (the encoder's rule for kCodes, on the decoded curvature): where
+  // the field is even, neighbours keep the same length.
+  kDerivedSteps = 3,
 };
 
 // With matched angles, the bits of a C vertex's angle whose gate has length `length` (before a

@@ -134,7 +134,7 @@ TEST_F(Cli, CornerClosingCanBeTurnedOff) {
 // --adapt-signal names the field's source in --json, and the combined one's file decodes.
 TEST_F(Cli, AdaptSignalIsReported) {
   const std::string in = asset("torus_g2.obj");
-  for (const char* signal : {"derived", "codes", "combined"}) {
+  for (const char* signal : {"derived", "codes", "combined", "steps"}) {
     CliRun r = run("encode " + in + " -o " + tmp("a.swg") + " --size 1500 --json --adapt 1 " +
                    "--adapt-signal " + signal);
     ASSERT_EQ(r.exit_code, 0) << signal << ": " << r.err;

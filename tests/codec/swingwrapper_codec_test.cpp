@@ -459,6 +459,34 @@ TEST(SwingWrapperAdaptive, CombinedCodesCorrectTheDerivedFieldBitForBit) {
   expect_streams_byte_by_byte(file);
 }
 
+// The derived field in whole grading steps: no side information, and the decoder takes the same
+// steps.
+TEST(SwingWrapperAdaptive, DerivedStepsRoundTripBitForBit) {
+  IndexedMesh ellipsoid = test::sphere(5);
+  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
+  RetileOptions options = adaptive_options(ellipsoid, 1500);
+  Result<RetileResult> graded = retile(ellipsoid, options);
+  options.adapt.signal = SizingSignal::kDerivedSteps;
+  Result<RetileResult> r = retile(ellipsoid, options);
+  ASSERT_TRUE(graded.is_ok()) << graded.status().message();
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_TRUE(r->sizing.derived_steps());
+  EXPECT_FALSE(r->sizing.signalled());
+  EXPECT_TRUE(r->sizing_codes.empty());
+  double lo = 1e30, hi = 0;
+  for (double l : r->c_lengths) {
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  EXPECT_GT(hi, 1.15 * lo) << "the field should move";
+  EXPECT_NE(r->c_lengths, graded->c_lengths);
+  SwingWrapperEncodeStats stats;
+  const std::vector<uint8_t> file = encode_or_die(*r, {}, &stats);
+  EXPECT_EQ(stats.sizing_bytes, 0u);
+  expect_round_trip(*r);
+  expect_streams_byte_by_byte(file);
+}
+
 // Matched angles: each C vertex's angle takes one bit more or fewer where its L_g is far from L,
 // on both sides alike, with each of the three signals.
 TEST(SwingWrapperAdaptive, MatchedAngleStepRoundTripsBitForBit) {
@@ -524,7 +552,7 @@ TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {
   ASSERT_TRUE(decode_swg(file).is_ok());
   // Payload bytes 2..6: strength, range, reference, grading, rule.
   const std::vector<std::pair<size_t, uint8_t>> edits = {
-      {2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0}, {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}, {6, 0x30}};
+      {2, 0}, {2, 101}, {3, 5}, {3, 200}, {4, 0}, {5, 0}, {5, 100}, {6, 3}, {6, 0xf0}, {6, 0x80}};
   for (const auto& [at, value] : edits) {
     Result<IndexedMesh> decoded = decode_swg(rewrap(file, at, value));
     ASSERT_FALSE(decoded.is_ok()) << "byte " << at << " = " << int{value};

@@ -57,8 +57,8 @@ TEST(Sizing, ParamsOutOfRangeAreRejected) {
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 0; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 65; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 3; }).code(), StatusCode::kCorruptData);
-  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x30; }).code(), StatusCode::kCorruptData);
   EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x20; }).is_ok());  // kCombined
+  EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x30; }).is_ok());  // kDerivedSteps
   EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x40; }).is_ok());  // matched angles
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x80; }).code(), StatusCode::kCorruptData);
   SizingOptions o;
