@@ -31,12 +31,12 @@
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
 //                      first vertices (the retiler rounded them to float)
 //     per further face the clers symbol (a 3-bit tree per context), then
-//       C   with a signalled sizing field (SizingSignal kCodes, kCombined), its code first (0..2
-//       for
-//           -1..1, context: the previous code), which sets L_g and the tip's height; then
-//           the angle code's residual against the prediction, modulo 2^k, as a signed integer
-//           (zero flag = "the prediction is within tolerance", sign, magnitude), contexts by
-//           the previous residual's size and by how many neighbours the prediction used;
+//       C   with a signalled sizing field (SizingSignal kCodes, kCombined), its code first
+//           (0..2 for -1..1, context: the previous code), which sets L_g and the tip's height;
+//           then the angle code's residual against the prediction, modulo 2^k (2^(k +- 1) at
+//           gates whose bits matched_angle_bits() moves), as a signed integer (zero flag = "the
+//           prediction is within tolerance", sign, magnitude), contexts by the previous
+//           residual's size, by how many neighbours the prediction used and by the gate's bits;
 //       S   the rank of the tip among the current loop's candidate nodes, sorted by distance to
 //           the predicted C tip (ties by offset): the decoder cannot derive S offsets from a
 //           string it has only partly read, but the geometry ranks the true tip near the top;
