@@ -34,12 +34,14 @@ std::string hex_bytes(const uint8_t* data, size_t size) {
   return out;
 }
 
+// The message names the bytes up to the first that differs, so that it is the same however
+// many bytes have arrived (a stream may hold one).
 Status check_magic(const uint8_t* data, size_t size) {
   const size_t n = size < sizeof kContainerMagic ? size : sizeof kContainerMagic;
   for (size_t i = 0; i < n; ++i) {
     if (data[i] != kContainerMagic[i]) {
       return Status(StatusCode::kUnsupported,
-                    "not a .swg file (magic " + hex_bytes(data, n) + ", expected 53 57 47 1a)");
+                    "not a .swg file (magic " + hex_bytes(data, i + 1) + ", expected 53 57 47 1a)");
     }
   }
   return Status::ok();

@@ -82,8 +82,9 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
 
 // Checks the first kContainerHeaderSize bytes only, so that a streaming decoder can learn the
 // mode and payload size before the payload arrives. Fails with:
-//   kUnsupported  "not a .swg file (magic ...)", "format version 7 is newer than this decoder
-//                 (1)", an unknown mode, or nonzero flags;
+//   kUnsupported  "not a .swg file (magic ...)" (the bytes up to the first that differs),
+//                 "format version 7 is newer than this decoder (1)", an unknown mode,
+//                 or nonzero flags;
 //   kTruncated    fewer than 16 bytes (unless the bytes present already contradict the magic).
 // Does not check the payload size against anything: do not allocate payload_size bytes before
 // that many have arrived.

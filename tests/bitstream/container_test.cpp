@@ -115,8 +115,14 @@ TEST(Container, WrongMagic) {
   file[0] = 'P';
   Result<ContainerView> view = parse_container(file.data(), file.size());
   EXPECT_EQ(view.status().code(), StatusCode::kUnsupported);
-  EXPECT_TRUE(contains(view.status().message(), "not a .swg file (magic 50 57 47 1a"))
-      << view.status().message();
+  EXPECT_EQ(view.status().message(), "not a .swg file (magic 50, expected 53 57 47 1a)");
+  // The bytes up to the first that differs, however many have arrived.
+  file[0] = 'S';
+  file[2] = 'X';
+  EXPECT_EQ(parse_container(file.data(), file.size()).status().message(),
+            "not a .swg file (magic 53 57 58, expected 53 57 47 1a)");
+  EXPECT_EQ(parse_container(file.data(), 3).status().message(),
+            parse_container(file.data(), file.size()).status().message());
   // Two bytes of something else are already "not a .swg file", not "truncated".
   const uint8_t ply[2] = {'p', 'l'};
   EXPECT_EQ(parse_container(ply, 2).status().code(), StatusCode::kUnsupported);
