@@ -59,14 +59,14 @@ bool add_lossless(const fs::path& out, const std::string& name, const IndexedMes
   return add_file(out, name, *file);
 }
 
-// `adapt`: the adaptive edge length's strength (0: uniform L); `lift`, `sharpen`, `denoise`:
-// the last steps' codes (0: none).
+// `adapt`: the adaptive edge length (strength 0: uniform L); `lift`, `sharpen`, `denoise`: the
+// last steps' codes (0: none).
 bool add_swingwrapper(const fs::path& out, const std::string& name, const IndexedMesh& mesh,
-                      double edge_length, double adapt = 0, uint8_t lift = 0, uint8_t sharpen = 0,
-                      uint8_t denoise = 0) {
+                      double edge_length, const SizingOptions& adapt = {}, uint8_t lift = 0,
+                      uint8_t sharpen = 0, uint8_t denoise = 0) {
   RetileOptions options;
   options.edge_length = edge_length;
-  options.adapt.strength = adapt;
+  options.adapt = adapt;
   Result<RetileResult> retiled = retile(mesh, options);
   if (!retiled.is_ok()) {
     std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
@@ -85,6 +85,21 @@ bool add_swingwrapper(const fs::path& out, const std::string& name, const Indexe
     return false;
   }
   return add_file(out, name, *file);
+}
+
+SizingOptions adaptive(SizingSignal signal = SizingSignal::kDerived, bool matched = false) {
+  SizingOptions o;
+  o.strength = 1;
+  o.range = 3;
+  o.signal = signal;
+  o.match_angle_step = matched;
+  return o;
+}
+
+IndexedMesh ellipsoid() {
+  IndexedMesh mesh = test::sphere(4);
+  for (glm::dvec3& p : mesh.positions) p.z *= 0.3;
+  return mesh;
 }
 
 IndexedMesh open_sphere() {
@@ -117,14 +132,21 @@ int main(int argc, char** argv) {
                      test::merged(test::sphere(1), test::torus(6, 4), {3, 0, 0}), 5);
   ok &= add_swingwrapper(out, "sphere3_L04.swg", test::sphere(3), 0.4);
   ok &= add_swingwrapper(out, "torus_L03.swg", test::torus(30, 14), 0.3);
-  ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, 1.0);
-  ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, 0, 80);
+  SizingOptions derived;
+  derived.strength = 1;
+  ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, derived);
+  // The combined codes with matched angle steps, and the steps signal.
+  ok &= add_swingwrapper(out, "ellipsoid_L02_combined_matched.swg", ellipsoid(), 0.2,
+                         adaptive(SizingSignal::kCombined, true));
+  ok &= add_swingwrapper(out, "ellipsoid_L02_steps.swg", ellipsoid(), 0.2,
+                         adaptive(SizingSignal::kDerivedSteps));
+  ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, {}, 80);
   // cube_L03_sharpen_denoise.swg, the same cube with face-split code 55, was written by format
   // version 2, whose sharpening byte was a threshold alone: the committed file stays, for the
   // version 2 path (in version 3, 55 names no plan).
   // Version 3: crease passes (two, then a face-split pass) and corners.
-  ok &= add_swingwrapper(out, "cube_L03_creases_v3.swg", test::grid_cube(4), 0.3, 0, 20,
-                         sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces),
-                         denoise_code(5, 2, 1));
+  ok &=
+      add_swingwrapper(out, "cube_L03_creases_v3.swg", test::grid_cube(4), 0.3, {}, 20,
+                       sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces), denoise_code(5, 2, 1));
   return ok ? 0 : 1;
 }

@@ -70,6 +70,13 @@ void run_info(const InfoArgs& args) {
                                 : "none (no such plan: the file is corrupt)";
     }
     j["denoise"] = h->denoise;
+    if (h->sizing.enabled()) {
+      j["adapt"] = {{"strength", h->sizing.strength / 100.0},
+                    {"range", h->sizing.range / 10.0},
+                    {"grading", 1 + h->sizing.grading / 64.0},
+                    {"signal", h->sizing.signal_name()},
+                    {"angles", h->sizing.matched_angles() ? "matched" : "fixed"}};
+    }
     j["clers_context"] = clers_context_name(h->clers_context);
     j["angle_prediction"] = prediction_name(h->angle_prediction);
     j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
@@ -103,10 +110,10 @@ void run_info(const InfoArgs& args) {
   if (args.json) return print_json(j);
   std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), file->size(),
               container_mode_name(view->mode()), static_cast<int>(view->version()));
-  for (const char* key :
-       {"triangles", "vertices", "components", "holes", "angle_bits", "lift", "sharpen",
-        "sharpen_degrees", "sharpen_passes", "denoise", "clers_context", "angle_prediction",
-        "quantization_bits", "quantization_step", "header_bytes", "payload_bytes"}) {
+  for (const char* key : {"triangles", "vertices", "components", "holes", "angle_bits", "lift",
+                          "sharpen", "sharpen_degrees", "sharpen_passes", "denoise", "adapt",
+                          "clers_context", "angle_prediction", "quantization_bits",
+                          "quantization_step", "header_bytes", "payload_bytes"}) {
     if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
   }
   std::printf("  %-18s %.3f\n", "bits/triangle", j["bits_per_triangle"]["total"].get<double>());

@@ -131,7 +131,7 @@ TEST_F(Cli, CornerClosingCanBeTurnedOff) {
   EXPECT_NE(bad.err.find("--corners"), std::string::npos) << bad.err;
 }
 
-// --adapt-signal names the field's source in --json, and the combined one's file decodes.
+// --adapt-signal names the field's source in encode's and info's --json, and each file decodes.
 TEST_F(Cli, AdaptSignalIsReported) {
   const std::string in = asset("torus_g2.obj");
   for (const char* signal : {"derived", "codes", "combined", "steps"}) {
@@ -140,6 +140,11 @@ TEST_F(Cli, AdaptSignalIsReported) {
     ASSERT_EQ(r.exit_code, 0) << signal << ": " << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["adapt"]["signal"].get<std::string>(), signal);
+    CliRun info = run("info " + tmp("a.swg") + " --json");
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    const nlohmann::json i = nlohmann::json::parse(info.out);
+    EXPECT_EQ(i["adapt"]["signal"].get<std::string>(), signal);
+    EXPECT_EQ(i["adapt"]["angles"].get<std::string>(), "fixed");
     CliRun d = run("decode " + tmp("a.swg") + " -o " + tmp("a.obj"));
     EXPECT_EQ(d.exit_code, 0) << signal << ": " << d.err;
   }
