@@ -173,7 +173,9 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
     f.denoise.code = codec.denoise;
     if (settings.auto_denoise) {
       sharpen_mesh(m.positions, m.triangles, f.sharpen.code);
-      f.denoise = fit_denoise_code(*probe, m);
+      // f.rms is m's: the sharpening fit measured this very mesh (or m unsharpened), unless it
+      // did not decide the sharpening.
+      f.denoise = fit_denoise_code(*probe, m, settings.auto_sharpen ? f.rms : -1);
       if (f.denoise.code != 0) f.rms = f.denoise.rms_after;
     }
     return f;

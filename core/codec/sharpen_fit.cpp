@@ -39,9 +39,10 @@ SharpenFit fit_sharpen_code(const SurfaceProbe& probe, const IndexedMesh& decode
   return fit;
 }
 
-DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded) {
+DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded,
+                            double rms_before) {
   DenoiseFit fit;
-  fit.rms_before = fit.rms_after = symmetric_rms(probe, decoded);
+  fit.rms_before = fit.rms_after = rms_before >= 0 ? rms_before : symmetric_rms(probe, decoded);
   int misses = 0;
   for (uint8_t code : kDenoiseCandidates) {
     IndexedMesh smooth = decoded;

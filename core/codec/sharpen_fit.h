@@ -47,7 +47,9 @@ constexpr uint8_t kDenoiseCandidates[] = {
     denoise_code(3, 1, 0), denoise_code(5, 1, 0), denoise_code(4, 2, 1), denoise_code(6, 2, 1),
     denoise_code(5, 3, 2), denoise_code(6, 4, 3), denoise_code(8, 3, 3)};
 
-DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded);
+// `rms_before`: decoded's symmetric RMS when the caller has measured it already (< 0: measure).
+DenoiseFit fit_denoise_code(const SurfaceProbe& probe, const IndexedMesh& decoded,
+                            double rms_before = -1);
 
 // The mesh a decoder delivers for `retiled` with these lift, sharpening and denoising codes.
 IndexedMesh decoded_mesh(const RetileResult& retiled, uint8_t lift, uint8_t sharpen,
