@@ -346,6 +346,24 @@ RetileOptions adaptive_options(const IndexedMesh& mesh, double triangles) {
   return options;
 }
 
+// A flattened sphere: its curvature varies, so that an adaptive field moves.
+IndexedMesh ellipsoid() {
+  IndexedMesh mesh = test::sphere(5);
+  for (glm::dvec3& p : mesh.positions) p.z *= 0.3;
+  return mesh;
+}
+
+// The ellipsoid retiled to about 1,500 triangles with `signal` (and the other fields).
+Result<RetileResult> retile_ellipsoid(SizingSignal signal, bool matched_angles = false,
+                                      double range = 2) {
+  const IndexedMesh mesh = ellipsoid();
+  RetileOptions options = adaptive_options(mesh, 1500);
+  options.adapt.signal = signal;
+  options.adapt.match_angle_step = matched_angles;
+  options.adapt.range = range;
+  return retile(mesh, options);
+}
+
 TEST(SwingWrapperAdaptive, RoundTripsBitForBit) {
   for (const IndexedMesh& mesh : {test::sphere(4), test::torus(40, 20, 1.0, 0.2)}) {
     Result<RetileResult> r = retile(mesh, adaptive_options(mesh, 1500));
@@ -396,14 +414,12 @@ TEST(SwingWrapperAdaptive, StrengthZeroIsTodaysStream) {
 
 // The signalled variant: one code per C vertex, chosen from M's curvature, read by the decoder.
 TEST(SwingWrapperAdaptive, SignalledCodesRoundTripBitForBit) {
-  IndexedMesh ellipsoid = test::sphere(5);
-  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
   // A torus's curvature hardly varies at this scale: no code moves the field there.
   struct Case {
     IndexedMesh mesh;
     bool varies;
   };
-  for (const Case& c : {Case{ellipsoid, true}, Case{test::torus(60, 30, 1.0, 0.25), false}}) {
+  for (const Case& c : {Case{ellipsoid(), true}, Case{test::torus(60, 30, 1.0, 0.25), false}}) {
     const IndexedMesh& mesh = c.mesh;
     RetileOptions options = adaptive_options(mesh, 1500);
     options.adapt.signal = SizingSignal::kCodes;
@@ -435,12 +451,8 @@ TEST(SwingWrapperAdaptive, SignalledCodesRoundTripBitForBit) {
 // The combined variant: the derived field, corrected by one code per C vertex towards M's own
 // curvature. The decoder derives the same field and applies the same codes.
 TEST(SwingWrapperAdaptive, CombinedCodesCorrectTheDerivedFieldBitForBit) {
-  IndexedMesh ellipsoid = test::sphere(5);
-  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
-  RetileOptions options = adaptive_options(ellipsoid, 1500);
-  Result<RetileResult> derived = retile(ellipsoid, options);
-  options.adapt.signal = SizingSignal::kCombined;
-  Result<RetileResult> r = retile(ellipsoid, options);
+  Result<RetileResult> derived = retile_ellipsoid(SizingSignal::kDerived);
+  Result<RetileResult> r = retile_ellipsoid(SizingSignal::kCombined);
   ASSERT_TRUE(derived.is_ok()) << derived.status().message();
   ASSERT_TRUE(r.is_ok()) << r.status().message();
   ASSERT_TRUE(r->sizing.combined());
@@ -462,12 +474,8 @@ TEST(SwingWrapperAdaptive, CombinedCodesCorrectTheDerivedFieldBitForBit) {
 // The derived field in whole grading steps: no side information, and the decoder takes the same
 // steps.
 TEST(SwingWrapperAdaptive, DerivedStepsRoundTripBitForBit) {
-  IndexedMesh ellipsoid = test::sphere(5);
-  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
-  RetileOptions options = adaptive_options(ellipsoid, 1500);
-  Result<RetileResult> graded = retile(ellipsoid, options);
-  options.adapt.signal = SizingSignal::kDerivedSteps;
-  Result<RetileResult> r = retile(ellipsoid, options);
+  Result<RetileResult> graded = retile_ellipsoid(SizingSignal::kDerived);
+  Result<RetileResult> r = retile_ellipsoid(SizingSignal::kDerivedSteps);
   ASSERT_TRUE(graded.is_ok()) << graded.status().message();
   ASSERT_TRUE(r.is_ok()) << r.status().message();
   ASSERT_TRUE(r->sizing.derived_steps());
@@ -490,24 +498,20 @@ TEST(SwingWrapperAdaptive, DerivedStepsRoundTripBitForBit) {
 // Matched angles: each C vertex's angle takes one bit more or fewer where its L_g is far from L,
 // on both sides alike, with each of the three signals.
 TEST(SwingWrapperAdaptive, MatchedAngleStepRoundTripsBitForBit) {
-  IndexedMesh ellipsoid = test::sphere(5);
-  for (glm::dvec3& p : ellipsoid.positions) p.z *= 0.3;
   for (SizingSignal signal :
        {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kCombined}) {
-    RetileOptions options = adaptive_options(ellipsoid, 1500);
-    options.adapt.signal = signal;
-    options.adapt.range = 3;  // L_g reaches past 2^(1/4) L either way
-    Result<RetileResult> fixed = retile(ellipsoid, options);
-    options.adapt.match_angle_step = true;
-    Result<RetileResult> r = retile(ellipsoid, options);
+    // A range of 3: L_g reaches past 2^(1/4) L either way.
+    Result<RetileResult> fixed = retile_ellipsoid(signal, false, 3);
+    Result<RetileResult> r = retile_ellipsoid(signal, true, 3);
     ASSERT_TRUE(fixed.is_ok()) << fixed.status().message();
     ASSERT_TRUE(r.is_ok()) << r.status().message();
     ASSERT_TRUE(r->sizing.matched_angles());
     size_t finer = 0, coarser = 0;
     for (double l : r->c_lengths) {
-      const int bits = matched_angle_bits(l, r->edge_length, options.angle_bits);
-      finer += bits > options.angle_bits ? 1 : 0;
-      coarser += bits < options.angle_bits ? 1 : 0;
+      const int k = RetileOptions{}.angle_bits;  // retile_ellipsoid() keeps the default
+      const int bits = matched_angle_bits(l, r->edge_length, k);
+      finer += bits > k ? 1 : 0;
+      coarser += bits < k ? 1 : 0;
     }
     EXPECT_GT(finer + coarser, 10u) << "some gates should change their bits";
     EXPECT_NE(r->mesh.positions, fixed->mesh.positions);
