@@ -470,7 +470,6 @@ constexpr double kMaxCornerEdges = 1.0;
 // A strip vertex whose three heaviest sides meet in a corner near it (crease passes).
 struct CornerCandidate {
   glm::dvec3 point{0.0};
-  std::array<Side, 3> planes;
   double distance2 = HUGE_VAL;  // from the vertex to the point, squared
   double shortest2 = 0;         // the vertex's shortest chamfer edge, squared
 };
@@ -511,7 +510,7 @@ bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& 
         meet_three(heaviest[0], heaviest[1], heaviest[2], x)) {
       const glm::dvec3 e = x - p[v];
       if (glm::dot(e, e) <= kMaxCornerEdges * kMaxCornerEdges * shortest) {
-        *corner = {x, {heaviest[0], heaviest[1], heaviest[2]}, glm::dot(e, e), shortest};
+        *corner = {x, glm::dot(e, e), shortest};
       }
     }
   }
