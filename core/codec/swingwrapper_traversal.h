@@ -32,9 +32,10 @@ namespace swingwrapper_internal {
 
 constexpr uint32_t kNoSymbol = kNumClersSymbols;
 constexpr uint32_t kSymbolContexts = 30 * (kNumClersSymbols + 1);
-// 5 sizes of the previous residual x 3 prediction neighbour counts, per angle bits of the
-// gate (k - 1, k, k + 1: matched angles; k alone otherwise).
-constexpr uint32_t kResidualContexts = 5 * 3 * 3;
+// 5 sizes of the previous residual x 3 prediction neighbour counts (residual_context()), per
+// quantizer of the gate (k, k - 1, k + 1 with matched angles; k alone otherwise).
+constexpr uint32_t kResidualContextsPerBits = 5 * 3;
+constexpr uint32_t kResidualContexts = kResidualContextsPerBits * 3;
 
 struct SwModels {
   BitTreeModel<1> hole[3];  // behind the gate: not a hole, a hole; a component's first face
@@ -145,14 +146,9 @@ inline Status corrupt(const std::string& message) {
 class SwTraversal {
  public:
   SwTraversal(const SwingWrapperHeader& header)
-      : header_(header), quantizer_(header.angle_bits), boundary_(false) {
-    if (header.sizing.matched_angles()) {
-      // The gates' quantizers for k - 1 and k + 1 (within the bits' range).
-      for (int d : {-1, 1}) {
-        const int bits = std::clamp(header.angle_bits + d, kMinAngleBits, kMaxAngleBits);
-        other_quantizers_.emplace_back(bits);
-      }
-    }
+      : header_(header),
+        quantizers_(header.angle_bits, header.sizing.matched_angles()),
+        boundary_(false) {
     boundary_.enable_opposites();
     models_ = std::make_unique<SwModels>();
   }
@@ -278,24 +274,13 @@ class SwTraversal {
       gate_length_ = edge_length_;
       gate_height_ = height_;
     }
-    gate_quantizer_ = 0;
-    if (header_.sizing.matched_angles()) {
-      const int bits = matched_angle_bits(gate_length_, edge_length_, header_.angle_bits);
-      gate_quantizer_ = bits < header_.angle_bits ? 1 : bits > header_.angle_bits ? 2 : 0;
-    }
+    gate_quantizer_ = quantizers_.index_for(gate_length_, edge_length_);
   }
 
-  // Quantizer i: 0 for k bits, 1 and 2 for k - 1 and k + 1 (matched angles).
-  const AngleQuantizer& quantizer(int i) const {
-    return i == 0 ? quantizer_ : other_quantizers_[static_cast<size_t>(i - 1)];
-  }
-  const AngleQuantizer& gate_quantizer() const { return quantizer(gate_quantizer_); }
-  // A code of quantizer `from` as the nearest code of the gate's.
-  uint32_t in_gate_bits(uint32_t code, int from) const {
-    const AngleQuantizer& q = gate_quantizer();
-    return from == gate_quantizer_ || quantizer(from).bits() == q.bits()
-               ? code
-               : q.quantize(quantizer(from).angle(code));
+  const AngleQuantizer& gate_quantizer() const { return quantizers_[gate_quantizer_]; }
+  // The last angle code as a code of the gate's quantizer.
+  uint32_t last_code_in_gate_bits() const {
+    return quantizers_.convert(last_code_, last_quantizer_, gate_quantizer_);
   }
 
   // The face's symbol, after its hole flag with dummy-vertex holes. Returns whether the face
@@ -396,7 +381,7 @@ class SwTraversal {
       case SwAnglePrediction::kZero:
         break;
       case SwAnglePrediction::kPrevious:
-        p.code = in_gate_bits(last_code_, last_quantizer_);
+        p.code = last_code_in_gate_bits();
         break;
       case SwAnglePrediction::kNeighbours:
         p.code = neighbour_prediction(gate, &p.neighbours);
@@ -423,7 +408,7 @@ class SwTraversal {
       ++count;
     }
     *used = count;
-    if (count == 0) return in_gate_bits(last_code_, last_quantizer_);
+    if (count == 0) return last_code_in_gate_bits();
     return gate_quantizer().quantize(sum / count);
   }
 
@@ -471,9 +456,10 @@ class SwTraversal {
           static_cast<int32_t>((values.angle_code - p.code + static_cast<uint32_t>(half)) & mask) -
           half;
     }
-    // The gate's bits pick the contexts' group (k alone: the first).
-    const uint32_t group = static_cast<uint32_t>(gate_quantizer_);
-    io.sint(models_->residual[residual_context(p) + 15 * group], residual, Part::kGeometry);
+    // The gate's quantizer picks the contexts' group (k alone: the first).
+    const auto group = static_cast<uint32_t>(gate_quantizer_);
+    io.sint(models_->residual[residual_context(p) + kResidualContextsPerBits * group], residual,
+            Part::kGeometry);
     if (residual < -half || residual >= half) {
       return corrupt("angle residual " + std::to_string(residual) + " exceeds " +
                      std::to_string(bits) + " bits");
@@ -558,9 +544,8 @@ class SwTraversal {
   }
 
   SwingWrapperHeader header_;
-  AngleQuantizer quantizer_;                      // k bits
-  std::vector<AngleQuantizer> other_quantizers_;  // matched angles: k - 1 and k + 1
-  int gate_quantizer_ = 0;  // the current gate's, as quantizer() takes it (set_gate_length())
+  GateQuantizers quantizers_;
+  int gate_quantizer_ = 0;  // the current gate's, in quantizers_ (set_gate_length())
   int last_quantizer_ = 0;  // last_code_'s
   ActiveBoundary boundary_;
   std::unique_ptr<SwModels> models_;

@@ -74,6 +74,24 @@ int matched_angle_bits(double length, double edge_length, int k) {
   return std::clamp(bits, kMinAngleBits, kMaxAngleBits);
 }
 
+GateQuantizers::GateQuantizers(int k, bool matched) : k_(k), matched_(matched) {
+  q_.emplace_back(k);
+  if (!matched) return;
+  for (int d : {-1, 1}) q_.emplace_back(std::clamp(k + d, kMinAngleBits, kMaxAngleBits));
+}
+
+int GateQuantizers::index_for(double length, double edge_length) const {
+  if (!matched_) return 0;
+  const int bits = matched_angle_bits(length, edge_length, k_);
+  return bits < k_ ? 1 : bits > k_ ? 2 : 0;
+}
+
+uint32_t GateQuantizers::convert(uint32_t code, int from, int to) const {
+  const AngleQuantizer& a = (*this)[from];
+  const AngleQuantizer& b = (*this)[to];
+  return a.bits() == b.bits() ? code : b.quantize(a.angle(code));
+}
+
 uint8_t sizing_reference_code(double x) {
   if (!(x > 0)) return 1;
   const double code = std::round(8 * std::log2(x)) + kReferenceZero;

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "common/status.h"
+#include "geometry/dihedral.h"
 
 namespace sww {
 
@@ -95,6 +96,24 @@ enum class SizingSignal : uint8_t {
 // it moves (∝ L_g^2), its bits go as -log2(step), and the error per bit is the same everywhere
 // when the step is ∝ L_g^-2. Comparisons only, so that it is exact everywhere.
 int matched_angle_bits(double length, double edge_length, int k);
+
+// The angle quantizers of a stream, shared by the retiler and the traversal: k bits, and with
+// matched angles those for k - 1 and k + 1 too.
+class GateQuantizers {
+ public:
+  GateQuantizers(int k, bool matched);
+  // The quantizer of a gate of length `length` (see matched_angle_bits()): 0 for k bits, 1 and
+  // 2 for k - 1 and k + 1; 0 when not matched.
+  int index_for(double length, double edge_length) const;
+  const AngleQuantizer& operator[](int i) const { return q_[static_cast<size_t>(i)]; }
+  // A code of quantizer `from` as the nearest code of quantizer `to`.
+  uint32_t convert(uint32_t code, int from, int to) const;
+
+ private:
+  int k_;
+  bool matched_;
+  std::vector<AngleQuantizer> q_;
+};
 
 // kCorruptData (or `code`) naming the first field out of range; strength 0 is always valid.
 Status check_sizing_params(const SizingParams& params, StatusCode code = StatusCode::kCorruptData);

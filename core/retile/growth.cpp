@@ -29,6 +29,13 @@ Surface refined(const IndexedMesh& mesh, double max_edge_length) {
   return surface;
 }
 
+// The field's parameters. Retiler::create checked the options; a field it could not build
+// stays uniform.
+SizingParams checked_sizing(const RetileOptions& options) {
+  const Result<SizingParams> params = sizing_params(options.adapt, options.edge_length);
+  return params.is_ok() ? *params : SizingParams{};
+}
+
 }  // namespace
 
 Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_vertices,
@@ -39,7 +46,8 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
       real_vertices_(real_vertices),
       surface_(refined(surface_mesh, kMaxEdgeLengths * options.edge_length)),
       scale_{options.edge_length, 0, 0, 0},
-      quantizer_(options.angle_bits),
+      sizing_params_(checked_sizing(options)),
+      quantizers_(options.angle_bits, sizing_params_.matched_angles()),
       boundary_(true),
       tracer_(surface_, scratch_, scale_, options.path_iterations, fans),
       sampler_(surface_, scratch_, scale_, boundary_, fans),
@@ -50,15 +58,6 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
                                   options.edge_length)) {
   if (fans) fans_.init_loops(table, real_vertices);
   move_seeds_off_creases(surface_, &components_, real_faces, fans, options.edge_length);
-  // Retiler::create checked the options; a field it could not build stays uniform.
-  const Result<SizingParams> params = sizing_params(options.adapt, options.edge_length);
-  if (params.is_ok()) sizing_params_ = *params;
-  if (sizing_params_.matched_angles()) {
-    for (int d : {-1, 1}) {
-      other_quantizers_.emplace_back(
-          std::clamp(options.angle_bits + d, kMinAngleBits, kMaxAngleBits));
-    }
-  }
   if (sizing_params_.signalled()) {
     curvature_ = std::make_unique<SurfaceCurvature>(surface_mesh, real_vertices,
                                                     options.edge_length, options.edge_length);
@@ -183,11 +182,8 @@ void Growth::size_gate(const ActiveBoundary::Gate& gate) {
   gate_quantizer_ = 0;
   if (!sizing_.params().enabled()) return;
   double l = sizing_.gate_length(gate.a, gate.b, gate.behind);
-  if (sizing_.params().matched_angles()) {
-    // From the length before a code moves it, as the decoder can.
-    const int bits = matched_angle_bits(l, sizing_.edge_length(), options_.angle_bits);
-    gate_quantizer_ = bits < options_.angle_bits ? 1 : bits > options_.angle_bits ? 2 : 0;
-  }
+  // From the length before a code moves it, as the decoder can.
+  gate_quantizer_ = quantizers_.index_for(l, sizing_.edge_length());
   if (curvature_) {
     // The signalled field: the code towards M's own curvature at the gate's midpoint.
     const double at = curvature_->at((grown_.positions[gate.a] + grown_.positions[gate.b]) / 2.0);
@@ -418,9 +414,7 @@ void Growth::try_corner_closing(const Candidate* chosen, StepWork* work, Rejecti
 bool Growth::try_new_vertex(const GateFrame& frame, const Candidate& chosen, StepWork* work,
                             Rejection* why) {
   if (avoided(RetileOptions::Avoid::kNewTip)) return false;
-  const AngleQuantizer& quantizer =
-      gate_quantizer_ == 0 ? quantizer_
-                           : other_quantizers_[static_cast<size_t>(gate_quantizer_ - 1)];
+  const AngleQuantizer& quantizer = quantizers_[gate_quantizer_];
   const uint32_t code = quantizer.quantize(tip_angle(frame, chosen.point));
   // A tip on M's boundary stands where the boundary is: quantized height in the bisecting
   // plane and offset along the gate.

@@ -179,9 +179,8 @@ class Growth {
   SizingParams sizing_params_;
   SizingField sizing_;
   size_t sized_faces_ = 0;
-  AngleQuantizer quantizer_;                      // k bits
-  std::vector<AngleQuantizer> other_quantizers_;  // matched angles: k - 1 and k + 1
-  int gate_quantizer_ = 0;  // the gate's: 0 for k bits, 1 and 2 for k - 1 and k + 1
+  GateQuantizers quantizers_;
+  int gate_quantizer_ = 0;  // the current gate's, in quantizers_ (size_gate())
   ActiveBoundary boundary_;
   EdgePaths paths_;
   PathTracer tracer_;
