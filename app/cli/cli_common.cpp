@@ -27,6 +27,20 @@ Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
   return mesh;
 }
 
+namespace {
+
+// Every sizing signal by its name (geometry/sizing.h).
+std::map<std::string, SizingSignal> signal_names() {
+  std::map<std::string, SizingSignal> names;
+  for (SizingSignal s : {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kCombined,
+                         SizingSignal::kDerivedSteps}) {
+    names[sizing_signal_name(s)] = s;
+  }
+  return names;
+}
+
+}  // namespace
+
 void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
   cmd->add_option("--adapt", adapt->strength,
                   "Adaptive edge length: strength 0 (uniform L, default) to 1 (L_g follows the "
@@ -45,12 +59,7 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
                   "+1 grading steps, chosen from the input's own curvature) or combined (the "
                   "derived length corrected by such codes) or steps (derived, in whole grading "
                   "steps)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, SizingSignal>{{"derived", SizingSignal::kDerived},
-                                              {"codes", SizingSignal::kCodes},
-                                              {"combined", SizingSignal::kCombined},
-                                              {"steps", SizingSignal::kDerivedSteps}},
-          CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(signal_names(), CLI::ignore_case))
       ->capture_default_str();
   cmd->add_option("--adapt-angles", adapt->match_angle_step,
                   "With --adapt: each angle's step fixed (k bits) or matched to L_g (k + 1 bits "
@@ -60,24 +69,29 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
       ->default_str("fixed");
 }
 
+nlohmann::json sizing_json(const SizingParams& p) {
+  return {{"strength", p.strength / 100.0},
+          {"signal", p.signal_name()},
+          {"angles", p.matched_angles() ? "matched" : "fixed"},
+          {"range", p.enabled() ? p.range / 10.0 : 1.0},
+          {"grading", 1 + p.grading / 64.0}};
+}
+
 nlohmann::json adapt_json(const RetileResult& r) {
   std::vector<double> l = r.c_lengths;
   if (l.empty()) l.push_back(r.edge_length);
   std::sort(l.begin(), l.end());
   const double median = l[l.size() / 2];
   const double unit = r.edge_length > 0 ? r.edge_length : 1;
-  return {{"strength", r.sizing.strength / 100.0},
-          {"signal", r.sizing.signal_name()},
-          {"angles", r.sizing.matched_angles() ? "matched" : "fixed"},
-          {"range", r.sizing.enabled() ? r.sizing.range / 10.0 : 1.0},
-          {"grading", 1 + r.sizing.grading / 64.0},
-          {"reference_curvature", r.reference_curvature},
-          {"length_min", l.front()},
-          {"length_max", l.back()},
-          {"length_median", median},
-          {"ratio_min", l.front() / unit},
-          {"ratio_max", l.back() / unit},
-          {"ratio_median", median / unit}};
+  nlohmann::json j = sizing_json(r.sizing);
+  j["reference_curvature"] = r.reference_curvature;
+  j["length_min"] = l.front();
+  j["length_max"] = l.back();
+  j["length_median"] = median;
+  j["ratio_min"] = l.front() / unit;
+  j["ratio_max"] = l.back() / unit;
+  j["ratio_median"] = median / unit;
+  return j;
 }
 
 }  // namespace sww::cli

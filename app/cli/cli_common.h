@@ -19,6 +19,9 @@ Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
 // commands that retile; the reference curvature is left to retile().
 void add_adapt_options(CLI::App* cmd, SizingOptions* adapt);
 
+// The adaptive field's header parameters for --json (strength, signal, angles, range, grading),
+// as `info` and adapt_json() report them.
+nlohmann::json sizing_json(const SizingParams& params);
 // The sizing field of a retiling for --json: its parameters and L_g (min, max, median over the
 // C vertices), in model units and as a ratio to L.
 nlohmann::json adapt_json(const RetileResult& result);

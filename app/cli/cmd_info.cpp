@@ -70,13 +70,7 @@ void run_info(const InfoArgs& args) {
                                 : "none (no such plan: the file is corrupt)";
     }
     j["denoise"] = h->denoise;
-    if (h->sizing.enabled()) {
-      j["adapt"] = {{"strength", h->sizing.strength / 100.0},
-                    {"range", h->sizing.range / 10.0},
-                    {"grading", 1 + h->sizing.grading / 64.0},
-                    {"signal", h->sizing.signal_name()},
-                    {"angles", h->sizing.matched_angles() ? "matched" : "fixed"}};
-    }
+    if (h->sizing.enabled()) j["adapt"] = sizing_json(h->sizing);
     j["clers_context"] = clers_context_name(h->clers_context);
     j["angle_prediction"] = prediction_name(h->angle_prediction);
     j["header_bytes"] = kContainerHeaderSize + h->header_bytes;

@@ -81,13 +81,9 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     }
     options->adapt_strength = *strength;
   } else if (flag == "--adapt-signal") {
-    if (value != "derived" && value != "codes" && value != "combined" && value != "steps") {
+    if (!sizing_signal_from_name(value, &options->adapt_signal)) {
       return bad_value(flag, "derived, codes, combined or steps", value);
     }
-    options->adapt_signal = value == "codes"      ? SizingSignal::kCodes
-                            : value == "combined" ? SizingSignal::kCombined
-                            : value == "steps"    ? SizingSignal::kDerivedSteps
-                                                  : SizingSignal::kDerived;
   } else if (flag == "--adapt-angles") {
     if (value != "fixed" && value != "matched") return bad_value(flag, "fixed or matched", value);
     options->adapt_matched_angles = value == "matched";

@@ -67,6 +67,26 @@ Status check_sizing_params(const SizingParams& p, StatusCode code) {
   return Status::ok();
 }
 
+namespace {
+
+constexpr const char* kSignalNames[] = {"derived", "codes", "combined", "steps"};
+
+}  // namespace
+
+const char* sizing_signal_name(SizingSignal signal) {
+  return kSignalNames[static_cast<size_t>(signal) & 3];
+}
+
+bool sizing_signal_from_name(const std::string& name, SizingSignal* signal) {
+  for (size_t i = 0; i < 4; ++i) {
+    if (name == kSignalNames[i]) {
+      *signal = static_cast<SizingSignal>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
 int matched_angle_bits(double length, double edge_length, int k) {
   const double r = length / edge_length;
   const double r4 = (r * r) * (r * r);

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -29,34 +30,6 @@
 #include "geometry/dihedral.h"
 
 namespace sww {
-
-// The field's parameters as the stream carries them, one byte each.
-struct SizingParams {
-  uint8_t strength = 0;   // s = strength / 100 in 0..1; 0: uniform L, no header bytes
-  uint8_t range = 20;     // r = range / 10 = h_max / h_min, kMinSizingRange..kMaxSizingRange
-  uint8_t reference = 0;  // x_ref = 2^((reference - 160) / 8), 1..255
-  uint8_t grading = 16;   // g = 1 + grading / 64: L_g within a factor g of its gate's lengths
-  // bits 0-1 the exponent (SizingExponent), 2-3 SizingEstimator, 4-5 SizingSignal, 6 the angle
-  // step matched to L_g (matched_angle_bits()); bit 7 is 0
-  uint8_t rule = 0;
-  bool enabled() const { return strength != 0; }
-  // Whether the stream carries a code per C vertex (SizingSignal kCodes or kCombined).
-  bool signalled() const { return enabled() && (((rule >> 4) & 3) == 1 || ((rule >> 4) & 3) == 2); }
-  // Whether those codes correct the derived field (kCombined) rather than the neighbours' mean.
-  bool combined() const { return enabled() && ((rule >> 4) & 3) == 2; }
-  // Whether each C vertex's angle bits follow its L_g (matched_angle_bits()).
-  bool matched_angles() const { return enabled() && (rule & 0x40) != 0; }
-  // Whether L_g moves in whole grading steps from the derived estimate (kDerivedSteps).
-  bool derived_steps() const { return enabled() && ((rule >> 4) & 3) == 3; }
-  // The signal's name: "derived", "codes", "combined" or "steps".
-  const char* signal_name() const {
-    return combined() ? "combined" : signalled() ? "codes" : derived_steps() ? "steps" : "derived";
-  }
-};
-
-constexpr uint8_t kMaxSizingStrength = 100;
-constexpr uint8_t kMinSizingRange = 11, kMaxSizingRange = 80;
-constexpr uint8_t kMinSizingGrading = 1, kMaxSizingGrading = 64;
 
 // h ∝ κ^-e.
 enum class SizingExponent : uint8_t { kThird = 0, kHalf = 1, kSixth = 2 };
@@ -88,6 +61,42 @@ enum class SizingSignal : uint8_t {
   // the field is even, neighbours keep the same length.
   kDerivedSteps = 3,
 };
+
+// A signal's name for options and reports: "derived", "codes", "combined" or "steps".
+const char* sizing_signal_name(SizingSignal signal);
+// The signal of a name sizing_signal_name() gives; false for any other.
+bool sizing_signal_from_name(const std::string& name, SizingSignal* signal);
+
+// The field's parameters as the stream carries them, one byte each.
+struct SizingParams {
+  uint8_t strength = 0;   // s = strength / 100 in 0..1; 0: uniform L, no header bytes
+  uint8_t range = 20;     // r = range / 10 = h_max / h_min, kMinSizingRange..kMaxSizingRange
+  uint8_t reference = 0;  // x_ref = 2^((reference - 160) / 8), 1..255
+  uint8_t grading = 16;   // g = 1 + grading / 64: L_g within a factor g of its gate's lengths
+  // bits 0-1 the exponent (SizingExponent), 2-3 SizingEstimator, 4-5 SizingSignal, 6 the angle
+  // step matched to L_g (matched_angle_bits()); bit 7 is 0
+  uint8_t rule = 0;
+  bool enabled() const { return strength != 0; }
+  // Where L_g comes from (kDerived when not enabled).
+  SizingSignal signal() const {
+    return enabled() ? static_cast<SizingSignal>((rule >> 4) & 3) : SizingSignal::kDerived;
+  }
+  // Whether the stream carries a code per C vertex (kCodes or kCombined).
+  bool signalled() const {
+    return signal() == SizingSignal::kCodes || signal() == SizingSignal::kCombined;
+  }
+  // Whether those codes correct the derived field (kCombined) rather than the neighbours' mean.
+  bool combined() const { return signal() == SizingSignal::kCombined; }
+  // Whether L_g moves in whole grading steps from the derived estimate (kDerivedSteps).
+  bool derived_steps() const { return signal() == SizingSignal::kDerivedSteps; }
+  // Whether each C vertex's angle bits follow its L_g (matched_angle_bits()).
+  bool matched_angles() const { return enabled() && (rule & 0x40) != 0; }
+  const char* signal_name() const { return sizing_signal_name(signal()); }
+};
+
+constexpr uint8_t kMaxSizingStrength = 100;
+constexpr uint8_t kMinSizingRange = 11, kMaxSizingRange = 80;
+constexpr uint8_t kMinSizingGrading = 1, kMaxSizingGrading = 64;
 
 // With matched angles, the bits of a C vertex's angle whose gate has length `length` (before a
 // signalled code moves it), for k bits at L: k + 1 when length^4 >= 2 L^4, k - 1 when
