@@ -96,12 +96,6 @@ SizingOptions adaptive(SizingSignal signal = SizingSignal::kDerived, bool matche
   return o;
 }
 
-IndexedMesh ellipsoid() {
-  IndexedMesh mesh = test::sphere(4);
-  for (glm::dvec3& p : mesh.positions) p.z *= 0.3;
-  return mesh;
-}
-
 IndexedMesh open_sphere() {
   IndexedMesh mesh = test::sphere(2);
   mesh.triangles.erase(mesh.triangles.begin() + 40);
@@ -136,9 +130,9 @@ int main(int argc, char** argv) {
   derived.strength = 1;
   ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, derived);
   // The combined codes with matched angle steps, and the steps signal.
-  ok &= add_swingwrapper(out, "ellipsoid_L02_combined_matched.swg", ellipsoid(), 0.2,
-                         adaptive(SizingSignal::kCombined, true));
-  ok &= add_swingwrapper(out, "ellipsoid_L02_steps.swg", ellipsoid(), 0.2,
+  ok &= add_swingwrapper(out, "ellipsoid_L02_combined_matched.swg", test::flattened_sphere(4, 0.3),
+                         0.2, adaptive(SizingSignal::kCombined, true));
+  ok &= add_swingwrapper(out, "ellipsoid_L02_steps.swg", test::flattened_sphere(4, 0.3), 0.2,
                          adaptive(SizingSignal::kDerivedSteps));
   ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, {}, 80);
   // cube_L03_sharpen_denoise.swg, the same cube with face-split code 55, was written by format

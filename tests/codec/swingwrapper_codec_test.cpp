@@ -348,9 +348,7 @@ RetileOptions adaptive_options(const IndexedMesh& mesh, double triangles) {
 
 // A flattened sphere: its curvature varies, so that an adaptive field moves.
 IndexedMesh ellipsoid() {
-  IndexedMesh mesh = test::sphere(5);
-  for (glm::dvec3& p : mesh.positions) p.z *= 0.3;
-  return mesh;
+  return test::flattened_sphere(5, 0.3);
 }
 
 // The ellipsoid retiled to about 1,500 triangles with `signal` (and the other fields).

@@ -7,7 +7,6 @@
 
 #include <cmath>
 
-#include "geometry/dihedral.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {

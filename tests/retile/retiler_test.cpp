@@ -383,8 +383,7 @@ TEST(Retiler, ReportsAHandleThinnerThanL) {
 // fold over the rim and the run fails; the seed moves off the rim's crease towards the middle of
 // a side (move_seeds_off_creases), and one run closes the lens.
 TEST(Retiler, ThinLensRetilesFromASeedOffItsRim) {
-  IndexedMesh lens = test::sphere(4);
-  for (glm::dvec3& p : lens.positions) p.z *= 0.01;
+  const IndexedMesh lens = test::flattened_sphere(4, 0.01);
   RetileOptions options;
   options.edge_length = 0.6;
   options.attempts = 1;

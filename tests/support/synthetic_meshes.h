@@ -138,6 +138,14 @@ inline IndexedMesh sphere(int levels) {
   return m;
 }
 
+// sphere(levels) with z scaled by `z_scale`: an ellipsoid (a lens when thin), whose curvature
+// varies.
+inline IndexedMesh flattened_sphere(int levels, double z_scale) {
+  IndexedMesh m = sphere(levels);
+  for (glm::dvec3& p : m.positions) p.z *= z_scale;
+  return m;
+}
+
 // Appends `b` to `a` as a separate component, shifted by `offset`.
 inline IndexedMesh merged(IndexedMesh a, const IndexedMesh& b, const glm::dvec3& offset) {
   const auto base = static_cast<uint32_t>(a.positions.size());
