@@ -29,7 +29,8 @@ set(decoder_sources
   edgebreaker/clers_lengths.cpp edgebreaker/clers_traversal.cpp
   geometry/denoise.cpp geometry/dihedral.cpp geometry/lift.cpp geometry/sharpen.cpp geometry/sin_cos.cpp
   geometry/sizing.cpp
-  codec/lossless_decoder.cpp codec/stream_decoder.cpp codec/swingwrapper_decoder.cpp
+  codec/lossless_decoder.cpp codec/parts_codec.cpp codec/stream_decoder.cpp
+  codec/swingwrapper_decoder.cpp
   codec/swingwrapper_header.cpp)
 list(TRANSFORM decoder_sources PREPEND "${core}/")
 

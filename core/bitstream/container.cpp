@@ -87,7 +87,8 @@ std::array<uint8_t, 8> covered_header_bytes(uint8_t version, uint8_t mode, uint1
 
 bool is_known_mode(uint8_t mode) {
   return mode == static_cast<uint8_t>(ContainerMode::kLossless) ||
-         mode == static_cast<uint8_t>(ContainerMode::kSwingWrapper);
+         mode == static_cast<uint8_t>(ContainerMode::kSwingWrapper) ||
+         mode == static_cast<uint8_t>(ContainerMode::kParts);
 }
 
 }  // namespace
@@ -98,8 +99,14 @@ const char* container_mode_name(ContainerMode mode) {
       return "lossless";
     case ContainerMode::kSwingWrapper:
       return "swingwrapper";
+    case ContainerMode::kParts:
+      return "parts";
   }
   return "unknown";
+}
+
+uint8_t container_version(ContainerMode mode) {
+  return mode == ContainerMode::kParts ? kFirstPartsVersion : kFirstSharpenPlanVersion;
 }
 
 std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload) {
@@ -107,12 +114,13 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
   ByteWriter writer;
   writer.reserve(kContainerHeaderSize + payload.size());
   writer.put_bytes(kContainerMagic, sizeof kContainerMagic);
-  writer.put_u8(kFormatVersion);
+  const uint8_t version = container_version(mode);
+  writer.put_u8(version);
   writer.put_u8(static_cast<uint8_t>(mode));
   writer.put_u16(0);
   writer.put_u32(static_cast<uint32_t>(payload.size()));
   const std::array<uint8_t, 8> covered = covered_header_bytes(
-      kFormatVersion, static_cast<uint8_t>(mode), 0, static_cast<uint32_t>(payload.size()));
+      version, static_cast<uint8_t>(mode), 0, static_cast<uint32_t>(payload.size()));
   writer.put_u32(
       crc32_update(crc32(covered.data(), covered.size()), payload.data(), payload.size()));
   writer.put_bytes(payload);
@@ -155,10 +163,16 @@ Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size)
     return Status(StatusCode::kUnsupported, "format version 0 is not a valid version");
   }
   if (!is_known_mode(mode)) {
-    return Status(StatusCode::kUnsupported,
-                  "unknown mode " + std::to_string(mode) + " (0 lossless, 1 swingwrapper)");
+    return Status(StatusCode::kUnsupported, "unknown mode " + std::to_string(mode) +
+                                                " (0 lossless, 1 swingwrapper, 2 parts)");
   }
   header.mode = static_cast<ContainerMode>(mode);
+  if (header.mode == ContainerMode::kParts && header.version < kFirstPartsVersion) {
+    return Status(StatusCode::kUnsupported, "mode parts in a format version " +
+                                                std::to_string(header.version) +
+                                                " file (parts exist from version " +
+                                                std::to_string(kFirstPartsVersion) + ")");
+  }
   if (header.flags != 0) {
     return Status(StatusCode::kUnsupported, "flags " + hex(header.flags, 4) +
                                                 " are not defined in format version " +

@@ -3,7 +3,7 @@
 //   offset  size  field
 //   0       4     magic "SWG\x1a" (0x53 0x57 0x47 0x1A; the ^Z stops `type` on DOS consoles and
 //                 catches text-mode transfers that mangle bytes, as in PNG)
-//   4       1     format version, kFormatVersion
+//   4       1     format version, at most kFormatVersion (container_version() of the mode)
 //   5       1     mode, ContainerMode
 //   6       2     flags, u16 little-endian, must be 0 in version 1
 //   8       4     payload size in bytes, u32 little-endian
@@ -35,9 +35,14 @@ constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
 // Version 3: a SwingWrapper payload's sharpening byte is a plan of crease and face-split passes
 // (geometry/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
 // are the same in versions 2 and 3.
-constexpr uint8_t kFormatVersion = 3;
+// Version 4: files of several parts (ContainerMode::kParts, codec/parts_codec.h), each a
+// lossless or SwingWrapper payload read as in version 3. Lossless and SwingWrapper files are
+// still written as version 3 (container_version()), so that they stay what they were.
+constexpr uint8_t kFormatVersion = 4;
 // The first version whose SwingWrapper sharpening byte is a plan (SharpenPlan).
 constexpr uint8_t kFirstSharpenPlanVersion = 3;
+// The first version with files of several parts.
+constexpr uint8_t kFirstPartsVersion = 4;
 // The first version whose lossless payloads this decoder reads: version 1's averaged every
 // parallelogram, and its files are refused with kUnsupported rather than misread.
 constexpr uint8_t kFirstLosslessVersion = 2;
@@ -46,9 +51,14 @@ constexpr size_t kContainerHeaderSize = 16;
 enum class ContainerMode : uint8_t {
   kLossless = 0,      // the input mesh's connectivity, geometry quantized
   kSwingWrapper = 1,  // the retiled mesh
+  kParts = 2,         // parts of either mode, one after the other (from version 4)
 };
 
-// "lossless", "swingwrapper" or "unknown".
+// The version a file of `mode` is written with: the oldest that reads it (3 for lossless and
+// SwingWrapper files, 4 for parts).
+uint8_t container_version(ContainerMode mode);
+
+// "lossless", "swingwrapper", "parts" or "unknown".
 const char* container_mode_name(ContainerMode mode);
 
 struct ContainerHeader {

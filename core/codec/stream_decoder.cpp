@@ -7,6 +7,7 @@
 
 #include "bitstream/crc32.h"
 #include "codec/lossless_codec.h"
+#include "codec/parts_codec.h"
 #include "codec/swingwrapper_codec.h"
 #include "common/invalid_index.h"
 
@@ -64,6 +65,9 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
     } else if (header_.mode == ContainerMode::kSwingWrapper) {
       payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size, options_,
                                                               header_.version);
+    } else if (header_.mode == ContainerMode::kParts) {
+      payload_ =
+          std::make_unique<PartsPayloadDecoder>(header_.payload_size, options_, header_.version);
     } else {
       return fail(Status(StatusCode::kUnsupported, std::string("mode ") +
                                                        container_mode_name(header_.mode) +

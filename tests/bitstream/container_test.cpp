@@ -42,7 +42,8 @@ TEST(Container, HeaderAndBodyWrapAsTheirConcatenation) {
 }
 
 TEST(Container, RoundTrip) {
-  for (ContainerMode mode : {ContainerMode::kLossless, ContainerMode::kSwingWrapper}) {
+  for (ContainerMode mode :
+       {ContainerMode::kLossless, ContainerMode::kSwingWrapper, ContainerMode::kParts}) {
     for (size_t size : {size_t{0}, size_t{1}, size_t{1000}}) {
       const std::vector<uint8_t> payload = sample_payload(size);
       const std::vector<uint8_t> file = wrap_container(mode, payload);
@@ -50,7 +51,7 @@ TEST(Container, RoundTrip) {
       Result<ContainerView> view = parse_container(file.data(), file.size());
       ASSERT_TRUE(view.is_ok()) << view.status().message();
       EXPECT_EQ(view->mode(), mode);
-      EXPECT_EQ(view->version(), kFormatVersion);
+      EXPECT_EQ(view->version(), container_version(mode));
       EXPECT_EQ(view->header.flags, 0);
       EXPECT_EQ(view->header.payload_size, size);
       ASSERT_EQ(view->payload_size, size);
@@ -133,17 +134,17 @@ TEST(Container, FutureAndZeroVersion) {
   file[4] = 7;
   Result<ContainerView> view = parse_container(file.data(), file.size());
   EXPECT_EQ(view.status().code(), StatusCode::kUnsupported);
-  EXPECT_EQ(view.status().message(), "format version 7 is newer than this decoder (3)");
+  EXPECT_EQ(view.status().message(), "format version 7 is newer than this decoder (4)");
   file[4] = 0;
   EXPECT_EQ(parse_container(file.data(), file.size()).status().code(), StatusCode::kUnsupported);
 }
 
 TEST(Container, UnknownModeAndNonzeroFlags) {
   std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, sample_payload(4));
-  file[5] = 2;
+  file[5] = 3;
   Result<ContainerView> mode = parse_container(file.data(), file.size());
   EXPECT_EQ(mode.status().code(), StatusCode::kUnsupported);
-  EXPECT_TRUE(contains(mode.status().message(), "unknown mode 2"));
+  EXPECT_TRUE(contains(mode.status().message(), "unknown mode 3"));
   file[5] = 0;
   file[7] = 0x80;
   Result<ContainerView> flags = parse_container(file.data(), file.size());

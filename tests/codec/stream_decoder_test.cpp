@@ -285,7 +285,7 @@ TEST(StreamDecoder, BadHeadersAreRefusedOnceComplete) {
   mode[5] = 7;
   StreamDecoder m;
   EXPECT_EQ(m.feed(mode.data(), mode.size()).message(),
-            "unknown mode 7 (0 lossless, 1 swingwrapper)");
+            "unknown mode 7 (0 lossless, 1 swingwrapper, 2 parts)");
 }
 
 // A lossless file of an earlier version (its geometry coded another way) is refused by name,
