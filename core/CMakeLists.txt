@@ -40,6 +40,8 @@ sww_module(geometry DEPS sww_common glm::glm)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
 sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker OpenMeshCore)
 sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics sww_mesh)
+# The second representation: quadric simplification, coded by the lossless coder.
+sww_module(simplify DEPS sww_codec sww_metrics sww_mesh)
 
 # sww_core: the whole codec library, what app/ links against. It needs neither Draco nor
 # OpenMesh's tools.

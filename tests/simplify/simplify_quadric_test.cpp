@@ -1,0 +1,349 @@
+// simplify_quadric and SimplificationSequence: the output is a valid manifold with the input's
+// topology per component (Euler characteristic, boundary loops), the triangle count asked for,
+// no face turned over, the same bits on every run, replays that match, and at equal triangle
+// count no more error than OpenMesh's decimater (compare/compare.h) on the bunny and fandisk.
+#include "simplify/simplify_quadric.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "compare/compare.h"
+#include "mesh/corner_table.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_validate.h"
+#include "mesh/topology.h"
+#include "metrics/surface_distance.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+// (Euler characteristic, boundary loops) of each component, sorted: the output's faces come in
+// input order but a component's first face may be gone, so the components' order may change.
+std::vector<std::tuple<int64_t, uint32_t>> component_signature(const IndexedMesh& mesh) {
+  Result<CornerTable> table =
+      CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.num_vertices()));
+  EXPECT_TRUE(table) << table.status().message();
+  if (!table) return {};
+  const TopologyInfo info = compute_topology(*table);
+  std::vector<std::tuple<int64_t, uint32_t>> signature;
+  for (const ComponentTopology& c : info.components) {
+    signature.emplace_back(c.euler_characteristic, c.num_boundary_loops);
+  }
+  std::sort(signature.begin(), signature.end());
+  return signature;
+}
+
+// The project's validator takes the output as it is: nothing removed, flipped or repaired.
+void expect_valid(const IndexedMesh& mesh) {
+  MeshReport report;
+  Result<IndexedMesh> valid = validate_mesh(mesh, {}, &report);
+  ASSERT_TRUE(valid) << valid.status().message();
+  EXPECT_EQ(report.degenerate_faces_removed, 0u);
+  EXPECT_EQ(report.unreferenced_vertices_removed, 0u);
+  EXPECT_EQ(report.duplicate_faces, 0u);
+  EXPECT_EQ(report.faces_flipped, 0u);
+  EXPECT_EQ(valid->num_triangles(), mesh.num_triangles());
+}
+
+// Simplifies `mesh` to `target` and checks validity, topology and the count reached (target or
+// one fewer, unless `may_stop_early`).
+IndexedMesh simplify_and_check(const IndexedMesh& mesh, size_t target,
+                               bool may_stop_early = false) {
+  SimplifyOptions options;
+  options.target_triangles = target;
+  Result<IndexedMesh> out = simplify_quadric(mesh, options);
+  EXPECT_TRUE(out) << out.status().message();
+  if (!out) return {};
+  EXPECT_LE(out->num_triangles(), std::max(target, size_t{4}) + (may_stop_early ? 1000000 : 0));
+  if (!may_stop_early) {
+    EXPECT_GE(out->num_triangles() + 1, target);
+  }
+  expect_valid(*out);
+  EXPECT_EQ(component_signature(*out), component_signature(mesh));
+  return std::move(*out);
+}
+
+glm::dvec3 face_normal(const IndexedMesh& m, const Triangle& t) {
+  const glm::dvec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+  const glm::dvec3 u = b - a, v = c - a;
+  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+}
+
+IndexedMesh load_asset(const std::filesystem::path& path) {
+  Result<IndexedMesh> mesh = load_mesh(path.string(), {}, nullptr);
+  EXPECT_TRUE(mesh) << mesh.status().message();
+  return mesh ? std::move(*mesh) : IndexedMesh{};
+}
+
+TEST(SimplifyQuadric, SphereKeepsGenus0AndFacesOutward) {
+  const IndexedMesh sphere = test::sphere(4);  // 2048 triangles
+  for (size_t target : {1000, 256, 64, 8}) {
+    SCOPED_TRACE(target);
+    const IndexedMesh out = simplify_and_check(sphere, target);
+    // Convex around the origin: every face must still face away from it.
+    for (const Triangle& t : out.triangles) {
+      const glm::dvec3 centroid =
+          (out.positions[t[0]] + out.positions[t[1]] + out.positions[t[2]]) / 3.0;
+      const glm::dvec3 n = face_normal(out, t);
+      EXPECT_GT(n.x * centroid.x + n.y * centroid.y + n.z * centroid.z, 0);
+    }
+  }
+}
+
+TEST(SimplifyQuadric, ClosedComponentStopsAtATetrahedron) {
+  const IndexedMesh out = simplify_and_check(test::sphere(3), 0, true);
+  EXPECT_EQ(out.num_triangles(), 4u);
+  EXPECT_EQ(out.num_vertices(), 4u);
+  // A tetrahedron itself cannot shrink.
+  const IndexedMesh tetra = simplify_and_check(test::tetrahedron(), 0, true);
+  EXPECT_EQ(tetra.num_triangles(), 4u);
+}
+
+TEST(SimplifyQuadric, TorusKeepsItsHandleAndFacesOutward) {
+  const IndexedMesh torus = test::torus(48, 24);  // 2304 triangles, R = 1, r = 0.35
+  for (size_t target : {1000, 200, 60}) {
+    SCOPED_TRACE(target);
+    const IndexedMesh out = simplify_and_check(torus, target);
+    // Each face against the torus's outward normal at the nearest point of its centroid.
+    for (const Triangle& t : out.triangles) {
+      const glm::dvec3 c = (out.positions[t[0]] + out.positions[t[1]] + out.positions[t[2]]) / 3.0;
+      const double r = std::sqrt(c.x * c.x + c.y * c.y);
+      const glm::dvec3 axis_point(c.x / r, c.y / r, 0.0);
+      const glm::dvec3 outward = c - axis_point;
+      const glm::dvec3 n = face_normal(out, t);
+      EXPECT_GT(n.x * outward.x + n.y * outward.y + n.z * outward.z, 0);
+    }
+  }
+  // Simplified as far as it goes, it is still a torus.
+  const IndexedMesh smallest = simplify_and_check(torus, 0, true);
+  EXPECT_GE(smallest.num_triangles(), 14u);  // the smallest torus has 7 vertices, 14 faces
+}
+
+TEST(SimplifyQuadric, OpenSquareKeepsItsBoundaryLoop) {
+  const IndexedMesh square = test::make_square(0, 0, 1, 1, 0, 20);  // 800 triangles
+  for (size_t target : {401, 100, 9}) {
+    SCOPED_TRACE(target);
+    const IndexedMesh out = simplify_and_check(square, target);
+    // Flat: every face keeps facing +z, and the corners stay where they are.
+    for (const Triangle& t : out.triangles) EXPECT_GT(face_normal(out, t).z, 0);
+    for (const glm::dvec3& corner :
+         {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(1, 1, 0)}) {
+      EXPECT_TRUE(std::find(out.positions.begin(), out.positions.end(), corner) !=
+                  out.positions.end());
+    }
+  }
+  // A disk goes down to a single triangle, never to nothing.
+  const IndexedMesh smallest = simplify_and_check(square, 0, true);
+  EXPECT_GE(smallest.num_triangles(), 1u);
+}
+
+TEST(SimplifyQuadric, SeveralComponentsEachKeepTheirTopology) {
+  IndexedMesh mesh = test::merged(test::sphere(3), test::torus(32, 16), {3, 0, 0});
+  mesh = test::merged(std::move(mesh), test::make_square(0, 0, 1, 1, 0, 12), {0, 3, 0});
+  simplify_and_check(mesh, mesh.num_triangles() / 4);
+  simplify_and_check(mesh, mesh.num_triangles() / 16);
+  const IndexedMesh smallest = simplify_and_check(mesh, 0, true);
+  EXPECT_EQ(component_signature(smallest).size(), 3u);
+}
+
+TEST(SimplifyQuadric, GeneratedAssetsKeepGenusAndBoundaries) {
+  for (const char* name :
+       {"torus_g1.obj", "torus_g2.obj", "torus_g3.obj", "sphere_3holes.obj", "two_spheres.obj"}) {
+    SCOPED_TRACE(name);
+    const IndexedMesh mesh = load_asset(test::assets_dir() / name);
+    simplify_and_check(mesh, mesh.num_triangles() / 8);
+    simplify_and_check(mesh, 0, true);
+  }
+}
+
+TEST(SimplifyQuadric, CadPartsKeepGenusAndBoundaries) {
+  size_t parts = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::assets_dir() / "cad")) {
+    if (entry.path().extension() != ".obj") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++parts;
+    const IndexedMesh mesh = load_asset(entry.path());
+    // A quarter is reachable on every part; a sixteenth and the minimum may stop early (the
+    // handles and the fold-over rule bound how far a coarse part goes).
+    simplify_and_check(mesh, mesh.num_triangles() / 4);
+    simplify_and_check(mesh, mesh.num_triangles() / 16, true);
+    simplify_and_check(mesh, 0, true);
+  }
+  EXPECT_GE(parts, 10u);
+}
+
+TEST(SimplifyQuadric, SharedModelsKeepGenusAndBoundaries) {
+  for (const char* name : {"fandisk.obj", "rocker-arm.obj", "stanford-bunny.obj", "beetle-alt.obj",
+                           "alligator.obj", "spot.obj"}) {
+    SCOPED_TRACE(name);
+    SWW_REQUIRE_MODEL(path, name);
+    const IndexedMesh mesh = load_asset(path);
+    simplify_and_check(mesh, mesh.num_triangles() / 8);
+    simplify_and_check(mesh, mesh.num_triangles() / 64);
+  }
+}
+
+TEST(SimplifyQuadric, SameOutputEveryRun) {
+  const IndexedMesh mesh = load_asset(test::assets_dir() / "cad" / "plate_g22.obj");
+  SimplifyOptions options;
+  options.target_triangles = 500;
+  Result<IndexedMesh> a = simplify_quadric(mesh, options);
+  Result<IndexedMesh> b = simplify_quadric(mesh, options);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->triangles, b->triangles);
+  ASSERT_EQ(a->positions.size(), b->positions.size());
+  for (size_t v = 0; v < a->positions.size(); ++v) {
+    // Bit for bit, not within a tolerance.
+    EXPECT_EQ(std::memcmp(&a->positions[v], &b->positions[v], sizeof(glm::dvec3)), 0) << v;
+  }
+}
+
+TEST(SimplificationSequence, ReplaysEveryCount) {
+  const IndexedMesh mesh = test::torus(40, 20);  // 1600 triangles
+  SimplifyOptions options;
+  options.target_triangles = 100;
+  Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, options);
+  ASSERT_TRUE(seq) << seq.status().message();
+  ASSERT_GT(seq->num_collapses(), 0u);
+  EXPECT_EQ(seq->triangles_after(0), mesh.num_triangles());
+  EXPECT_LE(seq->min_triangles(), 100u);
+  // The last mesh is simplify_quadric's.
+  Result<IndexedMesh> direct = simplify_quadric(mesh, options);
+  ASSERT_TRUE(direct);
+  const IndexedMesh last = seq->mesh_after(seq->num_collapses());
+  EXPECT_EQ(last.triangles, direct->triangles);
+  EXPECT_EQ(last.positions, direct->positions);
+  // Every prefix is a valid torus with the count recorded.
+  size_t previous = mesh.num_triangles();
+  for (size_t k = 0; k <= seq->num_collapses(); k += 37) {
+    SCOPED_TRACE(k);
+    const IndexedMesh m = seq->mesh_after(k);
+    EXPECT_EQ(m.num_triangles(), seq->triangles_after(k));
+    EXPECT_LE(m.num_triangles(), previous);
+    previous = m.num_triangles();
+    expect_valid(m);
+    EXPECT_EQ(component_signature(m), component_signature(mesh));
+  }
+  // mesh_at: the most triangles at or under the count asked for.
+  for (size_t t : {1600, 1599, 1598, 1001, 777, 100, 3}) {
+    SCOPED_TRACE(t);
+    const size_t k = seq->collapses_for(t);
+    const size_t got = seq->mesh_at(t).num_triangles();
+    if (t >= seq->min_triangles()) {
+      EXPECT_LE(got, t);
+      if (k > 0) {
+        EXPECT_GT(seq->triangles_after(k - 1), t);
+      }
+    } else {
+      EXPECT_EQ(k, seq->num_collapses());
+    }
+  }
+  // The input, from 0 collapses, is the input.
+  const IndexedMesh first = seq->mesh_after(0);
+  EXPECT_EQ(first.triangles, mesh.triangles);
+  EXPECT_EQ(first.positions, mesh.positions);
+}
+
+TEST(SimplifyQuadric, RefusesBadInputAndOptions) {
+  SimplifyOptions options;
+  IndexedMesh empty;
+  EXPECT_EQ(simplify_quadric(empty, options).status().code(), StatusCode::kInvalidMesh);
+  IndexedMesh nan = test::tetrahedron();
+  nan.positions[2].y = std::nan("");
+  EXPECT_EQ(simplify_quadric(nan, options).status().code(), StatusCode::kInvalidMesh);
+  IndexedMesh out_of_range = test::tetrahedron();
+  out_of_range.triangles[1][2] = 9;
+  EXPECT_EQ(simplify_quadric(out_of_range, options).status().code(), StatusCode::kInvalidMesh);
+  // A fin: an edge with three faces.
+  IndexedMesh fin = test::tetrahedron();
+  fin.positions.push_back({1, 1, 1});
+  fin.triangles.push_back({0, 1, 4});
+  EXPECT_EQ(simplify_quadric(fin, options).status().code(), StatusCode::kInvalidMesh);
+  // Two tetrahedra sharing one vertex.
+  IndexedMesh bowtie = test::merged(test::tetrahedron(), test::tetrahedron(), {2, 0, 0});
+  for (Triangle& t : bowtie.triangles) {
+    for (uint32_t& v : t) v = v == 4 ? 0 : v;
+  }
+  EXPECT_EQ(simplify_quadric(bowtie, options).status().code(), StatusCode::kInvalidMesh);
+
+  const IndexedMesh sphere = test::sphere(2);
+  SimplifyOptions bad = options;
+  bad.boundary_weight = -1;
+  EXPECT_EQ(simplify_quadric(sphere, bad).status().code(), StatusCode::kInvalidArgument);
+  bad = options;
+  bad.max_normal_turn_deg = 0;
+  EXPECT_EQ(simplify_quadric(sphere, bad).status().code(), StatusCode::kInvalidArgument);
+  bad = options;
+  bad.min_triangle_quality = 2;
+  EXPECT_EQ(simplify_quadric(sphere, bad).status().code(), StatusCode::kInvalidArgument);
+  bad = options;
+  bad.crease_angle_deg = std::nan("");
+  EXPECT_EQ(simplify_quadric(sphere, bad).status().code(), StatusCode::kInvalidArgument);
+}
+
+// CPU seconds, which other processes on the machine do not inflate.
+double cpu_seconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+TEST(SimplifyQuadric, BunnyTo1000TrianglesInUnderASecond) {
+  if (test::kSanitized) GTEST_SKIP() << "timed in the release tree";
+  const std::filesystem::path path = "/usr/share/glmark2/models/bunny.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (glmark2-data)";
+  const IndexedMesh mesh = load_asset(path);
+  SimplifyOptions options;
+  options.target_triangles = 1000;
+  const double start = cpu_seconds();
+  Result<IndexedMesh> out = simplify_quadric(mesh, options);
+  const double seconds = cpu_seconds() - start;
+  ASSERT_TRUE(out);
+  std::printf("bunny %zu -> %zu triangles in %.3f s of CPU\n", mesh.num_triangles(),
+              out->num_triangles(), seconds);
+  RecordProperty("cpu_seconds", std::to_string(seconds));
+  EXPECT_LT(seconds, 1.0);
+}
+
+// At the triangle count decimate_quadric reaches for 1/4, 1/16 and 1/64 of the vertices, the
+// symmetric L2 of simplify_quadric is no larger.
+void expect_no_worse_than_decimation(const IndexedMesh& mesh) {
+  for (size_t divisor : {4, 16, 64}) {
+    SCOPED_TRACE(divisor);
+    Result<IndexedMesh> reference = decimate_quadric(mesh, mesh.num_vertices() / divisor);
+    ASSERT_TRUE(reference) << reference.status().message();
+    SimplifyOptions options;
+    options.target_triangles = reference->num_triangles();
+    Result<IndexedMesh> ours = simplify_quadric(mesh, options);
+    ASSERT_TRUE(ours) << ours.status().message();
+    EXPECT_LE(ours->num_triangles(), reference->num_triangles());
+    Result<SurfaceDistance> d_ref = measure_surface_distance(mesh, *reference);
+    Result<SurfaceDistance> d_ours = measure_surface_distance(mesh, *ours);
+    ASSERT_TRUE(d_ref && d_ours);
+    std::printf("1/%zu: %zu triangles, L2 %.5f %% (decimation %.5f %%)\n", divisor,
+                ours->num_triangles(), d_ours->symmetric.rms_pct, d_ref->symmetric.rms_pct);
+    EXPECT_LE(d_ours->symmetric.rms_pct, d_ref->symmetric.rms_pct);
+  }
+}
+
+TEST(SimplifyQuadric, NoWorseThanDecimationOnTheBunny) {
+  const std::filesystem::path path = "/usr/share/glmark2/models/bunny.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (glmark2-data)";
+  expect_no_worse_than_decimation(load_asset(path));
+}
+
+TEST(SimplifyQuadric, NoWorseThanDecimationOnFandisk) {
+  SWW_REQUIRE_MODEL(path, "fandisk.obj");
+  expect_no_worse_than_decimation(load_asset(path));
+}
+
+}  // namespace
+}  // namespace sww
