@@ -1,0 +1,131 @@
+// encode_simplified_to_size: the file fits the budget, decodes (decode_swg) to exactly the mesh
+// that was measured, its error is what the search reports, the work stays within the bound the
+// header states, and budgets or options that cannot work are refused.
+#include "simplify/encode_simplified.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "bitstream/container.h"
+#include "codec/lossless_codec.h"
+#include "codec/stream_decoder.h"
+#include "mesh/mesh_io.h"
+#include "metrics/surface_distance.h"
+#include "support/synthetic_meshes.h"
+#include "support/test_support.h"
+
+namespace sww {
+namespace {
+
+bool same_bits(const IndexedMesh& a, const IndexedMesh& b) {
+  return a.triangles == b.triangles && a.positions.size() == b.positions.size() &&
+         std::memcmp(a.positions.data(), b.positions.data(),
+                     a.positions.size() * sizeof(glm::dvec3)) == 0;
+}
+
+size_t encode_bound(const SimplificationSequence& seq, const SimplifiedSizeOptions& o) {
+  const auto qs = static_cast<size_t>(o.max_quantization_bits - o.min_quantization_bits + 1);
+  const auto steps =
+      static_cast<size_t>(std::ceil(std::log2(static_cast<double>(seq.num_collapses()) + 1)));
+  return qs * (2 + 2 * steps);
+}
+
+void expect_encoding_holds(const SimplificationSequence& seq, size_t budget,
+                           const SimplifiedSizeOptions& options) {
+  SCOPED_TRACE(budget);
+  Result<SimplifiedEncoding> e = encode_sequence_to_size(seq, budget, options);
+  ASSERT_TRUE(e) << e.status().message();
+  EXPECT_LE(e->file.size(), budget);
+  // The file decodes to the mesh that was measured, bit for bit.
+  Result<IndexedMesh> decoded = decode_swg(e->file);
+  ASSERT_TRUE(decoded) << decoded.status().message();
+  EXPECT_TRUE(same_bits(*decoded, e->decoded));
+  EXPECT_EQ(e->triangles, decoded->num_triangles());
+  // It is a lossless file at the chosen quantization.
+  Result<LosslessHeader> header = read_lossless_header(e->file.data() + kContainerHeaderSize,
+                                                       e->file.size() - kContainerHeaderSize);
+  ASSERT_TRUE(header) << header.status().message();
+  EXPECT_EQ(header->quantization_bits, e->quantization_bits);
+  // The error reported is the error of that mesh.
+  Result<SurfaceDistance> d = measure_surface_distance(seq.input(), *decoded, options.measure);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->symmetric.rms_pct, e->l2_pct);
+  // The best candidate was taken; every candidate fits; the work stays within its bound.
+  ASSERT_FALSE(e->candidates.empty());
+  for (const SimplifiedCandidate& c : e->candidates) {
+    EXPECT_LE(c.bytes, budget);
+    EXPECT_GE(c.l2_pct, e->l2_pct);
+    EXPECT_GE(c.quantization_bits, options.min_quantization_bits);
+    EXPECT_LE(c.quantization_bits, options.max_quantization_bits);
+  }
+  EXPECT_LE(e->encodes, encode_bound(seq, options));
+  std::printf("budget %zu: %zu bytes, %zu triangles, q %d, L2 %.4f %%, %zu encodes\n", budget,
+              e->file.size(), e->triangles, e->quantization_bits, e->l2_pct, e->encodes);
+}
+
+TEST(EncodeSimplified, FitsAndDecodesToWhatWasMeasured) {
+  const IndexedMesh torus = test::torus(64, 32);  // 4096 triangles
+  Result<SimplificationSequence> seq = SimplificationSequence::build(torus, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  SimplifiedSizeOptions options;
+  options.measure.samples_per_direction = 50'000;
+  for (size_t budget : {200, 600, 1500, 4000, 20000}) expect_encoding_holds(*seq, budget, options);
+}
+
+TEST(EncodeSimplified, OpenMeshWithSeveralComponents) {
+  IndexedMesh mesh = test::merged(test::sphere(4), test::make_square(0, 0, 1, 1, 0, 24), {3, 0, 0});
+  Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  SimplifiedSizeOptions options;
+  options.measure.samples_per_direction = 50'000;
+  for (size_t budget : {300, 2500}) expect_encoding_holds(*seq, budget, options);
+}
+
+TEST(EncodeSimplified, TakesTheInputWholeWhenItFits) {
+  const IndexedMesh sphere = test::sphere(2);  // 128 triangles
+  SimplifiedSizeOptions options;
+  options.min_quantization_bits = options.max_quantization_bits = 12;
+  Result<SimplifiedEncoding> e = encode_simplified_to_size(sphere, 100000, options);
+  ASSERT_TRUE(e) << e.status().message();
+  EXPECT_EQ(e->triangles, sphere.num_triangles());
+  EXPECT_EQ(e->candidates.size(), 1u);
+  EXPECT_EQ(e->encodes, 2u);  // the smallest mesh, then the input
+}
+
+TEST(EncodeSimplified, CadPartAtSeveralBudgets) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "cad" / "plate_g22.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh) << mesh.status().message();
+  Result<SimplificationSequence> seq = SimplificationSequence::build(*mesh, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  SimplifiedSizeOptions options;
+  options.measure.samples_per_direction = 50'000;
+  for (size_t budget : {1000, 3000, 8000}) expect_encoding_holds(*seq, budget, options);
+}
+
+TEST(EncodeSimplified, RefusesWhatCannotFit) {
+  const IndexedMesh torus = test::torus(24, 12);
+  Result<SimplifiedEncoding> e = encode_simplified_to_size(torus, 20);
+  ASSERT_FALSE(e);
+  EXPECT_EQ(e.status().code(), StatusCode::kInvalidArgument);
+  SimplifiedSizeOptions bad;
+  bad.min_quantization_bits = 0;
+  EXPECT_EQ(encode_simplified_to_size(torus, 5000, bad).status().code(),
+            StatusCode::kInvalidArgument);
+  bad = {};
+  bad.max_quantization_bits = 5;  // below the minimum, 6
+  EXPECT_EQ(encode_simplified_to_size(torus, 5000, bad).status().code(),
+            StatusCode::kInvalidArgument);
+  bad = {};
+  bad.size_tolerance = 1.5;
+  EXPECT_EQ(encode_simplified_to_size(torus, 5000, bad).status().code(),
+            StatusCode::kInvalidArgument);
+  IndexedMesh empty;
+  EXPECT_EQ(encode_simplified_to_size(empty, 5000).status().code(), StatusCode::kInvalidMesh);
+}
+
+}  // namespace
+}  // namespace sww
