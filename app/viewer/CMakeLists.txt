@@ -45,6 +45,7 @@ add_executable(swingwrapper-viewer
   renderer.cpp
   screenshot.cpp
   viewer_app.cpp
+  viewer_jobs.cpp
   viewer_panels.cpp
   "${sww_shader_header}")
 target_include_directories(swingwrapper-viewer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")

@@ -1,5 +1,5 @@
-// The viewer's state, jobs, buffers, input and 3D drawing (see viewer_app.h; panels are in
-// viewer_panels.cpp).
+// The viewer's state, step-through, buffers, input and 3D drawing (see viewer_app.h; the jobs
+// are in viewer_jobs.cpp, the panels in viewer_panels.cpp).
 #include "viewer_app.h"
 
 #include <imgui.h>
@@ -69,20 +69,6 @@ void ViewerApp::add_message(bool error, const std::string& text) {
   if (messages_.size() > 200) messages_.erase(messages_.begin());
 }
 
-RetileSettings ViewerApp::current_settings() const {
-  RetileSettings s;
-  s.target_bytes = static_cast<uint64_t>(std::max(target_bytes_, 1));
-  s.snap_threshold_rel = snap_threshold_;
-  s.close_corners = close_corners_;
-  s.auto_angle_bits = auto_angle_bits_;
-  s.angle_bits = angle_bits_;
-  s.adapt_strength = adapt_strength_;
-  s.adapt_signal = static_cast<SizingSignal>(adapt_signal_);
-  s.adapt_matched_angles = adapt_matched_angles_;
-  s.auto_lift = auto_lift_;
-  return s;
-}
-
 RetileOptions ViewerApp::step_through_options() const {
   RetileOptions options;
   options.snap_threshold_rel = snap_threshold_;
@@ -107,18 +93,6 @@ RetileOptions ViewerApp::step_through_options() const {
                            ? auto_angle_bits(options.edge_length, model_->bounds.diagonal())
                            : angle_bits_;
   return options;
-}
-
-bool ViewerApp::busy() const {
-  return load_job_.active() || retile_job_.active() || step_create_job_.active();
-}
-
-// ---- Jobs ----------------------------------------------------------------------------------
-
-void ViewerApp::open_model(const std::string& path) {
-  loading_path_ = path;
-  add_message(false, "opening " + path);
-  load_job_.start([path](JobProgress& progress) { return load_model(path, progress); });
 }
 
 Status ViewerApp::prepare_synchronously(bool retile) {
@@ -163,141 +137,6 @@ void ViewerApp::prepare_step_through_synchronously(size_t steps) {
     camera_.fly_to(glm::vec3(step->circle_center), static_cast<float>(options.edge_length * 12.0),
                    1e-3f);
     camera_.update(1.0f);
-  }
-}
-
-void ViewerApp::poll_jobs() {
-  if (load_job_.done()) {
-    Result<LoadedModel> model = load_job_.take();
-    if (model) {
-      on_model_loaded(std::move(*model));
-    } else {
-      add_message(true, model.status().message());
-    }
-  }
-  if (retile_job_.done()) {
-    Result<RetiledModel> retiled = retile_job_.take();
-    if (retiled) {
-      on_retiled(std::move(*retiled));
-    } else if (retiled.status().code() == StatusCode::kCancelled) {
-      add_message(false, "retile cancelled");
-    } else {
-      add_message(true, "retile: " + retiled.status().message());
-    }
-  }
-  if (step_create_job_.done()) {
-    Result<std::unique_ptr<StepSource>> source = step_create_job_.take();
-    if (source) {
-      stepper_ = std::make_unique<StepController>(std::move(*source));
-      step_displayed_ = static_cast<size_t>(-1);
-      shown_failure_.reset();
-      add_message(false, "step-through ready");
-    } else {
-      add_message(true, "step-through: " + source.status().message());
-    }
-  }
-}
-
-void ViewerApp::on_model_loaded(LoadedModel model) {
-  stop_step_through();
-  model_ = std::make_shared<const LoadedModel>(std::move(model));
-  model_mesh_ = std::shared_ptr<const IndexedMesh>(model_, &model_->mesh);
-  retiled_.reset();
-  display_ = RetileDisplay();
-  shown_failure_.reset();
-  rd_curve_.clear();
-  const MeshBounds& b = model_->bounds;
-  camera_.reset(glm::vec3(b.center()), static_cast<float>(b.diagonal() * 0.5));
-  upload_original();
-  upload_error();
-  upload_lengths();
-  upload_retile_display();
-  failure_lines_buf_.clear();
-  step_lines_buf_.clear();
-  reset_stream();
-  const std::string name = std::filesystem::path(model_->path).filename().string();
-  std::ostringstream text;
-  text << name << ": " << model_->mesh.num_vertices() << " vertices, "
-       << model_->mesh.num_triangles() << " triangles, genus " << model_->report.topology.genus;
-  add_message(false, text.str());
-  for (const std::string& warning : model_->report.warnings) add_message(false, warning);
-  start_retile();
-}
-
-void ViewerApp::start_retile() {
-  if (!model_) return;
-  std::shared_ptr<const LoadedModel> model = model_;
-  const RetileSettings settings = current_settings();
-  retile_job_.start([model, settings](JobProgress& progress) {
-    return retile_model(*model, settings, progress);
-  });
-}
-
-void ViewerApp::on_retiled(RetiledModel retiled) {
-  retiled_ = std::move(retiled);
-  if (retiled_->measured) {
-    rd_curve_.add({retiled_->settings.target_bytes, retiled_->stats.total_bytes,
-                   retiled_->distance.symmetric.rms_pct, retiled_->distance.symmetric.max_pct});
-  }
-  if (!retiled_->encoded) {
-    add_message(true, "retile failed: " + retiled_->failure_message);
-    shown_failure_ = retiled_->failure;
-    // Scripted captures keep the whole model in frame (the marker and the reason still show);
-    // interactive sessions fly to the failure.
-    if (shown_failure_ && options_.screenshot_path.empty() && options_.benchmark_frames == 0) {
-      fly_to_failure(*shown_failure_);
-    }
-  } else {
-    shown_failure_.reset();
-    std::ostringstream text;
-    text << "coded: " << retiled_->stats.total_bytes << " bytes (target "
-         << retiled_->settings.target_bytes << ") in " << retiled_->trials.size() << " trials, "
-         << retiled_->mesh.num_triangles() << " triangles at L = " << retiled_->stats.edge_length;
-    add_message(false, text.str());
-    if (!retiled_->within_tolerance) add_message(false, "size missed: " + retiled_->note);
-  }
-  reset_stream();
-  show_retiled();
-  upload_error();
-  upload_lengths();
-}
-
-ShownCoding ViewerApp::shown() const {
-  return retiled_ ? shown_coding(*retiled_, sharpen_) : ShownCoding{};
-}
-
-void ViewerApp::show_retiled() {
-  if (stepper_ || !retiled_) return;
-  display_ = RetileDisplay();
-  display_.mesh = retiled_->mesh;
-  display_.labels = retiled_->labels;
-  display_.partition = retiled_->partition;
-  display_.partition_ids = retiled_->partition_ids;
-  display_.paths = retiled_->paths;
-  display_.histogram = retiled_->histogram;
-  if (shown().sharpened) {
-    const SharpenedView& sharp = *retiled_->sharpened;
-    display_.sharpened_mesh = sharp.mesh;
-    display_.sharpened_labels = sharp.labels;
-    display_.histogram = face_label_histogram(sharp.labels, &display_.split_faces);
-  }
-  if (shown_failure_) {
-    display_.highlight_triangloid = shown_failure_->triangloid;
-    display_.highlight_is_failure = true;
-  }
-  upload_retile_display();
-  if (shown_failure_) upload_failure_overlay(*shown_failure_, display_.mesh.positions);
-}
-
-void ViewerApp::on_sharpen_toggled() {
-  const bool was_finished = stream_.finished();
-  show_retiled();
-  upload_error();
-  reset_stream();
-  // A finished stream shows its end again, decoded the new way.
-  if (was_finished) {
-    stream_.seek_fraction(1.0);
-    advance_stream(0.0f);
   }
 }
 

@@ -84,7 +84,7 @@ class ViewerApp {
   size_t displayed_triangles() const;
 
  private:
-  // Jobs and their results.
+  // Jobs and their results (viewer_jobs.cpp).
   void poll_jobs();
   void on_model_loaded(LoadedModel model);
   void on_retiled(RetiledModel retiled);
