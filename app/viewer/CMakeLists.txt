@@ -47,6 +47,7 @@ add_executable(swingwrapper-viewer
   viewer_app.cpp
   viewer_jobs.cpp
   viewer_panels.cpp
+  viewer_step_through.cpp
   "${sww_shader_header}")
 target_include_directories(swingwrapper-viewer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(swingwrapper-viewer PRIVATE sww_viewer_logic sww_glad glfw PkgConfig::IMGUI)

@@ -97,11 +97,11 @@ class ViewerApp {
   ShownCoding shown() const;
   void start_retile();
   RetileSettings current_settings() const;
+
+  // Step-through (viewer_step_through.cpp; its synchronous preparation is a capture's).
   // The retiler options of a step-through: the current coding's L and k when there is one,
   // otherwise the paper's first guess for the target size.
   RetileOptions step_through_options() const;
-
-  // Step-through.
   void start_step_through();
   void prepare_step_through_synchronously(size_t steps);
   void stop_step_through();
