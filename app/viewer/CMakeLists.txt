@@ -45,6 +45,7 @@ add_executable(swingwrapper-viewer
   renderer.cpp
   screenshot.cpp
   viewer_app.cpp
+  viewer_buffers.cpp
   viewer_jobs.cpp
   viewer_panels.cpp
   viewer_step_through.cpp

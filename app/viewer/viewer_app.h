@@ -107,7 +107,8 @@ class ViewerApp {
   void stop_step_through();
   void refresh_step_display();
 
-  // GPU buffers, rebuilt only when their data changes.
+  // GPU buffers, rebuilt only when their data changes; the stream demo's grows with the
+  // decoder (viewer_buffers.cpp).
   void upload_original();
   void upload_error();
   void upload_lengths();
