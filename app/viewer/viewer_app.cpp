@@ -1,12 +1,7 @@
-// The viewer's state, input and 3D drawing (see viewer_app.h; the jobs are in viewer_jobs.cpp,
-// the step-through in viewer_step_through.cpp, the GPU buffers in viewer_buffers.cpp, the
-// panels in viewer_panels.cpp).
+// The viewer's state and 3D drawing (see viewer_app.h; the jobs are in viewer_jobs.cpp, the
+// step-through in viewer_step_through.cpp, the GPU buffers in viewer_buffers.cpp, the input in
+// viewer_input.cpp, the panels in viewer_panels.cpp).
 #include "viewer_app.h"
-
-#include <imgui.h>
-// After GLAD (viewer_app.h includes it): GLFW must not pull in a GL header of its own.
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -99,11 +94,6 @@ void ViewerApp::prepare_step_through_synchronously(size_t steps) {
   }
 }
 
-void ViewerApp::fly_to_failure(const RetileFailure& failure) {
-  const float distance = std::max(camera_.scene_radius() * 0.6f, camera_.distance() * 0.35f);
-  camera_.fly_to(glm::vec3(failure.point), distance, 0.8f);
-}
-
 // ---- Frame ---------------------------------------------------------------------------------
 
 void ViewerApp::begin_frame(float dt_seconds, int fb_width, int fb_height) {
@@ -116,37 +106,6 @@ void ViewerApp::begin_frame(float dt_seconds, int fb_width, int fb_height) {
   }
   advance_stream(dt_seconds);
   handle_input(fb_width, fb_height);
-}
-
-void ViewerApp::handle_input(int fb_width, int fb_height) {
-  ImGuiIO& io = ImGui::GetIO();
-  viewport_width_ = std::max(static_cast<float>(fb_width) - kPanelWidth, 1.0f);
-  viewport_height_ = static_cast<float>(std::max(fb_height, 1));
-  const int views = static_cast<int>(shown_views().size());
-  const float view_width = viewport_width_ / static_cast<float>(views);
-  if (!io.WantCaptureMouse && io.MousePos.x >= kPanelWidth) {
-    const ImVec2 d = io.MouseDelta;
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
-      camera_.orbit(d.x, d.y, view_width);
-    } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
-               ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) {
-      camera_.pan(d.x, d.y, viewport_height_);
-    }
-    if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
-  }
-  // Dear ImGui 1.86 with the GLFW backend indexes io.KeysDown by GLFW key codes.
-  if (!io.WantCaptureKeyboard) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_R, false) && model_) {
-      camera_.reset(glm::vec3(model_->bounds.center()),
-                    static_cast<float>(model_->bounds.diagonal() * 0.5));
-    }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F12, false) && pending_screenshot_.empty()) {
-      const std::string stem =
-          model_ ? std::filesystem::path(model_->path).stem().string() : "empty";
-      pending_screenshot_ = "swingwrapper-" + stem + "-" + view_name(view_) + "-" +
-                            std::to_string(++screenshot_counter_) + ".png";
-    }
-  }
 }
 
 std::vector<ViewKind> ViewerApp::shown_views() const {
@@ -197,12 +156,6 @@ void ViewerApp::render_view(ViewKind view, const ViewportRect& rect) {
     if (stepper_ && show_step_overlay_) renderer_.draw_lines(step_lines_buf_, v, p, 0.0f, true);
     if (shown_failure_) renderer_.draw_lines(failure_lines_buf_, v, p, 0.0f, true);
   }
-}
-
-void ViewerApp::on_drop(const std::vector<std::string>& paths) {
-  if (paths.empty()) return;
-  if (paths.size() > 1) add_message(false, "several files dropped; opening the first");
-  open_model(paths.front());
 }
 
 void ViewerApp::screenshot_done(const Status& status) {

@@ -119,12 +119,14 @@ class ViewerApp {
   // Plays the SwingWrapper file of the current coding, or the lossless one before any.
   void reset_stream();
 
-  // Input and layout.
+  // Input (viewer_input.cpp).
   void handle_input(int fb_width, int fb_height);
+  void fly_to_failure(const RetileFailure& failure);
+
+  // Layout and drawing of the views.
   std::vector<ViewKind> shown_views() const;
   void render_view(ViewKind view, const ViewportRect& rect);
   void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
-  void fly_to_failure(const RetileFailure& failure);
 
   // Panels (viewer_panels.cpp).
   void panel_file();
