@@ -123,12 +123,11 @@ class ViewerApp {
   void handle_input(int fb_width, int fb_height);
   void fly_to_failure(const RetileFailure& failure);
 
-  // Layout and drawing of the views.
+  // The views' layout and drawing (viewer_frame.cpp); their legends are panels.
   std::vector<ViewKind> shown_views() const;
   void render_view(ViewKind view, const ViewportRect& rect);
-  void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
 
-  // Panels (viewer_panels.cpp).
+  // Panels and the views' legends (viewer_panels.cpp).
   void panel_file();
   void panel_view();
   void panel_retile();
@@ -139,6 +138,7 @@ class ViewerApp {
   void window_file_browser();
   void save_outputs(int what);
   void plot_rate_distortion();
+  void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
 
   ViewerOptions options_;
   Renderer renderer_;
