@@ -46,6 +46,7 @@ add_executable(swingwrapper-viewer
   screenshot.cpp
   viewer_app.cpp
   viewer_buffers.cpp
+  viewer_capture.cpp
   viewer_frame.cpp
   viewer_input.cpp
   viewer_jobs.cpp

@@ -6,6 +6,16 @@
 // Frame order (main.cpp): begin_frame(dt) polls the jobs and advances the step-through and the
 // stream within a time budget; build_ui() runs inside the ImGui frame; render() draws the views
 // into their viewports before ImGui draws on top.
+//
+// Its member functions are defined by concern:
+//   viewer_app.cpp           construction from the options, the message list
+//   viewer_jobs.cpp          the background jobs and their results, the finished coding's display
+//   viewer_step_through.cpp  the step-through's options, its job and its display
+//   viewer_buffers.cpp       the GPU buffers and the stream demo's growing mesh
+//   viewer_frame.cpp         begin_frame() and render(): the views' layout and drawing
+//   viewer_input.cpp         mouse, keys, dropped files, the flight to a failure
+//   viewer_capture.cpp       the scripted captures, screenshots, summary()
+//   viewer_panels.cpp        build_ui(): the panels, the file browser and the views' legends
 #pragma once
 
 #include <array>
@@ -98,14 +108,20 @@ class ViewerApp {
   void start_retile();
   RetileSettings current_settings() const;
 
-  // Step-through (viewer_step_through.cpp; its synchronous preparation is a capture's).
+  // Step-through (viewer_step_through.cpp).
   // The retiler options of a step-through: the current coding's L and k when there is one,
   // otherwise the paper's first guess for the target size.
   RetileOptions step_through_options() const;
   void start_step_through();
-  void prepare_step_through_synchronously(size_t steps);
   void stop_step_through();
   void refresh_step_display();
+
+  // Captures (viewer_capture.cpp).
+  // A --steps capture: the step-through run on this thread up to `steps`, its gate framed.
+  void prepare_step_through_synchronously(size_t steps);
+  // F12: names the next screenshot after the model, the view and a counter, unless one is
+  // pending.
+  void request_screenshot();
 
   // GPU buffers, rebuilt only when their data changes; the stream demo's grows with the
   // decoder (viewer_buffers.cpp).

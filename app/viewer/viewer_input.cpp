@@ -9,7 +9,6 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <filesystem>
 
 namespace sww::viewer {
 
@@ -35,12 +34,7 @@ void ViewerApp::handle_input(int fb_width, int fb_height) {
       camera_.reset(glm::vec3(model_->bounds.center()),
                     static_cast<float>(model_->bounds.diagonal() * 0.5));
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F12, false) && pending_screenshot_.empty()) {
-      const std::string stem =
-          model_ ? std::filesystem::path(model_->path).stem().string() : "empty";
-      pending_screenshot_ = "swingwrapper-" + stem + "-" + view_name(view_) + "-" +
-                            std::to_string(++screenshot_counter_) + ".png";
-    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) request_screenshot();
   }
 }
 

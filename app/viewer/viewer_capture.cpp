@@ -1,0 +1,127 @@
+// The viewer's captures: the scripted path of --screenshot and --benchmark-frames (load, code,
+// retile and step on this thread, then set up the view), the screenshot F12 asks for and its
+// result, and what a scripted run prints (see viewer_app.h; main.cpp writes the PNG).
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "retiler_step_source.h"
+#include "viewer_app.h"
+
+namespace sww::viewer {
+
+Status ViewerApp::prepare_synchronously(bool retile) {
+  const std::string path = options_.model_path;
+  Result<LoadedModel> model = BackgroundJob<LoadedModel>::run_here(
+      [&path](JobProgress& progress) { return load_model(path, progress); });
+  if (!model) return model.status();
+  on_model_loaded(std::move(*model));
+  retile_job_.stop();  // on_model_loaded started one; retile here instead
+  if (retile) {
+    const RetileSettings settings = current_settings();
+    Result<RetiledModel> retiled =
+        BackgroundJob<RetiledModel>::run_here([this, &settings](JobProgress& progress) {
+          return retile_model(*model_, settings, progress);
+        });
+    if (retiled) {
+      on_retiled(std::move(*retiled));
+    } else {
+      add_message(true, "retile: " + retiled.status().message());
+    }
+  }
+  if (options_.steps > 0) prepare_step_through_synchronously(options_.steps);
+  stream_.seek_fraction(options_.stream_fraction);
+  advance_stream(0.0f);
+  return Status::ok();
+}
+
+void ViewerApp::prepare_step_through_synchronously(size_t steps) {
+  const RetileOptions options = step_through_options();
+  Result<std::unique_ptr<RetilerStepSource>> source =
+      RetilerStepSource::create(model_mesh_, options);
+  if (!source) {
+    add_message(true, "step-through: " + source.status().message());
+    return;
+  }
+  stepper_ = std::make_unique<StepController>(std::move(*source));
+  stepper_->step_n(steps);
+  while (stepper_->busy()) stepper_->update(0.0, 1.0);
+  refresh_step_display();
+  // Frame the current gate: a step is a few L across, far smaller than the model.
+  if (const auto& step = stepper_->last_step(); step && !shown_failure_) {
+    camera_.fly_to(glm::vec3(step->circle_center), static_cast<float>(options.edge_length * 12.0),
+                   1e-3f);
+    camera_.update(1.0f);
+  }
+}
+
+void ViewerApp::request_screenshot() {
+  if (!pending_screenshot_.empty()) return;
+  const std::string stem = model_ ? std::filesystem::path(model_->path).stem().string() : "empty";
+  pending_screenshot_ = "swingwrapper-" + stem + "-" + view_name(view_) + "-" +
+                        std::to_string(++screenshot_counter_) + ".png";
+}
+
+void ViewerApp::screenshot_done(const Status& status) {
+  if (status) {
+    add_message(false, "screenshot written: " + pending_screenshot_);
+  } else {
+    add_message(true, status.message());
+  }
+  pending_screenshot_.clear();
+}
+
+size_t ViewerApp::displayed_triangles() const {
+  switch (view_) {
+    case ViewKind::kOriginal:
+      return original_buf_.count() / 3;
+    case ViewKind::kPartition:
+      return partition_buf_.count() / 3;
+    case ViewKind::kClers:
+      return clers_buf_.count() / 3;
+    case ViewKind::kError:
+      return error_buf_.count() / 3;
+    case ViewKind::kStream:
+      return stream_buf_.count() / 3;
+    case ViewKind::kLengths:
+      return lengths_buf_.count() / 3;
+  }
+  return 0;
+}
+
+std::string ViewerApp::summary() const {
+  std::ostringstream out;
+  if (!model_) return "no model";
+  out << "model " << model_->mesh.num_triangles() << " triangles";
+  if (stepper_) {
+    out << "; step-through at step " << stepper_->steps_taken()
+        << (stepper_->status() ? "" : " (failed)");
+  } else if (retiled_) {
+    out << "; retiled " << retiled_->mesh.num_triangles() << " triangles";
+    if (retiled_->encoded) {
+      out << ", L " << retiled_->stats.edge_length << ", " << retiled_->stats.total_bytes
+          << " bytes (target " << retiled_->settings.target_bytes << ")";
+      if (retiled_->measured) out << ", L2 " << retiled_->distance.symmetric.rms_pct << " %";
+      out << "; sharpen flag " << static_cast<int>(retiled_->stats.sharpen) << ", denoise code "
+          << static_cast<int>(retiled_->stats.denoise);
+      if (retiled_->sharpened) {
+        out << ", sharpened " << retiled_->sharpened->mesh.num_triangles() << " triangles, L2 "
+            << retiled_->sharpened->distance.symmetric.rms_pct << " %";
+      }
+      out << ", shown " << (shown().sharpened ? "sharpened" : "unsharpened");
+    } else {
+      out << " (failed)";
+    }
+  }
+  out << "; stream plays the " << stream_label_;
+  if (stepper_ || retiled_) {
+    out << "; labels";
+    for (int i = 0; i < kNumClersSymbols; ++i) {
+      out << " " << clers_char(static_cast<Clers>(i)) << "=" << display_.histogram[i];
+    }
+    if (!display_.sharpened_labels.empty()) out << " split=" << display_.split_faces;
+  }
+  return out.str();
+}
+
+}  // namespace sww::viewer
