@@ -232,10 +232,11 @@ ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen) {
   return shown;
 }
 
-Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
-                                  JobProgress& progress) {
-  RetiledModel out;
-  out.settings = settings;
+namespace {
+
+// The codec's settings for the viewer's: the retiler's options, k and the lift as asked (the
+// lift's strength fitted by the encoder when auto, none otherwise).
+SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings) {
   SwingWrapperEncodeSettings codec;
   codec.retile.snap_threshold_rel = settings.snap_threshold_rel;
   codec.retile.close_corners = settings.close_corners;
@@ -246,23 +247,26 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   codec.retile.adapt.match_angle_step = settings.adapt_matched_angles;
   codec.auto_lift = settings.auto_lift;
   codec.codec.lift = 0;
-  TargetSizeOptions target;
-  target.target_bytes = static_cast<size_t>(settings.target_bytes);
+  return codec;
+}
 
-  // encode_to_size: real retilings and encodings until the file is near the target.
-  progress.set(0.0f, "coding: trial 1");
-  const Clock::time_point start = Clock::now();
+// encode_to_size with the job's progress: each trial's outcome (kept in `trials`) and the
+// triangles the trials under way have grown; cancelled between trials.
+Result<TargetSizeResult> encode_near_target(const LoadedModel& model,
+                                            const SwingWrapperEncodeSettings& codec,
+                                            TargetSizeOptions target, JobProgress& progress,
+                                            std::vector<SwingWrapperTrial>* trials) {
   auto on_trial = [&](const SwingWrapperTrial& trial) {
-    out.trials.push_back(trial);
+    trials->push_back(trial);
     char stage[96];
     if (trial.ok) {
-      std::snprintf(stage, sizeof stage, "coding: trial %zu, L = %.4g: %zu bytes",
-                    out.trials.size(), trial.requested_length, trial.bytes);
+      std::snprintf(stage, sizeof stage, "coding: trial %zu, L = %.4g: %zu bytes", trials->size(),
+                    trial.requested_length, trial.bytes);
     } else {
       std::snprintf(stage, sizeof stage, "coding: trial %zu, L = %.4g: retiling failed",
-                    out.trials.size(), trial.requested_length);
+                    trials->size(), trial.requested_length);
     }
-    const double share = static_cast<double>(out.trials.size()) / target.max_trials;
+    const double share = static_cast<double>(trials->size()) / target.max_trials;
     progress.set(static_cast<float>(0.75 * std::min(share, 1.0)), stage);
   };
   // The trials under way (two at once on two cores) show the triangles they have grown.
@@ -271,36 +275,40 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
     std::snprintf(stage, sizeof stage, "coding: trial %zu, %zu triangles grown", trial, triangles);
     progress.set(progress.fraction(), stage);
   };
-  Result<TargetSizeResult> coded = encode_to_size(model.mesh, codec, target, on_trial,
-                                                  [&progress] { return progress.is_cancelled(); });
-  out.encode_ms = ms_since(start);
-  if (!coded) {
-    if (coded.status().code() != StatusCode::kRetileFailure) return coded.status();
-    RetileOptions options = codec.retile;
-    // The step-by-step rerun needs the field's reference curvature, which only a retiling
-    // gives: it shows where the uniform field fails.
-    options.adapt = SizingOptions{};
-    options.edge_length = paper_edge_length(model.area, target.target_bytes);
-    if (settings.auto_angle_bits) {
-      options.angle_bits = auto_angle_bits(options.edge_length, model.bounds.diagonal());
-    }
-    SWW_RETURN_IF_ERROR(show_failure(model, options, progress, &out));
-    if (!out.failure) out.failure_message = coded.status().message();
-    progress.set(1.0f, "done");
-    return out;
-  }
-  out.encoded = true;
-  out.within_tolerance = coded->within_tolerance;
-  out.note = coded->note;
-  out.stats = coded->best.stats;
-  out.sharpen_fit = coded->best.sharpen;
-  out.denoise_fit = coded->best.denoise;
-  out.requested_length = coded->best.requested_length;
-  out.swg = std::make_shared<const std::vector<uint8_t>>(std::move(coded->best.file));
-  SWW_RETURN_IF_ERROR(show_encoding(coded->best.retiled, &out));
+  return encode_to_size(model.mesh, codec, target, on_trial,
+                        [&progress] { return progress.is_cancelled(); });
+}
 
-  // decode_swg: timing, and the receiver's mesh must be the delivered M'.
-  if (progress.is_cancelled()) return cancelled();
+// The options of the step-by-step rerun after no trial retiled: the paper's L for the target
+// and a uniform field, since the field's reference curvature only comes from a retiling (the
+// rerun shows where the uniform field fails).
+RetileOptions failure_rerun_options(const LoadedModel& model, const RetileSettings& settings,
+                                    const RetileOptions& retile, size_t target_bytes) {
+  RetileOptions options = retile;
+  options.adapt = SizingOptions{};
+  options.edge_length = paper_edge_length(model.area, target_bytes);
+  if (settings.auto_angle_bits) {
+    options.angle_bits = auto_angle_bits(options.edge_length, model.bounds.diagonal());
+  }
+  return options;
+}
+
+// The chosen trial: its file, its stats and last-step fits, and the views of its M'.
+Status take_best(TargetSizeResult coded, RetiledModel* out) {
+  out->encoded = true;
+  out->within_tolerance = coded.within_tolerance;
+  out->note = coded.note;
+  out->stats = coded.best.stats;
+  out->sharpen_fit = coded.best.sharpen;
+  out->denoise_fit = coded.best.denoise;
+  out->requested_length = coded.best.requested_length;
+  out->swg = std::make_shared<const std::vector<uint8_t>>(std::move(coded.best.file));
+  return show_encoding(coded.best.retiled, out);
+}
+
+// Decodes the file as the receiver does, timed; the receiver's mesh must be the delivered M',
+// and its positions replace the retiler's.
+Status decode_delivered(JobProgress& progress, RetiledModel* out) {
   progress.set(0.8f, "decoding");
   const Clock::time_point decode_start = Clock::now();
   // The partition and L_g views colour M' face by face, so M' itself is decoded before
@@ -308,32 +316,75 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   // sharpened M' comes after the measuring, with the decoder's labels.
   DecodeOptions unsharpened;
   unsharpened.sharpen = SharpenMode::kOff;
-  Result<IndexedMesh> decoded = decode_swg(*out.swg, unsharpened);
+  Result<IndexedMesh> decoded = decode_swg(*out->swg, unsharpened);
   if (!decoded) return decoded.status().with_context("decoding the SwingWrapper .swg");
-  out.decode_ms = ms_since(decode_start);
-  const size_t delivered = decoded->num_triangles(), expected = out.mesh.num_triangles();
+  out->decode_ms = ms_since(decode_start);
+  const size_t delivered = decoded->num_triangles(), expected = out->mesh.num_triangles();
   if (delivered != expected) {
     return Status(StatusCode::kCorruptData,
                   "the SwingWrapper .swg decodes to " + std::to_string(decoded->num_triangles()) +
-                      " triangles, M' has " + std::to_string(out.mesh.num_triangles()));
+                      " triangles, M' has " + std::to_string(out->mesh.num_triangles()));
   }
   // The views and the measures show what the receiver gets: the decoded positions, lifted and
   // denoised as the file says.
-  if (decoded->positions.size() == out.mesh.positions.size() &&
-      decoded->triangles == out.mesh.triangles) {
-    out.mesh.positions = std::move(decoded->positions);
+  if (decoded->positions.size() == out->mesh.positions.size() &&
+      decoded->triangles == out->mesh.triangles) {
+    out->mesh.positions = std::move(decoded->positions);
   }
+  return Status::ok();
+}
 
-  // measure: M' against M.
-  if (progress.is_cancelled()) return cancelled();
+// M' against M, timed: the distances of M''s vertices to M and of M's to M', and the
+// two-sided surface distance.
+Status measure_coding(const LoadedModel& model, JobProgress& progress, RetiledModel* out) {
   progress.set(0.85f, "measuring (M' vs M)");
   const Clock::time_point measure_start = Clock::now();
-  SWW_RETURN_IF_ERROR(measure_against(model, out.mesh, &out.vertex_distances, &out.distance));
-  Result<std::vector<double>> input = input_distances_to(model, out.mesh);
+  SWW_RETURN_IF_ERROR(measure_against(model, out->mesh, &out->vertex_distances, &out->distance));
+  Result<std::vector<double>> input = input_distances_to(model, out->mesh);
   if (!input) return input.status();
-  out.input_distances = std::move(*input);
-  out.measure_ms = ms_since(measure_start);
-  out.measured = true;
+  out->input_distances = std::move(*input);
+  out->measure_ms = ms_since(measure_start);
+  out->measured = true;
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
+                                  JobProgress& progress) {
+  RetiledModel out;
+  out.settings = settings;
+  const SwingWrapperEncodeSettings codec = codec_settings(settings);
+  TargetSizeOptions target;
+  target.target_bytes = static_cast<size_t>(settings.target_bytes);
+
+  // encode_near_target: real retilings and encodings until the file is near the target.
+  progress.set(0.0f, "coding: trial 1");
+  const Clock::time_point start = Clock::now();
+  Result<TargetSizeResult> coded = encode_near_target(model, codec, target, progress, &out.trials);
+  out.encode_ms = ms_since(start);
+
+  // show_failure: no trial retiled; a step-by-step rerun shows where sampling fails.
+  if (!coded) {
+    if (coded.status().code() != StatusCode::kRetileFailure) return coded.status();
+    const RetileOptions options =
+        failure_rerun_options(model, settings, codec.retile, target.target_bytes);
+    SWW_RETURN_IF_ERROR(show_failure(model, options, progress, &out));
+    if (!out.failure) out.failure_message = coded.status().message();
+    progress.set(1.0f, "done");
+    return out;
+  }
+
+  // take_best: the file and the views of the trial the rate control chose.
+  SWW_RETURN_IF_ERROR(take_best(std::move(*coded), &out));
+
+  // decode_delivered: timing, and the receiver's mesh must be the delivered M'.
+  if (progress.is_cancelled()) return cancelled();
+  SWW_RETURN_IF_ERROR(decode_delivered(progress, &out));
+
+  // measure_coding: M' against M.
+  if (progress.is_cancelled()) return cancelled();
+  SWW_RETURN_IF_ERROR(measure_coding(model, progress, &out));
 
   // decode_sharpened: what the receiver gets by default when the encoder flagged the file.
   if (out.stats.sharpen != 0) {
