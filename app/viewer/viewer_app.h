@@ -147,6 +147,10 @@ class ViewerApp {
   void panel_file();
   void panel_view();
   void panel_retile();
+  // The retile panel's settings, and its adaptive edge length L_g's (strength, signal, matched
+  // angle step): true when one changed (a slider on release).
+  bool panel_retile_settings();
+  bool panel_retile_adaptivity();
   void panel_step();
   void panel_stream();
   void panel_stats();

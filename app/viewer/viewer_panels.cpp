@@ -52,6 +52,45 @@ void stat_row(const char* name, const char* format, double original, double reti
 
 constexpr double kNone = NAN;
 
+// What the codec chose for a coding: the sharpen and denoise flags with the encoder's L2
+// estimates, L and k, and the range of L_g.
+void coding_choices(const RetiledModel& retiled, double diagonal, double length_min,
+                    double length_max) {
+  const SwingWrapperEncodeStats& s = retiled.stats;
+  const double diag = std::max(diagonal, 1e-300);
+  // The encoder's own L2 estimates before and after a last step, when it decided it.
+  const auto show_estimate = [diag](const LastStepFit& fit) {
+    if (!(fit.rms_before > 0)) return;
+    ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
+                        100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
+  };
+  if (s.sharpen != 0) {
+    const double degrees =
+        std::acos(sharpen_cos_threshold(sharpen_threshold_code(s.sharpen))) * 57.29577951308232;
+    ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
+    ImGui::TextDisabled("passes: %s", sharpen_plan_name(sharpen_plan(s.sharpen)));
+  } else {
+    ImGui::TextDisabled("sharpen flag not set by the encoder");
+  }
+  show_estimate(retiled.sharpen_fit);
+  // The denoiser follows the file whatever the toggle: both meshes shown have it.
+  if (s.denoise != 0) {
+    const DenoiseParams p = denoise_params(s.denoise);
+    ImGui::Text("denoised (sigma %.1f, %d + %d passes)", p.sigma, p.normal_iterations,
+                p.vertex_iterations);
+  } else {
+    ImGui::TextDisabled("denoise flag not set by the encoder");
+  }
+  show_estimate(retiled.denoise_fit);
+  ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
+              100.0 * s.edge_length / diag, s.angle_bits);
+  if (retiled.sizing.enabled()) {
+    ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min, length_max,
+                retiled.sizing.signal_name());
+  }
+  ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled.trials.size());
+}
+
 }  // namespace
 
 void ViewerApp::build_ui() {
@@ -174,6 +213,29 @@ void ViewerApp::panel_view() {
 
 void ViewerApp::panel_retile() {
   if (!ImGui::CollapsingHeader("Retile", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  // panel_retile_settings: a slider released or a box ticked re-retiles.
+  const bool changed = panel_retile_settings();
+  // The sharpen toggle: a view setting, it changes how the file is decoded, not the file.
+  if (ImGui::Checkbox("sharpen (as the encoder decided)", &sharpen_)) on_sharpen_toggled();
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the decoder's last step when the file is flagged: chamfer faces split along sharp "
+        "features, vertices moved onto plane intersections; the clers, error and stream views "
+        "show it; off: M' unsharpened (a view setting, the file stays the same)");
+  }
+  // coding_choices: what the codec chose for the current coding.
+  if (model_ && retiled_ && retiled_->encoded) {
+    coding_choices(*retiled_, model_->bounds.diagonal(), length_min_, length_max_);
+  } else if (model_) {
+    ImGui::TextDisabled("L and k: chosen by the codec for the target size");
+  }
+  // Retile on a change or on request; the job's progress with its cancel button.
+  if (changed) start_retile();
+  if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
+  job_row("retile", retile_job_);
+}
+
+bool ViewerApp::panel_retile_settings() {
   bool changed = false;
   ImGui::SliderInt("target bytes", &target_bytes_, 200, 200000, "%d",
                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
@@ -193,6 +255,18 @@ void ViewerApp::panel_retile() {
   changed |= ImGui::IsItemDeactivatedAfterEdit();
   ImGui::EndDisabled();
   changed |= ImGui::Checkbox("auto angle bits (k matched to L)", &auto_angle_bits_);
+  changed |= panel_retile_adaptivity();
+  changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the decoder moves the vertices off M along their normals by a strength "
+        "the encoder fits; off: M' as retiled");
+  }
+  return changed;
+}
+
+bool ViewerApp::panel_retile_adaptivity() {
+  bool changed = false;
   ImGui::SliderFloat("adaptivity", &adapt_strength_, 0.0f, 1.0f, "%.2f",
                      ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
@@ -211,59 +285,7 @@ void ViewerApp::panel_retile() {
     ImGui::SetTooltip("one angle bit more where L_g >= 1.19 L, one fewer where L_g <= 0.84 L");
   }
   ImGui::EndDisabled();
-  changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip(
-        "the decoder moves the vertices off M along their normals by a strength "
-        "the encoder fits; off: M' as retiled");
-  }
-  if (ImGui::Checkbox("sharpen (as the encoder decided)", &sharpen_)) on_sharpen_toggled();
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip(
-        "the decoder's last step when the file is flagged: chamfer faces split along sharp "
-        "features, vertices moved onto plane intersections; the clers, error and stream views "
-        "show it; off: M' unsharpened (a view setting, the file stays the same)");
-  }
-  if (model_ && retiled_ && retiled_->encoded) {
-    const SwingWrapperEncodeStats& s = retiled_->stats;
-    const double diag = std::max(model_->bounds.diagonal(), 1e-300);
-    // The encoder's own L2 estimates before and after a last step, when it decided it.
-    const auto show_estimate = [diag](const LastStepFit& fit) {
-      if (!(fit.rms_before > 0)) return;
-      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
-                          100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
-    };
-    if (s.sharpen != 0) {
-      const double degrees =
-          std::acos(sharpen_cos_threshold(sharpen_threshold_code(s.sharpen))) * 57.29577951308232;
-      ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
-      ImGui::TextDisabled("passes: %s", sharpen_plan_name(sharpen_plan(s.sharpen)));
-    } else {
-      ImGui::TextDisabled("sharpen flag not set by the encoder");
-    }
-    show_estimate(retiled_->sharpen_fit);
-    // The denoiser follows the file whatever the toggle: both meshes shown have it.
-    if (s.denoise != 0) {
-      const DenoiseParams p = denoise_params(s.denoise);
-      ImGui::Text("denoised (sigma %.1f, %d + %d passes)", p.sigma, p.normal_iterations,
-                  p.vertex_iterations);
-    } else {
-      ImGui::TextDisabled("denoise flag not set by the encoder");
-    }
-    show_estimate(retiled_->denoise_fit);
-    ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
-                100.0 * s.edge_length / diag, s.angle_bits);
-    if (retiled_->sizing.enabled()) {
-      ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min_, length_max_,
-                  retiled_->sizing.signal_name());
-    }
-    ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled_->trials.size());
-  } else if (model_) {
-    ImGui::TextDisabled("L and k: chosen by the codec for the target size");
-  }
-  if (changed) start_retile();
-  if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
-  job_row("retile", retile_job_);
+  return changed;
 }
 
 void ViewerApp::panel_step() {
