@@ -50,6 +50,7 @@ add_executable(swingwrapper-viewer
   viewer_frame.cpp
   viewer_input.cpp
   viewer_jobs.cpp
+  viewer_legends.cpp
   viewer_panels.cpp
   viewer_step_through.cpp
   "${sww_shader_header}")

@@ -15,7 +15,8 @@
 //   viewer_frame.cpp         begin_frame() and render(): the views' layout and drawing
 //   viewer_input.cpp         mouse, keys, dropped files, the flight to a failure
 //   viewer_capture.cpp       the scripted captures, screenshots, summary()
-//   viewer_panels.cpp        build_ui(): the panels, the file browser and the views' legends
+//   viewer_panels.cpp        build_ui(): the panels and the file browser
+//   viewer_legends.cpp       the legend over each view
 #pragma once
 
 #include <array>
@@ -143,7 +144,7 @@ class ViewerApp {
   std::vector<ViewKind> shown_views() const;
   void render_view(ViewKind view, const ViewportRect& rect);
 
-  // Panels and the views' legends (viewer_panels.cpp).
+  // Panels (viewer_panels.cpp).
   void panel_file();
   void panel_view();
   void panel_retile();
@@ -158,6 +159,8 @@ class ViewerApp {
   void window_file_browser();
   void save_outputs(int what);
   void plot_rate_distortion();
+
+  // The legend over one view (viewer_legends.cpp).
   void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
 
   ViewerOptions options_;

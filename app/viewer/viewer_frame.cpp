@@ -1,7 +1,7 @@
 // The viewer's frame: what begin_frame() advances before the UI (jobs, camera, step-through,
 // stream, input) and the 3D views drawn into their viewports, one or two side by side, with the
-// step-through's and the failure's overlays (see viewer_app.h; the legends on top are ImGui's,
-// in viewer_panels.cpp).
+// step-through's and the failure's overlays (see viewer_app.h; the legends ImGui draws on top
+// are in viewer_legends.cpp).
 #include <algorithm>
 
 #include "viewer_app.h"

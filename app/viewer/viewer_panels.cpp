@@ -1,5 +1,6 @@
 // The viewer's ImGui panels: file, views, retile settings, step-through, stream demo, stats,
-// messages, the file browser and the per-view legends (see viewer_app.h).
+// messages and the file browser (see viewer_app.h; the views' legends are in
+// viewer_legends.cpp).
 #include <imgui.h>
 
 #include <algorithm>
@@ -14,18 +15,6 @@
 
 namespace sww::viewer {
 namespace {
-
-ImU32 to_imgui(Rgba8 c) {
-  return IM_COL32(c.r, c.g, c.b, c.a);
-}
-
-void color_swatch(Rgba8 c) {
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float h = ImGui::GetTextLineHeight();
-  ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h * 1.6f, p.y + h), to_imgui(c));
-  ImGui::Dummy(ImVec2(h * 1.6f, h));
-  ImGui::SameLine();
-}
 
 // A progress bar with its stage and a cancel button, for one job.
 template <typename T>
@@ -48,83 +37,6 @@ void stat_row(const char* name, const char* format, double original, double reti
   if (std::isfinite(original)) ImGui::Text(format, original);
   ImGui::TableNextColumn();
   if (have_retiled && std::isfinite(retiled)) ImGui::Text(format, retiled);
-}
-
-// A colour scale of 32 boxes, box i in color_at((i + 0.5) / 32).
-template <typename ColorAt>
-void color_bar(ColorAt color_at) {
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float w = 220.0f, h = 14.0f;
-  constexpr int kSteps = 32;
-  for (int i = 0; i < kSteps; ++i) {
-    const float x0 = p.x + w * static_cast<float>(i) / kSteps;
-    const float x1 = p.x + w * static_cast<float>(i + 1) / kSteps;
-    ImGui::GetWindowDrawList()->AddRectFilled(
-        ImVec2(x0, p.y), ImVec2(x1, p.y + h),
-        to_imgui(color_at((static_cast<double>(i) + 0.5) / kSteps)));
-  }
-  ImGui::Dummy(ImVec2(w, h));
-}
-
-// The clers view's legend: each label's colour, count and share, and the faces the sharpener
-// split off when the view shows the sharpened M'.
-void clers_view_legend(const RetileDisplay& display) {
-  size_t total = 0;
-  for (size_t c : display.histogram) total += c;
-  for (int i = 0; i < kNumClersSymbols; ++i) {
-    const size_t count = display.histogram[static_cast<size_t>(i)];
-    color_swatch(clers_color(static_cast<Clers>(i)));
-    ImGui::Text("%-22s %7zu  %5.1f %%", clers_legend(static_cast<Clers>(i)), count,
-                total > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(total) : 0.0);
-  }
-  if (!display.sharpened_labels.empty()) {
-    color_swatch(split_face_color());
-    ImGui::Text("%-22s %7zu", "split by the sharpener", display.split_faces);
-  }
-}
-
-// The error view's legend: which distance it shows, and its colour scale from 0 to the largest
-// distance, in % of the diagonal.
-void error_view_legend(const std::string& source, double error_max, double diagonal) {
-  ImGui::TextDisabled("%s", source.c_str());
-  color_bar([](double t) { return error_color(t); });
-  const double diag = std::max(diagonal, 1e-300);
-  ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max / diag);
-}
-
-// The L_g view's legend: L, the colour scale of L_g / L from 1 / span to span, and the range.
-void lengths_view_legend(const RetiledModel* retiled, double length_min, double length_max,
-                         double length_span) {
-  if (!retiled || !retiled->encoded) {
-    ImGui::TextDisabled("no coding yet");
-    return;
-  }
-  ImGui::TextDisabled("L_g / L per triangle, L = %.4g%s", retiled->stats.edge_length,
-                      retiled->sizing.enabled() ? "" : " (uniform)");
-  // From 1 / span through 1 to span on the log scale.
-  color_bar([length_span](double t) {
-    return length_ratio_color(std::pow(length_span, t * 2.0 - 1.0), length_span);
-  });
-  ImGui::Text("%.2f%*s1%*s%.2f", 1.0 / length_span, 12, "", 12, "", length_span);
-  ImGui::Text("min %.3f  max %.3f", length_min, length_max);
-}
-
-// The stream view's legend: the file playing, how much of it arrived, and its end.
-void stream_view_legend(const StreamDemo& stream, const std::string& label) {
-  ImGui::TextDisabled("%s", label.c_str());
-  ImGui::Text("%zu / %zu bytes, %zu triangles", stream.bytes_received(), stream.total_bytes(),
-              stream.decoder().triangles().size());
-  ImGui::TextDisabled("at the end: %s", stream.decode_options().sharpen == SharpenMode::kOff
-                                            ? "no sharpening (toggle off)"
-                                            : "sharpened when flagged");
-}
-
-// Where sampling failed, and why.
-void failure_note(const RetileFailure& failure) {
-  ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "sampling failed at step %zu", failure.step);
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 320.0f);
-  ImGui::TextWrapped("%s", failure.message().c_str());
-  ImGui::PopTextWrapPos();
 }
 
 constexpr double kNone = NAN;
@@ -600,36 +512,6 @@ void ViewerApp::window_file_browser() {
     browser_open_ = false;
     open_model((fs::path(browser_dir_) / open).string());
   }
-}
-
-void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, float height) {
-  (void)height;
-  // An auto-sized window in the view's top right corner, one per view and place.
-  char id[32];
-  std::snprintf(id, sizeof id, "##legend%d%d", static_cast<int>(view), static_cast<int>(x));
-  ImGui::SetNextWindowPos(ImVec2(x + width - 10.0f, y + 10.0f), ImGuiCond_Always, ImVec2(1, 0));
-  ImGui::SetNextWindowBgAlpha(0.75f);
-  ImGui::Begin(id, nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
-  ImGui::Text("%s", view_name(view));
-  // The view's own legend.
-  const bool retile_view = view == ViewKind::kPartition || view == ViewKind::kClers;
-  if (view == ViewKind::kClers) {
-    clers_view_legend(display_);
-  } else if (view == ViewKind::kPartition) {
-    ImGui::Text("%zu triangloids", display_.mesh.num_triangles());
-  } else if (view == ViewKind::kError && model_) {
-    error_view_legend(error_source_, error_max_, model_->bounds.diagonal());
-  } else if (view == ViewKind::kLengths) {
-    lengths_view_legend(retiled_ ? &*retiled_ : nullptr, length_min_, length_max_, length_span_);
-  } else if (view == ViewKind::kStream) {
-    stream_view_legend(stream_, stream_label_);
-  }
-  // failure_note: the sampling failure the partition and clers views mark.
-  if (retile_view && shown_failure_) failure_note(*shown_failure_);
-  ImGui::End();
 }
 
 }  // namespace sww::viewer
