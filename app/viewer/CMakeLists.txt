@@ -45,7 +45,14 @@ add_executable(swingwrapper-viewer
   renderer.cpp
   screenshot.cpp
   viewer_app.cpp
+  viewer_buffers.cpp
+  viewer_capture.cpp
+  viewer_frame.cpp
+  viewer_input.cpp
+  viewer_jobs.cpp
+  viewer_legends.cpp
   viewer_panels.cpp
+  viewer_step_through.cpp
   "${sww_shader_header}")
 target_include_directories(swingwrapper-viewer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(swingwrapper-viewer PRIVATE sww_viewer_logic sww_glad glfw PkgConfig::IMGUI)

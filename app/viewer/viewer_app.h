@@ -6,6 +6,17 @@
 // Frame order (main.cpp): begin_frame(dt) polls the jobs and advances the step-through and the
 // stream within a time budget; build_ui() runs inside the ImGui frame; render() draws the views
 // into their viewports before ImGui draws on top.
+//
+// Its member functions are defined by concern:
+//   viewer_app.cpp           construction from the options, the message list
+//   viewer_jobs.cpp          the background jobs and their results, the finished coding's display
+//   viewer_step_through.cpp  the step-through's options, its job and its display
+//   viewer_buffers.cpp       the GPU buffers and the stream demo's growing mesh
+//   viewer_frame.cpp         begin_frame() and render(): the views' layout and drawing
+//   viewer_input.cpp         mouse, keys, dropped files, the flight to a failure
+//   viewer_capture.cpp       the scripted captures, screenshots, summary()
+//   viewer_panels.cpp        build_ui(): the panels and the file browser
+//   viewer_legends.cpp       the legend over each view
 #pragma once
 
 #include <array>
@@ -84,7 +95,7 @@ class ViewerApp {
   size_t displayed_triangles() const;
 
  private:
-  // Jobs and their results.
+  // Jobs and their results (viewer_jobs.cpp).
   void poll_jobs();
   void on_model_loaded(LoadedModel model);
   void on_retiled(RetiledModel retiled);
@@ -97,17 +108,24 @@ class ViewerApp {
   ShownCoding shown() const;
   void start_retile();
   RetileSettings current_settings() const;
+
+  // Step-through (viewer_step_through.cpp).
   // The retiler options of a step-through: the current coding's L and k when there is one,
   // otherwise the paper's first guess for the target size.
   RetileOptions step_through_options() const;
-
-  // Step-through.
   void start_step_through();
-  void prepare_step_through_synchronously(size_t steps);
   void stop_step_through();
   void refresh_step_display();
 
-  // GPU buffers, rebuilt only when their data changes.
+  // Captures (viewer_capture.cpp).
+  // A --steps capture: the step-through run on this thread up to `steps`, its gate framed.
+  void prepare_step_through_synchronously(size_t steps);
+  // F12: names the next screenshot after the model, the view and a counter, unless one is
+  // pending.
+  void request_screenshot();
+
+  // GPU buffers, rebuilt only when their data changes; the stream demo's grows with the
+  // decoder (viewer_buffers.cpp).
   void upload_original();
   void upload_error();
   void upload_lengths();
@@ -118,17 +136,22 @@ class ViewerApp {
   // Plays the SwingWrapper file of the current coding, or the lossless one before any.
   void reset_stream();
 
-  // Input and layout.
+  // Input (viewer_input.cpp).
   void handle_input(int fb_width, int fb_height);
+  void fly_to_failure(const RetileFailure& failure);
+
+  // The views' layout and drawing (viewer_frame.cpp); their legends are panels.
   std::vector<ViewKind> shown_views() const;
   void render_view(ViewKind view, const ViewportRect& rect);
-  void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
-  void fly_to_failure(const RetileFailure& failure);
 
   // Panels (viewer_panels.cpp).
   void panel_file();
   void panel_view();
   void panel_retile();
+  // The retile panel's settings, and its adaptive edge length L_g's (strength, signal, matched
+  // angle step): true when one changed (a slider on release).
+  bool panel_retile_settings();
+  bool panel_retile_adaptivity();
   void panel_step();
   void panel_stream();
   void panel_stats();
@@ -136,6 +159,9 @@ class ViewerApp {
   void window_file_browser();
   void save_outputs(int what);
   void plot_rate_distortion();
+
+  // The legend over one view (viewer_legends.cpp).
+  void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
 
   ViewerOptions options_;
   Renderer renderer_;

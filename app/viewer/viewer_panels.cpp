@@ -1,5 +1,6 @@
 // The viewer's ImGui panels: file, views, retile settings, step-through, stream demo, stats,
-// messages, the file browser and the per-view legends (see viewer_app.h).
+// messages and the file browser (see viewer_app.h; the views' legends are in
+// viewer_legends.cpp).
 #include <imgui.h>
 
 #include <algorithm>
@@ -14,18 +15,6 @@
 
 namespace sww::viewer {
 namespace {
-
-ImU32 to_imgui(Rgba8 c) {
-  return IM_COL32(c.r, c.g, c.b, c.a);
-}
-
-void color_swatch(Rgba8 c) {
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float h = ImGui::GetTextLineHeight();
-  ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h * 1.6f, p.y + h), to_imgui(c));
-  ImGui::Dummy(ImVec2(h * 1.6f, h));
-  ImGui::SameLine();
-}
 
 // A progress bar with its stage and a cancel button, for one job.
 template <typename T>
@@ -51,6 +40,45 @@ void stat_row(const char* name, const char* format, double original, double reti
 }
 
 constexpr double kNone = NAN;
+
+// What the codec chose for a coding: the sharpen and denoise flags with the encoder's L2
+// estimates, L and k, and the range of L_g.
+void coding_choices(const RetiledModel& retiled, double diagonal, double length_min,
+                    double length_max) {
+  const SwingWrapperEncodeStats& s = retiled.stats;
+  const double diag = std::max(diagonal, 1e-300);
+  // The encoder's own L2 estimates before and after a last step, when it decided it.
+  const auto show_estimate = [diag](const LastStepFit& fit) {
+    if (!(fit.rms_before > 0)) return;
+    ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
+                        100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
+  };
+  if (s.sharpen != 0) {
+    const double degrees =
+        std::acos(sharpen_cos_threshold(sharpen_threshold_code(s.sharpen))) * 57.29577951308232;
+    ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
+    ImGui::TextDisabled("passes: %s", sharpen_plan_name(sharpen_plan(s.sharpen)));
+  } else {
+    ImGui::TextDisabled("sharpen flag not set by the encoder");
+  }
+  show_estimate(retiled.sharpen_fit);
+  // The denoiser follows the file whatever the toggle: both meshes shown have it.
+  if (s.denoise != 0) {
+    const DenoiseParams p = denoise_params(s.denoise);
+    ImGui::Text("denoised (sigma %.1f, %d + %d passes)", p.sigma, p.normal_iterations,
+                p.vertex_iterations);
+  } else {
+    ImGui::TextDisabled("denoise flag not set by the encoder");
+  }
+  show_estimate(retiled.denoise_fit);
+  ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
+              100.0 * s.edge_length / diag, s.angle_bits);
+  if (retiled.sizing.enabled()) {
+    ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min, length_max,
+                retiled.sizing.signal_name());
+  }
+  ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled.trials.size());
+}
 
 }  // namespace
 
@@ -174,6 +202,29 @@ void ViewerApp::panel_view() {
 
 void ViewerApp::panel_retile() {
   if (!ImGui::CollapsingHeader("Retile", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  // panel_retile_settings: a slider released or a box ticked re-retiles.
+  const bool changed = panel_retile_settings();
+  // The sharpen toggle: a view setting, it changes how the file is decoded, not the file.
+  if (ImGui::Checkbox("sharpen (as the encoder decided)", &sharpen_)) on_sharpen_toggled();
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the decoder's last step when the file is flagged: chamfer faces split along sharp "
+        "features, vertices moved onto plane intersections; the clers, error and stream views "
+        "show it; off: M' unsharpened (a view setting, the file stays the same)");
+  }
+  // coding_choices: what the codec chose for the current coding.
+  if (model_ && retiled_ && retiled_->encoded) {
+    coding_choices(*retiled_, model_->bounds.diagonal(), length_min_, length_max_);
+  } else if (model_) {
+    ImGui::TextDisabled("L and k: chosen by the codec for the target size");
+  }
+  // Retile on a change or on request; the job's progress with its cancel button.
+  if (changed) start_retile();
+  if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
+  job_row("retile", retile_job_);
+}
+
+bool ViewerApp::panel_retile_settings() {
   bool changed = false;
   ImGui::SliderInt("target bytes", &target_bytes_, 200, 200000, "%d",
                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
@@ -193,6 +244,18 @@ void ViewerApp::panel_retile() {
   changed |= ImGui::IsItemDeactivatedAfterEdit();
   ImGui::EndDisabled();
   changed |= ImGui::Checkbox("auto angle bits (k matched to L)", &auto_angle_bits_);
+  changed |= panel_retile_adaptivity();
+  changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the decoder moves the vertices off M along their normals by a strength "
+        "the encoder fits; off: M' as retiled");
+  }
+  return changed;
+}
+
+bool ViewerApp::panel_retile_adaptivity() {
+  bool changed = false;
   ImGui::SliderFloat("adaptivity", &adapt_strength_, 0.0f, 1.0f, "%.2f",
                      ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
@@ -211,59 +274,7 @@ void ViewerApp::panel_retile() {
     ImGui::SetTooltip("one angle bit more where L_g >= 1.19 L, one fewer where L_g <= 0.84 L");
   }
   ImGui::EndDisabled();
-  changed |= ImGui::Checkbox("lift (fit its strength)", &auto_lift_);
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip(
-        "the decoder moves the vertices off M along their normals by a strength "
-        "the encoder fits; off: M' as retiled");
-  }
-  if (ImGui::Checkbox("sharpen (as the encoder decided)", &sharpen_)) on_sharpen_toggled();
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip(
-        "the decoder's last step when the file is flagged: chamfer faces split along sharp "
-        "features, vertices moved onto plane intersections; the clers, error and stream views "
-        "show it; off: M' unsharpened (a view setting, the file stays the same)");
-  }
-  if (model_ && retiled_ && retiled_->encoded) {
-    const SwingWrapperEncodeStats& s = retiled_->stats;
-    const double diag = std::max(model_->bounds.diagonal(), 1e-300);
-    // The encoder's own L2 estimates before and after a last step, when it decided it.
-    const auto show_estimate = [diag](const LastStepFit& fit) {
-      if (!(fit.rms_before > 0)) return;
-      ImGui::TextDisabled("encoder's L2 estimate: %.4f %% -> %.4f %% diag",
-                          100.0 * fit.rms_before / diag, 100.0 * fit.rms_after / diag);
-    };
-    if (s.sharpen != 0) {
-      const double degrees =
-          std::acos(sharpen_cos_threshold(sharpen_threshold_code(s.sharpen))) * 57.29577951308232;
-      ImGui::Text("sharpen flagged by the encoder, at %.1f deg", degrees);
-      ImGui::TextDisabled("passes: %s", sharpen_plan_name(sharpen_plan(s.sharpen)));
-    } else {
-      ImGui::TextDisabled("sharpen flag not set by the encoder");
-    }
-    show_estimate(retiled_->sharpen_fit);
-    // The denoiser follows the file whatever the toggle: both meshes shown have it.
-    if (s.denoise != 0) {
-      const DenoiseParams p = denoise_params(s.denoise);
-      ImGui::Text("denoised (sigma %.1f, %d + %d passes)", p.sigma, p.normal_iterations,
-                  p.vertex_iterations);
-    } else {
-      ImGui::TextDisabled("denoise flag not set by the encoder");
-    }
-    show_estimate(retiled_->denoise_fit);
-    ImGui::Text("L = %.5g  (%.3g %% of the diagonal), k = %d", s.edge_length,
-                100.0 * s.edge_length / diag, s.angle_bits);
-    if (retiled_->sizing.enabled()) {
-      ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min_, length_max_,
-                  retiled_->sizing.signal_name());
-    }
-    ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled_->trials.size());
-  } else if (model_) {
-    ImGui::TextDisabled("L and k: chosen by the codec for the target size");
-  }
-  if (changed) start_retile();
-  if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
-  job_row("retile", retile_job_);
+  return changed;
 }
 
 void ViewerApp::panel_step() {
@@ -501,89 +512,6 @@ void ViewerApp::window_file_browser() {
     browser_open_ = false;
     open_model((fs::path(browser_dir_) / open).string());
   }
-}
-
-void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, float height) {
-  (void)height;
-  char id[32];
-  std::snprintf(id, sizeof id, "##legend%d%d", static_cast<int>(view), static_cast<int>(x));
-  ImGui::SetNextWindowPos(ImVec2(x + width - 10.0f, y + 10.0f), ImGuiCond_Always, ImVec2(1, 0));
-  ImGui::SetNextWindowBgAlpha(0.75f);
-  ImGui::Begin(id, nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
-  ImGui::Text("%s", view_name(view));
-  const bool retile_view = view == ViewKind::kPartition || view == ViewKind::kClers;
-  if (view == ViewKind::kClers) {
-    size_t total = 0;
-    for (size_t c : display_.histogram) total += c;
-    for (int i = 0; i < kNumClersSymbols; ++i) {
-      const size_t count = display_.histogram[static_cast<size_t>(i)];
-      color_swatch(clers_color(static_cast<Clers>(i)));
-      ImGui::Text(
-          "%-22s %7zu  %5.1f %%", clers_legend(static_cast<Clers>(i)), count,
-          total > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(total) : 0.0);
-    }
-    if (!display_.sharpened_labels.empty()) {
-      color_swatch(split_face_color());
-      ImGui::Text("%-22s %7zu", "split by the sharpener", display_.split_faces);
-    }
-  } else if (view == ViewKind::kPartition) {
-    ImGui::Text("%zu triangloids", display_.mesh.num_triangles());
-  } else if (view == ViewKind::kError && model_) {
-    ImGui::TextDisabled("%s", error_source_.c_str());
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float w = 220.0f, h = 14.0f;
-    constexpr int kSteps = 32;
-    for (int i = 0; i < kSteps; ++i) {
-      const float x0 = p.x + w * static_cast<float>(i) / kSteps;
-      const float x1 = p.x + w * static_cast<float>(i + 1) / kSteps;
-      ImGui::GetWindowDrawList()->AddRectFilled(
-          ImVec2(x0, p.y), ImVec2(x1, p.y + h),
-          to_imgui(error_color((static_cast<double>(i) + 0.5) / kSteps)));
-    }
-    ImGui::Dummy(ImVec2(w, h));
-    const double diag = std::max(model_->bounds.diagonal(), 1e-300);
-    ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max_ / diag);
-  } else if (view == ViewKind::kLengths) {
-    if (!retiled_ || !retiled_->encoded) {
-      ImGui::TextDisabled("no coding yet");
-    } else {
-      ImGui::TextDisabled("L_g / L per triangle, L = %.4g%s", retiled_->stats.edge_length,
-                          retiled_->sizing.enabled() ? "" : " (uniform)");
-      const ImVec2 p = ImGui::GetCursorScreenPos();
-      const float w = 220.0f, h = 14.0f;
-      constexpr int kSteps = 32;
-      for (int i = 0; i < kSteps; ++i) {
-        // From 1 / span through 1 to span on the log scale.
-        const double t = (static_cast<double>(i) + 0.5) / kSteps * 2.0 - 1.0;
-        const float x0 = p.x + w * static_cast<float>(i) / kSteps;
-        const float x1 = p.x + w * static_cast<float>(i + 1) / kSteps;
-        ImGui::GetWindowDrawList()->AddRectFilled(
-            ImVec2(x0, p.y), ImVec2(x1, p.y + h),
-            to_imgui(length_ratio_color(std::pow(length_span_, t), length_span_)));
-      }
-      ImGui::Dummy(ImVec2(w, h));
-      ImGui::Text("%.2f%*s1%*s%.2f", 1.0 / length_span_, 12, "", 12, "", length_span_);
-      ImGui::Text("min %.3f  max %.3f", length_min_, length_max_);
-    }
-  } else if (view == ViewKind::kStream) {
-    ImGui::TextDisabled("%s", stream_label_.c_str());
-    ImGui::Text("%zu / %zu bytes, %zu triangles", stream_.bytes_received(), stream_.total_bytes(),
-                stream_.decoder().triangles().size());
-    ImGui::TextDisabled("at the end: %s", stream_.decode_options().sharpen == SharpenMode::kOff
-                                              ? "no sharpening (toggle off)"
-                                              : "sharpened when flagged");
-  }
-  if (retile_view && shown_failure_) {
-    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "sampling failed at step %zu",
-                       shown_failure_->step);
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 320.0f);
-    ImGui::TextWrapped("%s", shown_failure_->message().c_str());
-    ImGui::PopTextWrapPos();
-  }
-  ImGui::End();
 }
 
 }  // namespace sww::viewer
