@@ -42,11 +42,13 @@ sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker OpenMeshCore)
 sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics sww_mesh)
 # The second representation: quadric simplification, coded by the lossless coder.
 sww_module(simplify DEPS sww_codec sww_metrics sww_mesh)
+# sww_mixed: per part, retiling or simplification at a byte budget (mixed/mixed_encoder.h).
+sww_module(mixed DEPS sww_codec sww_simplify sww_metrics sww_mesh)
 
 # sww_core: the whole codec library, what app/ links against. It needs neither Draco nor
 # OpenMesh's tools.
 add_library(sww_core INTERFACE)
-target_link_libraries(sww_core INTERFACE sww_codec sww_mesh)
+target_link_libraries(sww_core INTERFACE sww_mixed sww_codec sww_mesh)
 
 # sww_compare: the comparison baseline (quadric decimation + Draco) and the measured
 # SwingWrapper side, for `swingwrapper compare` and the benchmarks. OpenMesh's decimater and

@@ -33,6 +33,7 @@ sww_test_suite(retile DEPS sww_retile sww_mesh sww_metrics)
 sww_test_suite(codec DEPS sww_codec TinyGLTF::TinyGLTF)
 # The decimation baseline (sww_compare) only as the reference the simplifier is held to.
 sww_test_suite(simplify DEPS sww_simplify sww_compare)
+sww_test_suite(mixed DEPS sww_mixed)
 # tests/compare/ has no tests yet; when it does, they link the baseline and Draco this way.
 sww_test_suite(compare DEPS sww_compare)
 sww_test_suite(cli DEPS sww_codec)

@@ -1,0 +1,579 @@
+// Per-part choice between retiling and simplification at a byte budget (see mixed_encoder.h).
+#include "mixed/mixed_encoder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <numeric>
+#include <thread>
+#include <utility>
+
+#include "codec/parts_codec.h"
+#include "codec/stream_decoder.h"
+#include "mesh/mesh_measures.h"
+#include "metrics/surface_distance.h"
+
+namespace sww {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Probe budgets around a part's share by area, and the error's exponent assumed where a mode
+// has one point only (rms about proportional to 1 / bytes).
+constexpr double kProbeLow = 0.6, kProbeHigh = 1.6;
+constexpr double kDefaultErrorExponent = 2.0;
+// A mode's model is not trusted below this fraction of its smallest measured budget.
+constexpr double kExtrapolateDown = 0.5;
+// Errors are floored here (a candidate can be exact: a cube simplified to its 12 triangles).
+constexpr double kErrorFloor = 1e-300;
+// The smallest part payload worth a budget.
+constexpr size_t kMinPartBytes = 48;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Decodes `file` and measures it against `reference` into `c`.
+Status measure_candidate(const IndexedMesh& reference, const std::vector<uint8_t>& file,
+                         const MeasureOptions& measure, ModeCandidate& c, IndexedMesh* decoded) {
+  Result<IndexedMesh> mesh = decode_swg(file);
+  if (!mesh.is_ok()) return mesh.status().with_context("decoding the candidate");
+  Result<SurfaceDistance> d = measure_surface_distance(reference, *mesh, measure);
+  if (!d.is_ok()) return d.status().with_context("measuring the candidate");
+  c.l2_pct = d->symmetric.rms_pct;
+  c.rms = d->symmetric.rms;
+  c.triangles = mesh->triangles.size();
+  if (decoded != nullptr) *decoded = std::move(*mesh);
+  return Status::ok();
+}
+
+struct RetileOutcome {
+  ModeCandidate candidate;
+  std::optional<TargetSizeResult> result;
+  Status status;
+};
+
+RetileOutcome retile_at(const IndexedMesh& part, const MixedEncodeSettings& settings, size_t budget,
+                        const std::function<void(const SwingWrapperTrial&)>& progress,
+                        const std::function<bool()>& cancelled) {
+  RetileOutcome out;
+  const auto start = std::chrono::steady_clock::now();
+  out.candidate.tried = true;
+  TargetSizeOptions size = settings.size;
+  size.target_bytes = budget;
+  Result<TargetSizeResult> r = encode_to_size(part, settings.retile, size, progress, cancelled);
+  out.candidate.seconds = seconds_since(start);
+  if (!r.is_ok()) {
+    out.status = r.status();
+    out.candidate.failure = r.status().message();
+    return out;
+  }
+  out.candidate.bytes = r->best.file.size();
+  const double limit = static_cast<double>(budget) * (1.0 + settings.size.tolerance);
+  if (static_cast<double>(out.candidate.bytes) > limit) {
+    out.candidate.failure = "the retiling missed the budget (" +
+                            std::to_string(out.candidate.bytes) + " bytes" +
+                            (r->note.empty() ? std::string() : ": " + r->note) + ")";
+    out.status = Status(StatusCode::kRetileFailure, out.candidate.failure);
+    out.result = std::move(*r);
+    return out;
+  }
+  out.status =
+      measure_candidate(part, r->best.file, settings.simplify.measure, out.candidate, nullptr);
+  out.candidate.ok = out.status.is_ok();
+  if (!out.candidate.ok) out.candidate.failure = out.status.message();
+  out.candidate.seconds = seconds_since(start);
+  out.result = std::move(*r);
+  return out;
+}
+
+struct SimplifyOutcome {
+  ModeCandidate candidate;
+  std::optional<SimplifiedEncoding> result;
+  Status status;
+};
+
+SimplifyOutcome simplify_at(const SimplificationSequence& sequence, double diagonal,
+                            const MixedEncodeSettings& settings, size_t budget) {
+  SimplifyOutcome out;
+  const auto start = std::chrono::steady_clock::now();
+  out.candidate.tried = true;
+  Result<SimplifiedEncoding> r = encode_sequence_to_size(sequence, budget, settings.simplify);
+  out.candidate.seconds = seconds_since(start);
+  if (!r.is_ok()) {
+    out.status = r.status();
+    out.candidate.failure = r.status().message();
+    return out;
+  }
+  out.candidate.ok = true;
+  out.candidate.bytes = r->file.size();
+  out.candidate.triangles = r->triangles;
+  out.candidate.l2_pct = r->l2_pct;
+  out.candidate.rms = r->l2_pct / 100.0 * diagonal;
+  out.result = std::move(*r);
+  return out;
+}
+
+std::string percent(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g%%", value);
+  return text;
+}
+
+// Picks between the two candidates of `report`; false when neither is usable.
+bool choose(PartReport& report) {
+  const ModeCandidate& r = report.retile;
+  const ModeCandidate& s = report.simplify;
+  if (r.ok && s.ok) {
+    const bool retiled = r.rms <= s.rms;
+    report.chosen = retiled ? EncodeMode::kRetile : EncodeMode::kSimplify;
+    report.reason = std::string(retiled ? "retiled" : "simplified") + ": L2 " +
+                    percent(retiled ? r.l2_pct : s.l2_pct) + " against " +
+                    percent(retiled ? s.l2_pct : r.l2_pct) + (retiled ? " simplified" : " retiled");
+    return true;
+  }
+  if (r.ok || s.ok) {
+    report.chosen = r.ok ? EncodeMode::kRetile : EncodeMode::kSimplify;
+    const ModeCandidate& other = r.ok ? s : r;
+    report.reason = std::string(r.ok ? "retiled" : "simplified") +
+                    (other.tried ? ": the other failed (" + other.failure + ")" : "");
+    return true;
+  }
+  return false;
+}
+
+// A single part: both candidates at once (the simplification on a second thread), the better
+// file as it is.
+Result<MixedEncoding> encode_single(const IndexedMesh& mesh, const MixedEncodeSettings& settings,
+                                    const std::function<void(const SwingWrapperTrial&)>& progress,
+                                    const std::function<bool()>& cancelled) {
+  const size_t budget = settings.size.target_bytes;
+  const bool want_retile = settings.mode != EncodeMode::kSimplify;
+  const bool want_simplify = settings.mode != EncodeMode::kRetile;
+  SimplifyOutcome simplified;
+  Status sequence_status;
+  auto run_simplify = [&] {
+    Result<SimplificationSequence> sequence =
+        SimplificationSequence::build(mesh, settings.simplify.simplify);
+    if (!sequence.is_ok()) {
+      sequence_status = sequence.status();
+      simplified.candidate.tried = true;
+      simplified.candidate.failure = sequence.status().message();
+      simplified.status = sequence.status();
+      return;
+    }
+    simplified = simplify_at(*sequence, bounding_box_diagonal(mesh), settings, budget);
+  };
+  std::thread worker;
+  if (want_simplify && want_retile) {
+    worker = std::thread(run_simplify);
+  } else if (want_simplify) {
+    run_simplify();
+  }
+  RetileOutcome retiled;
+  if (want_retile) retiled = retile_at(mesh, settings, budget, progress, cancelled);
+  if (worker.joinable()) worker.join();
+  if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+
+  MixedEncoding out;
+  PartReport report;
+  report.components = 1;
+  report.input_triangles = mesh.triangles.size();
+  report.area = surface_area(mesh);
+  report.budget_bytes = budget;
+  report.retile = retiled.candidate;
+  report.simplify = simplified.candidate;
+  if (!choose(report)) {
+    return want_retile ? retiled.status : simplified.status;
+  }
+  if (report.chosen == EncodeMode::kRetile) {
+    out.file = retiled.result->best.file;
+  } else {
+    out.file = simplified.result->file;
+  }
+  out.retiling = std::move(retiled.result);
+  out.simplified = std::move(simplified.result);
+  out.parts.push_back(std::move(report));
+  Result<IndexedMesh> decoded = decode_swg(out.file);
+  if (!decoded.is_ok()) return decoded.status().with_context("decoding the chosen file");
+  out.decoded = std::move(*decoded);
+  return out;
+}
+
+// One part of several, prepared for probes and its final encode.
+struct Part {
+  IndexedMesh mesh;
+  size_t components = 0;
+  double area = 0, diagonal = 0;
+  std::optional<SimplificationSequence> sequence;
+  Status sequence_status;
+};
+
+// Both candidates of `part` at `file_budget`; the payloads of the ones that worked.
+PartReport encode_part(const Part& part, const MixedEncodeSettings& settings, size_t file_budget,
+                       const std::function<bool()>& cancelled, std::vector<uint8_t>* retile_file,
+                       std::vector<uint8_t>* simplify_file) {
+  PartReport report;
+  report.components = part.components;
+  report.input_triangles = part.mesh.triangles.size();
+  report.area = part.area;
+  report.budget_bytes = file_budget;
+  SimplifyOutcome s;
+  auto run_simplify = [&] {
+    if (part.sequence) {
+      s = simplify_at(*part.sequence, part.diagonal, settings, file_budget);
+    } else {
+      s.candidate.tried = true;
+      s.candidate.failure = part.sequence_status.message();
+    }
+  };
+  std::thread worker(run_simplify);
+  RetileOutcome r = retile_at(part.mesh, settings, file_budget, {}, cancelled);
+  worker.join();
+  report.retile = r.candidate;
+  report.simplify = s.candidate;
+  if (r.candidate.ok && retile_file != nullptr) *retile_file = r.result->best.file;
+  if (s.candidate.ok && simplify_file != nullptr) *simplify_file = s.result->file;
+  return report;
+}
+
+void add_probe(ModeModel& model, const ModeCandidate& c, size_t file_budget, double area) {
+  if (c.ok) {
+    model.points.push_back(
+        {c.bytes - std::min(c.bytes, kContainerHeaderSize), area * c.rms * c.rms});
+  } else if (c.tried) {
+    // Unusable at this budget: not below it either.
+    model.min_bytes = std::max(model.min_bytes, file_budget - kContainerHeaderSize + 1);
+  }
+}
+
+// The error exponent and scale of a mode's power law e = scale * b^-exponent.
+struct PowerLaw {
+  double log_scale = 0, exponent = kDefaultErrorExponent;
+  bool usable = false;
+};
+
+PowerLaw fit(const ModeModel& model) {
+  PowerLaw law;
+  std::vector<RateProbe> points;
+  for (const RateProbe& p : model.points) {
+    if (p.bytes > 0) points.push_back({p.bytes, std::max(p.error, kErrorFloor)});
+  }
+  if (points.empty()) return law;
+  law.usable = true;
+  double mx = 0, my = 0;
+  for (const RateProbe& p : points) {
+    mx += std::log(static_cast<double>(p.bytes));
+    my += std::log(p.error);
+  }
+  const double n = static_cast<double>(points.size());
+  mx /= n;
+  my /= n;
+  double sxx = 0, sxy = 0;
+  for (const RateProbe& p : points) {
+    const double dx = std::log(static_cast<double>(p.bytes)) - mx;
+    sxx += dx * dx;
+    sxy += dx * (std::log(p.error) - my);
+  }
+  if (sxx > 1e-6) law.exponent = std::clamp(-sxy / sxx, 0.3, 4.0);
+  law.log_scale = my + law.exponent * mx;
+  return law;
+}
+
+// The lowest budget a mode's model speaks for: above where it failed, and not far below where
+// it was measured.
+double lowest_trusted(const ModeModel& model) {
+  size_t smallest = SIZE_MAX;
+  for (const RateProbe& p : model.points) smallest = std::min(smallest, p.bytes);
+  if (smallest == SIZE_MAX) return kInfinity;
+  return std::max(static_cast<double>(model.min_bytes),
+                  kExtrapolateDown * static_cast<double>(smallest));
+}
+
+double law_error(const PowerLaw& law, const ModeModel& model, double bytes) {
+  if (!law.usable || bytes < lowest_trusted(model)) return kInfinity;
+  return std::exp(law.log_scale - law.exponent * std::log(bytes));
+}
+
+// The final encode of a part at `budget` payload bytes, both ways, the better kept; where
+// neither fits, again at the smallest budget a probe fitted at.
+Result<PartPayload> encode_final_part(const Part& part, const PartModel& model,
+                                      const MixedEncodeSettings& settings, size_t budget,
+                                      const std::function<bool()>& cancelled, PartReport& report) {
+  std::vector<uint8_t> retile_file, simplify_file;
+  report = encode_part(part, settings, budget + kContainerHeaderSize, cancelled, &retile_file,
+                       &simplify_file);
+  if (!choose(report)) {
+    const double fitted =
+        std::min(lowest_trusted(model.retile), lowest_trusted(model.simplify)) / kExtrapolateDown;
+    if (fitted == kInfinity || fitted <= static_cast<double>(budget)) {
+      return Status(StatusCode::kRetileFailure,
+                    "fits in neither mode at " + std::to_string(budget) + " bytes: retiling: " +
+                        report.retile.failure + "; simplification: " + report.simplify.failure);
+    }
+    return encode_final_part(part, model, settings, static_cast<size_t>(fitted), cancelled, report);
+  }
+  const bool retiled = report.chosen == EncodeMode::kRetile;
+  Result<PartPayload> payload =
+      part_from_file(retiled ? retile_file : simplify_file,
+                     retiled ? report.retile.triangles : report.simplify.triangles, !retiled);
+  return payload;
+}
+
+Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
+                                   std::vector<IndexedMesh> meshes,
+                                   const std::vector<size_t>& components,
+                                   const std::function<bool()>& cancelled) {
+  // Prepare each part: its area, diagonal and simplification sequence.
+  std::vector<Part> parts(meshes.size());
+  double total_area = 0;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    Part& p = parts[i];
+    p.mesh = std::move(meshes[i]);
+    p.components = components[i];
+    p.area = surface_area(p.mesh);
+    p.diagonal = bounding_box_diagonal(p.mesh);
+    total_area += p.area;
+    Result<SimplificationSequence> sequence =
+        SimplificationSequence::build(p.mesh, settings.simplify.simplify);
+    if (sequence.is_ok()) {
+      p.sequence = std::move(*sequence);
+    } else {
+      p.sequence_status = sequence.status();
+    }
+  }
+  // The payload bytes left for the parts: the container header and about 7 table bytes a part.
+  const size_t overhead = kContainerHeaderSize + 1 + 7 * parts.size();
+  const size_t target = settings.size.target_bytes;
+  if (target <= overhead + kMinPartBytes * parts.size()) {
+    return Status(StatusCode::kInvalidArgument, "a budget of " + std::to_string(target) +
+                                                    " bytes is too small for " +
+                                                    std::to_string(parts.size()) + " parts");
+  }
+  const size_t available = target - overhead;
+  // Probe each part at two budgets around its share by area.
+  std::vector<PartModel> models(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const double share = static_cast<double>(available) * parts[i].area / total_area;
+    for (double f : {kProbeLow, kProbeHigh}) {
+      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+      const size_t budget = std::max(kMinPartBytes, static_cast<size_t>(std::lround(f * share))) +
+                            kContainerHeaderSize;
+      const PartReport probe = encode_part(parts[i], settings, budget, cancelled, nullptr, nullptr);
+      add_probe(models[i].retile, probe.retile, budget, parts[i].area);
+      add_probe(models[i].simplify, probe.simplify, budget, parts[i].area);
+    }
+    models[i].min_bytes = kMinPartBytes;
+  }
+  std::vector<size_t> budgets = split_budget(models, available);
+  // The final encodes, both ways, the better kept: smallest budget first, so that the largest
+  // part, last, takes what the others left or overran.
+  std::vector<size_t> order(parts.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return budgets[a] < budgets[b]; });
+  MixedEncoding out;
+  out.parts.resize(parts.size());
+  std::vector<PartPayload> payloads(parts.size());
+  size_t spent = 0, planned = 0;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+    const size_t i = order[k];
+    size_t budget = budgets[i];
+    if (k + 1 == order.size()) budget = planned + budget > spent ? planned + budget - spent : 1;
+    planned += budgets[i];
+    Result<PartPayload> payload =
+        encode_final_part(parts[i], models[i], settings, budget, cancelled, out.parts[i]);
+    if (!payload.is_ok()) {
+      return payload.status().with_context("part " + std::to_string(i + 1) + " of " +
+                                           std::to_string(parts.size()));
+    }
+    spent += payload->payload.size();
+    payloads[i] = std::move(*payload);
+  }
+  out.file = wrap_parts(payloads);
+  Result<IndexedMesh> decoded = decode_swg(out.file);
+  if (!decoded.is_ok()) return decoded.status().with_context("decoding the parts file");
+  out.decoded = std::move(*decoded);
+  return out;
+}
+
+}  // namespace
+
+const char* encode_mode_name(EncodeMode mode) {
+  switch (mode) {
+    case EncodeMode::kAuto:
+      return "auto";
+    case EncodeMode::kRetile:
+      return "retile";
+    case EncodeMode::kSimplify:
+      return "simplify";
+  }
+  return "unknown";
+}
+
+std::optional<EncodeMode> encode_mode_from_name(const std::string& name) {
+  for (EncodeMode m : {EncodeMode::kAuto, EncodeMode::kRetile, EncodeMode::kSimplify}) {
+    if (name == encode_mode_name(m)) return m;
+  }
+  return std::nullopt;
+}
+
+std::vector<IndexedMesh> split_into_parts(const IndexedMesh& mesh,
+                                          std::vector<size_t>* components_per_part) {
+  // Components by a union-find over the vertices of each face.
+  std::vector<uint32_t> parent(mesh.positions.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const Triangle& t : mesh.triangles) {
+    const uint32_t a = find(t[0]);
+    for (size_t k = 1; k < 3; ++k) {
+      const uint32_t b = find(t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Number the components in the order of their first face; their areas.
+  std::vector<uint32_t> id_of_root(mesh.positions.size(), UINT32_MAX);
+  std::vector<uint32_t> face_component(mesh.triangles.size());
+  std::vector<double> area;
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    uint32_t& id = id_of_root[find(t[0])];
+    if (id == UINT32_MAX) {
+      id = static_cast<uint32_t>(area.size());
+      area.push_back(0);
+    }
+    face_component[f] = id;
+    const glm::dvec3& p = mesh.positions[t[0]];
+    area[id] += 0.5 * glm::length(glm::cross(mesh.positions[t[1]] - p, mesh.positions[t[2]] - p));
+  }
+  // The largest components with a large enough share are parts of their own, the rest one.
+  const double total = std::accumulate(area.begin(), area.end(), 0.0);
+  std::vector<uint32_t> by_area(area.size());
+  std::iota(by_area.begin(), by_area.end(), 0u);
+  std::stable_sort(by_area.begin(), by_area.end(),
+                   [&](uint32_t a, uint32_t b) { return area[a] > area[b]; });
+  const uint32_t rest = static_cast<uint32_t>(area.size());
+  std::vector<uint32_t> group(area.size(), rest);
+  size_t own = 0;
+  for (uint32_t c : by_area) {
+    if (own + 1 >= kMaxParts || area[c] < kOwnPartAreaShare * total) break;
+    group[c] = c;
+    ++own;
+  }
+  // Parts numbered in the order of their first face.
+  std::vector<uint32_t> part_of_group(area.size() + 1, UINT32_MAX);
+  std::vector<uint32_t> part_of_face(mesh.triangles.size());
+  std::vector<size_t> counts;
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    uint32_t& p = part_of_group[group[face_component[f]]];
+    if (p == UINT32_MAX) {
+      p = static_cast<uint32_t>(counts.size());
+      counts.push_back(0);
+    }
+    part_of_face[f] = p;
+  }
+  for (size_t c = 0; c < area.size(); ++c) ++counts[part_of_group[group[c]]];
+  // Each part's vertices and faces in input order.
+  std::vector<IndexedMesh> parts(counts.size());
+  std::vector<std::vector<uint32_t>> vertex_maps(
+      counts.size(), std::vector<uint32_t>(mesh.positions.size(), UINT32_MAX));
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    for (uint32_t v : mesh.triangles[f]) vertex_maps[part_of_face[f]][v] = 0;
+  }
+  for (size_t p = 0; p < parts.size(); ++p) {
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+      if (vertex_maps[p][v] == UINT32_MAX) continue;
+      vertex_maps[p][v] = static_cast<uint32_t>(parts[p].positions.size());
+      parts[p].positions.push_back(mesh.positions[v]);
+    }
+  }
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const std::vector<uint32_t>& map = vertex_maps[part_of_face[f]];
+    const Triangle& t = mesh.triangles[f];
+    parts[part_of_face[f]].triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
+  }
+  if (components_per_part != nullptr) *components_per_part = counts;
+  return parts;
+}
+
+double modelled_error(const PartModel& part, size_t bytes) {
+  const double b = static_cast<double>(bytes);
+  if (bytes < part.min_bytes) return kInfinity;
+  return std::min(law_error(fit(part.retile), part.retile, b),
+                  law_error(fit(part.simplify), part.simplify, b));
+}
+
+std::vector<size_t> split_budget(const std::vector<PartModel>& parts, size_t total_bytes) {
+  const size_t n = parts.size();
+  if (n == 0) return {};
+  // Each part's error on a geometric grid of budgets from its minimum to the total.
+  constexpr int kGrid = 400;
+  std::vector<std::vector<std::pair<size_t, double>>> grid(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double lo = static_cast<double>(std::max<size_t>(parts[i].min_bytes, 1));
+    const double hi = std::max(lo, static_cast<double>(total_bytes));
+    for (int k = 0; k <= kGrid; ++k) {
+      const size_t b = static_cast<size_t>(std::llround(lo * std::pow(hi / lo, k / double(kGrid))));
+      grid[i].push_back({b, modelled_error(parts[i], b)});
+    }
+  }
+  // For a slope lambda, each part's budget minimises error + lambda * bytes.
+  auto budgets_at = [&](double log_lambda) {
+    const double lambda = std::exp(log_lambda);
+    std::vector<size_t> out(n);
+    for (size_t i = 0; i < n; ++i) {
+      double best = kInfinity;
+      out[i] = grid[i].back().first;
+      for (const auto& [b, e] : grid[i]) {
+        const double cost = e + lambda * static_cast<double>(b);
+        if (cost < best) {
+          best = cost;
+          out[i] = b;
+        }
+      }
+    }
+    return out;
+  };
+  auto sum = [](const std::vector<size_t>& v) {
+    return std::accumulate(v.begin(), v.end(), size_t{0});
+  };
+  // The smallest lambda whose budgets fit: bisection on log lambda.
+  double lo = -120, hi = 120;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (sum(budgets_at(mid)) > total_bytes ? lo : hi) = mid;
+  }
+  std::vector<size_t> budgets = budgets_at(hi);
+  // The grid's rounding leaves bytes over: shared in proportion to the budgets.
+  const size_t used = sum(budgets);
+  if (used < total_bytes && used > 0) {
+    const size_t spare = total_bytes - used;
+    size_t given = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const size_t extra = i + 1 == n ? spare - given : spare * budgets[i] / used;
+      budgets[i] += extra;
+      given += extra;
+    }
+  }
+  return budgets;
+}
+
+Result<MixedEncoding> encode_mixed(const IndexedMesh& mesh, const MixedEncodeSettings& settings,
+                                   const std::function<void(const SwingWrapperTrial&)>& progress,
+                                   const std::function<bool()>& cancelled) {
+  if (settings.size.target_bytes == 0) {
+    return Status(StatusCode::kInvalidArgument, "the target size must be positive");
+  }
+  if (settings.mode != EncodeMode::kAuto) return encode_single(mesh, settings, progress, cancelled);
+  std::vector<size_t> components;
+  std::vector<IndexedMesh> parts = split_into_parts(mesh, &components);
+  if (parts.size() <= 1) return encode_single(mesh, settings, progress, cancelled);
+  return encode_parts(settings, std::move(parts), components, cancelled);
+}
+
+}  // namespace sww

@@ -1,0 +1,162 @@
+// The per-part choice between retiling and simplification: parts split by component and area,
+// the budget split by equal slope, auto never worse than either single mode on fixed inputs,
+// a smooth sphere beside a CAD-like cube coded as parts of both kinds below both single-mode
+// files, and the parts file streaming to the same mesh.
+#include "mixed/mixed_encoder.h"
+
+#include <cmath>
+
+#include "codec/parts_codec.h"
+#include "codec/stream_decoder.h"
+#include "mesh/mesh_measures.h"
+#include "metrics/surface_distance.h"
+#include "support/synthetic_meshes.h"
+
+namespace sww {
+namespace {
+
+IndexedMesh scaled(IndexedMesh m, double s) {
+  for (glm::dvec3& p : m.positions) p *= s;
+  return m;
+}
+
+TEST(SplitIntoParts, ComponentsWithAShareOfTheAreaAreParts) {
+  // A sphere, a torus beside it, and three tetrahedra far below 1% of the area.
+  IndexedMesh mesh = test::merged(test::sphere(3), test::torus(12, 8), {3, 0, 0});
+  for (int i = 0; i < 3; ++i) {
+    mesh = test::merged(mesh, scaled(test::tetrahedron(), 0.01), {-3.0 - i, 0, 0});
+  }
+  std::vector<size_t> components;
+  const std::vector<IndexedMesh> parts = split_into_parts(mesh, &components);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_EQ(components, (std::vector<size_t>{1, 1, 3}));
+  EXPECT_EQ(parts[0].triangles.size(), test::sphere(3).triangles.size());
+  EXPECT_EQ(parts[1].triangles.size(), test::torus(12, 8).triangles.size());
+  EXPECT_EQ(parts[2].triangles.size(), 12u);
+  EXPECT_EQ(parts[2].positions.size(), 12u);
+  size_t faces = 0;
+  double area = 0;
+  for (const IndexedMesh& p : parts) {
+    faces += p.triangles.size();
+    area += surface_area(p);
+  }
+  EXPECT_EQ(faces, mesh.triangles.size());
+  EXPECT_NEAR(area, surface_area(mesh), 1e-9 * area);
+  // The first part is the sphere as it was.
+  EXPECT_EQ(parts[0].positions, test::sphere(3).positions);
+  EXPECT_EQ(parts[0].triangles, test::sphere(3).triangles);
+  // One component: one part.
+  EXPECT_EQ(split_into_parts(test::sphere(2)).size(), 1u);
+}
+
+PartModel power_law(double scale, double exponent, size_t min_bytes) {
+  PartModel m;
+  for (size_t b : {size_t{200}, size_t{2000}}) {
+    m.retile.points.push_back({b, scale * std::pow(static_cast<double>(b), -exponent)});
+  }
+  m.min_bytes = min_bytes;
+  return m;
+}
+
+TEST(SplitBudget, EqualSlopeAtTheTotal) {
+  // e_i = c_i b^-2: the optimum has b_i proportional to c_i^(1/3).
+  const std::vector<PartModel> parts = {power_law(1.0, 2, 10), power_law(8.0, 2, 10),
+                                        power_law(27.0, 2, 10)};
+  const std::vector<size_t> b = split_budget(parts, 6000);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[0] + b[1] + b[2], 6000u);
+  EXPECT_NEAR(static_cast<double>(b[0]), 1000, 30);
+  EXPECT_NEAR(static_cast<double>(b[1]), 2000, 40);
+  EXPECT_NEAR(static_cast<double>(b[2]), 3000, 60);
+  // The slopes de/db agree within the grid's resolution.
+  for (size_t i = 0; i < 3; ++i) {
+    const double slope =
+        (modelled_error(parts[i], b[i] + 10) - modelled_error(parts[i], b[i])) / 10;
+    const double first =
+        (modelled_error(parts[0], b[0] + 10) - modelled_error(parts[0], b[0])) / 10;
+    EXPECT_NEAR(slope / first, 1.0, 0.1) << i;
+  }
+  EXPECT_EQ(split_budget(parts, 6000), b) << "deterministic";
+  // A part unusable below 2,500 bytes gets at least that.
+  std::vector<PartModel> floor = parts;
+  floor[0].retile.min_bytes = 2500;
+  EXPECT_GE(split_budget(floor, 6000)[0], 2500u);
+}
+
+// The symmetric L2 of `file`'s mesh against `mesh`, in % of its diagonal.
+double l2_of(const IndexedMesh& mesh, const std::vector<uint8_t>& file) {
+  Result<IndexedMesh> decoded = decode_swg(file);
+  EXPECT_TRUE(decoded.is_ok()) << decoded.status().message();
+  if (!decoded.is_ok()) return 1e9;
+  Result<SurfaceDistance> d = measure_surface_distance(mesh, *decoded);
+  EXPECT_TRUE(d.is_ok());
+  return d.is_ok() ? d->symmetric.rms_pct : 1e9;
+}
+
+MixedEncodeSettings settings_for(size_t bytes, EncodeMode mode) {
+  MixedEncodeSettings s;
+  s.mode = mode;
+  s.size.target_bytes = bytes;
+  s.size.threads = 1;
+  return s;
+}
+
+Result<MixedEncoding> encode(const IndexedMesh& mesh, size_t bytes, EncodeMode mode) {
+  return encode_mixed(mesh, settings_for(bytes, mode));
+}
+
+TEST(EncodeMixed, AutoIsTheBetterOfTheTwoOnOnePart) {
+  // A smooth sphere (retiling's ground) and a flat-faced cube (simplification's).
+  for (const IndexedMesh& mesh : {test::sphere(4), test::grid_cube(12)}) {
+    Result<MixedEncoding> a = encode(mesh, 1200, EncodeMode::kAuto);
+    Result<MixedEncoding> r = encode(mesh, 1200, EncodeMode::kRetile);
+    Result<MixedEncoding> s = encode(mesh, 1200, EncodeMode::kSimplify);
+    ASSERT_TRUE(a.is_ok()) << a.status().message();
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    ASSERT_TRUE(s.is_ok()) << s.status().message();
+    ASSERT_EQ(a->parts.size(), 1u);
+    const PartReport& p = a->parts[0];
+    EXPECT_TRUE(p.retile.ok && p.simplify.ok) << p.reason;
+    const double l2 = l2_of(mesh, a->file);
+    EXPECT_LE(l2, l2_of(mesh, r->file) * (1 + 1e-9));
+    EXPECT_LE(l2, l2_of(mesh, s->file) * (1 + 1e-9));
+    EXPECT_LE(a->file.size(), 1200u * 103 / 100);
+    // The file is the winner's, as it is.
+    EXPECT_EQ(a->file, p.chosen == EncodeMode::kRetile ? r->file : s->file);
+  }
+}
+
+TEST(EncodeMixed, SmoothBesideFlatBecomesPartsOfBothKinds) {
+  const IndexedMesh mesh = test::merged(test::sphere(5), test::grid_cube(12), {3, 0, 0});
+  const size_t budget = 1500;
+  Result<MixedEncoding> a = encode(mesh, budget, EncodeMode::kAuto);
+  ASSERT_TRUE(a.is_ok()) << a.status().message();
+  ASSERT_EQ(a->parts.size(), 2u);
+  EXPECT_EQ(a->parts[0].chosen, EncodeMode::kRetile) << a->parts[0].reason;
+  EXPECT_EQ(a->parts[1].chosen, EncodeMode::kSimplify) << a->parts[1].reason;
+  EXPECT_EQ(a->file[5], static_cast<uint8_t>(ContainerMode::kParts));
+  EXPECT_LE(a->file.size(), budget * 103 / 100);
+  EXPECT_GE(a->file.size(), budget * 97 / 100);
+  // Below both single-mode files of the same size.
+  const double l2 = l2_of(mesh, a->file);
+  Result<MixedEncoding> r = encode(mesh, a->file.size(), EncodeMode::kRetile);
+  Result<MixedEncoding> s = encode(mesh, a->file.size(), EncodeMode::kSimplify);
+  ASSERT_TRUE(r.is_ok() && s.is_ok());
+  EXPECT_LT(l2, l2_of(mesh, r->file));
+  EXPECT_LT(l2, l2_of(mesh, s->file));
+  // Streamed byte by byte, the same mesh.
+  StreamDecoder d;
+  for (uint8_t byte : a->file) ASSERT_TRUE(d.feed(&byte, 1).is_ok());
+  ASSERT_TRUE(d.done());
+  const IndexedMesh streamed = d.mesh();
+  EXPECT_EQ(streamed.triangles, a->decoded.triangles);
+  EXPECT_EQ(streamed.positions, a->decoded.positions);
+}
+
+TEST(EncodeMixed, ZeroTargetIsRefused) {
+  EXPECT_EQ(encode(test::sphere(2), 0, EncodeMode::kAuto).status().code(),
+            StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace sww
