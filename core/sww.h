@@ -56,4 +56,5 @@
 #include "mesh/mesh_measures.h"
 #include "mesh/mesh_validate.h"
 #include "metrics/surface_distance.h"
+#include "mixed/mixed_encoder.h"
 #include "retile/retiler.h"
