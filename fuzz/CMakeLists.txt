@@ -32,6 +32,7 @@ sww_fuzzer(fuzz_decode_swg)
 sww_fuzzer(fuzz_stream_chunks)
 sww_fuzzer(fuzz_lossless_payload)
 sww_fuzzer(fuzz_swingwrapper_payload)
+sww_fuzzer(fuzz_parts_payload)
 sww_fuzzer(fuzz_mesh_readers)
 
 add_executable(sww_fuzz_corpus make_corpus.cpp)

@@ -10,6 +10,7 @@
 
 #include "bitstream/container.h"
 #include "bitstream/crc32.h"
+#include "common/status.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww::fuzz {
@@ -48,6 +49,48 @@ inline std::vector<uint8_t> with_valid_crc(const uint8_t* data, size_t size) {
                                     size - kContainerHeaderSize);
   for (size_t i = 0; i < 4; ++i) file[12 + i] = static_cast<uint8_t>(crc >> (8 * i));
   return file;
+}
+
+// What a payload decoder made of `size` bytes fed in two parts, split at `split`.
+struct PayloadOutcome {
+  bool ok = false;
+  std::vector<glm::dvec3> positions;
+  std::vector<Triangle> triangles;
+};
+
+template <class Decoder, class Make>
+PayloadOutcome decode_split(const uint8_t* data, size_t size, size_t split, const Make& make,
+                            bool exact_count) {
+  Decoder decoder = make(size);
+  Status status = decoder.feed(data, split);
+  if (status.is_ok()) status = decoder.feed(data + split, size - split);
+  check_mesh(decoder.positions(), decoder.triangles(), false);
+  if (!status.is_ok() && status.message().empty()) fail("an error without a message");
+  PayloadOutcome out;
+  out.ok = status.is_ok() && decoder.done();
+  if (!out.ok) return out;
+  if (exact_count && decoder.triangles().size() != decoder.expected_triangles()) {
+    fail("a finished decode has other than the triangles announced");
+  }
+  out.positions = decoder.positions();
+  out.triangles = decoder.triangles();
+  check_mesh(out.positions, out.triangles, true);
+  return out;
+}
+
+// The payload fuzzers' input: one byte that says where to split, then the payload. Fed whole
+// and fed in two parts, the decoder must end alike.
+template <class Decoder, class Make>
+void fuzz_payload(const uint8_t* data, size_t size, const Make& make, bool exact_count) {
+  if (size < 1) return;
+  const size_t split = size > 1 ? data[0] * (size - 1) / 255 : 0;
+  const PayloadOutcome whole =
+      decode_split<Decoder>(data + 1, size - 1, size - 1, make, exact_count);
+  const PayloadOutcome parts = decode_split<Decoder>(data + 1, size - 1, split, make, exact_count);
+  if (whole.ok != parts.ok) fail("the split changed the outcome");
+  if (whole.ok && (whole.positions != parts.positions || whole.triangles != parts.triangles)) {
+    fail("the split changed the mesh");
+  }
 }
 
 }  // namespace sww::fuzz

@@ -13,12 +13,15 @@
 
 #include "bitstream/container.h"
 #include "codec/lossless_codec.h"
+#include "codec/parts_codec.h"
+#include "codec/stream_decoder.h"
 #include "codec/swingwrapper_codec.h"
 #include "common/file_io.h"
 #include "geometry/denoise.h"
 #include "geometry/sharpen.h"
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
+#include "simplify/simplify_quadric.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {
@@ -36,15 +39,17 @@ bool write(const fs::path& dir, const std::string& name, const std::vector<uint8
 // One .swg file, written for every target that takes its mode.
 bool add_file(const fs::path& out, const std::string& name, const std::vector<uint8_t>& file) {
   const std::vector<uint8_t> payload(file.begin() + kContainerHeaderSize, file.end());
-  const bool lossless = file[5] == static_cast<uint8_t>(ContainerMode::kLossless);
+  const auto mode = static_cast<ContainerMode>(file[5]);
+  const char* payload_target = mode == ContainerMode::kLossless ? "fuzz_lossless_payload"
+                               : mode == ContainerMode::kParts  ? "fuzz_parts_payload"
+                                                                : "fuzz_swingwrapper_payload";
   std::vector<uint8_t> chunked = {0x5e, 0x1f, 0x33, 0x07};
   chunked.insert(chunked.end(), file.begin(), file.end());
   std::vector<uint8_t> split = {0x80};
   split.insert(split.end(), payload.begin(), payload.end());
   return write(out / "fuzz_decode_swg", name, file) &&
          write(out / "fuzz_stream_chunks", name, chunked) &&
-         write(out / (lossless ? "fuzz_lossless_payload" : "fuzz_swingwrapper_payload"), name,
-               split);
+         write(out / payload_target, name, split);
 }
 
 bool add_lossless(const fs::path& out, const std::string& name, const IndexedMesh& mesh, int bits) {
@@ -85,6 +90,41 @@ bool add_swingwrapper(const fs::path& out, const std::string& name, const Indexe
     return false;
   }
   return add_file(out, name, *file);
+}
+
+// A file of three parts: a lossless sphere, a retiled sphere and a cube simplified to its 12
+// triangles, coded losslessly.
+bool add_parts(const fs::path& out, const std::string& name) {
+  RetileOptions options;
+  options.edge_length = 0.4;
+  Result<RetileResult> retiled = retile(test::sphere(3), options);
+  SwingWrapperEncodeOptions encode;
+  encode.angle_bits = options.angle_bits;
+  Result<std::vector<uint8_t>> swingwrapper =
+      retiled.is_ok() ? encode_swingwrapper(*retiled, encode) : retiled.status();
+  SimplifyOptions simplify;
+  simplify.target_triangles = 12;
+  Result<IndexedMesh> cube = simplify_quadric(test::grid_cube(4), simplify);
+  LosslessEncodeOptions q8, q10;
+  q8.quantization_bits = 8;
+  q10.quantization_bits = 10;
+  const Result<std::vector<uint8_t>> files[3] = {
+      encode_lossless(test::sphere(1), q8), swingwrapper,
+      cube.is_ok() ? encode_lossless(*cube, q10) : cube.status()};
+  std::vector<PartPayload> parts;
+  for (size_t i = 0; i < 3; ++i) {
+    Result<IndexedMesh> decoded = files[i].is_ok() ? decode_swg(*files[i]) : files[i].status();
+    Result<PartPayload> part = decoded.is_ok()
+                                   ? part_from_file(*files[i], decoded->triangles.size(), i == 2)
+                                   : decoded.status();
+    if (!part.is_ok()) {
+      std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(),
+                   part.status().message().c_str());
+      return false;
+    }
+    parts.push_back(std::move(*part));
+  }
+  return add_file(out, name, wrap_parts(parts));
 }
 
 SizingOptions adaptive(SizingSignal signal = SizingSignal::kDerived, bool matched = false) {
@@ -142,5 +182,7 @@ int main(int argc, char** argv) {
   ok &=
       add_swingwrapper(out, "cube_L03_creases_v3.swg", test::grid_cube(4), 0.3, {}, 20,
                        sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces), denoise_code(5, 2, 1));
+  // Version 4: parts of both modes, one of them simplified.
+  ok &= add_parts(out, "parts_lossless_retiled_simplified.swg");
   return ok ? 0 : 1;
 }
