@@ -54,5 +54,5 @@ target_link_libraries(sww_core INTERFACE sww_mixed sww_codec sww_mesh)
 # SwingWrapper side, for `swingwrapper compare` and the benchmarks. OpenMesh's decimater and
 # Draco stay private to compare.cpp.
 find_package(draco CONFIG REQUIRED)
-sww_module(compare DEPS sww_codec sww_metrics sww_mesh)
+sww_module(compare DEPS sww_mixed sww_codec sww_metrics sww_mesh)
 target_link_libraries(sww_compare PRIVATE draco::draco OpenMeshTools)

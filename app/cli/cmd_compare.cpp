@@ -1,5 +1,6 @@
-// swingwrapper compare IN --sizes 500,1000,...: SwingWrapper against quadric decimation + Draco
-// at equal byte budgets, both measured against IN (L2 and Hausdorff in % of its diagonal), as a
+// swingwrapper compare IN --sizes 500,1000,...: SwingWrapper, the mixed encoder (auto: retiling
+// or simplification per part) and quadric decimation + Draco at equal byte budgets, all measured
+// against IN (L2 and Hausdorff in % of its diagonal), as a
 // table, JSON (--json), CSV (--csv FILE) and a rate-distortion plot (--plot FILE.png, gnuplot).
 #include <unistd.h>
 
@@ -28,10 +29,11 @@ struct CompareArgs {
 
 struct Row {
   size_t requested = 0;
-  bool sw_ok = false, base_ok = false;
-  std::string sw_error, base_error;
+  bool sw_ok = false, base_ok = false, auto_ok = false;
+  std::string sw_error, base_error, auto_error;
   SwingWrapperMeasured sw;
   BaselineResult base;
+  MixedMeasured mixed;
 };
 
 nlohmann::json measured_json(const MeasuredMesh& m) {
@@ -60,13 +62,20 @@ nlohmann::json row_json(const Row& r, size_t input_triangles) {
   } else {
     j["baseline"] = {{"error", r.base_error}};
   }
+  if (r.auto_ok) {
+    j["auto"] = measured_json(r.mixed.measured);
+    j["auto"]["modes"] = r.mixed.modes;
+  } else {
+    j["auto"] = {{"error", r.auto_error}};
+  }
   return j;
 }
 
 std::string csv_text(const std::vector<Row>& rows) {
   std::ostringstream out;
   out << "requested_bytes,sw_bytes,sw_triangles,sw_l2_pct,sw_hausdorff_pct,sw_length,"
-         "base_bytes,base_triangles,base_qbits,base_l2_pct,base_hausdorff_pct\n";
+         "base_bytes,base_triangles,base_qbits,base_l2_pct,base_hausdorff_pct,"
+         "auto_bytes,auto_triangles,auto_modes,auto_l2_pct,auto_hausdorff_pct\n";
   for (const Row& r : rows) {
     out << r.requested << ',';
     if (r.sw_ok) {
@@ -78,7 +87,14 @@ std::string csv_text(const std::vector<Row>& rows) {
     if (r.base_ok) {
       out << r.base.measured.bytes << ',' << r.base.measured.triangles << ','
           << r.base.quantization_bits << ',' << r.base.measured.l2_pct << ','
-          << r.base.measured.hausdorff_pct;
+          << r.base.measured.hausdorff_pct << ',';
+    } else {
+      out << ",,,,,";
+    }
+    if (r.auto_ok) {
+      const MeasuredMesh& m = r.mixed.measured;
+      out << m.bytes << ',' << m.triangles << ',' << r.mixed.modes << ',' << m.l2_pct << ','
+          << m.hausdorff_pct;
     } else {
       out << ",,,,";
     }
@@ -96,22 +112,26 @@ Status write_plot(const std::string& png, const std::string& title, const std::v
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path(ec) / ("sww-plot-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir, ec);
-  std::ostringstream sw, base;
+  std::ostringstream sw, base, mixed;
   for (const Row& r : rows) {
     if (r.sw_ok) sw << r.sw.measured.bytes << ' ' << r.sw.measured.l2_pct << '\n';
     if (r.base_ok) base << r.base.measured.bytes << ' ' << r.base.measured.l2_pct << '\n';
+    if (r.auto_ok) mixed << r.mixed.measured.bytes << ' ' << r.mixed.measured.l2_pct << '\n';
   }
   const std::string sw_path = (dir / "sw.dat").string(), base_path = (dir / "base.dat").string();
+  const std::string auto_path = (dir / "auto.dat").string();
   const std::string tmp_png = (dir / "plot.png").string();
   const auto text = [](const std::string& s) { return std::vector<uint8_t>(s.begin(), s.end()); };
   SWW_RETURN_IF_ERROR(write_file_atomic(sw_path, text(sw.str())));
   SWW_RETURN_IF_ERROR(write_file_atomic(base_path, text(base.str())));
+  SWW_RETURN_IF_ERROR(write_file_atomic(auto_path, text(mixed.str())));
   std::ostringstream script;
   script << "set terminal pngcairo size 900,600\nset output '" << tmp_png << "'\n"
          << "set title '" << title << "' noenhanced\nset logscale xy\n"
          << "set xlabel 'file size (bytes)'\nset ylabel 'L2 distance (% of diagonal)'\n"
          << "set grid\nplot '" << sw_path << "' with linespoints lw 2 pt 5 title 'SwingWrapper', '"
-         << base_path << "' with linespoints lw 2 pt 9 title 'quadric decimation + Draco'\n";
+         << base_path << "' with linespoints lw 2 pt 9 title 'quadric decimation + Draco', '"
+         << auto_path << "' with linespoints lw 2 pt 7 title 'auto (retiling or simplification)'\n";
   const std::string script_path = (dir / "plot.gp").string();
   SWW_RETURN_IF_ERROR(write_file_atomic(script_path, text(script.str())));
   const std::string command = "gnuplot '" + script_path + "' 2>/dev/null";
@@ -128,10 +148,11 @@ Status write_plot(const std::string& png, const std::string& title, const std::v
 void print_table(const CompareArgs& args, const IndexedMesh& mesh, const std::vector<Row>& rows) {
   std::printf("%s: %zu triangles; L2 and Hausdorff in %% of the bounding box diagonal\n\n",
               args.input.c_str(), mesh.num_triangles());
-  std::printf("%8s %6s | %-36s | %-40s | %s\n", "request", "b/tri", "SwingWrapper",
-              "quadric decimation + Draco (best q)", "L2 ratio");
-  std::printf("%8s %6s | %6s %6s %9s %9s | %6s %6s %3s %9s %9s |\n", "bytes", "in", "bytes", "tris",
-              "L2 %", "Haus %", "bytes", "tris", "q", "L2 %", "Haus %");
+  std::printf("%8s %6s | %-36s | %-40s | %-34s | %s\n", "request", "b/tri", "SwingWrapper",
+              "quadric decimation + Draco (best q)", "auto", "L2 ratio to the reference");
+  std::printf("%8s %6s | %6s %6s %9s %9s | %6s %6s %3s %9s %9s | %6s %-17s %9s | %5s %5s\n",
+              "bytes", "in", "bytes", "tris", "L2 %", "Haus %", "bytes", "tris", "q", "L2 %",
+              "Haus %", "bytes", "modes", "L2 %", "SW", "auto");
   for (const Row& r : rows) {
     std::printf("%8zu %6.3f | ", r.requested,
                 8.0 * static_cast<double>(r.requested) / static_cast<double>(mesh.num_triangles()));
@@ -148,12 +169,27 @@ void print_table(const CompareArgs& args, const IndexedMesh& mesh, const std::ve
     } else {
       std::printf("%-40s | ", "failed");
     }
-    if (r.sw_ok && r.base_ok) std::printf("%.2f", r.sw.measured.l2_pct / r.base.measured.l2_pct);
+    if (r.auto_ok) {
+      const MeasuredMesh& m = r.mixed.measured;
+      std::printf("%6zu %-17s %9.4f | ", m.bytes, r.mixed.modes.c_str(), m.l2_pct);
+    } else {
+      std::printf("%-34s | ", "failed");
+    }
+    const auto ratio = [&](bool ok, const MeasuredMesh& m) {
+      if (ok && r.base_ok) {
+        std::printf("%5.2f ", m.l2_pct / r.base.measured.l2_pct);
+      } else {
+        std::printf("%5s ", "");
+      }
+    };
+    ratio(r.sw_ok, r.sw.measured);
+    ratio(r.auto_ok, r.mixed.measured);
     std::printf("\n");
   }
   for (const Row& r : rows) {
     if (!r.sw_ok) std::printf("%zu B, SwingWrapper: %s\n", r.requested, r.sw_error.c_str());
     if (!r.base_ok) std::printf("%zu B, baseline: %s\n", r.requested, r.base_error.c_str());
+    if (!r.auto_ok) std::printf("%zu B, auto: %s\n", r.requested, r.auto_error.c_str());
   }
 }
 
@@ -165,7 +201,15 @@ void run_compare(const CompareArgs& args) {
   for (size_t size : args.sizes) {
     Row row;
     row.requested = size;
-    Result<SwingWrapperMeasured> sw = swingwrapper_at_size(*mesh, size, {});
+    // Auto encodes the retiling of a one-part mesh as one of its candidates: that is the
+    // SwingWrapper column then.
+    Result<MixedMeasured> mixed = mixed_at_size(*mesh, size);
+    row.auto_ok = mixed.is_ok();
+    if (mixed) row.mixed = *mixed;
+    if (!mixed) row.auto_error = mixed.status().message();
+    Result<SwingWrapperMeasured> sw = mixed && mixed->retiled
+                                          ? Result<SwingWrapperMeasured>(*mixed->retiled)
+                                          : swingwrapper_at_size(*mesh, size, {});
     row.sw_ok = sw.is_ok();
     if (sw) row.sw = *sw;
     if (!sw) row.sw_error = sw.status().message();

@@ -226,4 +226,33 @@ Result<SwingWrapperMeasured> swingwrapper_at_size(const IndexedMesh& mesh, size_
   return out;
 }
 
+Result<MixedMeasured> mixed_at_size(const IndexedMesh& mesh, size_t target_bytes,
+                                    MixedEncodeSettings settings) {
+  settings.size.target_bytes = target_bytes;
+  Result<MixedEncoding> r = encode_mixed(mesh, settings);
+  if (!r.is_ok()) return r.status();
+  Result<MeasuredMesh> m = measure(mesh, r->decoded, r->file.size());
+  if (!m.is_ok()) return m.status();
+  MixedMeasured out;
+  out.measured = *m;
+  for (const PartReport& p : r->parts) {
+    if (!out.modes.empty()) out.modes += '+';
+    out.modes += encode_mode_name(p.chosen);
+  }
+  if (r->retiling && r->parts.size() == 1 && r->parts[0].retile.ok) {
+    const TargetSizeResult& t = *r->retiling;
+    Result<IndexedMesh> decoded = decode_swg(t.best.file);
+    if (!decoded.is_ok()) return decoded.status();
+    Result<MeasuredMesh> rm = measure(mesh, *decoded, t.best.file.size());
+    if (!rm.is_ok()) return rm.status();
+    SwingWrapperMeasured sw;
+    sw.measured = *rm;
+    sw.edge_length = t.best.stats.edge_length;
+    sw.angle_bits = t.best.stats.angle_bits;
+    sw.within_tolerance = t.within_tolerance;
+    out.retiled = sw;
+  }
+  return out;
+}
+
 }  // namespace sww

@@ -8,11 +8,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "codec/rate_control.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
+#include "mixed/mixed_encoder.h"
 
 namespace sww {
 
@@ -58,5 +61,18 @@ struct SwingWrapperMeasured {
 // SwingWrapper at `target_bytes` (encode_to_size), decoded and measured against `mesh`.
 Result<SwingWrapperMeasured> swingwrapper_at_size(const IndexedMesh& mesh, size_t target_bytes,
                                                   const SwingWrapperEncodeSettings& settings);
+
+struct MixedMeasured {
+  MeasuredMesh measured;
+  std::string modes;  // the parts' modes in file order, "retile" or "simplify", joined by '+'
+  // The retiling candidate of a one-part mesh (auto encodes it anyway), measured; absent for
+  // several parts or when the retiling failed.
+  std::optional<SwingWrapperMeasured> retiled;
+};
+
+// The mixed encoder at `target_bytes` (encode_mixed, settings.mode as given: auto by default),
+// decoded and measured against `mesh`.
+Result<MixedMeasured> mixed_at_size(const IndexedMesh& mesh, size_t target_bytes,
+                                    MixedEncodeSettings settings = {});
 
 }  // namespace sww
