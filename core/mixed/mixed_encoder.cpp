@@ -48,6 +48,21 @@ Status measure_candidate(const IndexedMesh& reference, const std::vector<uint8_t
   return Status::ok();
 }
 
+// Auto does not retile where the budget would hold more than kMaxRetiledPerInput times the
+// input's triangles (at first_bits_per_triangle()): past the input's own resolution the
+// simplification keeps M nearly whole, and a retiling that fine costs minutes.
+constexpr double kMaxRetiledPerInput = 4.0;
+
+// Empty when auto should try retiling `mesh` at `budget` bytes, else why not.
+std::string retile_skipped(const IndexedMesh& mesh, size_t budget) {
+  const double retiled = 8.0 * static_cast<double>(budget) / first_bits_per_triangle();
+  const double limit = kMaxRetiledPerInput * static_cast<double>(mesh.triangles.size());
+  if (retiled <= limit) return {};
+  return "not tried: the budget holds about " + std::to_string(std::lround(retiled)) +
+         " retiled triangles, more than " + std::to_string(std::lround(limit)) + " (" +
+         std::to_string(std::lround(kMaxRetiledPerInput)) + " times the input's)";
+}
+
 struct RetileOutcome {
   ModeCandidate candidate;
   std::optional<TargetSizeResult> result;
@@ -58,6 +73,13 @@ RetileOutcome retile_at(const IndexedMesh& part, const MixedEncodeSettings& sett
                         const std::function<void(const SwingWrapperTrial&)>& progress,
                         const std::function<bool()>& cancelled) {
   RetileOutcome out;
+  if (settings.mode == EncodeMode::kAuto) {
+    out.candidate.failure = retile_skipped(part, budget);
+    if (!out.candidate.failure.empty()) {
+      out.status = Status(StatusCode::kRetileFailure, out.candidate.failure);
+      return out;
+    }
+  }
   const auto start = std::chrono::steady_clock::now();
   out.candidate.tried = true;
   TargetSizeOptions size = settings.size;
@@ -136,8 +158,11 @@ bool choose(PartReport& report) {
   if (r.ok || s.ok) {
     report.chosen = r.ok ? EncodeMode::kRetile : EncodeMode::kSimplify;
     const ModeCandidate& other = r.ok ? s : r;
-    report.reason = std::string(r.ok ? "retiled" : "simplified") +
-                    (other.tried ? ": the other failed (" + other.failure + ")" : "");
+    report.reason =
+        std::string(r.ok ? "retiled" : "simplified") +
+        (other.failure.empty()
+             ? std::string()
+             : std::string(r.ok ? "; simplification: " : "; retiling: ") + other.failure);
     return true;
   }
   return false;
