@@ -25,67 +25,7 @@ namespace {
 // 1e-2: 0.55 on the shared models, 0.70 on assets/cad; 1e-3: 0.53, 0.70; 1e-4: 0.52, 0.71;
 // 1e-6: 0.51, 0.72.
 constexpr double kMidpointPull = 1e-4;
-// Below this |det| / trace^3 the regularised system counts as singular.
-constexpr double kMinRelativeDeterminant = 1e-15;
 constexpr double kPi = 3.14159265358979323846;
-
-// error(x) = x^T A x + 2 b^T x + c, A symmetric: a sum of w (n . x + d)^2 over planes.
-struct Quadric {
-  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
-  double b0 = 0, b1 = 0, b2 = 0, c = 0;
-
-  // w (n . x + d)^2 for a unit normal n.
-  static Quadric plane(const glm::dvec3& n, double d, double w) {
-    Quadric q;
-    q.a00 = w * n.x * n.x;
-    q.a01 = w * n.x * n.y;
-    q.a02 = w * n.x * n.z;
-    q.a11 = w * n.y * n.y;
-    q.a12 = w * n.y * n.z;
-    q.a22 = w * n.z * n.z;
-    q.b0 = w * d * n.x;
-    q.b1 = w * d * n.y;
-    q.b2 = w * d * n.z;
-    q.c = w * d * d;
-    return q;
-  }
-
-  Quadric& operator+=(const Quadric& q) {
-    a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
-    b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c;
-    return *this;
-  }
-  friend Quadric operator+(Quadric p, const Quadric& q) { return p += q; }
-
-  double error(const glm::dvec3& p) const {
-    const double x = p.x, y = p.y, z = p.z;
-    const double e = x * (a00 * x + 2 * (a01 * y + a02 * z + b0)) +
-                     y * (a11 * y + 2 * (a12 * z + b1)) + z * (a22 * z + 2 * b2) + c;
-    return std::max(e, 0.0);
-  }
-
-  // The minimiser of error(x) + lambda |x - m|^2 with lambda = pull * trace(A), or false when
-  // that system is singular (an empty quadric).
-  bool minimiser(const glm::dvec3& m, double pull, glm::dvec3* x) const {
-    const double trace = a00 + a11 + a22;
-    const double lambda = pull * trace;
-    const double m00 = a00 + lambda, m11 = a11 + lambda, m22 = a22 + lambda;
-    const double r0 = lambda * m.x - b0, r1 = lambda * m.y - b1, r2 = lambda * m.z - b2;
-    const double c00 = m11 * m22 - a12 * a12;
-    const double c01 = a02 * a12 - a01 * m22;
-    const double c02 = a01 * a12 - a02 * m11;
-    const double det = m00 * c00 + a01 * c01 + a02 * c02;
-    const double scale = trace + 3 * lambda;
-    if (!(std::abs(det) > kMinRelativeDeterminant * scale * scale * scale)) return false;
-    const double c11 = m00 * m22 - a02 * a02;
-    const double c12 = a01 * a02 - m00 * a12;
-    const double c22 = m00 * m11 - a01 * a01;
-    *x = glm::dvec3(c00 * r0 + c01 * r1 + c02 * r2, c01 * r0 + c11 * r1 + c12 * r2,
-                    c02 * r0 + c12 * r1 + c22 * r2) /
-         det;
-    return std::isfinite(x->x) && std::isfinite(x->y) && std::isfinite(x->z);
-  }
-};
 
 // 4 sqrt(3) area / (sum of squared edge lengths), from twice the area vector.
 double triangle_quality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
@@ -135,6 +75,8 @@ class Simplifier {
  public:
   Simplifier(const IndexedMesh& mesh, const CornerTable& table, const SimplifyOptions& options);
   std::vector<EdgeCollapse> run(size_t target_triangles);
+  const glm::dvec3& centre() const { return centre_; }
+  const std::vector<Quadric>& quadrics() const { return quadrics_; }
 
  private:
   void add_face_quadrics();
@@ -556,6 +498,8 @@ Result<SimplificationSequence> SimplificationSequence::build(const IndexedMesh& 
   SimplificationSequence sequence;
   sequence.input_ = mesh;
   Simplifier simplifier(mesh, *table, options);
+  sequence.centre_ = simplifier.centre();
+  sequence.quadrics_ = simplifier.quadrics();
   sequence.collapses_ = simplifier.run(options.target_triangles);
   return sequence;
 }
@@ -575,7 +519,8 @@ size_t SimplificationSequence::collapses_for(size_t triangles) const {
                                 : static_cast<size_t>(it - collapses_.begin()) + 1;
 }
 
-IndexedMesh SimplificationSequence::mesh_after(size_t collapses) const {
+IndexedMesh SimplificationSequence::replay(size_t collapses,
+                                           std::vector<uint32_t>* output_of_input) const {
   collapses = std::min(collapses, collapses_.size());
   const size_t nv = input_.num_vertices();
   std::vector<uint32_t> parent(nv);
@@ -609,6 +554,73 @@ IndexedMesh SimplificationSequence::mesh_after(size_t collapses) const {
   }
   for (Triangle& t : out.triangles) {
     for (uint32_t& v : t) v = index[v];
+  }
+  if (output_of_input != nullptr) {
+    output_of_input->resize(nv);
+    for (uint32_t v = 0; v < nv; ++v) (*output_of_input)[v] = index[find(v)];
+  }
+  return out;
+}
+
+IndexedMesh SimplificationSequence::mesh_after(size_t collapses) const {
+  return replay(collapses, nullptr);
+}
+
+QuantizationGrid QuantizationGrid::fit(const std::vector<glm::dvec3>& positions, int bits) {
+  QuantizationGrid grid;
+  grid.max_index = static_cast<uint32_t>((uint64_t{1} << bits) - 1);
+  if (positions.empty()) return grid;
+  glm::dvec3 lo = positions[0], hi = positions[0];
+  for (const glm::dvec3& p : positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  grid.min = lo;
+  grid.step = extent > 0 ? extent / grid.max_index : 1.0;
+  return grid;
+}
+
+IndexedMesh SimplificationSequence::mesh_on_grid(size_t collapses, int quantization_bits) const {
+  std::vector<uint32_t> output_of_input;
+  IndexedMesh out = replay(collapses, &output_of_input);
+  if (out.positions.empty()) return out;
+  // Each output vertex's quadric: the sum over the input vertices merged into it.
+  std::vector<Quadric> quadrics(out.num_vertices());
+  for (size_t v = 0; v < output_of_input.size(); ++v) {
+    if (output_of_input[v] != kInvalidIndex) quadrics[output_of_input[v]] += quadrics_[v];
+  }
+  const QuantizationGrid grid = QuantizationGrid::fit(out.positions, quantization_bits);
+  glm::dvec3 lo = out.positions[0], hi = out.positions[0];
+  for (const glm::dvec3& p : out.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  for (size_t v = 0; v < out.num_vertices(); ++v) {
+    glm::dvec3& p = out.positions[v];
+    // Per axis the grid lines on either side, or the coordinate itself where it holds the box.
+    double choices[3][2];
+    int count[3];
+    for (int k = 0; k < 3; ++k) {
+      if (p[k] == lo[k] || (p[k] == hi[k] && hi[k] - lo[k] == extent)) {
+        choices[k][0] = p[k];
+        count[k] = 1;
+        continue;
+      }
+      const double t = std::floor((p[k] - grid.min[k]) / grid.step);
+      const double below = std::clamp(t, 0.0, static_cast<double>(grid.max_index));
+      const double above = std::min(below + 1, static_cast<double>(grid.max_index));
+      choices[k][0] = grid.min[k] + below * grid.step;
+      choices[k][1] = grid.min[k] + above * grid.step;
+      count[k] = above > below ? 2 : 1;
+    }
+    glm::dvec3 best = p;
+    double best_error = -1;
+    for (int i = 0; i < count[0]; ++i) {
+      for (int j = 0; j < count[1]; ++j) {
+        for (int k = 0; k < count[2]; ++k) {
+          const glm::dvec3 c(choices[0][i], choices[1][j], choices[2][k]);
+          const double e = quadrics[v].error(c - centre_);
+          if (best_error < 0 || e < best_error) best = c, best_error = e;
+        }
+      }
+    }
+    p = best;
   }
   return out;
 }

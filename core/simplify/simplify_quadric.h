@@ -43,6 +43,7 @@
 
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
+#include "simplify/quadric.h"
 
 namespace sww {
 
@@ -116,9 +117,35 @@ class SimplificationSequence {
   // `triangles`, or the smallest one when the sequence does not get that far.
   IndexedMesh mesh_at(size_t triangles) const { return mesh_after(collapses_for(triangles)); }
 
+  // mesh_after(collapses) placed for the lossless coder at `quantization_bits` (1..30): each
+  // vertex moves to the corner of its cell of the coder's grid (quantization_grid() of that
+  // mesh) where the quadric it has gathered (the planes of every input face merged into it) is
+  // lowest, instead of the nearest grid point the coder would round it to. The vertices on the
+  // bounding box's lower faces, and on the upper faces along its longest side, keep their
+  // coordinate there, so that the grid the coder fits to the result is the same grid. Same
+  // vertices and faces as mesh_after(collapses).
+  IndexedMesh mesh_on_grid(size_t collapses, int quantization_bits) const;
+
  private:
+  // The mesh after `collapses` and, for each input vertex, the output vertex it merged into
+  // (kInvalidIndex for unused vertices).
+  IndexedMesh replay(size_t collapses, std::vector<uint32_t>* output_of_input) const;
+
   IndexedMesh input_;
   std::vector<EdgeCollapse> collapses_;
+  glm::dvec3 centre_{0.0};         // the quadrics are relative to it
+  std::vector<Quadric> quadrics_;  // each input vertex's, before any collapse
+};
+
+// The quantization grid of the lossless coder (codec/lossless_codec.h) for `mesh` at `bits`
+// bits per coordinate: origin at the bounding box's minimum, spacing its longest side over
+// 2^bits - 1 (1 for a single point). Grid point i along an axis is min + i * step.
+struct QuantizationGrid {
+  glm::dvec3 min{0.0};
+  double step = 1;
+  uint32_t max_index = 0;  // 2^bits - 1
+
+  static QuantizationGrid fit(const std::vector<glm::dvec3>& positions, int bits);
 };
 
 // Simplifies `mesh` to options.target_triangles (see SimplifyOptions for what is reached):

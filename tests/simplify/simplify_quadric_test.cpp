@@ -15,6 +15,8 @@
 #include <tuple>
 #include <vector>
 
+#include "codec/lossless_codec.h"
+#include "codec/stream_decoder.h"
 #include "compare/compare.h"
 #include "mesh/corner_table.h"
 #include "mesh/mesh_io.h"
@@ -252,6 +254,45 @@ TEST(SimplificationSequence, ReplaysEveryCount) {
   const IndexedMesh first = seq->mesh_after(0);
   EXPECT_EQ(first.triangles, mesh.triangles);
   EXPECT_EQ(first.positions, mesh.positions);
+}
+
+// The vertices of mesh_on_grid sit on the lossless coder's grid: encoding keeps them where they
+// are (the decoded positions are the same, vertex for vertex), and they are closer to the
+// input's surface than the coder's own rounding.
+TEST(SimplificationSequence, MeshOnGridIsOnTheCodersGrid) {
+  const IndexedMesh mesh = test::torus(64, 32);
+  Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  const size_t k = seq->collapses_for(1000);
+  for (int bits : {6, 9, 12}) {
+    SCOPED_TRACE(bits);
+    const IndexedMesh plain = seq->mesh_after(k);
+    const IndexedMesh on_grid = seq->mesh_on_grid(k, bits);
+    EXPECT_EQ(on_grid.triangles, plain.triangles);
+    ASSERT_EQ(on_grid.num_vertices(), plain.num_vertices());
+    const QuantizationGrid grid = QuantizationGrid::fit(on_grid.positions, bits);
+    const QuantizationGrid plain_grid = QuantizationGrid::fit(plain.positions, bits);
+    EXPECT_EQ(grid.min, plain_grid.min);
+    EXPECT_EQ(grid.step, plain_grid.step);
+    LosslessEncodeOptions options;
+    options.quantization_bits = bits;
+    std::vector<uint32_t> order;
+    Result<std::vector<uint8_t>> file = encode_lossless(on_grid, options, nullptr, &order);
+    ASSERT_TRUE(file) << file.status().message();
+    Result<IndexedMesh> decoded = decode_swg(*file);
+    ASSERT_TRUE(decoded) << decoded.status().message();
+    ASSERT_EQ(order.size(), decoded->num_vertices());
+    for (size_t v = 0; v < order.size(); ++v) {
+      const glm::dvec3 d = decoded->positions[v] - on_grid.positions[order[v]];
+      EXPECT_LE(std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}), 1e-9 * grid.step) << v;
+    }
+    Result<std::vector<uint8_t>> rounded = encode_lossless(plain, options);
+    ASSERT_TRUE(rounded);
+    Result<SurfaceDistance> d_grid = measure_surface_distance(mesh, *decoded);
+    Result<SurfaceDistance> d_round = measure_surface_distance(mesh, *decode_swg(*rounded));
+    ASSERT_TRUE(d_grid && d_round);
+    EXPECT_LT(d_grid->symmetric.rms_pct, d_round->symmetric.rms_pct);
+  }
 }
 
 TEST(SimplifyQuadric, RefusesBadInputAndOptions) {
