@@ -4,22 +4,28 @@
 //
 // The search. The input is simplified once as far as the rules allow, recording the collapses
 // (SimplificationSequence). For each quantization q in [min, max], the count is searched on the
-// sequence: the smallest mesh is encoded first (when even it does not fit, q has no candidate),
-// then the input (when it fits it is taken whole), then a bracketing search between the most
-// collapses known not to fit and the fewest known to fit: a guess interpolated from the sizes at
-// the bracket's ends, or the bracket's middle after a guess that shrank it by less than half.
-// It stops when the bracket closes or a fitting file is within `size_tolerance` of the budget.
-// File sizes are nearly but not exactly monotone in the count, so the result is the file with
-// the most triangles among those tried that fit, which may be a few triangles short of the
-// largest fitting count. Each q's file is decoded with the container decoder (decode_swg) and
-// measured (symmetric L2 against the input, as compare/compare.h measures); the lowest L2 wins,
-// ties to the smaller file.
+// sequence, each probe a mesh of the sequence placed on q's grid (mesh_on_grid, unless
+// place_on_grid is off) and encoded: the smallest mesh first (when even it does not fit, q has
+// no candidate), then the input (taken whole when it fits), then between the most collapses
+// known not to fit and the fewest known to fit: the count that fitted at the previous q, then
+// the secant through the last two probes (triangles against bytes), the bracket's middle when
+// the secant leaves the bracket or two steps did not halve it. It stops when the bracket closes
+// or a fitting file is within `size_tolerance` of the budget. File sizes are far from monotone
+// near the input (a regular input codes in fewer bits per triangle than its first
+// simplifications) and jitter by a few bytes from one count to the next, so the result is the
+// fitting file with the most triangles among those tried, which may be a few triangles short of
+// the largest fitting count.
 //
-// Bounded work: with C collapses in the sequence, at most
-//   (max_q - min_q + 1) * (2 + 2 * ceil(log2(C + 1)))
-// lossless encodes, and one decode and one measurement per q that fits (so at most
-// max_q - min_q + 1 of each). The bunny (69,666 triangles) simplifies to ~35,000 collapses: at
-// most 11 * 34 = 374 encodes at the default 6..16, in practice 4 to 8 per q.
+// The choice. Each q's file is decoded with the container decoder (decode_swg) and screened
+// (symmetric L2 against the input with `screening_samples` samples per direction); the
+// `finalists` best are measured again with `measure` (by default as compare/compare.h
+// measures), and the lowest L2 wins, ties to the smaller file.
+//
+// Bounded work: with C collapses in the sequence and Q = max_q - min_q + 1, at most
+// Q * (2 + 2 * ceil(log2(C + 1))) lossless encodes, 2 Q decodes, Q screening measures and
+// `finalists` full ones (Q full ones and no screening when screening_samples is 0). The bunny
+// (69,666 triangles, ~34,800 collapses): at most 11 * 34 = 374 encodes at the default 6..16, in
+// practice 2 to 10 per q (66 at 1 bit per input triangle).
 #pragma once
 
 #include <cstddef>
@@ -37,20 +43,34 @@ struct SimplifiedSizeOptions {
   int min_quantization_bits = 6;
   int max_quantization_bits = 16;
   // Stop refining a q once a fitting file is at least (1 - size_tolerance) * budget bytes.
-  double size_tolerance = 0.002;
+  double size_tolerance = 0.005;
+  // Place the vertices on the coder's grid by their quadrics (SimplificationSequence::
+  // mesh_on_grid) rather than leaving the coder to round them to the nearest grid point. It
+  // costs bytes (up to a fifth more at the same count: the residuals grow) but lowers the
+  // error more: at equal budget L2 0.052 against 0.059 % on the bunny at 0.4 bits per input
+  // triangle, 0.0008 against 0.0016 % at 8 (the whole mesh at q 13); 0.028 against 0.035 % on
+  // spot at 4; one loss, torus_chain_g10 at 4 bits (0.0111 against 0.0104 %).
+  bool place_on_grid = true;
   // The simplifier's rules; target_triangles is ignored (the sequence goes as far as it can).
   SimplifyOptions simplify;
-  // How candidates are measured (the defaults are those of compare/compare.h).
+  // How the winner is measured (the defaults are those of compare/compare.h).
   MeasureOptions measure;
+  // Each q's fit is first screened with this many samples per direction (0: no screening,
+  // every fit measured with `measure`); the `finalists` best screened are then measured with
+  // `measure`, which decides.
+  uint64_t screening_samples = 100'000;
+  size_t finalists = 2;
 };
 
-// One quantization's best fit, decoded and measured.
+// One quantization's best fit, decoded and measured. Errors are symmetric, in % of the input's
+// bounding-box diagonal; -1 where not measured.
 struct SimplifiedCandidate {
   int quantization_bits = 0;
-  size_t triangles = 0;  // of the encoded (and decoded) mesh
-  size_t bytes = 0;      // the .swg file
-  double l2_pct = 0;     // symmetric L2 in % of the input's bounding-box diagonal
-  double hausdorff_pct = 0;
+  size_t triangles = 0;          // of the encoded (and decoded) mesh
+  size_t bytes = 0;              // the .swg file
+  double screening_l2_pct = -1;  // with the screening samples
+  double l2_pct = -1;            // with the full measure (finalists only)
+  double hausdorff_pct = -1;
   size_t encodes = 0;  // lossless encodes this q took
 };
 

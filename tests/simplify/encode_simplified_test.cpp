@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -55,12 +56,18 @@ void expect_encoding_holds(const SimplificationSequence& seq, size_t budget,
   EXPECT_EQ(d->symmetric.rms_pct, e->l2_pct);
   // The best candidate was taken; every candidate fits; the work stays within its bound.
   ASSERT_FALSE(e->candidates.empty());
+  size_t finalists = 0;
   for (const SimplifiedCandidate& c : e->candidates) {
     EXPECT_LE(c.bytes, budget);
-    EXPECT_GE(c.l2_pct, e->l2_pct);
+    EXPECT_GE(c.screening_l2_pct, 0);
+    if (c.l2_pct >= 0) {
+      ++finalists;
+      EXPECT_GE(c.l2_pct, e->l2_pct);
+    }
     EXPECT_GE(c.quantization_bits, options.min_quantization_bits);
     EXPECT_LE(c.quantization_bits, options.max_quantization_bits);
   }
+  EXPECT_EQ(finalists, std::min(options.finalists, e->candidates.size()));
   EXPECT_LE(e->encodes, encode_bound(seq, options));
   std::printf("budget %zu: %zu bytes, %zu triangles, q %d, L2 %.4f %%, %zu encodes\n", budget,
               e->file.size(), e->triangles, e->quantization_bits, e->l2_pct, e->encodes);
@@ -82,6 +89,26 @@ TEST(EncodeSimplified, OpenMeshWithSeveralComponents) {
   SimplifiedSizeOptions options;
   options.measure.samples_per_direction = 50'000;
   for (size_t budget : {300, 2500}) expect_encoding_holds(*seq, budget, options);
+}
+
+TEST(EncodeSimplified, WithoutScreeningOrGridPlacement) {
+  const IndexedMesh torus = test::torus(48, 24);
+  Result<SimplificationSequence> seq = SimplificationSequence::build(torus, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  SimplifiedSizeOptions options;
+  options.measure.samples_per_direction = 50'000;
+  options.screening_samples = 0;
+  options.place_on_grid = false;
+  Result<SimplifiedEncoding> e = encode_sequence_to_size(*seq, 900, options);
+  ASSERT_TRUE(e) << e.status().message();
+  EXPECT_LE(e->file.size(), 900u);
+  for (const SimplifiedCandidate& c : e->candidates) {
+    EXPECT_EQ(c.screening_l2_pct, -1);
+    EXPECT_GE(c.l2_pct, e->l2_pct);  // every fit measured in full
+  }
+  Result<IndexedMesh> decoded = decode_swg(e->file);
+  ASSERT_TRUE(decoded);
+  EXPECT_TRUE(same_bits(*decoded, e->decoded));
 }
 
 TEST(EncodeSimplified, TakesTheInputWholeWhenItFits) {
@@ -117,6 +144,10 @@ TEST(EncodeSimplified, RefusesWhatCannotFit) {
             StatusCode::kInvalidArgument);
   bad = {};
   bad.max_quantization_bits = 5;  // below the minimum, 6
+  EXPECT_EQ(encode_simplified_to_size(torus, 5000, bad).status().code(),
+            StatusCode::kInvalidArgument);
+  bad = {};
+  bad.finalists = 0;
   EXPECT_EQ(encode_simplified_to_size(torus, 5000, bad).status().code(),
             StatusCode::kInvalidArgument);
   bad = {};
