@@ -17,3 +17,6 @@ target_compile_definitions(sww_lossless_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SO
 # The sharpening bench's CAD table reads the generated parts and runs the decimation baseline.
 target_link_libraries(sww_sharpen_bench PRIVATE sww_compare)
 target_compile_definitions(sww_sharpen_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# The simplification path against the decimation baseline, on the shared models and the CAD parts.
+target_link_libraries(sww_simplify_bench PRIVATE sww_simplify sww_compare)
+target_compile_definitions(sww_simplify_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
