@@ -73,7 +73,7 @@ void run(const std::string& path, const std::vector<double>& rates) {
       auto cell = [](const ModeCandidate& c) {
         char text[48];
         if (c.ok) {
-          std::snprintf(text, sizeof text, "%.4f", c.l2_pct);
+          std::snprintf(text, sizeof text, "%.4f (%.1f s)", c.l2_pct, c.seconds);
         } else {
           std::snprintf(text, sizeof text, "-");
         }
