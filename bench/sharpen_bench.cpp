@@ -1,4 +1,4 @@
-// The sharpener (geometry/sharpen.h): first its decoding speed (fandisk encoded at a few sizes,
+// The sharpener (sharpen/sharpen.h): first its decoding speed (fandisk encoded at a few sizes,
 // each file decoded whole with sharpening as flagged and off, best of several runs: output
 // triangles per second and what the sharpener alone costs), then its effect on generated
 // CAD-like parts (assets/cad, written by sww_make_assets) and fandisk: the symmetric L2 of the

@@ -37,9 +37,11 @@ sww_module(mesh DEPS sww_mesh_base OpenMeshCore Threads::Threads EXCLUDE corner_
 target_link_libraries(sww_mesh PRIVATE TinyGLTF::TinyGLTF)
 sww_module(metrics DEPS sww_mesh_base Threads::Threads)
 sww_module(geometry DEPS sww_common glm::glm)
+# The decoder's sharpener (core/sharpen/): plain geometry on the flat triangle list.
+sww_module(sharpen DEPS sww_geometry)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
 sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker OpenMeshCore)
-sww_module(codec DEPS sww_edgebreaker sww_retile sww_metrics sww_mesh)
+sww_module(codec DEPS sww_edgebreaker sww_retile sww_sharpen sww_metrics sww_mesh)
 
 # sww_core: the whole codec library, what app/ links against. It needs neither Draco nor
 # OpenMesh's tools.

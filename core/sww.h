@@ -15,8 +15,8 @@
 //   edgebreaker/clers.h         Clers, kNumClersSymbols, clers_char()
 //   geometry/dihedral.h         kMinAngleBits, kMaxAngleBits: the range of angle bits
 //   geometry/lift.h             the decoder's lift: apply_lift(), lift_strength(), kLiftSteps
-//   geometry/sharpen.h          the decoder's sharpener: sharpen_mesh(), SharpenStats
 //   geometry/denoise.h          the decoder's denoiser: denoise_mesh(), denoise_params()
+//   sharpen/sharpen.h           the decoder's sharpener: sharpen_mesh(), SharpenStats
 //   codec/lossless_codec.h      encode_lossless(), LosslessEncodeOptions and Stats,
 //                               read_lossless_header(), kMaxQuantizationBits
 //   codec/swingwrapper_codec.h  encode_swingwrapper(), SwingWrapperEncodeOptions and Stats,
@@ -50,10 +50,10 @@
 #include "geometry/denoise.h"
 #include "geometry/dihedral.h"
 #include "geometry/lift.h"
-#include "geometry/sharpen.h"
 #include "mesh/indexed_mesh.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"
 #include "mesh/mesh_validate.h"
 #include "metrics/surface_distance.h"
 #include "retile/retiler.h"
+#include "sharpen/sharpen.h"

@@ -13,7 +13,7 @@ endif()
 
 # Coverage feedback for the code under test: instrument the core libraries too.
 foreach(lib sww_common sww_bitstream sww_entropy sww_mesh_base sww_mesh sww_geometry
-            sww_edgebreaker sww_retile sww_metrics sww_codec)
+            sww_sharpen sww_edgebreaker sww_retile sww_metrics sww_codec)
   get_target_property(type ${lib} TYPE)
   if(NOT type STREQUAL "INTERFACE_LIBRARY")
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)

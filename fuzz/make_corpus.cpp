@@ -16,9 +16,9 @@
 #include "codec/swingwrapper_codec.h"
 #include "common/file_io.h"
 #include "geometry/denoise.h"
-#include "geometry/sharpen.h"
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
+#include "sharpen/sharpen.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {

@@ -27,8 +27,9 @@ set(decoder_sources
   mesh/corner_table.cpp
   edgebreaker/active_boundary.cpp edgebreaker/clers.cpp edgebreaker/clers_decoder.cpp
   edgebreaker/clers_lengths.cpp edgebreaker/clers_traversal.cpp
-  geometry/denoise.cpp geometry/dihedral.cpp geometry/lift.cpp geometry/sharpen.cpp geometry/sin_cos.cpp
+  geometry/denoise.cpp geometry/dihedral.cpp geometry/lift.cpp geometry/sin_cos.cpp
   geometry/sizing.cpp
+  sharpen/sharpen.cpp
   codec/lossless_decoder.cpp codec/stream_decoder.cpp codec/swingwrapper_decoder.cpp
   codec/swingwrapper_header.cpp)
 list(TRANSFORM decoder_sources PREPEND "${core}/")

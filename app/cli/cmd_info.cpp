@@ -60,7 +60,7 @@ void run_info(const InfoArgs& args) {
     j["lift"] = lift_strength(h->lift);
     j["sharpen"] = h->sharpen;
     if (h->sharpen != 0) {
-      // The byte's meaning changed with format version 3 (geometry/sharpen.h).
+      // The byte's meaning changed with format version 3 (sharpen/sharpen.h).
       const bool plan = view->version() >= kFirstSharpenPlanVersion;
       const uint8_t threshold = plan ? sharpen_threshold_code(h->sharpen) : h->sharpen;
       j["sharpen_degrees"] = std::acos(sharpen_cos_threshold(threshold)) * 57.29577951308232;

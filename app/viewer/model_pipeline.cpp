@@ -304,7 +304,7 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   progress.set(0.8f, "decoding");
   const Clock::time_point decode_start = Clock::now();
   // The partition and L_g views colour M' face by face, so M' itself is decoded before
-  // sharpening (which splits faces, geometry/sharpen.h): with the lift, the sharpening off. The
+  // sharpening (which splits faces, sharpen/sharpen.h): with the lift, the sharpening off. The
   // sharpened M' comes after the measuring, with the decoder's labels.
   DecodeOptions unsharpened;
   unsharpened.sharpen = SharpenMode::kOff;

@@ -51,7 +51,7 @@ struct RetileSettings {
   bool auto_lift = true;              // the encoder fits the lift strength; false: no lift
 };
 
-// The sharpened M' (geometry/sharpen.h) of a flagged file: what a decoder delivers by default.
+// The sharpened M' (sharpen/sharpen.h) of a flagged file: what a decoder delivers by default.
 // labels are the decoder's (StreamDecoder::labels()): the Clers symbol as a number,
 // kFirstFaceLabel or kSplitFaceLabel for a part the sharpener split off and appended.
 struct SharpenedView {

@@ -33,7 +33,7 @@ constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
 // Version 2: lossless payloads choose their parallelograms per vertex (codec/lossless_codec.h);
 // SwingWrapper payloads are the same in versions 1 and 2 (their new fields are flagged).
 // Version 3: a SwingWrapper payload's sharpening byte is a plan of crease and face-split passes
-// (geometry/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
+// (sharpen/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
 // are the same in versions 2 and 3.
 constexpr uint8_t kFormatVersion = 3;
 // The first version whose SwingWrapper sharpening byte is a plan (SharpenPlan).

@@ -21,7 +21,7 @@ inline const std::vector<uint8_t> kNoLabels;
 constexpr uint8_t kFirstFaceLabel = 6;
 constexpr uint8_t kSplitFaceLabel = 7;
 
-// Whether the decoder sharpens a SwingWrapper mesh (geometry/sharpen.h) at its end: as the
+// Whether the decoder sharpens a SwingWrapper mesh (sharpen/sharpen.h) at its end: as the
 // header says (kAuto), always (kOn: the header's threshold, else kDefaultSharpenCode), never.
 enum class SharpenMode : uint8_t { kAuto = 0, kOn = 1, kOff = 2 };
 

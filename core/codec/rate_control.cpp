@@ -18,8 +18,8 @@
 #include "common/checks.h"
 #include "common/numeric.h"
 #include "geometry/lift.h"
-#include "geometry/sharpen.h"
 #include "mesh/mesh_measures.h"
+#include "sharpen/sharpen.h"
 
 namespace sww {
 namespace {

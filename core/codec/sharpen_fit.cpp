@@ -5,8 +5,8 @@
 
 #include "codec/surface_probe.h"
 #include "geometry/lift.h"
-#include "geometry/sharpen.h"
 #include "retile/retiler.h"
+#include "sharpen/sharpen.h"
 
 namespace sww {
 namespace {

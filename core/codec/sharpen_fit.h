@@ -1,4 +1,4 @@
-// The encoder's decisions on sharpening (geometry/sharpen.h) and denoising (geometry/denoise.h):
+// The encoder's decisions on sharpening (sharpen/sharpen.h) and denoising (geometry/denoise.h):
 // it sharpens the mesh the decoder will have (M' without its hole faces, lifted as the header
 // says) at each of a few thresholds with the default plan, then with the other plans at the best
 // threshold, measures the symmetric L2 distance to M of each (SurfaceProbe's estimate on about
@@ -9,8 +9,8 @@
 #include <cstdint>
 
 #include "geometry/denoise.h"
-#include "geometry/sharpen.h"
 #include "mesh/indexed_mesh.h"
+#include "sharpen/sharpen.h"
 
 namespace sww {
 

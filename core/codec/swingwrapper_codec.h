@@ -21,7 +21,7 @@
 //   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
 //   [u8 with angle-bits bit 7: the lift strength code 1..255 (geometry/lift.h), applied to
 //           the decoded positions once the last face is in]
-//   [u8 with angle-bits bit 6: the sharpening code (geometry/sharpen.h): from format version 3
+//   [u8 with angle-bits bit 6: the sharpening code (sharpen/sharpen.h): from format version 3
 //           a threshold and a plan of passes (4..255), before it a face-split threshold 1..255,
 //           applied to the decoded (and lifted) mesh once the last face is in]
 //   [u8 with angle-bits bit 5: the denoising code (geometry/denoise.h, low nibble non-zero),
@@ -92,7 +92,7 @@ struct SwingWrapperEncodeOptions {
   SwAnglePrediction angle_prediction = SwAnglePrediction::kZero;
   // The lift strength code for the header (geometry/lift.h), 0: none.
   uint8_t lift = 0;
-  // The sharpening code for the header (geometry/sharpen.h: threshold and plan), 0: none.
+  // The sharpening code for the header (sharpen/sharpen.h: threshold and plan), 0: none.
   uint8_t sharpen = 0;
   // The denoising code for the header (geometry/denoise.h), 0: none.
   uint8_t denoise = 0;
@@ -141,7 +141,7 @@ struct SwingWrapperHeader {
   // The lift strength code (geometry/lift.h; bit 7 of the angle-bits byte, then one byte after
   // the sizing parameters): the decoder's last step; 0 (no bit, no byte) keeps M' as decoded.
   uint8_t lift = 0;
-  // The sharpening code (geometry/sharpen.h; bit 6 of the angle-bits byte, then one byte after
+  // The sharpening code (sharpen/sharpen.h; bit 6 of the angle-bits byte, then one byte after
   // the lift's): applied after the lift; 0 (no bit, no byte) keeps M' unsharpened.
   uint8_t sharpen = 0;
   // The denoising code (geometry/denoise.h; bit 5 of the angle-bits byte, then one byte after
@@ -171,7 +171,7 @@ void write_swingwrapper_header(ByteWriter& w, const SwingWrapperHeader& h);
 class SwingWrapperPayloadDecoder final : public PayloadDecoder {
  public:
   // `version`: the container's format version, which says how the sharpening byte reads
-  // (geometry/sharpen.h: a plan from version 3, face splits before).
+  // (sharpen/sharpen.h: a plan from version 3, face splits before).
   explicit SwingWrapperPayloadDecoder(size_t payload_size, const DecodeOptions& options = {},
                                       uint8_t version = kFormatVersion);
   ~SwingWrapperPayloadDecoder() override;

@@ -13,7 +13,7 @@
 #include "codec/swingwrapper_traversal.h"
 #include "geometry/denoise.h"
 #include "geometry/lift.h"
-#include "geometry/sharpen.h"
+#include "sharpen/sharpen.h"
 
 namespace sww {
 namespace {

@@ -13,8 +13,8 @@
 #include "codec/swingwrapper_codec.h"
 #include "codec/swingwrapper_traversal.h"
 #include "common/checks.h"
-#include "geometry/sharpen.h"
 #include "retile/retiler.h"
+#include "sharpen/sharpen.h"
 
 namespace sww {
 
@@ -32,7 +32,7 @@ Status check_options(const SwingWrapperEncodeOptions& options) {
   if (options.sharpen != 0 && !valid_sharpen_code(options.sharpen)) {
     return Status(StatusCode::kInvalidArgument,
                   "swingwrapper encode: sharpening code " + std::to_string(options.sharpen) +
-                      " has no threshold or no plan (geometry/sharpen.h)");
+                      " has no threshold or no plan (sharpen/sharpen.h)");
   }
   return check_in_range(static_cast<uint8_t>(options.angle_prediction), 0,
                         kNumSwAnglePredictions - 1, "angle prediction")

@@ -1,6 +1,6 @@
 // The sharpener (see sharpen.h): chamfer faces found by normals, split at the meeting point of
 // the smooth sides' planes, and the edges between split faces flipped onto the feature.
-#include "geometry/sharpen.h"
+#include "sharpen/sharpen.h"
 
 #include <algorithm>
 #include <array>
