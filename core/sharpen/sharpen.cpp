@@ -8,103 +8,21 @@
 #include <glm/geometric.hpp>
 #include <utility>
 
-#include "geometry/vertex_stars.h"
+#include "sharpen/topology.h"
 
-namespace sww {
+namespace sww::sharpening {
 namespace {
 
-constexpr uint32_t kNone = 0xffffffffu;
 // A new vertex stays within this many longest edges of its face's centroid.
 constexpr double kMaxReachEdges = 2.0;
 // A new triangle's unit normal must keep at least this dot product with the one it replaces.
 constexpr double kMinTurnCos = 0.02;
+
 // Three planes meet in a corner only if their normals' triple product is at least this.
 constexpr double kMinCornerVolume = 0.15;
 constexpr size_t kMaxSides = 8;
 // A side's plane comes from its faces within about 5 degrees of its mean normal.
 constexpr double kPlaneCos = 0.996;
-
-// Corner c = 3 f + k stands for face f's edge from t[k] to t[k + 1].
-
-struct Topology {
-  std::vector<uint32_t> opposite;  // per corner, the corner of the same edge in the other face
-  std::vector<uint8_t> fixed;      // per face: on a boundary, a non-manifold edge, degenerate
-  std::vector<uint32_t> star_start, star_faces;  // faces around each vertex, in face order
-};
-
-// A corner and where its edge ends.
-struct OutCorner {
-  uint32_t corner, to;
-};
-
-// The faces around each vertex, in face order, one entry per time the face holds the vertex;
-// entry i of `out` is the corner of that same entry, whose edge starts at the vertex.
-void build_stars(size_t num_vertices, const std::vector<Triangle>& triangles, Topology& topo,
-                 std::vector<OutCorner>& out) {
-  VertexStars stars = vertex_stars(num_vertices, triangles, true);
-  out.resize(3 * triangles.size());
-  for (uint32_t c = 0; c < out.size(); ++c) {
-    out[stars.slot[c]] = {c, triangles[c / 3][(c % 3 + 1) % 3]};
-  }
-  topo.star_start = std::move(stars.start);
-  topo.star_faces = std::move(stars.faces);
-}
-
-// How many times vertex v appears in t (1 unless t is degenerate).
-uint32_t occurrences(const Triangle& t, uint32_t v) {
-  return static_cast<uint32_t>(t[0] == v) + static_cast<uint32_t>(t[1] == v) +
-         static_cast<uint32_t>(t[2] == v);
-}
-
-// Corner c's opposite: the one corner running the other way, none other the same way; kNone
-// on a boundary or a non-manifold edge. Each corner is weighed by how often its face holds
-// c's first vertex, so a degenerate face that holds it twice counts twice.
-uint32_t find_opposite(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& start,
-                       const std::vector<OutCorner>& corners, uint32_t c) {
-  const uint32_t a = triangles[c / 3][c % 3], b = triangles[c / 3][(c % 3 + 1) % 3];
-  uint32_t opposite = kNone, count = 0;
-  for (uint32_t i = start[b]; i < start[b + 1]; ++i) {
-    if (corners[i].to != a) continue;
-    opposite = corners[i].corner;
-    count += occurrences(triangles[opposite / 3], a);
-  }
-  for (uint32_t i = start[a]; i < start[a + 1] && count < 2; ++i) {
-    if (corners[i].to == b && corners[i].corner != c) {
-      count += 2 * occurrences(triangles[corners[i].corner / 3], a);
-    }
-  }
-  return count == 1 ? opposite : kNone;
-}
-
-Topology build_topology(size_t num_vertices, const std::vector<Triangle>& triangles) {
-  const size_t n = triangles.size();
-  Topology topo;
-  topo.opposite.assign(3 * n, kNone);
-  topo.fixed.assign(n, 0);
-  std::vector<OutCorner> corners;
-  build_stars(num_vertices, triangles, topo, corners);
-  const std::vector<uint32_t>& start = topo.star_start;
-  // When c finds its opposite o and c's face holds o's first vertex once, o's search would
-  // find c: it is set here and skipped.
-  std::vector<uint8_t> known(3 * n, 0);
-  for (size_t f = 0; f < n; ++f) {
-    const Triangle& t = triangles[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) topo.fixed[f] = 1;
-    for (uint32_t k = 0; k < 3; ++k) {
-      const auto c = static_cast<uint32_t>(3 * f + k);
-      if (known[c] == 0) {
-        const uint32_t o = find_opposite(triangles, start, corners, c);
-        topo.opposite[c] = o;
-        if (o != kNone && occurrences(t, t[(k + 1) % 3]) == 1) {
-          topo.opposite[o] = c;
-          known[o] = 1;
-        }
-      }
-      if (topo.opposite[c] == kNone) topo.fixed[f] = 1;
-    }
-  }
-  return topo;
-}
 
 struct FaceGeometry {
   std::vector<glm::dvec3> unit_normal, centroid;
@@ -443,8 +361,6 @@ bool place_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm:
 constexpr double kMaxSnapEdges = 2.0;
 // A side a strip vertex may snap to weighs at least this fraction of the heaviest side.
 constexpr double kMinSnapWeight = 0.34;
-// Passes of classifying, snapping, splitting and flipping.
-constexpr int kPasses = 2;
 
 // The plane nearest to x among the (up to three) heaviest of `heaviest` (sides by decreasing
 // weight, SideSet::by_weight()) that weigh at least kMinSnapWeight of the heaviest (a lone flat
@@ -539,10 +455,6 @@ std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
   }
   return moved;
 }
-
-}  // namespace
-
-namespace {
 
 // The new vertex of every chamfer face that has one; split_of[f] indexes `splits` or is kNone.
 struct SplitPlan {
@@ -643,10 +555,6 @@ size_t flip_feature_edges(const std::vector<glm::dvec3>& p, std::vector<Triangle
   return flips;
 }
 
-}  // namespace
-
-namespace {
-
 // One pass: classify the faces, snap the strips, classify again, split, then flip; min_shape
 // as keeps_facing() takes it.
 void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
@@ -671,22 +579,6 @@ void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tri
   out.flipped_edges +=
       flip_feature_edges(positions, triangles, original, topo, plan, part, min_shape);
 }
-
-}  // namespace
-
-void sharpen_face_splits(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
-                         uint8_t code, SharpenStats* stats) {
-  SharpenStats local;
-  SharpenStats& out = stats != nullptr ? *stats : local;
-  out = SharpenStats{};
-  if (code == 0 || triangles.empty()) return;
-  const double cos_t = sharpen_cos_threshold(code);
-  // A second pass finds the chamfer faces the first one left (strips two wide, faces that saw
-  // one plane only) among the snapped vertices and split parts.
-  for (int pass = 0; pass < kPasses; ++pass) sharpen_pass(positions, triangles, cos_t, 0.0, out);
-}
-
-namespace {
 
 // Strip vertices and the plane each went onto (see snap_target()), or the corner of three; a
 // vertex whose move would turn a face over stays where it is, unlabelled.
@@ -963,6 +855,29 @@ void crease_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tria
 }
 
 }  // namespace
+}  // namespace sww::sharpening
+
+namespace sww {
+namespace {
+
+// The face-split passes of a version 2 file.
+constexpr int kPasses = 2;
+
+}  // namespace
+
+void sharpen_face_splits(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
+                         uint8_t code, SharpenStats* stats) {
+  SharpenStats local;
+  SharpenStats& out = stats != nullptr ? *stats : local;
+  out = SharpenStats{};
+  if (code == 0 || triangles.empty()) return;
+  const double cos_t = sharpen_cos_threshold(code);
+  // A second pass finds the chamfer faces the first one left (strips two wide, faces that saw
+  // one plane only) among the snapped vertices and split parts.
+  for (int pass = 0; pass < kPasses; ++pass) {
+    sharpening::sharpen_pass(positions, triangles, cos_t, 0.0, out);
+  }
+}
 
 void sharpen_mesh(std::vector<glm::dvec3>& positions, std::vector<Triangle>& triangles,
                   uint8_t code, SharpenStats* stats) {
@@ -972,9 +887,9 @@ void sharpen_mesh(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tri
   if (!valid_sharpen_code(code) || triangles.empty()) return;
   const double cos_t = sharpen_cos_threshold(sharpen_threshold_code(code));
   for (const SharpenPass pass : sharpen_passes(sharpen_plan(code))) {
-    if (pass == SharpenPass::kCreases) crease_pass(positions, triangles, cos_t, out);
+    if (pass == SharpenPass::kCreases) sharpening::crease_pass(positions, triangles, cos_t, out);
     if (pass == SharpenPass::kFaceSplits) {
-      sharpen_pass(positions, triangles, cos_t, kMinPartShape, out);
+      sharpening::sharpen_pass(positions, triangles, cos_t, sharpening::kMinPartShape, out);
     }
   }
 }
