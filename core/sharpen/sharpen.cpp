@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "sharpen/face_classes.h"
+#include "sharpen/sides.h"
 #include "sharpen/topology.h"
 
 namespace sww::sharpening {
@@ -18,133 +19,6 @@ namespace {
 constexpr double kMaxReachEdges = 2.0;
 // A new triangle's unit normal must keep at least this dot product with the one it replaces.
 constexpr double kMinTurnCos = 0.02;
-
-// Three planes meet in a corner only if their normals' triple product is at least this.
-constexpr double kMinCornerVolume = 0.15;
-constexpr size_t kMaxSides = 8;
-// A side's plane comes from its faces within about 5 degrees of its mean normal.
-constexpr double kPlaneCos = 0.996;
-
-// A smooth side: a group of flat faces and its plane, the area-weighted mean of the group's
-// faces within kPlaneCos of the group's mean normal (faces leaning into a rounded strip would
-// tilt it).
-struct Side {
-  glm::dvec3 normal_sum{0.0}, unit{0.0};
-  double weight = 0, offset = 0;  // the plane: unit · x = offset
-};
-
-// The sides around a chamfer face, gathered face by face.
-class SideSet {
- public:
-  SideSet(const FaceGeometry& g, size_t num_vertices, double cos_t)
-      : g_(g), cos_t_(cos_t), stamp_of_(g.area2.size(), 0), vertex_stamp_of_(num_vertices, 0) {}
-
-  // Whether vertex v is new to this set (its star then has to be gathered; a star gathered
-  // again adds nothing, every face of it having been seen).
-  bool first_visit(uint32_t v) {
-    if (vertex_stamp_of_[v] == stamp_) return false;
-    vertex_stamp_of_[v] = stamp_;
-    return true;
-  }
-
-  void add(uint32_t face) {
-    if (stamp_of_[face] == stamp_) return;
-    stamp_of_[face] = stamp_;
-    const glm::dvec3& n = g_.unit_normal[face];
-    const double a = g_.area2[face];
-    size_t s = 0;
-    while (s < sides_.size() && glm::dot(n, sides_[s].unit) < cos_t_) ++s;
-    if (s == sides_.size()) {
-      if (sides_.size() == kMaxSides) return;
-      sides_.emplace_back();
-    }
-    Side& side = sides_[s];
-    side.normal_sum += a * n;
-    side.weight += a;
-    side.unit = side.normal_sum / std::sqrt(glm::dot(side.normal_sum, side.normal_sum));
-    members_.emplace_back(face, static_cast<uint32_t>(s));
-  }
-  void clear() {
-    ++stamp_;  // forgets every face seen (wraps only after 2^32 sets, far more than faces)
-    members_.clear();
-    sides_.clear();
-  }
-  size_t size() const { return sides_.size(); }
-  // The sides with their planes, by decreasing weight (ties by first appearance); valid until
-  // the next call.
-  const std::vector<Side>& by_weight() const {
-    sorted_ = sides_;
-    fit_planes(sorted_);
-    std::stable_sort(sorted_.begin(), sorted_.end(),
-                     [](const Side& a, const Side& b) { return a.weight > b.weight; });
-    return sorted_;
-  }
-
- private:
-  const FaceGeometry& g_;
-  double cos_t_;
-  // Each side's plane through the core of its faces, those near its mean normal.
-  void fit_planes(std::vector<Side>& sides) const {
-    std::array<glm::dvec3, kMaxSides> normal, centroid;
-    std::array<double, kMaxSides> weight;
-    normal.fill(glm::dvec3(0.0));
-    centroid.fill(glm::dvec3(0.0));
-    weight.fill(0.0);
-    for (const auto& [face, s] : members_) {
-      const glm::dvec3& n = g_.unit_normal[face];
-      const double a = glm::dot(n, sides[s].unit) >= kPlaneCos ? g_.area2[face] : 0.0;
-      normal[s] += a * n;
-      centroid[s] += a * g_.centroid[face];
-      weight[s] += a;
-    }
-    for (size_t s = 0; s < sides.size(); ++s) {
-      const double length = std::sqrt(glm::dot(normal[s], normal[s]));
-      if (length > 0) sides[s].unit = normal[s] / length;
-      if (weight[s] > 0) {
-        sides[s].offset = glm::dot(sides[s].unit, centroid[s] / weight[s]);
-      } else {
-        sides[s].unit = glm::dvec3(0.0);  // no core: a plane through nothing, never met
-      }
-    }
-  }
-
-  uint32_t stamp_ = 1;
-  std::vector<uint32_t> stamp_of_;         // per face, the stamp of the set that last saw it
-  std::vector<uint32_t> vertex_stamp_of_;  // per vertex, the same for first_visit()
-  std::vector<std::pair<uint32_t, uint32_t>> members_;  // (face, side) of each face kept
-  std::vector<Side> sides_;
-  mutable std::vector<Side> sorted_;  // by_weight()'s result
-};
-
-void add_star_sides(const Topology& topo, const std::vector<uint8_t>& kind, const Triangle& t,
-                    SideSet& sides) {
-  for (uint32_t v : t) {
-    if (!sides.first_visit(v)) continue;
-    for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
-      if (kind[topo.star_faces[i]] == kFlat) sides.add(topo.star_faces[i]);
-    }
-  }
-}
-
-// The point of the line where two planes meet that is nearest to c (false if parallel).
-bool meet_two(const Side& a, const Side& b, const glm::dvec3& c, glm::dvec3& x) {
-  const double g = glm::dot(a.unit, b.unit);
-  const double det = 1 - g * g;
-  if (!(det > 1e-6)) return false;
-  const double ra = a.offset - glm::dot(a.unit, c), rb = b.offset - glm::dot(b.unit, c);
-  x = c + ((ra - g * rb) / det) * a.unit + ((rb - g * ra) / det) * b.unit;
-  return true;
-}
-
-// The point where three planes meet (false unless they make a corner).
-bool meet_three(const Side& a, const Side& b, const Side& c, glm::dvec3& x) {
-  const glm::dvec3 bc = glm::cross(b.unit, c.unit), ca = glm::cross(c.unit, a.unit),
-                   ab = glm::cross(a.unit, b.unit);
-  const double volume = glm::dot(a.unit, bc);
-  if (!(std::abs(volume) > kMinCornerVolume)) return false;
-  x = (a.offset * bc + b.offset * ca + c.offset * ab) / volume;
-  return true;
-}
 
 // Whether triangle (a, b, c) faces the way of `normal` (a unit vector), within kMinTurnCos,
 // and (with min_shape > 0) has twice its area at least min_shape times its longest edge
