@@ -9,74 +9,12 @@
 #include <utility>
 
 #include "sharpen/face_classes.h"
+#include "sharpen/guards.h"
 #include "sharpen/sides.h"
 #include "sharpen/topology.h"
 
 namespace sww::sharpening {
 namespace {
-
-// A new vertex stays within this many longest edges of its face's centroid.
-constexpr double kMaxReachEdges = 2.0;
-// A new triangle's unit normal must keep at least this dot product with the one it replaces.
-constexpr double kMinTurnCos = 0.02;
-
-// Whether triangle (a, b, c) faces the way of `normal` (a unit vector), within kMinTurnCos,
-// and (with min_shape > 0) has twice its area at least min_shape times its longest edge
-// squared: format version 3 refuses near-degenerate parts, which version 2 did not look for.
-bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                  const glm::dvec3& normal, double min_shape = 0.0) {
-  const glm::dvec3 n = glm::cross(b - a, c - a);
-  const double length = std::sqrt(glm::dot(n, n));
-  if (!(length > 0 && glm::dot(n, normal) > kMinTurnCos * length)) return false;
-  if (min_shape > 0) {
-    const double longest =
-        std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
-    if (!(length >= min_shape * longest)) return false;
-  }
-  return true;
-}
-
-// The min_shape of format version 3's passes.
-constexpr double kMinPartShape = 1e-6;
-
-// The squared length of face t's longest edge.
-double longest_edge2(const std::vector<glm::dvec3>& p, const Triangle& t) {
-  double longest = 0;
-  for (uint32_t k = 0; k < 3; ++k) {
-    const glm::dvec3 e = p[t[(k + 1) % 3]] - p[t[k]];
-    longest = std::max(longest, glm::dot(e, e));
-  }
-  return longest;
-}
-
-// Moves vertex v to `target` unless a face around it would turn over against its normal in `g`
-// (or, with min_shape > 0, become a sliver, see keeps_facing()); true when it moved.
-bool move_keeping_faces(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
-                        const Topology& topo, const FaceGeometry& g, uint32_t v,
-                        const glm::dvec3& target, double min_shape) {
-  const glm::dvec3 old = p[v];
-  p[v] = target;
-  for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
-    const Triangle& t = triangles[topo.star_faces[i]];
-    if (!keeps_facing(p[t[0]], p[t[1]], p[t[2]], g.unit_normal[topo.star_faces[i]], min_shape)) {
-      p[v] = old;
-      return false;
-    }
-  }
-  return true;
-}
-
-// Whether splitting face t at x keeps it within reach and turns none of its three parts over.
-bool valid_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm::dvec3& normal,
-                 const glm::dvec3& centroid, const glm::dvec3& x, double min_shape) {
-  const double longest = longest_edge2(p, t);
-  const glm::dvec3 d = x - centroid;
-  if (!(glm::dot(d, d) <= kMaxReachEdges * kMaxReachEdges * longest)) return false;
-  for (uint32_t k = 0; k < 3; ++k) {
-    if (!keeps_facing(p[t[k]], p[t[(k + 1) % 3]], x, normal, min_shape)) return false;
-  }
-  return true;
-}
 
 // A chamfer face's new vertex and, per corner, the index of the plane its vertex is nearest.
 struct Split {
