@@ -11,6 +11,7 @@
 #include "sharpen/face_classes.h"
 #include "sharpen/guards.h"
 #include "sharpen/sides.h"
+#include "sharpen/snapping.h"
 #include "sharpen/topology.h"
 
 namespace sww::sharpening {
@@ -46,105 +47,6 @@ bool place_split(const std::vector<glm::dvec3>& p, const Triangle& t, const glm:
     }
   }
   return true;
-}
-
-// How far a strip vertex may move onto a side's plane, in shortest edges around it.
-constexpr double kMaxSnapEdges = 2.0;
-// A side a strip vertex may snap to weighs at least this fraction of the heaviest side.
-constexpr double kMinSnapWeight = 0.34;
-
-// The plane nearest to x among the (up to three) heaviest of `heaviest` (sides by decreasing
-// weight, SideSet::by_weight()) that weigh at least kMinSnapWeight of the heaviest (a lone flat
-// face inside a strip is no side); false if there are fewer than two sides.
-bool nearest_plane(const std::vector<Side>& heaviest, const glm::dvec3& x, Side& plane) {
-  if (heaviest.size() < 2) return false;
-  double best = HUGE_VAL;
-  const double light = kMinSnapWeight * heaviest[0].weight;
-  for (size_t s = 0; s < heaviest.size() && s < 3 && heaviest[s].weight >= light; ++s) {
-    const double d = std::abs(glm::dot(heaviest[s].unit, x) - heaviest[s].offset);
-    if (d < best) {
-      best = d;
-      plane = heaviest[s];
-    }
-  }
-  return true;
-}
-
-// How far a strip vertex may move onto a corner, in shortest chamfer edges around it: a
-// corner farther than that is one of curved sides that only seem to meet.
-constexpr double kMaxCornerEdges = 1.0;
-
-// A strip vertex whose three heaviest sides meet in a corner near it (crease passes).
-struct CornerCandidate {
-  glm::dvec3 point{0.0};
-  double distance2 = HUGE_VAL;  // from the vertex to the point, squared
-  double shortest2 = 0;         // the vertex's shortest chamfer edge, squared
-};
-
-// Where vertex v of a chamfer face goes: onto the nearest plane of the sides its chamfer faces
-// see, if that is within reach (false when it stays); with `chosen`, that plane. With
-// `corner`: when the three heaviest sides each weigh at least kMinSnapWeight of the
-// heaviest and meet in a corner within kMaxCornerEdges of v, that corner (distance2 stays
-// HUGE_VAL otherwise).
-bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
-                 const Topology& topo, const std::vector<uint8_t>& kind, uint32_t v, SideSet& sides,
-                 glm::dvec3& target, Side* chosen = nullptr, CornerCandidate* corner = nullptr) {
-  sides.clear();
-  double shortest = HUGE_VAL;
-  bool chamfer = false;
-  for (uint32_t i = topo.star_start[v]; i < topo.star_start[v + 1]; ++i) {
-    const uint32_t f = topo.star_faces[i];
-    if (kind[f] == kFixed) return false;
-    if (kind[f] != kChamfer) continue;
-    chamfer = true;
-    add_star_sides(topo, kind, triangles[f], sides);
-    for (uint32_t w : triangles[f]) {
-      const glm::dvec3 e = p[w] - p[v];
-      if (w != v) shortest = std::min(shortest, glm::dot(e, e));
-    }
-  }
-  if (!chamfer || sides.size() < 2) return false;
-  const std::vector<Side>& heaviest = sides.by_weight();
-  Side plane;
-  if (!nearest_plane(heaviest, p[v], plane)) return false;
-  const double d = glm::dot(plane.unit, p[v]) - plane.offset;
-  if (!(d * d <= kMaxSnapEdges * kMaxSnapEdges * shortest)) return false;
-  target = p[v] - d * plane.unit;
-  if (chosen != nullptr) *chosen = plane;
-  if (corner != nullptr && heaviest.size() >= 3) {
-    glm::dvec3 x;
-    if (heaviest[2].weight >= kMinSnapWeight * heaviest[0].weight &&
-        meet_three(heaviest[0], heaviest[1], heaviest[2], x)) {
-      const glm::dvec3 e = x - p[v];
-      if (glm::dot(e, e) <= kMaxCornerEdges * kMaxCornerEdges * shortest) {
-        *corner = {x, glm::dot(e, e), shortest};
-      }
-    }
-  }
-  return true;
-}
-
-// Moves the vertices of chamfer faces (the rounded strips) onto the nearest plane of the smooth
-// sides beside them, each move kept only if no face around the vertex turns over; the targets
-// come from the positions before any move, the moves are tried in vertex order. Returns the
-// vertices moved.
-std::vector<uint32_t> snap_strip_vertices(std::vector<glm::dvec3>& p,
-                                          const std::vector<Triangle>& triangles,
-                                          const Topology& topo, const FaceGeometry& g,
-                                          const std::vector<uint8_t>& kind, double cos_t,
-                                          double min_shape) {
-  const auto num_vertices = static_cast<uint32_t>(p.size());
-  std::vector<std::pair<uint32_t, glm::dvec3>> moves;
-  SideSet sides(g, num_vertices, cos_t);
-  for (uint32_t v = 0; v < num_vertices; ++v) {
-    glm::dvec3 target;
-    if (snap_target(p, triangles, topo, kind, v, sides, target)) moves.emplace_back(v, target);
-  }
-  std::vector<uint32_t> moved;
-  for (const auto& [v, target] : moves) {
-    if (move_keeping_faces(p, triangles, topo, g, v, target, min_shape)) moved.push_back(v);
-  }
-  return moved;
 }
 
 // The new vertex of every chamfer face that has one; split_of[f] indexes `splits` or is kNone.
@@ -269,87 +171,6 @@ void sharpen_pass(std::vector<glm::dvec3>& positions, std::vector<Triangle>& tri
   const std::vector<uint32_t> part = apply_splits(positions, triangles, plan);
   out.flipped_edges +=
       flip_feature_edges(positions, triangles, original, topo, plan, part, min_shape);
-}
-
-// Strip vertices and the plane each went onto (see snap_target()), or the corner of three; a
-// vertex whose move would turn a face over stays where it is, unlabelled.
-struct StripLabels {
-  std::vector<uint8_t> labelled;   // per vertex
-  std::vector<uint8_t> corner;     // per vertex: it went onto a corner
-  std::vector<uint32_t> plane_of;  // per vertex: its entry in `planes`, or kNone
-  std::vector<Side> planes;
-
-  // Vertex v's plane (valid where labelled).
-  const Side& plane(uint32_t v) const {
-    static const Side none;
-    return plane_of[v] == kNone ? none : planes[plane_of[v]];
-  }
-};
-
-// Of the vertices whose sides meet in a corner, the nearest to its corner takes it, in order of
-// that distance (ties by vertex); a corner within two of its shortest chamfer edges of one
-// already taken is the same corner. Returns the vertices that take one.
-// `candidates` holds (vertex, candidate) in vertex order; the result indexes it.
-std::vector<uint32_t> take_corners(
-    const std::vector<std::pair<uint32_t, CornerCandidate>>& candidates) {
-  std::vector<uint32_t> order(candidates.size());
-  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    const double da = candidates[a].second.distance2, db = candidates[b].second.distance2;
-    return da < db || (da == db && a < b);
-  });
-  std::vector<uint32_t> taken;
-  for (uint32_t i : order) {
-    const CornerCandidate& c = candidates[i].second;
-    bool same = false;
-    for (uint32_t j : taken) {
-      const glm::dvec3 d = candidates[j].second.point - c.point;
-      same = same || glm::dot(d, d) <= 4 * c.shortest2;
-    }
-    if (!same) taken.push_back(i);
-  }
-  return taken;
-}
-
-StripLabels label_strip_vertices(std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
-                                 const Topology& topo, const FaceGeometry& g,
-                                 const std::vector<uint8_t>& kind, double cos_t,
-                                 SharpenStats& out) {
-  const auto nv = static_cast<uint32_t>(p.size());
-  StripLabels labels{std::vector<uint8_t>(nv, 0),
-                     std::vector<uint8_t>(nv, 0),
-                     std::vector<uint32_t>(nv, kNone),
-                     {}};
-  // The targets come from the positions before any move; the moves go in vertex order. Only
-  // strip vertices have a target (in the order of `labels.planes`) or a corner candidate.
-  std::vector<std::pair<uint32_t, glm::dvec3>> targets;
-  std::vector<std::pair<uint32_t, CornerCandidate>> candidates;
-  SideSet sides(g, nv, cos_t);
-  for (uint32_t v = 0; v < nv; ++v) {
-    glm::dvec3 target;
-    Side plane;
-    CornerCandidate corner;
-    if (!snap_target(p, triangles, topo, kind, v, sides, target, &plane, &corner)) continue;
-    labels.labelled[v] = 1;
-    labels.plane_of[v] = static_cast<uint32_t>(labels.planes.size());
-    labels.planes.push_back(plane);
-    targets.emplace_back(v, target);
-    if (corner.distance2 < HUGE_VAL) candidates.emplace_back(v, corner);
-  }
-  for (uint32_t i : take_corners(candidates)) {
-    const uint32_t v = candidates[i].first;
-    targets[labels.plane_of[v]].second = candidates[i].second.point;
-    labels.corner[v] = 1;
-  }
-  for (const auto& [v, target] : targets) {
-    if (move_keeping_faces(p, triangles, topo, g, v, target, kMinPartShape)) {
-      ++out.snapped_vertices;
-    } else {
-      labels.labelled[v] = 0;
-      labels.corner[v] = 0;
-    }
-  }
-  return labels;
 }
 
 // The crease points: per corner, the index in `points` of the point its edge is cut at (the
