@@ -47,6 +47,8 @@
 // Plain IEEE double arithmetic in the order of the triangle list (sqrt the only function, FP
 // contraction off), so that the result is the same on every platform; it does not depend on
 // the vertex numbering beyond its order, so dropping unused vertices first changes nothing.
+//
+// The pieces of a pass live in this folder, one job per file; sharpen.cpp lists them.
 #pragma once
 
 #include <cstddef>
