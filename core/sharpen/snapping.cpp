@@ -26,10 +26,8 @@ bool nearest_plane(const std::vector<Side>& heaviest, const glm::dvec3& x, Side&
   return true;
 }
 
-// Of the vertices whose sides meet in a corner, the nearest to its corner takes it, in order of
-// that distance (ties by vertex); a corner within two of its shortest chamfer edges of one
-// already taken is the same corner. Returns the vertices that take one.
-// `candidates` holds (vertex, candidate) in vertex order; the result indexes it.
+}  // namespace
+
 std::vector<uint32_t> take_corners(
     const std::vector<std::pair<uint32_t, CornerCandidate>>& candidates) {
   std::vector<uint32_t> order(candidates.size());
@@ -50,8 +48,6 @@ std::vector<uint32_t> take_corners(
   }
   return taken;
 }
-
-}  // namespace
 
 bool snap_target(const std::vector<glm::dvec3>& p, const std::vector<Triangle>& triangles,
                  const Topology& topo, const std::vector<uint8_t>& kind, uint32_t v, SideSet& sides,

@@ -69,6 +69,13 @@ struct StripLabels {
   }
 };
 
+// Of the vertices whose sides meet in a corner, the nearest to its corner takes it, in order of
+// that distance (ties by vertex); a corner within two of its shortest chamfer edges of one
+// already taken is the same corner. Returns the vertices that take one.
+// `candidates` holds (vertex, candidate) in vertex order; the result indexes it.
+std::vector<uint32_t> take_corners(
+    const std::vector<std::pair<uint32_t, CornerCandidate>>& candidates);
+
 // The strip vertices of a crease pass on their planes or corners: the targets come from the
 // positions before any move, the moves go in vertex order and count in out.snapped_vertices;
 // a vertex whose move fails the guards (with kMinPartShape) stays where it is, unlabelled.
