@@ -7,19 +7,6 @@
 
 namespace sww::sharpening {
 
-bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                  const glm::dvec3& normal, double min_shape) {
-  const glm::dvec3 n = glm::cross(b - a, c - a);
-  const double length = std::sqrt(glm::dot(n, n));
-  if (!(length > 0 && glm::dot(n, normal) > kMinTurnCos * length)) return false;
-  if (min_shape > 0) {
-    const double longest =
-        std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
-    if (!(length >= min_shape * longest)) return false;
-  }
-  return true;
-}
-
 double longest_edge2(const std::vector<glm::dvec3>& p, const Triangle& t) {
   double longest = 0;
   for (uint32_t k = 0; k < 3; ++k) {

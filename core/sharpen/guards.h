@@ -4,7 +4,10 @@
 // passes, else it goes back where it was.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -24,8 +27,18 @@ constexpr double kMinPartShape = 1e-6;
 // Whether triangle (a, b, c) faces the way of `normal` (a unit vector), within kMinTurnCos,
 // and (with min_shape > 0) has twice its area at least min_shape times its longest edge
 // squared: format version 3 refuses near-degenerate parts, which version 2 did not look for.
-bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                  const glm::dvec3& normal, double min_shape = 0.0);
+inline bool keeps_facing(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                         const glm::dvec3& normal, double min_shape = 0.0) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double length = std::sqrt(glm::dot(n, n));
+  if (!(length > 0 && glm::dot(n, normal) > kMinTurnCos * length)) return false;
+  if (min_shape > 0) {
+    const double longest =
+        std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+    if (!(length >= min_shape * longest)) return false;
+  }
+  return true;
+}
 
 // The squared length of face t's longest edge.
 double longest_edge2(const std::vector<glm::dvec3>& p, const Triangle& t);

@@ -8,30 +8,6 @@
 
 namespace sww::sharpening {
 
-bool SideSet::first_visit(uint32_t v) {
-  if (vertex_stamp_of_[v] == stamp_) return false;
-  vertex_stamp_of_[v] = stamp_;
-  return true;
-}
-
-void SideSet::add(uint32_t face) {
-  if (stamp_of_[face] == stamp_) return;
-  stamp_of_[face] = stamp_;
-  const glm::dvec3& n = g_.unit_normal[face];
-  const double a = g_.area2[face];
-  size_t s = 0;
-  while (s < sides_.size() && glm::dot(n, sides_[s].unit) < cos_t_) ++s;
-  if (s == sides_.size()) {
-    if (sides_.size() == kMaxSides) return;
-    sides_.emplace_back();
-  }
-  Side& side = sides_[s];
-  side.normal_sum += a * n;
-  side.weight += a;
-  side.unit = side.normal_sum / std::sqrt(glm::dot(side.normal_sum, side.normal_sum));
-  members_.emplace_back(face, static_cast<uint32_t>(s));
-}
-
 void SideSet::clear() {
   ++stamp_;  // forgets every face seen (wraps only after 2^32 sets, far more than faces)
   members_.clear();

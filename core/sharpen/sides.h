@@ -3,8 +3,10 @@
 // to the faces of its group near its mean normal; and where two or three planes meet.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <utility>
 #include <vector>
@@ -40,9 +42,29 @@ class SideSet {
 
   // Whether vertex v is new to this set (its star then has to be gathered; a star gathered
   // again adds nothing, every face of it having been seen).
-  bool first_visit(uint32_t v);
+  bool first_visit(uint32_t v) {
+    if (vertex_stamp_of_[v] == stamp_) return false;
+    vertex_stamp_of_[v] = stamp_;
+    return true;
+  }
   // Adds a flat face, once per set.
-  void add(uint32_t face);
+  void add(uint32_t face) {
+    if (stamp_of_[face] == stamp_) return;
+    stamp_of_[face] = stamp_;
+    const glm::dvec3& n = g_.unit_normal[face];
+    const double a = g_.area2[face];
+    size_t s = 0;
+    while (s < sides_.size() && glm::dot(n, sides_[s].unit) < cos_t_) ++s;
+    if (s == sides_.size()) {
+      if (sides_.size() == kMaxSides) return;
+      sides_.emplace_back();
+    }
+    Side& side = sides_[s];
+    side.normal_sum += a * n;
+    side.weight += a;
+    side.unit = side.normal_sum / std::sqrt(glm::dot(side.normal_sum, side.normal_sum));
+    members_.emplace_back(face, static_cast<uint32_t>(s));
+  }
   // Starts a new set: no faces, no sides.
   void clear();
   size_t size() const { return sides_.size(); }
