@@ -27,8 +27,10 @@ set(decoder_sources
   mesh/corner_table.cpp
   edgebreaker/active_boundary.cpp edgebreaker/clers.cpp edgebreaker/clers_decoder.cpp
   edgebreaker/clers_lengths.cpp edgebreaker/clers_traversal.cpp
-  geometry/denoise.cpp geometry/dihedral.cpp geometry/lift.cpp geometry/sharpen.cpp geometry/sin_cos.cpp
+  geometry/denoise.cpp geometry/dihedral.cpp geometry/lift.cpp geometry/sin_cos.cpp
   geometry/sizing.cpp
+  sharpen/crease_pass.cpp sharpen/face_classes.cpp sharpen/face_split_pass.cpp sharpen/guards.cpp
+  sharpen/sharpen.cpp sharpen/sides.cpp sharpen/snapping.cpp sharpen/topology.cpp
   codec/lossless_decoder.cpp codec/parts_codec.cpp codec/stream_decoder.cpp
   codec/swingwrapper_decoder.cpp
   codec/swingwrapper_header.cpp)

@@ -33,7 +33,7 @@ constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
 // Version 2: lossless payloads choose their parallelograms per vertex (codec/lossless_codec.h);
 // SwingWrapper payloads are the same in versions 1 and 2 (their new fields are flagged).
 // Version 3: a SwingWrapper payload's sharpening byte is a plan of crease and face-split passes
-// (geometry/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
+// (sharpen/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
 // are the same in versions 2 and 3.
 // Version 4: files of several parts (ContainerMode::kParts, codec/parts_codec.h), each a
 // lossless or SwingWrapper payload read as in version 3. Lossless and SwingWrapper files are
