@@ -87,8 +87,9 @@ struct SimplifiedEncoding {
 
 // The lowest-error simplified lossless file of at most `budget_bytes` bytes for `mesh` (a
 // manifold mesh, as SimplificationSequence::build takes). Fails as build() does on the mesh,
-// with kInvalidArgument for quantization bits outside 1..kMaxQuantizationBits (or min > max) or a
-// tolerance outside 0..1, and when nothing fits (the smallest mesh's file exceeds the budget at
+// with kInvalidArgument for quantization bits outside 1..kMaxQuantizationBits (or min > max), a
+// tolerance outside [0, 1), no finalist or more than kMaxSamples screening samples, and when
+// nothing fits (the smallest mesh's file exceeds the budget at
 // every q). A failure of the coder, the decoder or the measure is returned as it is (kInternal
 // when the file does not decode).
 Result<SimplifiedEncoding> encode_simplified_to_size(const IndexedMesh& mesh, size_t budget_bytes,

@@ -567,6 +567,7 @@ IndexedMesh SimplificationSequence::mesh_after(size_t collapses) const {
 }
 
 QuantizationGrid QuantizationGrid::fit(const std::vector<glm::dvec3>& positions, int bits) {
+  bits = std::clamp(bits, 1, 30);
   QuantizationGrid grid;
   grid.max_index = static_cast<uint32_t>((uint64_t{1} << bits) - 1);
   if (positions.empty()) return grid;

@@ -34,7 +34,10 @@
 // point at the vertex they merged into (a union-find over the first k entries), the kept ones
 // take their last recorded position, and a face survives when its three vertices still map to
 // three different vertices (the link condition guarantees that only the faces of the collapsed
-// edges degenerate). That is O(vertices + faces) per call, whatever k.
+// edges degenerate). That is O(vertices + faces) per call, whatever k. mesh_on_grid(k, q) is the
+// same mesh with its vertices placed on the lossless coder's grid at q bits by their quadrics
+// (the quadrics are additive: a merged vertex's is the sum of its input vertices', which the
+// sequence keeps), a quantization-aware placement for the rate search.
 #pragma once
 
 #include <cstddef>
@@ -117,11 +120,11 @@ class SimplificationSequence {
   // `triangles`, or the smallest one when the sequence does not get that far.
   IndexedMesh mesh_at(size_t triangles) const { return mesh_after(collapses_for(triangles)); }
 
-  // mesh_after(collapses) placed for the lossless coder at `quantization_bits` (1..30): each
-  // vertex moves to the corner of its cell of the coder's grid (quantization_grid() of that
-  // mesh) where the quadric it has gathered (the planes of every input face merged into it) is
-  // lowest, instead of the nearest grid point the coder would round it to. The vertices on the
-  // bounding box's lower faces, and on the upper faces along its longest side, keep their
+  // mesh_after(collapses) placed for the lossless coder at `quantization_bits` (clamped to
+  // 1..30): each vertex moves to the corner of its cell of the coder's grid (QuantizationGrid::
+  // fit of that mesh) where the quadric it has gathered (the planes of every input face merged into
+  // it) is lowest, instead of the nearest grid point the coder would round it to. The vertices on
+  // the bounding box's lower faces, and on the upper faces along its longest side, keep their
   // coordinate there, so that the grid the coder fits to the result is the same grid. Same
   // vertices and faces as mesh_after(collapses).
   IndexedMesh mesh_on_grid(size_t collapses, int quantization_bits) const;
@@ -139,7 +142,8 @@ class SimplificationSequence {
 
 // The quantization grid of the lossless coder (codec/lossless_codec.h) for `mesh` at `bits`
 // bits per coordinate: origin at the bounding box's minimum, spacing its longest side over
-// 2^bits - 1 (1 for a single point). Grid point i along an axis is min + i * step.
+// 2^bits - 1 (1 for a single point), bits clamped to 1..30. Grid point i along an axis is
+// min + i * step.
 struct QuantizationGrid {
   glm::dvec3 min{0.0};
   double step = 1;
