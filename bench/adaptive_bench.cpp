@@ -7,7 +7,14 @@
 // 1 / count). The reference curvature of every variant is the median estimate of the uniform
 // retiling at the same target (what retile() picks), so all variants share it.
 //
-// Usage: [SWW_VARIANTS=name,...] sww_adaptive_bench [count|bytes|all] [model ...]
+// Equal bytes: L2 x bytes against uniform (the rate control misses by a few per cent, and L2
+// goes about as 1 / bytes), each the mean over three budgets 3 % apart. Uniform's own three
+// would be equal were the error exactly ∝ 1 / bytes: how far they spread is the noise, and a
+// variant gains only where its mean lies below 1 by more than that.
+// Non-manifold models (suzanne, teapot) are loaded repaired, as `encode --repair` does.
+//
+// Usage: [SWW_VARIANTS=name,...] sww_adaptive_bench [count|bytes|all] [model[@bytes] ...]
+// (bytes: every model at its budgets in kBudgets, or @bytes alone)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -157,8 +164,20 @@ CountRun at_count(const sww::IndexedMesh& input, RetileOptions options, double t
   return run;
 }
 
+// A shared model, repaired when it is not manifold.
+sww::Result<sww::IndexedMesh> load_model(const std::string& model) {
+  const std::string path = sww::bench::model_path(model.c_str());
+  sww::Result<sww::IndexedMesh> input = sww::load_mesh(path, {}, nullptr);
+  if (input.is_ok()) return input;
+  sww::LoadOptions repair;
+  repair.repair = true;
+  input = sww::load_mesh(path, repair, nullptr);
+  if (input.is_ok()) std::printf("%s: not manifold, repaired\n", model.c_str());
+  return input;
+}
+
 void equal_count(const char* model) {
-  sww::Result<sww::IndexedMesh> input = sww::load_mesh(sww::bench::model_path(model), {}, nullptr);
+  sww::Result<sww::IndexedMesh> input = load_model(model);
   if (!sww::bench::usable(input)) return;
   for (double fraction : {0.1, 0.25}) {
     const double target = fraction * static_cast<double>(input->num_triangles());
@@ -193,57 +212,126 @@ void equal_count(const char* model) {
   }
 }
 
-void equal_bytes(const char* model, size_t bytes) {
-  sww::Result<sww::IndexedMesh> input = sww::load_mesh(sww::bench::model_path(model), {}, nullptr);
+struct BytesRun {
+  bool ok = false;
+  size_t bytes = 0, trials = 0, triangles = 0;
+  bool within_tolerance = false;
+  double l2 = 0, valence6 = 0;
+};
+
+BytesRun at_bytes(const sww::IndexedMesh& input, const SizingOptions& adapt, size_t bytes) {
+  BytesRun run;
+  sww::SwingWrapperEncodeSettings settings;
+  settings.retile.adapt = adapt;
+  sww::TargetSizeOptions target;
+  target.target_bytes = bytes;
+  sww::Result<sww::TargetSizeResult> r = sww::encode_to_size(input, settings, target);
+  if (!r.is_ok()) {
+    std::printf("    failed at %zu bytes: %s\n", bytes, r.status().message().c_str());
+    return run;
+  }
+  run.ok = true;
+  run.bytes = r->best.file.size();
+  run.trials = r->trials.size();
+  run.within_tolerance = r->within_tolerance;
+  run.triangles = r->best.retiled.mesh.num_triangles();
+  run.l2 = l2_pct(input, r->best.retiled);
+  run.valence6 = r->best.retiled.stats.valence6_fraction;
+  return run;
+}
+
+// Each variant at 3 % fewer, the same and 3 % more bytes: one encoding's L2 x bytes moves by
+// several per cent with the details of its growth, and their mean by less.
+constexpr double kBudgetSteps[3] = {0.97, 1.0, 1.03};
+
+struct BytesMean {
+  bool ok = false;
+  double l2_bytes[3] = {0, 0, 0};
+  double mean = 0;
+  BytesRun at;  // the run at the budget itself
+};
+
+BytesMean at_budgets(const sww::IndexedMesh& input, const SizingOptions& adapt, size_t bytes) {
+  BytesMean m;
+  for (int i = 0; i < 3; ++i) {
+    const auto budget =
+        static_cast<size_t>(std::lround(kBudgetSteps[i] * static_cast<double>(bytes)));
+    const BytesRun run = at_bytes(input, adapt, budget);
+    if (!run.ok) return m;
+    m.l2_bytes[i] = run.l2 * static_cast<double>(run.bytes);
+    m.mean += m.l2_bytes[i] / 3;
+    if (i == 1) m.at = run;
+  }
+  m.ok = true;
+  return m;
+}
+
+void equal_bytes(const std::string& model, size_t bytes) {
+  sww::Result<sww::IndexedMesh> input = load_model(model);
   if (!sww::bench::usable(input)) return;
-  std::printf("%s at %zu bytes:\n", model, bytes);
-  std::vector<Variant> all = {{"uniform", SizingOptions{}}};
-  for (const Variant& v : variants()) all.push_back(v);
-  double uniform_l2 = 0, uniform_l2_bytes = 0;
-  for (const Variant& v : all) {
-    sww::SwingWrapperEncodeSettings settings;
-    settings.retile.adapt = v.adapt;
-    sww::TargetSizeOptions target;
-    target.target_bytes = bytes;
-    sww::Result<sww::TargetSizeResult> r = sww::encode_to_size(*input, settings, target);
-    if (!r.is_ok()) {
-      std::printf("  %-32s failed: %s\n", v.name, r.status().message().c_str());
+  std::printf("%s at %zu bytes (L2 x bytes: the mean of 0.97, 1 and 1.03 x the budget):\n",
+              model.c_str(), bytes);
+  const BytesMean uniform = at_budgets(*input, SizingOptions{}, bytes);
+  if (!uniform.ok) return;
+  const auto print = [&](const char* name, const BytesMean& m) {
+    const BytesRun& run = m.at;
+    std::printf(
+        "  %-32s %6zu B (%zu trials%s)  %6zu tris  L2 %.4f%%  valence6 %.1f%%  L2 x bytes %.3f "
+        "(%.3f %.3f %.3f)\n",
+        name, run.bytes, run.trials, run.within_tolerance ? "" : ", MISSED", run.triangles, run.l2,
+        100 * run.valence6, m.mean / uniform.mean, m.l2_bytes[0] / uniform.mean,
+        m.l2_bytes[1] / uniform.mean, m.l2_bytes[2] / uniform.mean);
+    std::fflush(stdout);
+  };
+  print("uniform", uniform);
+  // The noise: how far uniform's own three runs lie from their mean.
+  double noise = 0;
+  for (double x : uniform.l2_bytes) noise = std::max(noise, std::abs(x / uniform.mean - 1));
+  std::printf("  noise: uniform's runs within %.3f of their mean\n", noise);
+  for (const Variant& v : variants()) {
+    const BytesMean m = at_budgets(*input, v.adapt, bytes);
+    if (!m.ok) {
+      std::printf("  %-32s failed\n", v.name);
       continue;
     }
-    const double l2 = l2_pct(*input, r->best.retiled);
-    // L2 x bytes corrects the rate control's few per cent of miss (L2 goes about as 1 / bytes).
-    const double l2_bytes = l2 * static_cast<double>(r->best.file.size());
-    if (v.adapt.strength == 0) {
-      uniform_l2 = l2;
-      uniform_l2_bytes = l2_bytes;
-    }
-    std::printf(
-        "  %-32s %6zu B (%zu trials%s)  %6zu tris  L2 %.4f%%  ratio %.3f  L2 x bytes %.3f  "
-        "valence6 %.1f%%\n",
-        v.name, r->best.file.size(), r->trials.size(), r->within_tolerance ? "" : ", MISSED",
-        r->best.retiled.mesh.num_triangles(), l2, uniform_l2 > 0 ? l2 / uniform_l2 : 0,
-        uniform_l2_bytes > 0 ? l2_bytes / uniform_l2_bytes : 0,
-        100 * r->best.retiled.stats.valence6_fraction);
-    std::fflush(stdout);
+    print(v.name, m);
   }
 }
+
+// Equal-bytes budgets: the README's three models, then the other smooth shared models.
+struct Budget {
+  const char* model;
+  size_t bytes;
+};
+constexpr Budget kBudgets[] = {
+    {"glmark2-bunny.obj", 3478},  {"glmark2-bunny.obj", 2000},  {"spot.obj", 2000},
+    {"spot.obj", 1000},           {"rocker-arm.obj", 1000},     {"rocker-arm.obj", 2000},
+    {"stanford-bunny.obj", 3478}, {"stanford-bunny.obj", 2000}, {"beetle-alt.obj", 4000},
+    {"beetle-alt.obj", 2000},     {"alligator.obj", 2000},      {"alligator.obj", 1000},
+    {"teapot.obj", 2000},         {"teapot.obj", 1000},         {"suzanne.obj", 800},
+    {"suzanne.obj", 400}};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "all";
-  std::vector<const char*> models;
+  std::vector<std::string> models;
   for (int i = 2; i < argc; ++i) models.push_back(argv[i]);
-  if (models.empty()) models = {"glmark2-bunny.obj", "spot.obj", "rocker-arm.obj"};
   if (mode == "count" || mode == "all") {
-    for (const char* m : models) equal_count(m);
+    const std::vector<std::string> count_models =
+        models.empty() ? std::vector<std::string>{"glmark2-bunny.obj", "spot.obj", "rocker-arm.obj"}
+                       : models;
+    for (const std::string& m : count_models) equal_count(m.substr(0, m.find('@')).c_str());
   }
   if (mode == "bytes" || mode == "all") {
-    for (const char* m : models) {
-      const size_t bytes = std::strstr(m, "bunny") != nullptr    ? 3478
-                           : std::strstr(m, "rocker") != nullptr ? 1000
-                                                                 : 2000;
-      equal_bytes(m, bytes);
+    for (const Budget& b : kBudgets) {
+      if (!models.empty() && std::find(models.begin(), models.end(), b.model) == models.end())
+        continue;
+      equal_bytes(b.model, b.bytes);
+    }
+    for (const std::string& m : models) {
+      const size_t at = m.find('@');
+      if (at != std::string::npos) equal_bytes(m.substr(0, at), std::stoul(m.substr(at + 1)));
     }
   }
   return 0;
