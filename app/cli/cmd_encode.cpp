@@ -166,8 +166,8 @@ nlohmann::json trials_json(const std::vector<SwingWrapperTrial>& trials) {
   return out;
 }
 
-void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
-                      double load_seconds) {
+// The encoder's settings from the options.
+SwingWrapperEncodeSettings swingwrapper_settings(const EncodeArgs& args) {
   SwingWrapperEncodeSettings settings;
   settings.retile.edge_length = args.length;
   settings.retile.snap_threshold_rel = args.snap;
@@ -183,100 +183,106 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
     settings.codec.clers_context = SwClersContext::kOrder2;
     settings.codec.angle_prediction = SwAnglePrediction::kZero;
   }
-  const Stopwatch watch;
-  SwingWrapperEncoding encoding;
-  TargetSizeResult target;
-  // On a terminal: each trial as it ends, and the triangles grown by those under way.
-  ProgressLine line(!args.json);
-  if (args.size > 0) {
-    TargetSizeOptions options;
-    options.target_bytes = args.size;
-    options.threads = args.threads;
-    if (line.enabled()) options.on_growth = [&](size_t n, size_t t) { line.growing(n, t); };
-    size_t trials = 0;
-    Result<TargetSizeResult> r = encode_to_size(mesh, settings, options, [&](const auto& t) {
-      ++trials;
-      char text[160];
-      if (t.ok) {
-        std::snprintf(text, sizeof text, "  trial %zu: L = %.6g (k = %d) -> %s B (%.2f s)", trials,
-                      t.requested_length, t.angle_bits, with_thousands(t.bytes).c_str(), t.seconds);
-      } else {
-        std::snprintf(text, sizeof text, "  trial %zu: L = %.6g -> retiling failed (%.2f s)",
-                      trials, t.requested_length, t.seconds);
-      }
-      line.finished(trials, text);
-    });
-    line.clear();
-    if (!r) return fail(args.input + ": " + r.status().message());
-    target = std::move(*r);
-    encoding = std::move(target.best);
-  } else {
-    if (line.enabled()) {
-      settings.retile.on_progress = [&](size_t t) {
-        line.growing(1, t);
-        return true;
-      };
+  return settings;
+}
+
+// The rate control's search for --size BYTES; on a terminal each trial as it ends, and the
+// triangles grown by those under way.
+Result<TargetSizeResult> encode_sized(const EncodeArgs& args, const IndexedMesh& mesh,
+                                      const SwingWrapperEncodeSettings& settings,
+                                      ProgressLine& line) {
+  TargetSizeOptions options;
+  options.target_bytes = args.size;
+  options.threads = args.threads;
+  if (line.enabled()) options.on_growth = [&](size_t n, size_t t) { line.growing(n, t); };
+  size_t trials = 0;
+  Result<TargetSizeResult> r = encode_to_size(mesh, settings, options, [&](const auto& t) {
+    ++trials;
+    char text[160];
+    if (t.ok) {
+      std::snprintf(text, sizeof text, "  trial %zu: L = %.6g (k = %d) -> %s B (%.2f s)", trials,
+                    t.requested_length, t.angle_bits, with_thousands(t.bytes).c_str(), t.seconds);
+    } else {
+      std::snprintf(text, sizeof text, "  trial %zu: L = %.6g -> retiling failed (%.2f s)", trials,
+                    t.requested_length, t.seconds);
     }
-    Result<SwingWrapperEncoding> r = encode_mesh_swingwrapper(mesh, settings);
-    line.clear();
-    if (!r) return fail(args.input + ": " + r.status().message());
-    encoding = std::move(*r);
+    line.finished(trials, text);
+  });
+  line.clear();
+  return r;
+}
+
+// One encoding at --length L; on a terminal the triangles grown so far.
+Result<SwingWrapperEncoding> encode_at_length(const IndexedMesh& mesh,
+                                              SwingWrapperEncodeSettings settings,
+                                              ProgressLine& line) {
+  if (line.enabled()) {
+    settings.retile.on_progress = [&](size_t t) {
+      line.growing(1, t);
+      return true;
+    };
   }
-  const double encode_seconds = watch.seconds();
-  Status written = write_file_atomic(args.output, encoding.file);
-  if (!written.is_ok()) return fail(written.message());
+  Result<SwingWrapperEncoding> r = encode_mesh_swingwrapper(mesh, settings);
+  line.clear();
+  return r;
+}
+
+// What --json prints for a SwingWrapper encoding (`target` with --size).
+nlohmann::json swingwrapper_json(const EncodeArgs& args, const IndexedMesh& mesh,
+                                 const SwingWrapperEncoding& encoding,
+                                 const TargetSizeResult& target, double load_seconds,
+                                 double encode_seconds, const Stopwatch& total) {
   const SwingWrapperEncodeStats& s = encoding.stats;
   const RetileStats& rs = encoding.retiled.stats;
-  if (args.size > 0 && !target.within_tolerance && !args.json) {
-    std::fprintf(stderr, "swingwrapper: warning: %s: %zu bytes requested, %zu obtained: %s\n",
-                 args.input.c_str(), args.size, s.total_bytes, target.note.c_str());
+  nlohmann::json j = {{"input", args.input},
+                      {"output", args.output},
+                      {"mode", "swingwrapper"},
+                      {"bytes", s.total_bytes},
+                      {"header_bytes", s.header_bytes},
+                      {"first_vertex_bytes", s.first_vertex_bytes},
+                      {"connectivity_bytes", s.connectivity_bytes},
+                      {"geometry_bytes", s.geometry_bytes},
+                      {"length", s.edge_length},
+                      {"requested_length", encoding.requested_length},
+                      {"angle_bits", s.angle_bits},
+                      {"lift", lift_strength(s.lift)},
+                      {"sharpen", sharpen_json(encoding)},
+                      {"denoise", denoise_json(encoding)},
+                      {"triangles", s.triangles},
+                      {"vertices", s.vertices},
+                      {"components", s.components},
+                      {"handles", s.handles},
+                      {"input_triangles", mesh.num_triangles()},
+                      {"labels", labels_json(s.labels)},
+                      {"valence6_fraction", rs.valence6_fraction},
+                      {"adapt", adapt_json(encoding.retiled)},
+                      {"bytes_per_stream",
+                       {{"header", s.header_bytes},
+                        {"first_vertices", s.first_vertex_bytes},
+                        {"connectivity", s.connectivity_bytes},
+                        {"geometry", s.geometry_bytes},
+                        {"sizing", s.sizing_bytes}}},
+                      {"bits_per_triangle", sw_bits_json(s)},
+                      {"timings",
+                       {{"load_seconds", load_seconds},
+                        {"retile_seconds", rs.seconds},
+                        {"encode_seconds", encode_seconds},
+                        {"total_seconds", total.seconds()}}}};
+  if (args.size > 0) {
+    j["requested_bytes"] = args.size;
+    j["within_tolerance"] = target.within_tolerance;
+    j["first_length"] = target.first_length;
+    j["largest_workable_length"] = target.largest_workable_length;
+    j["note"] = target.note;
+    j["trials"] = trials_json(target.trials);
   }
-  if (args.json) {
-    nlohmann::json j = {{"input", args.input},
-                        {"output", args.output},
-                        {"mode", "swingwrapper"},
-                        {"bytes", s.total_bytes},
-                        {"header_bytes", s.header_bytes},
-                        {"first_vertex_bytes", s.first_vertex_bytes},
-                        {"connectivity_bytes", s.connectivity_bytes},
-                        {"geometry_bytes", s.geometry_bytes},
-                        {"length", s.edge_length},
-                        {"requested_length", encoding.requested_length},
-                        {"angle_bits", s.angle_bits},
-                        {"lift", lift_strength(s.lift)},
-                        {"sharpen", sharpen_json(encoding)},
-                        {"denoise", denoise_json(encoding)},
-                        {"triangles", s.triangles},
-                        {"vertices", s.vertices},
-                        {"components", s.components},
-                        {"handles", s.handles},
-                        {"input_triangles", mesh.num_triangles()},
-                        {"labels", labels_json(s.labels)},
-                        {"valence6_fraction", rs.valence6_fraction},
-                        {"adapt", adapt_json(encoding.retiled)},
-                        {"bytes_per_stream",
-                         {{"header", s.header_bytes},
-                          {"first_vertices", s.first_vertex_bytes},
-                          {"connectivity", s.connectivity_bytes},
-                          {"geometry", s.geometry_bytes},
-                          {"sizing", s.sizing_bytes}}},
-                        {"bits_per_triangle", sw_bits_json(s)},
-                        {"timings",
-                         {{"load_seconds", load_seconds},
-                          {"retile_seconds", rs.seconds},
-                          {"encode_seconds", encode_seconds},
-                          {"total_seconds", total.seconds()}}}};
-    if (args.size > 0) {
-      j["requested_bytes"] = args.size;
-      j["within_tolerance"] = target.within_tolerance;
-      j["first_length"] = target.first_length;
-      j["largest_workable_length"] = target.largest_workable_length;
-      j["note"] = target.note;
-      j["trials"] = trials_json(target.trials);
-    }
-    print_json(j);
-    return;
-  }
+  return j;
+}
+
+// The text report: counts, L, labels and bits per triangle.
+void print_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh,
+                        const SwingWrapperEncoding& encoding, double encode_seconds) {
+  const SwingWrapperEncodeStats& s = encoding.stats;
   std::printf("%s: %zu triangles -> %s: %zu triangles, %zu vertices, %zu bytes", args.input.c_str(),
               mesh.num_triangles(), args.output.c_str(), s.triangles, s.vertices, s.total_bytes);
   if (args.size > 0) std::printf(" (%zu requested)", args.size);
@@ -284,12 +290,47 @@ void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Sto
       "\nL = %.6g, %d angle bits; labels C %zu L %zu E %zu R %zu S %zu M %zu; "
       "valence 6: %.1f%%\n",
       s.edge_length, s.angle_bits, s.labels[0], s.labels[1], s.labels[2], s.labels[3], s.labels[4],
-      s.labels[5], 100 * rs.valence6_fraction);
+      s.labels[5], 100 * encoding.retiled.stats.valence6_fraction);
   const double t = static_cast<double>(s.triangles);
   std::printf("bits per triangle: connectivity %.3f, geometry %.3f, total %.3f; %.2f s\n",
               8.0 * static_cast<double>(s.connectivity_bytes) / t,
               8.0 * static_cast<double>(s.geometry_bytes) / t,
               8.0 * static_cast<double>(s.total_bytes) / t, encode_seconds);
+}
+
+void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
+                      double load_seconds) {
+  // The settings from the options.
+  const SwingWrapperEncodeSettings settings = swingwrapper_settings(args);
+  // Encode: at the L that meets --size, or at --length.
+  const Stopwatch watch;
+  SwingWrapperEncoding encoding;
+  TargetSizeResult target;
+  ProgressLine line(!args.json);
+  if (args.size > 0) {
+    Result<TargetSizeResult> r = encode_sized(args, mesh, settings, line);
+    if (!r) return fail(args.input + ": " + r.status().message());
+    target = std::move(*r);
+    encoding = std::move(target.best);
+  } else {
+    Result<SwingWrapperEncoding> r = encode_at_length(mesh, settings, line);
+    if (!r) return fail(args.input + ": " + r.status().message());
+    encoding = std::move(*r);
+  }
+  const double encode_seconds = watch.seconds();
+  // Write the file.
+  Status written = write_file_atomic(args.output, encoding.file);
+  if (!written.is_ok()) return fail(written.message());
+  // Warn of a missed --size, then report.
+  if (args.size > 0 && !target.within_tolerance && !args.json) {
+    std::fprintf(stderr, "swingwrapper: warning: %s: %zu bytes requested, %zu obtained: %s\n",
+                 args.input.c_str(), args.size, encoding.stats.total_bytes, target.note.c_str());
+  }
+  if (args.json) {
+    return print_json(
+        swingwrapper_json(args, mesh, encoding, target, load_seconds, encode_seconds, total));
+  }
+  print_swingwrapper(args, mesh, encoding, encode_seconds);
 }
 
 void run_encode(const EncodeArgs& args) {
