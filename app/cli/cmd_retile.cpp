@@ -84,16 +84,12 @@ nlohmann::json failure_json(const RetileFailure& f) {
           {"message", f.message()}};
 }
 
-void run_retile(const RetileArgs& args) {
-  const Stopwatch total;
-  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
-  if (!mesh) return fail(mesh.status().message());
-  const double load_seconds = total.seconds();
-
+// The retiler's options from the command's (L from --triangles when given).
+RetileOptions retile_options(const RetileArgs& args, const IndexedMesh& mesh) {
   RetileOptions options;
   options.edge_length = args.length;
   if (args.triangles > 0) {
-    options.edge_length = edge_length_for_triangles(*mesh, static_cast<double>(args.triangles));
+    options.edge_length = edge_length_for_triangles(mesh, static_cast<double>(args.triangles));
   }
   options.snap_threshold_rel = args.snap;
   options.angle_bits = args.angle_bits;
@@ -105,23 +101,86 @@ void run_retile(const RetileArgs& args) {
   options.close_corners = args.corners;
   options.adapt = args.adapt;
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
+  return options;
+}
 
+// A retiling at the options' L or, with --largest, at the largest L that works from there
+// (which then becomes the options' L); `failed_length` the smallest L that failed, if any.
+Result<RetileResult> retile_mesh(const RetileArgs& args, const IndexedMesh& mesh,
+                                 RetileOptions* options, RetileFailure* failure,
+                                 double* failed_length) {
+  *failed_length = 0;
+  if (!args.largest) return retile(mesh, *options, failure);
+  Result<LargestLength> largest = find_largest_length(mesh, *options, 12, failure);
+  if (!largest.is_ok()) return largest.status();
+  options->edge_length = largest->edge_length;
+  *failed_length = largest->failed_length;
+  return std::move(largest->result);
+}
+
+// Writes --partition: M split into triangloids, one colour and id each.
+Status write_partition(const std::string& path, const RetileResult& result) {
+  SaveOptions part;
+  part.face_ids = result.partition_ids;
+  for (int32_t id : result.partition_ids) part.face_colors.push_back(triangloid_color(id));
+  return save_mesh(path, result.partition, part);
+}
+
+// What --json prints for a retiling M' of `mesh`.
+nlohmann::json retile_json(const RetileArgs& args, const IndexedMesh& mesh,
+                           const RetileOptions& options, const RetileResult& result,
+                           const IndexedMesh& retiled, double failed_length, double load_seconds,
+                           const Stopwatch& total) {
+  size_t hole_faces = 0;
+  for (uint8_t h : result.hole_faces) hole_faces += h;
+  const RetileStats& s = result.stats;
+  return {{"input", args.input},
+          {"output", args.output},
+          {"length", result.edge_length},
+          {"requested_length", options.edge_length},
+          {"smallest_failed_length", failed_length},
+          {"triangles", retiled.num_triangles()},
+          {"vertices", retiled.num_vertices()},
+          {"hole_faces", hole_faces},
+          {"hole_mode",
+           result.dummy_vertices.empty() ? (hole_faces == 0 ? "none" : "patches") : "fans"},
+          {"close_corners", options.close_corners},
+          {"corner_closings", s.corner_closings},
+          {"input_triangles", mesh.num_triangles()},
+          {"labels", labels_json(s.labels)},
+          {"valence6_fraction", s.valence6_fraction},
+          {"adapt", adapt_json(result)},
+          {"paths", {{"plane", s.plane_paths}, {"fallback", s.fallback_paths}}},
+          {"timings",
+           {{"load_seconds", load_seconds},
+            {"retile_seconds", s.seconds},
+            {"total_seconds", total.seconds()}}}};
+}
+
+// The text report: counts, L, labels and paths.
+void print_retile(const RetileArgs& args, const IndexedMesh& mesh, const RetileResult& result,
+                  const IndexedMesh& retiled) {
+  const RetileStats& s = result.stats;
+  std::printf("%s: %zu triangles -> %zu triangles, %zu vertices (L = %.6g)\n", args.input.c_str(),
+              mesh.num_triangles(), retiled.num_triangles(), retiled.num_vertices(),
+              result.edge_length);
+  std::printf("labels: C %zu  L %zu  E %zu  R %zu  S %zu  M %zu; valence 6: %.1f%%\n", s.labels[0],
+              s.labels[1], s.labels[2], s.labels[3], s.labels[4], s.labels[5],
+              100 * s.valence6_fraction);
+  std::printf("paths: %zu plane walks, %zu graph fallbacks; retiling took %.3f s\n", s.plane_paths,
+              s.fallback_paths, s.seconds);
+}
+
+void run_retile(const RetileArgs& args) {
+  const Stopwatch total;
+  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
+  if (!mesh) return fail(mesh.status().message());
+  const double load_seconds = total.seconds();
+  // Retile; a failure's report goes to --json.
+  RetileOptions options = retile_options(args, *mesh);
   RetileFailure failure;
-  Result<RetileResult> result = Status(StatusCode::kInternal, "not run");
   double failed_length = 0;
-  if (args.largest) {
-    // The automatic mode: the largest L that works, starting from the given one.
-    Result<LargestLength> largest = find_largest_length(*mesh, options, 12, &failure);
-    if (largest.is_ok()) {
-      options.edge_length = largest->edge_length;
-      failed_length = largest->failed_length;
-      result = std::move(largest->result);
-    } else {
-      result = largest.status();
-    }
-  } else {
-    result = retile(*mesh, options, &failure);
-  }
+  Result<RetileResult> result = retile_mesh(args, *mesh, &options, &failure, &failed_length);
   if (!result) {
     if (args.json && result.status().code() == StatusCode::kRetileFailure) {
       print_json({{"input", args.input},
@@ -130,54 +189,20 @@ void run_retile(const RetileArgs& args) {
     }
     return fail(args.input + ": " + result.status().message());
   }
-
   // Write M' and the partition.
   const IndexedMesh retiled = without_holes(*result);
-  size_t hole_faces = 0;
-  for (uint8_t h : result->hole_faces) hole_faces += h;
   Status saved = save_mesh(args.output, retiled);
   if (!saved.is_ok()) return fail(saved.message());
   if (!args.partition.empty()) {
-    SaveOptions part;
-    part.face_ids = result->partition_ids;
-    for (int32_t id : result->partition_ids) part.face_colors.push_back(triangloid_color(id));
-    Status written = save_mesh(args.partition, result->partition, part);
+    Status written = write_partition(args.partition, *result);
     if (!written.is_ok()) return fail(written.message());
   }
-
-  const RetileStats& s = result->stats;
+  // Report.
   if (args.json) {
-    print_json({{"input", args.input},
-                {"output", args.output},
-                {"length", result->edge_length},
-                {"requested_length", options.edge_length},
-                {"smallest_failed_length", failed_length},
-                {"triangles", retiled.num_triangles()},
-                {"vertices", retiled.num_vertices()},
-                {"hole_faces", hole_faces},
-                {"hole_mode",
-                 result->dummy_vertices.empty() ? (hole_faces == 0 ? "none" : "patches") : "fans"},
-                {"close_corners", options.close_corners},
-                {"corner_closings", s.corner_closings},
-                {"input_triangles", mesh->num_triangles()},
-                {"labels", labels_json(s.labels)},
-                {"valence6_fraction", s.valence6_fraction},
-                {"adapt", adapt_json(*result)},
-                {"paths", {{"plane", s.plane_paths}, {"fallback", s.fallback_paths}}},
-                {"timings",
-                 {{"load_seconds", load_seconds},
-                  {"retile_seconds", s.seconds},
-                  {"total_seconds", total.seconds()}}}});
-    return;
+    return print_json(
+        retile_json(args, *mesh, options, *result, retiled, failed_length, load_seconds, total));
   }
-  std::printf("%s: %zu triangles -> %zu triangles, %zu vertices (L = %.6g)\n", args.input.c_str(),
-              mesh->num_triangles(), retiled.num_triangles(), retiled.num_vertices(),
-              result->edge_length);
-  std::printf("labels: C %zu  L %zu  E %zu  R %zu  S %zu  M %zu; valence 6: %.1f%%\n", s.labels[0],
-              s.labels[1], s.labels[2], s.labels[3], s.labels[4], s.labels[5],
-              100 * s.valence6_fraction);
-  std::printf("paths: %zu plane walks, %zu graph fallbacks; retiling took %.3f s\n", s.plane_paths,
-              s.fallback_paths, s.seconds);
+  print_retile(args, *mesh, *result, retiled);
 }
 
 void setup_retile(CLI::App& app) {
