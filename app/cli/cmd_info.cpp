@@ -36,74 +36,69 @@ const char* prediction_name(SwAnglePrediction p) {
   return "unknown";
 }
 
-void run_info(const InfoArgs& args) {
-  const Stopwatch total;
-  Result<std::vector<uint8_t>> file = read_file(args.input);
-  if (!file) return fail(file.status().message());
-  Result<ContainerView> view = parse_container(file->data(), file->size());
-  if (!view) return fail(args.input + ": " + view.status().message());
-  nlohmann::json j = {{"input", args.input},
-                      {"bytes", file->size()},
-                      {"mode", container_mode_name(view->mode())},
-                      {"version", view->version()},
-                      {"payload_bytes", view->payload_size}};
-  uint64_t faces = 0;
-  if (view->mode() == ContainerMode::kSwingWrapper) {
-    Result<SwingWrapperHeader> h =
-        parse_swingwrapper_header(view->payload, view->payload_size, view->payload_size);
-    if (!h) return fail(args.input + ": " + h.status().message());
-    faces = h->faces;
-    j["triangles"] = h->faces;
-    j["vertices"] = h->vertices;
-    j["components"] = h->components;
-    j["angle_bits"] = h->angle_bits;
-    j["lift"] = lift_strength(h->lift);
-    j["sharpen"] = h->sharpen;
-    if (h->sharpen != 0) {
-      // The byte's meaning changed with format version 3 (geometry/sharpen.h).
-      const bool plan = view->version() >= kFirstSharpenPlanVersion;
-      const uint8_t threshold = plan ? sharpen_threshold_code(h->sharpen) : h->sharpen;
-      j["sharpen_degrees"] = std::acos(sharpen_cos_threshold(threshold)) * 57.29577951308232;
-      j["sharpen_passes"] = !plan ? "2 face-split"
-                            : valid_sharpen_code(h->sharpen)
-                                ? sharpen_plan_name(sharpen_plan(h->sharpen))
-                                : "none (no such plan: the file is corrupt)";
-    }
-    j["denoise"] = h->denoise;
-    if (h->sizing.enabled()) j["adapt"] = sizing_json(h->sizing);
-    j["clers_context"] = clers_context_name(h->clers_context);
-    j["angle_prediction"] = prediction_name(h->angle_prediction);
-    j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
-  } else {
-    Result<LosslessHeader> h = read_lossless_header(view->payload, view->payload_size);
-    if (!h) return fail(args.input + ": lossless header: " + h.status().message());
-    faces = h->faces;
-    j["triangles"] = h->faces;  // with the hole fans' faces
-    j["vertices"] = h->vertices;
-    j["components"] = h->components;
-    j["holes"] = h->holes;
-    j["quantization_bits"] = h->quantization_bits;
-    j["quantization_step"] = h->quantization_step;
-    j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
+// The SwingWrapper payload header's fields into `j`; its face count.
+Result<uint64_t> add_swingwrapper_header(const ContainerView& view, nlohmann::json* out) {
+  Result<SwingWrapperHeader> h =
+      parse_swingwrapper_header(view.payload, view.payload_size, view.payload_size);
+  if (!h) return h.status();
+  nlohmann::json& j = *out;
+  j["triangles"] = h->faces;
+  j["vertices"] = h->vertices;
+  j["components"] = h->components;
+  j["angle_bits"] = h->angle_bits;
+  j["lift"] = lift_strength(h->lift);
+  j["sharpen"] = h->sharpen;
+  if (h->sharpen != 0) {
+    // The byte's meaning changed with format version 3 (geometry/sharpen.h).
+    const bool plan = view.version() >= kFirstSharpenPlanVersion;
+    const uint8_t threshold = plan ? sharpen_threshold_code(h->sharpen) : h->sharpen;
+    j["sharpen_degrees"] = std::acos(sharpen_cos_threshold(threshold)) * 57.29577951308232;
+    j["sharpen_passes"] = !plan ? "2 face-split"
+                          : valid_sharpen_code(h->sharpen)
+                              ? sharpen_plan_name(sharpen_plan(h->sharpen))
+                              : "none (no such plan: the file is corrupt)";
   }
-  j["bits_per_triangle"] = {
-      {"total",
-       faces > 0 ? 8.0 * static_cast<double>(file->size()) / static_cast<double>(faces) : 0.0}};
-  if (args.decode) {
-    const Stopwatch watch;
-    Result<IndexedMesh> mesh = decode_swg(*file);
-    if (!mesh) return fail(args.input + ": " + mesh.status().message());
-    const double seconds = watch.seconds();
-    j["decoded"] = {{"triangles", mesh->num_triangles()},
-                    {"vertices", mesh->num_vertices()},
-                    {"decode_seconds", seconds},
-                    {"triangles_per_second",
-                     seconds > 0 ? static_cast<double>(mesh->num_triangles()) / seconds : 0}};
-  }
-  j["timings"] = {{"total_seconds", total.seconds()}};
-  if (args.json) return print_json(j);
-  std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), file->size(),
-              container_mode_name(view->mode()), static_cast<int>(view->version()));
+  j["denoise"] = h->denoise;
+  if (h->sizing.enabled()) j["adapt"] = sizing_json(h->sizing);
+  j["clers_context"] = clers_context_name(h->clers_context);
+  j["angle_prediction"] = prediction_name(h->angle_prediction);
+  j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
+  return h->faces;
+}
+
+// The lossless header's fields into `j`; its face count (with the hole fans' faces).
+Result<uint64_t> add_lossless_header(const ContainerView& view, nlohmann::json* out) {
+  Result<LosslessHeader> h = read_lossless_header(view.payload, view.payload_size);
+  if (!h) return h.status();
+  nlohmann::json& j = *out;
+  j["triangles"] = h->faces;
+  j["vertices"] = h->vertices;
+  j["components"] = h->components;
+  j["holes"] = h->holes;
+  j["quantization_bits"] = h->quantization_bits;
+  j["quantization_step"] = h->quantization_step;
+  j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
+  return h->faces;
+}
+
+// --decode: the decoded counts and the decode's time.
+Result<nlohmann::json> decode_json(const std::vector<uint8_t>& file) {
+  const Stopwatch watch;
+  Result<IndexedMesh> mesh = decode_swg(file);
+  if (!mesh) return mesh.status();
+  const double seconds = watch.seconds();
+  return nlohmann::json{{"triangles", mesh->num_triangles()},
+                        {"vertices", mesh->num_vertices()},
+                        {"decode_seconds", seconds},
+                        {"triangles_per_second",
+                         seconds > 0 ? static_cast<double>(mesh->num_triangles()) / seconds : 0}};
+}
+
+// The text report: the header's fields as --json has them, one per line.
+void print_info(const InfoArgs& args, const ContainerView& view, size_t bytes,
+                const nlohmann::json& j) {
+  std::printf("%s: %zu bytes, mode %s, version %d\n", args.input.c_str(), bytes,
+              container_mode_name(view.mode()), static_cast<int>(view.version()));
   for (const char* key : {"triangles", "vertices", "components", "holes", "angle_bits", "lift",
                           "sharpen", "sharpen_degrees", "sharpen_passes", "denoise", "adapt",
                           "clers_context", "angle_prediction", "quantization_bits",
@@ -116,6 +111,41 @@ void run_info(const InfoArgs& args) {
                 j["decoded"]["triangles"].dump().c_str(),
                 j["decoded"]["decode_seconds"].get<double>());
   }
+}
+
+void run_info(const InfoArgs& args) {
+  const Stopwatch total;
+  Result<std::vector<uint8_t>> file = read_file(args.input);
+  if (!file) return fail(file.status().message());
+  // The container: mode, version and payload.
+  Result<ContainerView> view = parse_container(file->data(), file->size());
+  if (!view) return fail(args.input + ": " + view.status().message());
+  nlohmann::json j = {{"input", args.input},
+                      {"bytes", file->size()},
+                      {"mode", container_mode_name(view->mode())},
+                      {"version", view->version()},
+                      {"payload_bytes", view->payload_size}};
+  // The payload header of the mode.
+  const bool swingwrapper = view->mode() == ContainerMode::kSwingWrapper;
+  Result<uint64_t> faces =
+      swingwrapper ? add_swingwrapper_header(*view, &j) : add_lossless_header(*view, &j);
+  if (!faces) {
+    return fail(args.input + ": " + (swingwrapper ? "" : "lossless header: ") +
+                faces.status().message());
+  }
+  j["bits_per_triangle"] = {
+      {"total",
+       *faces > 0 ? 8.0 * static_cast<double>(file->size()) / static_cast<double>(*faces) : 0.0}};
+  // --decode: decode it and time that.
+  if (args.decode) {
+    Result<nlohmann::json> decoded = decode_json(*file);
+    if (!decoded) return fail(args.input + ": " + decoded.status().message());
+    j["decoded"] = std::move(*decoded);
+  }
+  j["timings"] = {{"total_seconds", total.seconds()}};
+  // Report.
+  if (args.json) return print_json(j);
+  print_info(args, *view, file->size(), j);
 }
 
 void setup_info(CLI::App& app) {
