@@ -40,6 +40,7 @@
 
 #include "bitstream/container.h"
 #include "codec/lossless_codec.h"
+#include "codec/parts_codec.h"
 #include "codec/rate_control.h"
 #include "codec/stream_decoder.h"
 #include "codec/swingwrapper_codec.h"

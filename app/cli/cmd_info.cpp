@@ -81,6 +81,57 @@ Result<uint64_t> add_lossless_header(const ContainerView& view, nlohmann::json* 
   return h->faces;
 }
 
+// The parts table into `j` (each part with its own payload header's fields); the triangles of
+// all parts (the table's counts).
+Result<uint64_t> add_parts_header(const ContainerView& view, nlohmann::json* out) {
+  Result<std::vector<PartEntry>> table =
+      read_parts_table(view.payload, view.payload_size, view.payload_size);
+  if (!table) return table.status();
+  nlohmann::json parts = nlohmann::json::array();
+  uint64_t triangles = 0;
+  for (size_t i = 0; i < table->size(); ++i) {
+    const PartEntry& e = (*table)[i];
+    ContainerView sub = view;
+    sub.header.mode = e.mode;
+    sub.payload = view.payload + e.payload_offset;
+    sub.payload_size = e.payload_size;
+    nlohmann::json p = {{"mode", e.mode == ContainerMode::kSwingWrapper ? "retiled"
+                                 : e.simplified                         ? "simplified"
+                                                                        : "lossless"},
+                        {"payload_bytes", e.payload_size}};
+    Result<uint64_t> faces = e.mode == ContainerMode::kSwingWrapper
+                                 ? add_swingwrapper_header(sub, &p)
+                                 : add_lossless_header(sub, &p);
+    if (!faces) {
+      return Status(faces.status().code(),
+                    "part " + std::to_string(i + 1) + ": " + faces.status().message());
+    }
+    p["triangles"] = e.triangles;  // as decoded (without hole faces)
+    p.erase("header_bytes");
+    triangles += e.triangles;
+    parts.push_back(std::move(p));
+  }
+  (*out)["triangles"] = triangles;
+  (*out)["parts"] = std::move(parts);
+  (*out)["header_bytes"] = kContainerHeaderSize + (*table)[0].payload_offset;
+  return triangles;
+}
+
+// The payload's fields as its mode has them.
+Result<uint64_t> add_payload_header(const ContainerView& view, nlohmann::json* j) {
+  switch (view.mode()) {
+    case ContainerMode::kSwingWrapper:
+      return add_swingwrapper_header(view, j);
+    case ContainerMode::kParts:
+      return add_parts_header(view, j);
+    case ContainerMode::kLossless:
+      break;
+  }
+  Result<uint64_t> faces = add_lossless_header(view, j);
+  if (!faces) return faces.status().with_context("lossless header");
+  return faces;
+}
+
 // --decode: the decoded counts and the decode's time.
 Result<nlohmann::json> decode_json(const std::vector<uint8_t>& file) {
   const Stopwatch watch;
@@ -105,6 +156,19 @@ void print_info(const InfoArgs& args, const ContainerView& view, size_t bytes,
                           "quantization_step", "header_bytes", "payload_bytes"}) {
     if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
   }
+  if (j.contains("parts")) {
+    for (size_t i = 0; i < j["parts"].size(); ++i) {
+      const nlohmann::json& p = j["parts"][i];
+      std::printf("  part %-13zu %s, %s bytes, %s triangles", i + 1,
+                  p["mode"].get<std::string>().c_str(), p["payload_bytes"].dump().c_str(),
+                  p["triangles"].dump().c_str());
+      if (p.contains("quantization_bits")) {
+        std::printf(", %s-bit positions", p["quantization_bits"].dump().c_str());
+      }
+      if (p.contains("angle_bits")) std::printf(", %s-bit angles", p["angle_bits"].dump().c_str());
+      std::printf("\n");
+    }
+  }
   std::printf("  %-18s %.3f\n", "bits/triangle", j["bits_per_triangle"]["total"].get<double>());
   if (args.decode) {
     std::printf("  decoded            %s triangles in %.4f s\n",
@@ -126,13 +190,8 @@ void run_info(const InfoArgs& args) {
                       {"version", view->version()},
                       {"payload_bytes", view->payload_size}};
   // The payload header of the mode.
-  const bool swingwrapper = view->mode() == ContainerMode::kSwingWrapper;
-  Result<uint64_t> faces =
-      swingwrapper ? add_swingwrapper_header(*view, &j) : add_lossless_header(*view, &j);
-  if (!faces) {
-    return fail(args.input + ": " + (swingwrapper ? "" : "lossless header: ") +
-                faces.status().message());
-  }
+  Result<uint64_t> faces = add_payload_header(*view, &j);
+  if (!faces) return fail(args.input + ": " + faces.status().message());
   j["bits_per_triangle"] = {
       {"total",
        *faces > 0 ? 8.0 * static_cast<double>(file->size()) / static_cast<double>(*faces) : 0.0}};
