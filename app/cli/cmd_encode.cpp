@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -34,6 +35,7 @@ struct EncodeArgs {
   std::string lift = "auto";     // auto, off, or a strength in (0, 1)
   std::string sharpen = "auto";  // auto (decided by measuring against the input) or off
   std::string denoise = "auto";  // the same
+  std::string mode = "auto";     // with --size: auto, retile or simplify (EncodeMode)
 };
 
 // The encoder's own L2 estimates before and after a last step, when it decided it.
@@ -186,28 +188,34 @@ SwingWrapperEncodeSettings swingwrapper_settings(const EncodeArgs& args) {
   return settings;
 }
 
-// The rate control's search for --size BYTES; on a terminal each trial as it ends, and the
-// triangles grown by those under way.
-Result<TargetSizeResult> encode_sized(const EncodeArgs& args, const IndexedMesh& mesh,
-                                      const SwingWrapperEncodeSettings& settings,
-                                      ProgressLine& line) {
-  TargetSizeOptions options;
-  options.target_bytes = args.size;
-  options.threads = args.threads;
-  if (line.enabled()) options.on_growth = [&](size_t n, size_t t) { line.growing(n, t); };
-  size_t trials = 0;
-  Result<TargetSizeResult> r = encode_to_size(mesh, settings, options, [&](const auto& t) {
-    ++trials;
+// On a terminal, each --size trial as it ends.
+std::function<void(const SwingWrapperTrial&)> trial_lines(ProgressLine& line) {
+  auto trials = std::make_shared<size_t>(0);
+  return [&line, trials](const SwingWrapperTrial& t) {
+    ++*trials;
     char text[160];
     if (t.ok) {
-      std::snprintf(text, sizeof text, "  trial %zu: L = %.6g (k = %d) -> %s B (%.2f s)", trials,
+      std::snprintf(text, sizeof text, "  trial %zu: L = %.6g (k = %d) -> %s B (%.2f s)", *trials,
                     t.requested_length, t.angle_bits, with_thousands(t.bytes).c_str(), t.seconds);
     } else {
-      std::snprintf(text, sizeof text, "  trial %zu: L = %.6g -> retiling failed (%.2f s)", trials,
+      std::snprintf(text, sizeof text, "  trial %zu: L = %.6g -> retiling failed (%.2f s)", *trials,
                     t.requested_length, t.seconds);
     }
-    line.finished(trials, text);
-  });
+    line.finished(*trials, text);
+  };
+}
+
+// The search for --size BYTES in the chosen mode; on a terminal each retiling trial as it
+// ends, and the triangles grown by those under way.
+Result<MixedEncoding> encode_sized(const EncodeArgs& args, const IndexedMesh& mesh,
+                                   const SwingWrapperEncodeSettings& settings, ProgressLine& line) {
+  MixedEncodeSettings mixed;
+  mixed.mode = *encode_mode_from_name(args.mode);
+  mixed.retile = settings;
+  mixed.size.target_bytes = args.size;
+  mixed.size.threads = args.threads;
+  if (line.enabled()) mixed.size.on_growth = [&](size_t n, size_t t) { line.growing(n, t); };
+  Result<MixedEncoding> r = encode_mixed(mesh, mixed, trial_lines(line));
   line.clear();
   return r;
 }
@@ -298,39 +306,139 @@ void print_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh,
               8.0 * static_cast<double>(s.total_bytes) / t, encode_seconds);
 }
 
-void run_swingwrapper(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
-                      double load_seconds) {
+nlohmann::json candidate_json(const ModeCandidate& c) {
+  nlohmann::json j = {{"tried", c.tried}, {"ok", c.ok}};
+  if (c.ok) {
+    j["bytes"] = c.bytes;
+    j["triangles"] = c.triangles;
+    if (c.l2_pct > 0) j["l2_pct"] = c.l2_pct;
+  }
+  if (!c.failure.empty()) j["failure"] = c.failure;
+  j["seconds"] = c.seconds;
+  return j;
+}
+
+// Each part's choice: the mode, both candidates and why one won.
+nlohmann::json parts_json(const std::vector<PartReport>& parts) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const PartReport& p : parts) {
+    list.push_back({{"components", p.components},
+                    {"input_triangles", p.input_triangles},
+                    {"area", p.area},
+                    {"budget_bytes", p.budget_bytes},
+                    {"mode", encode_mode_name(p.chosen)},
+                    {"reason", p.reason},
+                    {"retile", candidate_json(p.retile)},
+                    {"simplify", candidate_json(p.simplify)}});
+  }
+  return list;
+}
+
+void print_choices(const std::vector<PartReport>& parts) {
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const PartReport& p = parts[i];
+    if (parts.size() == 1) {
+      std::printf("mode: %s\n", p.reason.c_str());
+    } else {
+      std::printf("part %zu (%zu components, %zu triangles, %zu bytes budget): %s\n", i + 1,
+                  p.components, p.input_triangles, p.budget_bytes, p.reason.c_str());
+    }
+  }
+}
+
+// A file that is not one retiling (one simplified part, or parts): what --json prints.
+nlohmann::json mixed_json(const EncodeArgs& args, const IndexedMesh& mesh, const MixedEncoding& e,
+                          double load_seconds, double encode_seconds, const Stopwatch& total) {
+  nlohmann::json j = {{"input", args.input},
+                      {"output", args.output},
+                      {"mode", container_mode_name(static_cast<ContainerMode>(e.file[5]))},
+                      {"encode_mode", args.mode},
+                      {"bytes", e.file.size()},
+                      {"requested_bytes", args.size},
+                      {"triangles", e.decoded.num_triangles()},
+                      {"vertices", e.decoded.num_vertices()},
+                      {"input_triangles", mesh.num_triangles()},
+                      {"parts", parts_json(e.parts)},
+                      {"timings",
+                       {{"load_seconds", load_seconds},
+                        {"encode_seconds", encode_seconds},
+                        {"total_seconds", total.seconds()}}}};
+  if (e.simplified && e.parts.size() == 1) {
+    j["quantization_bits"] = e.simplified->quantization_bits;
+    j["l2_pct"] = e.simplified->l2_pct;
+  }
+  return j;
+}
+
+void print_mixed(const EncodeArgs& args, const IndexedMesh& mesh, const MixedEncoding& e,
+                 double encode_seconds) {
+  std::printf("%s: %zu triangles -> %s: %zu triangles, %zu vertices, %zu bytes (%zu requested)\n",
+              args.input.c_str(), mesh.num_triangles(), args.output.c_str(),
+              e.decoded.num_triangles(), e.decoded.num_vertices(), e.file.size(), args.size);
+  if (e.simplified && e.parts.size() == 1) {
+    std::printf("simplified to %zu triangles, %d-bit positions; L2 %.4g%% of the diagonal\n",
+                e.simplified->triangles, e.simplified->quantization_bits, e.simplified->l2_pct);
+  }
+  print_choices(e.parts);
+  std::printf("%.2f s\n", encode_seconds);
+}
+
+// --size: the chosen mode's file; a one-part retiling reports as a retiling always has.
+void run_sized(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
+               double load_seconds) {
   // The settings from the options.
   const SwingWrapperEncodeSettings settings = swingwrapper_settings(args);
-  // Encode: at the L that meets --size, or at --length.
+  // Encode at --size in the chosen mode.
   const Stopwatch watch;
-  SwingWrapperEncoding encoding;
-  TargetSizeResult target;
   ProgressLine line(!args.json);
-  if (args.size > 0) {
-    Result<TargetSizeResult> r = encode_sized(args, mesh, settings, line);
-    if (!r) return fail(args.input + ": " + r.status().message());
-    target = std::move(*r);
-    encoding = std::move(target.best);
-  } else {
-    Result<SwingWrapperEncoding> r = encode_at_length(mesh, settings, line);
-    if (!r) return fail(args.input + ": " + r.status().message());
-    encoding = std::move(*r);
-  }
+  Result<MixedEncoding> r = encode_sized(args, mesh, settings, line);
+  if (!r) return fail(args.input + ": " + r.status().message());
   const double encode_seconds = watch.seconds();
   // Write the file.
-  Status written = write_file_atomic(args.output, encoding.file);
+  Status written = write_file_atomic(args.output, r->file);
   if (!written.is_ok()) return fail(written.message());
-  // Warn of a missed --size, then report.
-  if (args.size > 0 && !target.within_tolerance && !args.json) {
+  // Report: a retiling as before, with the choice; anything else by its parts.
+  const bool retiled = r->parts.size() == 1 && r->parts[0].chosen == EncodeMode::kRetile;
+  if (!retiled) {
+    if (args.json)
+      return print_json(mixed_json(args, mesh, *r, load_seconds, encode_seconds, total));
+    return print_mixed(args, mesh, *r, encode_seconds);
+  }
+  const TargetSizeResult& target = *r->retiling;
+  if (!target.within_tolerance && !args.json) {
     std::fprintf(stderr, "swingwrapper: warning: %s: %zu bytes requested, %zu obtained: %s\n",
-                 args.input.c_str(), args.size, encoding.stats.total_bytes, target.note.c_str());
+                 args.input.c_str(), args.size, target.best.stats.total_bytes, target.note.c_str());
   }
   if (args.json) {
-    return print_json(
-        swingwrapper_json(args, mesh, encoding, target, load_seconds, encode_seconds, total));
+    nlohmann::json j =
+        swingwrapper_json(args, mesh, target.best, target, load_seconds, encode_seconds, total);
+    j["encode_mode"] = args.mode;
+    j["parts"] = parts_json(r->parts);
+    return print_json(j);
   }
-  print_swingwrapper(args, mesh, encoding, encode_seconds);
+  print_swingwrapper(args, mesh, target.best, encode_seconds);
+  if (args.mode == "auto") print_choices(r->parts);
+}
+
+// --length: one retiling at that L.
+void run_at_length(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
+                   double load_seconds) {
+  // The settings from the options.
+  const SwingWrapperEncodeSettings settings = swingwrapper_settings(args);
+  // Encode at --length.
+  const Stopwatch watch;
+  ProgressLine line(!args.json);
+  Result<SwingWrapperEncoding> r = encode_at_length(mesh, settings, line);
+  if (!r) return fail(args.input + ": " + r.status().message());
+  const double encode_seconds = watch.seconds();
+  // Write the file, then report.
+  Status written = write_file_atomic(args.output, r->file);
+  if (!written.is_ok()) return fail(written.message());
+  if (args.json) {
+    return print_json(
+        swingwrapper_json(args, mesh, *r, TargetSizeResult{}, load_seconds, encode_seconds, total));
+  }
+  print_swingwrapper(args, mesh, *r, encode_seconds);
 }
 
 void run_encode(const EncodeArgs& args) {
@@ -339,7 +447,8 @@ void run_encode(const EncodeArgs& args) {
   if (!mesh) return fail(mesh.status().message());
   const double load_seconds = total.seconds();
   if (args.lossless) return run_lossless(args, *mesh, total, load_seconds);
-  run_swingwrapper(args, *mesh, total, load_seconds);
+  if (args.size > 0) return run_sized(args, *mesh, total, load_seconds);
+  run_at_length(args, *mesh, total, load_seconds);
 }
 
 void setup_encode(CLI::App& app) {
@@ -390,6 +499,13 @@ void setup_encode(CLI::App& app) {
                   "Threads for the --size trials (0: two when two cores are free; same file)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
+  auto* mode = cmd->add_option("--mode", args->mode,
+                               "With --size: auto (per part, the better of retiling and "
+                               "simplification, measured; default), retile or simplify "
+                               "(quadric simplification + the lossless coder)")
+                   ->check(CLI::IsMember({"auto", "retile", "simplify"}))
+                   ->capture_default_str();
+  mode->needs(size);
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
   cmd->callback([args]() {

@@ -92,6 +92,15 @@ RetileOutcome retile_at(const IndexedMesh& part, const MixedEncodeSettings& sett
     return out;
   }
   out.candidate.bytes = r->best.file.size();
+  out.candidate.triangles = r->best.stats.triangles;
+  // Retiling alone (--mode retile) keeps today's meaning: the closest file, missed or not, and
+  // nothing to measure it against.
+  if (settings.mode == EncodeMode::kRetile) {
+    out.candidate.ok = true;
+    if (!r->within_tolerance) out.candidate.failure = r->note;
+    out.result = std::move(*r);
+    return out;
+  }
   const double limit = static_cast<double>(budget) * (1.0 + settings.size.tolerance);
   if (static_cast<double>(out.candidate.bytes) > limit) {
     out.candidate.failure = "the retiling missed the budget (" +

@@ -86,10 +86,11 @@ struct MixedEncoding {
 };
 
 // Encodes `mesh` (a manifold mesh as load_mesh gives) at settings.size.target_bytes with
-// settings.mode: kRetile is encode_to_size() on the whole mesh, kSimplify
-// encode_simplified_to_size() on it, kAuto as the header says. Fails as those do when no
-// candidate fits (a budget too small for the mesh); kInvalidArgument for a zero target;
-// kCancelled when `cancelled` says so.
+// settings.mode: kRetile is encode_to_size() on the whole mesh (its closest file, even when it
+// misses the target, not measured), kSimplify encode_simplified_to_size() on it, kAuto as the
+// header says. Fails as those do when no candidate fits (a budget too small for the mesh);
+// kInvalidArgument for a zero target; kCancelled when `cancelled` says so. `progress` sees the
+// retiling trials of a one-part mesh as encode_to_size() reports them.
 Result<MixedEncoding> encode_mixed(
     const IndexedMesh& mesh, const MixedEncodeSettings& settings,
     const std::function<void(const SwingWrapperTrial&)>& progress = {},

@@ -192,6 +192,38 @@ TEST_F(Cli, TargetSize) {
   }
 }
 
+// --mode: auto picks per part and says why; simplify and retile force one; the choice is in
+// --json and the file's mode in info; --mode needs --size.
+TEST_F(Cli, ModeIsChosenAndReported) {
+  const std::string cad = asset("cad/plate_g22.obj");
+  CliRun a = run("encode " + cad + " -o " + tmp("a.swg") + " --size 1400 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const nlohmann::json j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["encode_mode"], "auto");
+  ASSERT_EQ(j["parts"].size(), 1u);
+  const nlohmann::json& part = j["parts"][0];
+  EXPECT_EQ(part["mode"], "simplify") << part.dump();
+  EXPECT_TRUE(part["simplify"]["ok"].get<bool>());
+  EXPECT_FALSE(part["reason"].get<std::string>().empty());
+  EXPECT_EQ(j["bytes"].get<size_t>(), fs::file_size(tmp("a.swg")));
+  EXPECT_LE(j["bytes"].get<double>(), 1400 * 1.03);
+  CliRun info = run("info " + tmp("a.swg") + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["mode"], "lossless");
+  // Forced modes.
+  CliRun s = run("encode " + cad + " -o " + tmp("s.swg") + " --size 1400 --mode simplify");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(read_text(tmp("s.swg")), read_text(tmp("a.swg")));
+  const std::string torus = asset("torus_g1.obj");
+  CliRun r = run("encode " + torus + " -o " + tmp("r.swg") + " --size 900 --mode retile --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["mode"], "swingwrapper");
+  CliRun refused = run("encode " + torus + " -o " + tmp("x.swg") + " --length 0.1 --mode simplify");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("--mode requires --size"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(tmp("x.swg")));
+}
+
 // --lift: fitted by default, off, or a given strength; info reports it; bad values are named.
 TEST_F(Cli, LiftStrength) {
   const std::string in = asset("torus_g1.obj");
