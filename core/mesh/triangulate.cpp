@@ -63,20 +63,73 @@ bool in_triangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b,
   return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
 }
 
+double perp_dot(const glm::dvec2& u, const glm::dvec2& v) {
+  return u.x * v.y - u.y * v.x;
+}
+
+// Where a direction d from an ear's vertex runs, relative to the ear's angle there between the
+// sides `first` and `second` (counter-clockwise, less than a half turn apart).
+enum class Heading { kOutside, kInside, kAlongFirst, kAlongSecond };
+
+Heading heading(const glm::dvec2& d, const glm::dvec2& first, const glm::dvec2& second) {
+  const double from_first = perp_dot(first, d), to_second = perp_dot(d, second);
+  if (from_first > 0.0 && to_second > 0.0) return Heading::kInside;
+  if (from_first == 0.0 && glm::dot(first, d) > 0.0) return Heading::kAlongFirst;
+  if (to_second == 0.0 && glm::dot(second, d) > 0.0) return Heading::kAlongSecond;
+  return Heading::kOutside;
+}
+
+// Whether the corner ring[i] is an ear: the triangle (a, b, c) it makes with its neighbours is
+// counter-clockwise and lies inside what is left of the polygon.
+//
+// A corner elsewhere in the ring at the position of a, b or c (a polygon that touches itself
+// there) blocks the ear when one of its two edges enters the ear's angle at that position. When
+// none does, the ear is inside unless both of its polygon edges a -> b and b -> c are doubled
+// (another edge of the ring runs along them): crossing an undoubled one from outside adds 1 to
+// the winding number, which is 0 or 1 all along, so the triangle's is 1. Both doubled is how a
+// pinched polygon ends: two spikes joined at the pinch, of no area, whose corner between them
+// looks like an ear:
+//
+//        c            (a, b, c) is no ear: the ring is b c b' a, spikes b c and b' a
+//        |
+//    a - b = b'
+//
+// A spike itself (a and c at one position) is always clipped: its flat triangle removes it and
+// changes no winding number.
 bool is_ear(const std::vector<glm::dvec2>& points, const std::vector<size_t>& ring, size_t i) {
   const size_t n = ring.size();
   const glm::dvec2& a = points[ring[(i + n - 1) % n]];
   const glm::dvec2& b = points[ring[i]];
   const glm::dvec2& c = points[ring[(i + 1) % n]];
+  if (a == c) return true;
   if (cross(a, b, c) <= 0.0) return false;
+  bool ab_doubled = false, bc_doubled = false;
   for (size_t k = 0; k < n; ++k) {
     if (k == i || k == (i + 1) % n || k == (i + n - 1) % n) continue;
     const glm::dvec2& p = points[ring[k]];
-    // A corner at the same spot as an ear corner (a pinched polygon) does not block the ear.
-    if (p == a || p == b || p == c) continue;
-    if (in_triangle(p, a, b, c)) return false;
+    if (p != a && p != b && p != c) {
+      if (in_triangle(p, a, b, c)) return false;
+      continue;
+    }
+    for (const size_t m : {(k + n - 1) % n, (k + 1) % n}) {
+      const glm::dvec2 d = points[ring[m]] - p;
+      if (p == b) {
+        const Heading h = heading(d, c - b, a - b);
+        if (h == Heading::kInside) return false;
+        bc_doubled = bc_doubled || h == Heading::kAlongFirst;
+        ab_doubled = ab_doubled || h == Heading::kAlongSecond;
+      } else if (p == a) {
+        const Heading h = heading(d, b - a, c - a);
+        if (h == Heading::kInside) return false;
+        ab_doubled = ab_doubled || h == Heading::kAlongFirst;
+      } else {
+        const Heading h = heading(d, a - c, b - c);
+        if (h == Heading::kInside) return false;
+        bc_doubled = bc_doubled || h == Heading::kAlongSecond;
+      }
+    }
   }
-  return true;
+  return !(ab_doubled && bc_doubled);
 }
 
 void fan(const std::vector<uint32_t>& polygon, const std::vector<size_t>& ring,

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <map>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -203,15 +204,43 @@ TEST(Triangulate, ConcavePolygonsAreEarClipped) {
   EXPECT_TRUE(triangulates(dart, run(dart)));
 }
 
-// Disabled: fails today. Two unit squares touching at the point (1, 1), which corners 2 and 6
-// share. Ear clipping ends with the "ear" (7, 2, 5), which lies outside both squares (the rule
-// that a corner at an ear corner's position does not block the ear lets corner 6 through), and
-// then fans the rest into the clockwise (5, 6, 7) that cancels its area; it still reports the
-// polygon simple.
-TEST(Triangulate, DISABLED_PinchedPolygonIsClippedInside) {
+// Two unit squares touching at the point (1, 1), which corners 2 and 6 share. Its six
+// triangles cannot all have area: the squares hold only four (every corner is a square's
+// corner), so two are flat, at the pinch. None may lie outside: the ear test once let corner 6
+// through as the third corner of an "ear" (7, 2, 5) over the empty quarter between the squares
+// and then fanned the rest into the clockwise (5, 6, 7) that cancelled its area.
+TEST(Triangulate, PinchedPolygonIsClippedInside) {
   const Polygon p = planar({{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}});
   EXPECT_DOUBLE_EQ(0.5 * glm::length(newell(p)), 2.0);
+  const std::vector<Triangle> tris = run(p);
+  EXPECT_TRUE(triangulates(p, tris, /*flat_allowed=*/true));
+  int with_area = 0;
+  for (const Triangle& t : tris) {
+    if (glm::length(triangle_normal(p, t)) == 0) continue;
+    ++with_area;
+    const glm::dvec3 centre = (p.positions[t[0]] + p.positions[t[1]] + p.positions[t[2]]) / 3.0;
+    EXPECT_EQ(centre.x < 1, centre.y < 1)
+        << "(" << t[0] << ", " << t[1] << ", " << t[2] << ") lies outside both squares";
+  }
+  EXPECT_EQ(with_area, 4);
+  int variant = 0;
+  for (const Polygon& q : {reversed(p), tilted_and_shuffled(p), reversed(tilted_and_shuffled(p))}) {
+    EXPECT_TRUE(triangulates(q, run(q), true)) << "variant " << variant++;
+  }
+}
+
+// A square with a square hole, joined by a slit from corner (0, 0) to the hole's corner
+// (1, 1), which the ring runs along both ways: corners at one position that must not block the
+// ears beside the slit, and no flat triangle.
+TEST(Triangulate, SlitPolygonIsClipped) {
+  const Polygon p =
+      planar({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 0}, {1, 1}, {1, 3}, {3, 3}, {3, 1}, {1, 1}});
+  EXPECT_DOUBLE_EQ(0.5 * glm::length(newell(p)), 12.0);
   EXPECT_TRUE(triangulates(p, run(p)));
+  int variant = 0;
+  for (const Polygon& q : {reversed(p), tilted_and_shuffled(p), reversed(tilted_and_shuffled(p))}) {
+    EXPECT_TRUE(triangulates(q, run(q))) << "variant " << variant++;
+  }
 }
 
 TEST(Triangulate, NonPlanarQuadKeepsItsOrientation) {
@@ -265,6 +294,49 @@ TEST(Triangulate, LongPolygonsAreFanned) {
   // Just below the limit a convex polygon is fanned and reported simple.
   circle.resize(kMaxEarClipCorners);
   EXPECT_TRUE(triangulates(planar(circle), run(planar(circle))));
+}
+
+// A star-shaped polygon around the origin: corner i at angle 2 pi i / n, at a random radius
+// between the two given (corner 0 at `first_radius`), counter-clockwise.
+std::vector<glm::dvec2> random_star(std::mt19937& rng, int n, double first_radius,
+                                    double min_radius, double max_radius) {
+  std::uniform_real_distribution<double> radius(min_radius, max_radius);
+  std::vector<glm::dvec2> points;
+  for (int i = 0; i < n; ++i) {
+    const double a = 6.283185307179586 * i / n, r = i == 0 ? first_radius : radius(rng);
+    points.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return points;
+}
+
+// 500 each of two random stars touching at a corner and of a star with a star-shaped hole reached
+// by a slit, in the plane z = 0 and tilted.
+TEST(Triangulate, RandomPinchedAndSlitPolygonsAreClippedInside) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> corners(3, 9);
+  for (int i = 0; i < 500; ++i) {
+    SCOPED_TRACE(i);
+    // Two stars touching at a point: corner 0 of the first, the leftmost corner of the second.
+    const std::vector<glm::dvec2> a = random_star(rng, corners(rng), 1.5, 0.3, 1.0);
+    const std::vector<glm::dvec2> b = random_star(rng, corners(rng), 1.0, 0.3, 1.0);
+    const size_t left = static_cast<size_t>(
+        std::min_element(b.begin(), b.end(), [](auto& p, auto& q) { return p.x < q.x; }) -
+        b.begin());
+    std::vector<glm::dvec2> pinched = a;
+    for (size_t k = 0; k < b.size(); ++k)
+      pinched.push_back(b[(left + k) % b.size()] - b[left] + a[0]);
+    // A star with a star-shaped hole, joined by a slit along the positive x axis.
+    std::vector<glm::dvec2> slit = random_star(rng, corners(rng), 3.0, 1.5, 3.0);
+    const std::vector<glm::dvec2> hole = random_star(rng, corners(rng), 0.5, 0.2, 0.5);
+    slit.push_back(slit[0]);
+    slit.push_back(hole[0]);
+    for (size_t k = hole.size() - 1; k > 0; --k) slit.push_back(hole[k]);
+    slit.push_back(hole[0]);
+    for (const Polygon& p : {planar(pinched), planar(slit)}) {
+      EXPECT_TRUE(triangulates(p, run(p), true));
+      EXPECT_TRUE(triangulates(tilted_and_shuffled(p), run(tilted_and_shuffled(p)), true));
+    }
+  }
 }
 
 }  // namespace
