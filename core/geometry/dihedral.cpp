@@ -11,6 +11,11 @@ namespace sww {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
+// The vertex behind is taken to be on the gate's line when its distance from it is at most this
+// fraction of its distance from the gate's midpoint. Rounding leaves a few ulps of the latter
+// (about 1e-16 of it) where the distance is 0 off the axes; a direction read from a component
+// this small would be noise.
+constexpr double kOnGateLineRel = 1e-12;
 
 glm::dvec3 normalized_or(const glm::dvec3& v, const glm::dvec3& fallback) {
   const double n = std::sqrt(glm::dot(v, v));
@@ -35,7 +40,7 @@ GateFrame gate_frame(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3&
   const glm::dvec3 r = behind - f.mid;
   const glm::dvec3 r_perp = r - glm::dot(r, f.e) * f.e;
   const double len = std::sqrt(glm::dot(r_perp, r_perp));
-  f.u = len > 1e-300 ? -r_perp / len : any_perpendicular(f.e);
+  f.u = len > kOnGateLineRel * std::sqrt(glm::dot(r, r)) ? -r_perp / len : any_perpendicular(f.e);
   f.w = glm::cross(f.e, f.u);
   return f;
 }

@@ -26,6 +26,9 @@ struct GateFrame {
   glm::dvec3 mid{0.0}, e{0.0}, u{0.0}, w{0.0};
 };
 
+// With `behind` on the gate's line (its distance from the line at most 1e-12 of its distance
+// from the midpoint: rounding's residue), u is a unit vector perpendicular to the gate chosen by
+// e alone; a gate of zero length has e along x.
 GateFrame gate_frame(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& behind);
 
 // The angle of `point` around the gate, in (-pi, pi].

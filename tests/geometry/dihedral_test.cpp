@@ -73,13 +73,25 @@ TEST(GateFrame, DegenerateInputsStillGiveAFrame) {
   expect_orthonormal(zero);
 }
 
-// Disabled: fails today. With the vertex behind on a diagonal gate's line, rounding leaves a
-// residue of about 1e-16 along the gate where the component perpendicular to it should be 0;
-// it passes the 1e-300 threshold of gate_frame(), so u comes out as -e and w as 0, and every
-// tip would be placed on the gate's line. A threshold relative to |behind - mid| would give the
-// perpendicular fallback, but could move tips that the retiler and the decoder place today.
-TEST(GateFrame, DISABLED_BehindOnADiagonalGateLineStillGivesAFrame) {
-  expect_orthonormal(gate_frame({0, 0, 0}, {1, 1, 0}, {2, 2, 0}));
+// The vertex behind on a diagonal gate's line: rounding leaves a residue of about 1e-16 where
+// the component perpendicular to the gate should be 0, which an absolute threshold took for a
+// direction (u = -e, w = 0: every tip on the gate's line). A residue this small relative to the
+// distance behind gives the perpendicular frame, as an exactly collinear vertex does.
+TEST(GateFrame, BehindOnADiagonalGateLineStillGivesAFrame) {
+  for (const glm::dvec3& behind :
+       {glm::dvec3(2, 2, 0), glm::dvec3(-3, -3, 0), glm::dvec3(0.5, 0.5, 0)}) {
+    SCOPED_TRACE(testing::Message() << behind.x);
+    expect_orthonormal(gate_frame({0, 0, 0}, {1, 1, 0}, behind));
+  }
+  // At scales from 1e-6 to 1e6, on a gate along no axis.
+  for (const double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    SCOPED_TRACE(scale);
+    const glm::dvec3 a = scale * glm::dvec3(0.3, -1.7, 2.9), d = scale * glm::dvec3(1, 3, -2);
+    expect_orthonormal(gate_frame(a, a + d, a + 2.5 * d));
+  }
+  // A vertex behind barely off the line still gives its own direction.
+  const GateFrame f = gate_frame({0, 0, 0}, {2, 0, 0}, {5, -1e-9, 0});
+  EXPECT_EQ(f.u, glm::dvec3(0, 1, 0));
 }
 
 TEST(TipAngle, QuarterTurnsAroundTheGate) {
