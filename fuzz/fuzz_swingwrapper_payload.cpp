@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sww::fuzz::fuzz_payload<sww::SwingWrapperPayloadDecoder>(
-      data, size, [](size_t n) { return sww::SwingWrapperPayloadDecoder(n); }, false);
+      data, size, [](size_t n) { return sww::SwingWrapperPayloadDecoder(n); }, true);
   return 0;
 }

@@ -44,8 +44,8 @@ class PayloadDecoder {
   // final triangles extend a partial list only in number, not as a prefix.
   virtual const std::vector<glm::dvec3>& positions() const = 0;
   virtual const std::vector<Triangle>& triangles() const = 0;
-  // The number of triangles of the finished mesh, once known (0 before); an upper bound where
-  // the faces that close holes are only known one by one (SwingWrapper).
+  // The number of triangles of the finished mesh, triangles().size() once done; 0 until it is
+  // known (lossless: after the holes section; SwingWrapper: see its decoder).
   virtual size_t expected_triangles() const = 0;
   // What made each of triangles(), where the mode keeps it (SwingWrapper; empty otherwise): the
   // Clers symbol of the face as a number (Clers::kC = 0 ... kM = 5), kFirstFaceLabel or

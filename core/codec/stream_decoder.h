@@ -34,9 +34,10 @@ class StreamDecoder {
   // The file size from its header, 0 until the header is in.
   size_t total_bytes() const;
   ContainerMode mode() const { return header_.mode; }
-  // The number of triangles of the finished mesh, once known (0 before). A SwingWrapper file
-  // with holes flags its faces one by one: until the end this counts the faces that close
-  // holes too (an upper bound).
+  // The number of triangles of the finished mesh, triangles().size() once done; 0 until it is
+  // known. A lossless file knows it after its holes section; a SwingWrapper file from its
+  // payload header when it has no holes and is not sharpened, otherwise (faces that close holes
+  // are flagged one by one, the sharpener adds faces at the end) once done.
   size_t expected_triangles() const;
 
   const std::vector<glm::dvec3>& positions() const;

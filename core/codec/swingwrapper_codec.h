@@ -183,8 +183,11 @@ class SwingWrapperPayloadDecoder final : public PayloadDecoder {
   bool done() const override;
   const std::vector<glm::dvec3>& positions() const override;
   const std::vector<Triangle>& triangles() const override;
-  // The number of faces of M', once the header is in (0 before): with holes, the faces that
-  // close them too, so more than triangles() will hold.
+  // The number of triangles of the finished mesh, triangles().size() once done; 0 until it is
+  // known. Without holes and without sharpening (as the header and the options say) it is the
+  // header's face count, known once the payload header is in; with holes (whose faces are
+  // flagged one by one and not delivered) or sharpening (which appends faces at the end) it is
+  // known once the last face is in, that is once done.
   size_t expected_triangles() const override;
   const std::vector<uint8_t>& labels() const override;
   // L as derived from the first component (0 before it is decoded).

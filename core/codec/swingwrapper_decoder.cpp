@@ -46,6 +46,15 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
   bool has_last_steps() const {
     return header.lift != 0 || sharpen_code != 0 || header.denoise != 0;
   }
+  // The sharpening code the decoder runs with at its end: the header's, or the options'
+  // override (known once the header is in).
+  uint8_t planned_sharpen_code() const {
+    if (options.sharpen == SharpenMode::kOff) return 0;
+    if (options.sharpen == SharpenMode::kOn && header.sharpen == 0) {
+      return face_splits() ? kDefaultFaceSplitCode : kDefaultSharpenCode;
+    }
+    return header.sharpen;
+  }
 
   Status fail(Status status) {
     phase = Phase::kFailed;
@@ -61,11 +70,7 @@ struct SwingWrapperPayloadDecoder::State : PayloadFeed {
 // The decoder's last steps, once every face is in: the lift, the sharpener, the denoiser.
 void SwingWrapperPayloadDecoder::State::finish() {
   const SwTraversal& t = *traversal;
-  sharpen_code = header.sharpen;
-  if (options.sharpen == SharpenMode::kOff) sharpen_code = 0;
-  if (options.sharpen == SharpenMode::kOn && sharpen_code == 0) {
-    sharpen_code = face_splits() ? kDefaultFaceSplitCode : kDefaultSharpenCode;
-  }
+  sharpen_code = planned_sharpen_code();
   if (has_last_steps()) {
     final_positions = t.positions();
     apply_lift(final_positions, t.visible_triangles(), header.lift);
@@ -202,8 +207,14 @@ const std::vector<uint8_t>& SwingWrapperPayloadDecoder::labels() const {
   }
   return state_->traversal ? state_->traversal->visible_labels() : kNoLabels;
 }
+// The header's face count is the finished mesh's only when no face closes a hole (those are
+// not delivered, and are only flagged face by face) and the decoder does not sharpen (which
+// appends the parts of the faces it splits); otherwise the count is known once done.
 size_t SwingWrapperPayloadDecoder::expected_triangles() const {
-  return state_->phase == State::Phase::kHeader ? 0 : static_cast<size_t>(state_->header.faces);
+  const State& s = *state_;
+  if (s.phase == State::Phase::kDone) return triangles().size();
+  if (!s.traversal || s.header.has_holes || s.planned_sharpen_code() != 0) return 0;
+  return static_cast<size_t>(s.header.faces);
 }
 uint8_t SwingWrapperPayloadDecoder::sharpened_with() const {
   return state_->phase == State::Phase::kDone ? state_->sharpen_code : 0;

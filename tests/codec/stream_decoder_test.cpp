@@ -118,12 +118,7 @@ TEST(StreamDecoder, ChunkSizesDoNotMatter) {
       const StreamDecoder d = stream(s.file, [chunk] { return chunk; });
       ASSERT_TRUE(d.done());
       expect_same_mesh(d.mesh(), *whole);
-      // Exact, but for SwingWrapper's holes, whose faces are flagged one by one.
-      if (s.hole_faces) {
-        EXPECT_LT(d.triangles().size(), d.expected_triangles());
-      } else {
-        EXPECT_EQ(d.triangles().size(), d.expected_triangles());
-      }
+      EXPECT_EQ(d.expected_triangles(), d.triangles().size());
     }
     std::mt19937 rng(11);
     std::uniform_int_distribution<size_t> size(0, 40);  // empty feeds too
@@ -207,9 +202,63 @@ TEST(StreamDecoder, PartialTrianglesArePrefixesOfTheFinalOnes) {
     ASSERT_TRUE(d.feed(s.file.data(), s.file.size() * 3 / 4).is_ok());
     const std::vector<Triangle> partial = d.triangles();
     EXPECT_GT(partial.size(), 0u) << "three quarters of a file give some triangles";
-    EXPECT_LE(partial.size(), d.expected_triangles());
+    // Known from the header, or for SwingWrapper's holes once the last face is in.
+    EXPECT_EQ(d.expected_triangles(), s.hole_faces ? 0u : whole.triangles().size());
     ASSERT_LE(partial.size(), whole.triangles().size());
     EXPECT_TRUE(std::equal(partial.begin(), partial.end(), whole.triangles().begin()));
+  }
+}
+
+// expected_triangles() is 0 or the finished mesh's count, never another figure: on an open
+// surface (a sphere with three holes, as dummy-vertex fans and as patches), whose faces that
+// close holes are flagged one by one, it is 0 until the last face is in; on a closed one from
+// the payload header on, unless the decoder sharpens (a cube), which appends faces at the end.
+TEST(StreamDecoder, ExpectedTrianglesIsTheFinishedCountOnceKnown) {
+  const IndexedMesh open = test::sphere_with_holes(4);
+  struct Case {
+    const char* name;
+    std::vector<uint8_t> file;
+    SharpenMode sharpen;
+    bool known_from_header;
+  };
+  const std::vector<Case> cases = {
+      {"open, dummy-vertex fans", swingwrapper(open, 1500, HoleMode::kDummyFans),
+       SharpenMode::kAuto, false},
+      {"open, patches", swingwrapper(open, 1500, HoleMode::kPatches), SharpenMode::kAuto, false},
+      {"closed", swingwrapper(test::sphere(4), 1500, HoleMode::kAuto), SharpenMode::kOff, true},
+      {"closed, sharpened", swingwrapper(test::grid_cube(4), 800, HoleMode::kAuto),
+       SharpenMode::kOn, false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    ASSERT_FALSE(c.file.empty());
+    StreamDecoder whole({c.sharpen});
+    ASSERT_TRUE(whole.feed(c.file.data(), c.file.size()).is_ok());
+    ASSERT_TRUE(whole.done());
+    const size_t finished = whole.triangles().size();
+    EXPECT_EQ(whole.expected_triangles(), finished);
+    if (c.sharpen == SharpenMode::kOn) {
+      EXPECT_GT(std::count(whole.labels().begin(), whole.labels().end(), kSplitFaceLabel), 0)
+          << "the count has the parts the sharpener appended";
+    }
+    StreamDecoder d({c.sharpen});
+    size_t known_at = 0;
+    for (size_t offset = 0; offset < c.file.size(); offset += 7) {
+      const size_t size = std::min<size_t>(7, c.file.size() - offset);
+      ASSERT_TRUE(d.feed(c.file.data() + offset, size).is_ok());
+      const size_t expected = d.expected_triangles();
+      if (expected != 0 && known_at == 0) known_at = offset + size;
+      if (known_at != 0) {
+        ASSERT_EQ(expected, finished) << "after " << offset + size << " bytes";
+      }
+    }
+    ASSERT_TRUE(d.done());
+    EXPECT_EQ(d.expected_triangles(), d.triangles().size());
+    if (c.known_from_header) {
+      EXPECT_LT(known_at, c.file.size() / 4) << "known once the payload header is in";
+    } else {
+      EXPECT_EQ(known_at, c.file.size()) << "known once the last face is in";
+    }
   }
 }
 

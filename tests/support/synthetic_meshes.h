@@ -8,6 +8,7 @@
 #include <map>
 #include <utility>
 
+#include "common/invalid_index.h"
 #include "mesh/indexed_mesh.h"
 
 namespace sww::test {
@@ -144,6 +145,30 @@ inline IndexedMesh flattened_sphere(int levels, double z_scale) {
   IndexedMesh m = sphere(levels);
   for (glm::dvec3& p : m.positions) p.z *= z_scale;
   return m;
+}
+
+// sphere(levels) without the faces within 30 degrees of +x, +y and +z: three round holes, an
+// open surface of genus 0 with three boundary loops.
+inline IndexedMesh sphere_with_holes(int levels) {
+  const IndexedMesh closed = sphere(levels);
+  IndexedMesh open;
+  std::vector<uint32_t> remap(closed.positions.size(), kInvalidIndex);
+  for (const Triangle& t : closed.triangles) {
+    const glm::dvec3 c =
+        (closed.positions[t[0]] + closed.positions[t[1]] + closed.positions[t[2]]) / 3.0;
+    const double cos30 = 0.8660254037844386 * std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
+    if (c.x > cos30 || c.y > cos30 || c.z > cos30) continue;
+    Triangle kept = t;
+    for (uint32_t& v : kept) {
+      if (remap[v] == kInvalidIndex) {
+        remap[v] = static_cast<uint32_t>(open.positions.size());
+        open.positions.push_back(closed.positions[v]);
+      }
+      v = remap[v];
+    }
+    open.triangles.push_back(kept);
+  }
+  return open;
 }
 
 // Appends `b` to `a` as a separate component, shifted by `offset`.

@@ -97,7 +97,8 @@ export class Decoder {
   get bytesReceived() { return this._h ? this._m._sww_decoder_bytes_received(this._h) : 0; }
   // The file's size from its header, 0 until the header is in.
   get totalBytes() { return this._h ? this._m._sww_decoder_total_bytes(this._h) : 0; }
-  // The finished mesh's triangle count once known (an upper bound for files with holes).
+  // The finished mesh's triangle count once known, 0 before (a SwingWrapper file with holes or
+  // sharpening knows it only once done).
   get expectedTriangles() { return this._h ? this._m._sww_decoder_expected_triangles(this._h) : 0; }
   get vertexCount() { return this._h ? this._m._sww_decoder_num_vertices(this._h) : 0; }
   get triangleCount() { return this._h ? this._m._sww_decoder_num_triangles(this._h) : 0; }
