@@ -196,7 +196,8 @@ void ViewerApp::advance_stream(float dt_seconds) {
   if (have == stream_drawn_ || !model_) return;
   // Colour by arrival order, so that the traversal's growth shows; the parts the sharpener
   // appended come last, in the split colour.
-  const size_t expected = std::max<size_t>(decoder.expected_triangles(), 1);
+  // Until the count is known (holes, sharpening), the header's estimate spreads the colours.
+  const size_t expected = std::max<size_t>(decoder.announced_triangles(), 1);
   const std::vector<uint8_t>& labels = decoder.labels();
   std::vector<Rgba8> face_colors(have);
   for (size_t f = stream_drawn_; f < have; ++f) {

@@ -227,7 +227,11 @@ Status PartsPayloadDecoder::State::feed_parts(const uint8_t* data, size_t size) 
     if (!decoder->done()) {
       return fail_part(Status(StatusCode::kTruncated, "its payload ends before its mesh"));
     }
-    if (decoder->triangles().size() != part.triangles) {
+    // The table counts the triangles of the default decode: a sharpening forced on or off
+    // changes a retiled part's.
+    const bool counted =
+        part.mode == ContainerMode::kLossless || options.sharpen == SharpenMode::kAuto;
+    if (counted && decoder->triangles().size() != part.triangles) {
       return fail_part(
           Status(StatusCode::kCorruptData, std::to_string(decoder->triangles().size()) +
                                                " triangles decoded, the table says " +
@@ -280,6 +284,20 @@ const std::vector<Triangle>& PartsPayloadDecoder::triangles() const {
   return state_->triangles;
 }
 size_t PartsPayloadDecoder::expected_triangles() const {
+  const State& s = *state_;
+  if (s.done) return s.triangles.size();
+  size_t sum = 0;
+  for (const PartEntry& part : s.parts) {
+    // A forced sharpening makes a retiled part's count known only at the end.
+    if (part.mode == ContainerMode::kSwingWrapper && s.options.sharpen != SharpenMode::kAuto) {
+      return 0;
+    }
+    sum += part.triangles;
+  }
+  return sum;
+}
+size_t PartsPayloadDecoder::announced_triangles() const {
+  if (state_->done) return state_->triangles.size();
   size_t sum = 0;
   for (const PartEntry& part : state_->parts) sum += part.triangles;
   return sum;

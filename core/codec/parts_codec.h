@@ -9,7 +9,8 @@
 //             when the encoder simplified the component before coding it losslessly (for
 //             reports only: the decoder reads the payload as its mode says); bits 5-7 zero
 //     varint  payload size in bytes, at least 1
-//     varint  triangles of the decoded part (checked when the part ends)
+//     varint  triangles of the decoded part, as decoded by default (checked when the part ends,
+//             unless the sharpening is forced on or off, which changes a retiled part's count)
 //   the parts' payloads, in table order, each exactly as a file of its mode carries it
 // The table's sizes add up to the payload size exactly. The decoded mesh is the union of the
 // parts: each part's vertices follow the previous parts', its triangles likewise.
@@ -77,8 +78,11 @@ class PartsPayloadDecoder final : public PayloadDecoder {
   bool done() const override;
   const std::vector<glm::dvec3>& positions() const override;
   const std::vector<Triangle>& triangles() const override;
-  // The table's sum, once the table is in (0 before).
+  // The table's sum once the table is in (0 before); with the sharpening forced on or off and a
+  // retiled part, 0 until done (the table counts the default decode's triangles).
   size_t expected_triangles() const override;
+  // The table's sum once the table is in, whatever the sharpening.
+  size_t announced_triangles() const override;
   // Clers labels for SwingWrapper parts, kLosslessFaceLabel for lossless ones.
   const std::vector<uint8_t>& labels() const override;
   // The table, once it is in (empty before).

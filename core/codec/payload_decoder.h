@@ -47,6 +47,10 @@ class PayloadDecoder {
   // The number of triangles of the finished mesh, triangles().size() once done; 0 until it is
   // known (lossless: after the holes section; SwingWrapper: see its decoder).
   virtual size_t expected_triangles() const = 0;
+  // What the header announces before the count is known, for progress displays: the exact
+  // count where expected_triangles() has it, else an estimate (SwingWrapper: the header's face
+  // count, hole faces included); 0 before the header.
+  virtual size_t announced_triangles() const { return expected_triangles(); }
   // What made each of triangles(), where the mode keeps it (SwingWrapper; empty otherwise): the
   // Clers symbol of the face as a number (Clers::kC = 0 ... kM = 5), kFirstFaceLabel or
   // kSplitFaceLabel.

@@ -100,6 +100,10 @@ size_t StreamDecoder::expected_triangles() const {
   return payload_ ? payload_->expected_triangles() : 0;
 }
 
+size_t StreamDecoder::announced_triangles() const {
+  return payload_ ? payload_->announced_triangles() : 0;
+}
+
 const std::vector<glm::dvec3>& StreamDecoder::positions() const {
   return payload_ ? payload_->positions() : kNoPositions;
 }

@@ -39,6 +39,9 @@ class StreamDecoder {
   // payload header when it has no holes and is not sharpened, otherwise (faces that close holes
   // are flagged one by one, the sharpener adds faces at the end) once done.
   size_t expected_triangles() const;
+  // The exact count where known, else the header's estimate (PayloadDecoder::
+  // announced_triangles()), for progress displays.
+  size_t announced_triangles() const;
 
   const std::vector<glm::dvec3>& positions() const;
   const std::vector<Triangle>& triangles() const;

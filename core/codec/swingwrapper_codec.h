@@ -189,6 +189,7 @@ class SwingWrapperPayloadDecoder final : public PayloadDecoder {
   // flagged one by one and not delivered) or sharpening (which appends faces at the end) it is
   // known once the last face is in, that is once done.
   size_t expected_triangles() const override;
+  size_t announced_triangles() const override;
   const std::vector<uint8_t>& labels() const override;
   // L as derived from the first component (0 before it is decoded).
   double edge_length() const;

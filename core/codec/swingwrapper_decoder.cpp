@@ -210,6 +210,12 @@ const std::vector<uint8_t>& SwingWrapperPayloadDecoder::labels() const {
 // The header's face count is the finished mesh's only when no face closes a hole (those are
 // not delivered, and are only flagged face by face) and the decoder does not sharpen (which
 // appends the parts of the faces it splits); otherwise the count is known once done.
+size_t SwingWrapperPayloadDecoder::announced_triangles() const {
+  const size_t exact = expected_triangles();
+  if (exact != 0 || state_->phase == State::Phase::kHeader) return exact;
+  return static_cast<size_t>(state_->header.faces);
+}
+
 size_t SwingWrapperPayloadDecoder::expected_triangles() const {
   const State& s = *state_;
   if (s.phase == State::Phase::kDone) return triangles().size();

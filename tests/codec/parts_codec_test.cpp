@@ -11,6 +11,7 @@
 #include "codec/swingwrapper_codec.h"
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
+#include "sharpen/sharpen.h"
 #include "support/swg_files.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
@@ -142,6 +143,36 @@ TEST(Parts, StreamsInChunksOfAnySize) {
     EXPECT_NE(labels[torus], kLosslessFaceLabel);
     EXPECT_EQ(labels.back(), kLosslessFaceLabel);
   }
+}
+
+TEST(Parts, DecodeWithTheSharpeningForcedOnOrOff) {
+  // The table counts the default decode's triangles; a forced sharpening changes a retiled
+  // part's, and the file still decodes.
+  const IndexedMesh cube = test::grid_cube(4);
+  RetileOptions options;
+  options.edge_length = 0.3;
+  Result<RetileResult> r = retile(cube, options);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  SwingWrapperEncodeOptions encode;
+  encode.angle_bits = options.angle_bits;
+  encode.sharpen = sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces);
+  Result<std::vector<uint8_t>> sharpened = encode_swingwrapper(*r, encode);
+  ASSERT_TRUE(sharpened.is_ok());
+  const std::vector<uint8_t> file = wrap_parts({part(sample().files[0]), part(*sharpened)});
+  for (SharpenMode mode : {SharpenMode::kAuto, SharpenMode::kOn, SharpenMode::kOff}) {
+    DecodeOptions o;
+    o.sharpen = mode;
+    Result<IndexedMesh> whole = decode_swg(file, o);
+    ASSERT_TRUE(whole.is_ok()) << whole.status().message();
+    Result<IndexedMesh> alone = decode_swg(*sharpened, o);
+    ASSERT_TRUE(alone.is_ok());
+    EXPECT_EQ(whole->triangles.size(),
+              decoded(sample().files[0]).triangles.size() + alone->triangles.size());
+  }
+  DecodeOptions off;
+  off.sharpen = SharpenMode::kOff;
+  EXPECT_NE(decode_swg(*sharpened, off)->triangles.size(), decoded(*sharpened).triangles.size())
+      << "the sharpening must change the count for this test to mean something";
 }
 
 TEST(Parts, EveryPrefixFailsCleanly) {

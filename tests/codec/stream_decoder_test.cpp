@@ -128,6 +128,26 @@ TEST(StreamDecoder, ChunkSizesDoNotMatter) {
   }
 }
 
+// For progress displays: half-way, an announced count that bounds what has arrived (the exact
+// count where it is known, the header's estimate with holes); once done, the exact count.
+TEST(StreamDecoder, AnnouncedTrianglesHalfWayAndAtTheEnd) {
+  for (const Sample& s : samples()) {
+    SCOPED_TRACE(s.name);
+    StreamDecoder d;
+    EXPECT_EQ(d.announced_triangles(), 0u);
+    const size_t half = s.file.size() / 2;
+    ASSERT_TRUE(d.feed(s.file.data(), half).is_ok());
+    EXPECT_GT(d.announced_triangles(), 0u);
+    EXPECT_GE(d.announced_triangles(), d.triangles().size());
+    if (d.expected_triangles() != 0) {
+      EXPECT_EQ(d.announced_triangles(), d.expected_triangles());
+    }
+    ASSERT_TRUE(d.feed(s.file.data() + half, s.file.size() - half).is_ok());
+    ASSERT_TRUE(d.done());
+    EXPECT_EQ(d.announced_triangles(), d.triangles().size());
+  }
+}
+
 TEST(StreamDecoder, HeaderFieldsOnceTheHeaderIsIn) {
   for (const Sample& s : samples()) {
     SCOPED_TRACE(s.name);
