@@ -19,25 +19,6 @@
 namespace sww {
 namespace {
 
-std::vector<uint8_t> lossless_file(const IndexedMesh& mesh) {
-  Result<std::vector<uint8_t>> file = encode_lossless(mesh, {});
-  EXPECT_TRUE(file.is_ok()) << file.status().message();
-  return file.is_ok() ? *file : std::vector<uint8_t>{};
-}
-
-std::vector<uint8_t> swingwrapper_file(const IndexedMesh& mesh, double triangles) {
-  RetileOptions options;
-  options.edge_length = edge_length_for_triangles(mesh, triangles);
-  Result<RetileResult> r = retile(mesh, options);
-  EXPECT_TRUE(r.is_ok()) << r.status().message();
-  if (!r.is_ok()) return {};
-  SwingWrapperEncodeOptions encode;
-  encode.angle_bits = options.angle_bits;
-  Result<std::vector<uint8_t>> file = encode_swingwrapper(*r, encode);
-  EXPECT_TRUE(file.is_ok()) << file.status().message();
-  return file.is_ok() ? *file : std::vector<uint8_t>{};
-}
-
 IndexedMesh decoded(const std::vector<uint8_t>& file) {
   Result<IndexedMesh> mesh = decode_swg(file);
   EXPECT_TRUE(mesh.is_ok()) << mesh.status().message();
@@ -63,8 +44,9 @@ const Sample& sample() {
     Result<IndexedMesh> holes =
         load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), {}, nullptr);
     EXPECT_TRUE(holes.is_ok());
-    out.files = {lossless_file(test::torus(12, 8)), swingwrapper_file(test::sphere(4), 1500),
-                 lossless_file(holes.is_ok() ? *holes : IndexedMesh{})};
+    out.files = {test::lossless_file(test::torus(12, 8)),
+                 test::swingwrapper_file(test::sphere(4), 1500),
+                 test::lossless_file(holes.is_ok() ? *holes : IndexedMesh{})};
     std::vector<PartPayload> parts;
     for (size_t i = 0; i < out.files.size(); ++i) {
       parts.push_back(part(out.files[i], i == 2));

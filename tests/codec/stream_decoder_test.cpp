@@ -32,26 +32,6 @@ IndexedMesh load_asset(const char* name) {
   return mesh.is_ok() ? *mesh : IndexedMesh{};
 }
 
-std::vector<uint8_t> lossless(const IndexedMesh& mesh) {
-  Result<std::vector<uint8_t>> file = encode_lossless(mesh, {});
-  EXPECT_TRUE(file.is_ok()) << file.status().message();
-  return file.is_ok() ? *file : std::vector<uint8_t>{};
-}
-
-std::vector<uint8_t> swingwrapper(const IndexedMesh& mesh, double triangles, HoleMode holes) {
-  RetileOptions options;
-  options.edge_length = edge_length_for_triangles(mesh, triangles);
-  options.holes = holes;
-  Result<RetileResult> r = retile(mesh, options);
-  EXPECT_TRUE(r.is_ok()) << r.status().message();
-  if (!r.is_ok()) return {};
-  SwingWrapperEncodeOptions encode;
-  encode.angle_bits = options.angle_bits;
-  Result<std::vector<uint8_t>> file = encode_swingwrapper(*r, encode);
-  EXPECT_TRUE(file.is_ok()) << file.status().message();
-  return file.is_ok() ? *file : std::vector<uint8_t>{};
-}
-
 struct Sample {
   const char* name;
   std::vector<uint8_t> file;
@@ -64,15 +44,17 @@ const std::vector<Sample>& samples() {
   static const std::vector<Sample> all = [] {
     const IndexedMesh holes = load_asset("sphere_3holes.obj");
     return std::vector<Sample>{
-        {"lossless torus", lossless(load_asset("torus_g1.obj")), ContainerMode::kLossless},
-        {"lossless with holes", lossless(holes), ContainerMode::kLossless},
-        {"lossless two components",
-         lossless(test::merged(test::sphere(2), test::torus(10, 7), {3, 0, 0})),
+        {"lossless torus", test::lossless_file(load_asset("torus_g1.obj")),
          ContainerMode::kLossless},
-        {"swingwrapper sphere", swingwrapper(test::sphere(4), 2000, HoleMode::kAuto),
+        {"lossless with holes", test::lossless_file(holes), ContainerMode::kLossless},
+        {"lossless two components",
+         test::lossless_file(test::merged(test::sphere(2), test::torus(10, 7), {3, 0, 0})),
+         ContainerMode::kLossless},
+        {"swingwrapper sphere", test::swingwrapper_file(test::sphere(4), 2000, HoleMode::kAuto),
          ContainerMode::kSwingWrapper},
-        {"swingwrapper with dummy holes", swingwrapper(holes, 1500, HoleMode::kDummyFans),
-         ContainerMode::kSwingWrapper, true},
+        {"swingwrapper with dummy holes",
+         test::swingwrapper_file(holes, 1500, HoleMode::kDummyFans), ContainerMode::kSwingWrapper,
+         true},
     };
   }();
   return all;
@@ -242,11 +224,13 @@ TEST(StreamDecoder, ExpectedTrianglesIsTheFinishedCountOnceKnown) {
     bool known_from_header;
   };
   const std::vector<Case> cases = {
-      {"open, dummy-vertex fans", swingwrapper(open, 1500, HoleMode::kDummyFans),
+      {"open, dummy-vertex fans", test::swingwrapper_file(open, 1500, HoleMode::kDummyFans),
        SharpenMode::kAuto, false},
-      {"open, patches", swingwrapper(open, 1500, HoleMode::kPatches), SharpenMode::kAuto, false},
-      {"closed", swingwrapper(test::sphere(4), 1500, HoleMode::kAuto), SharpenMode::kOff, true},
-      {"closed, sharpened", swingwrapper(test::grid_cube(4), 800, HoleMode::kAuto),
+      {"open, patches", test::swingwrapper_file(open, 1500, HoleMode::kPatches), SharpenMode::kAuto,
+       false},
+      {"closed", test::swingwrapper_file(test::sphere(4), 1500, HoleMode::kAuto), SharpenMode::kOff,
+       true},
+      {"closed, sharpened", test::swingwrapper_file(test::grid_cube(4), 800, HoleMode::kAuto),
        SharpenMode::kOn, false},
   };
   for (const Case& c : cases) {
@@ -307,7 +291,7 @@ TEST(StreamDecoder, LabelsAreTheRetilersClersLabels) {
   ASSERT_TRUE(d.done());
   EXPECT_EQ(d.labels(), expected);
   StreamDecoder lossless_decoder;
-  const std::vector<uint8_t> lossless_file = lossless(test::sphere(2));
+  const std::vector<uint8_t> lossless_file = test::lossless_file(test::sphere(2));
   ASSERT_TRUE(lossless_decoder.feed(lossless_file.data(), lossless_file.size()).is_ok());
   EXPECT_TRUE(lossless_decoder.labels().empty()) << "lossless files keep no labels";
 }

@@ -9,6 +9,9 @@
 
 #include "bitstream/container.h"
 #include "bitstream/crc32.h"
+#include "codec/lossless_codec.h"
+#include "codec/swingwrapper_codec.h"
+#include "retile/retiler.h"
 
 namespace sww::test {
 
@@ -37,6 +40,30 @@ inline std::vector<uint8_t> rewrap(ContainerMode mode, const std::vector<uint8_t
   std::vector<uint8_t> file = wrap_container(mode, payload);
   file[4] = version;
   return with_valid_crc(std::move(file));
+}
+
+// A lossless file of `mesh` with the default options (empty, with a test failure, on error).
+inline std::vector<uint8_t> lossless_file(const IndexedMesh& mesh) {
+  Result<std::vector<uint8_t>> file = encode_lossless(mesh, {});
+  EXPECT_TRUE(file.is_ok()) << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
+}
+
+// A SwingWrapper file of `mesh` retiled to about `triangles` triangles (empty, with a test
+// failure, on error).
+inline std::vector<uint8_t> swingwrapper_file(const IndexedMesh& mesh, double triangles,
+                                              HoleMode holes = HoleMode::kAuto) {
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(mesh, triangles);
+  options.holes = holes;
+  Result<RetileResult> r = retile(mesh, options);
+  EXPECT_TRUE(r.is_ok()) << r.status().message();
+  if (!r.is_ok()) return {};
+  SwingWrapperEncodeOptions encode;
+  encode.angle_bits = options.angle_bits;
+  Result<std::vector<uint8_t>> file = encode_swingwrapper(*r, encode);
+  EXPECT_TRUE(file.is_ok()) << file.status().message();
+  return file.is_ok() ? *file : std::vector<uint8_t>{};
 }
 
 }  // namespace sww::test
