@@ -4,10 +4,11 @@
 // exactly these bytes.
 //
 // A deliberate format or encoder change updates the golden values below in the same commit
-// (print them with --gtest_also_run_disabled_tests --gtest_filter=*PrintGolden*).
+// (a failing golden check prints the new size and CRC).
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "bitstream/crc32.h"
 #include "mesh/mesh_io.h"
@@ -49,7 +50,7 @@ uint32_t crc(const std::vector<uint8_t>& bytes) {
 }
 
 // Golden values: size and CRC-32 of each whole file. A format change updates them in the same
-// commit (print them with the disabled PrintGolden test).
+// commit (a failing check prints the new ones).
 constexpr size_t kTorusSize = 2151;
 constexpr uint32_t kTorusCrc = 0xB95DF2BEu;
 constexpr size_t kSphereQ16Size = 1234;
@@ -72,32 +73,32 @@ TEST(Determinism, SwingWrapperSameBytesOnEveryRun) {
   EXPECT_EQ(first, test::small_swingwrapper_file());
 }
 
+// "size 0xCRC" of a file, which a failing golden check prints: the values to pin after an
+// intended format change.
+std::string golden(const std::vector<uint8_t>& file) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%zu 0x%08X", file.size(), crc(file));
+  return text;
+}
+
 TEST(Determinism, LosslessGoldenBytesInEveryBuild) {
   const Encoded e = encode_fixed_inputs();
-  EXPECT_EQ(e.lossless_torus.size(), kTorusSize);
-  EXPECT_EQ(crc(e.lossless_torus), kTorusCrc);
-  EXPECT_EQ(e.lossless_q16.size(), kSphereQ16Size);
-  EXPECT_EQ(crc(e.lossless_q16), kSphereQ16Crc);
+  EXPECT_EQ(e.lossless_torus.size(), kTorusSize) << golden(e.lossless_torus);
+  EXPECT_EQ(crc(e.lossless_torus), kTorusCrc) << golden(e.lossless_torus);
+  EXPECT_EQ(e.lossless_q16.size(), kSphereQ16Size) << golden(e.lossless_q16);
+  EXPECT_EQ(crc(e.lossless_q16), kSphereQ16Crc) << golden(e.lossless_q16);
   // The dummy vertices and fans that close the holes are part of the stream.
-  EXPECT_EQ(e.lossless_holes.size(), kHolesSize);
-  EXPECT_EQ(crc(e.lossless_holes), kHolesCrc);
+  EXPECT_EQ(e.lossless_holes.size(), kHolesSize) << golden(e.lossless_holes);
+  EXPECT_EQ(crc(e.lossless_holes), kHolesCrc) << golden(e.lossless_holes);
 }
 
 TEST(Determinism, SwingWrapperGoldenBytesInEveryBuild) {
   if (kSwingWrapperSize == 0) GTEST_SKIP() << "SwingWrapper golden values not pinned yet";
   const std::vector<uint8_t> file = test::small_swingwrapper_file();
   EXPECT_EQ(file.size(), kSwingWrapperSize)
-      << "the SwingWrapper encoder or retiler output changed: update the golden values";
-  EXPECT_EQ(crc(file), kSwingWrapperCrc);
-}
-
-TEST(Determinism, DISABLED_PrintGolden) {
-  const Encoded e = encode_fixed_inputs();
-  const std::vector<uint8_t> sw = test::small_swingwrapper_file();
-  std::printf(
-      "torus %zu 0x%08X\nsphere_q16 %zu 0x%08X\nholes %zu 0x%08X\nswingwrapper %zu 0x%08X\n",
-      e.lossless_torus.size(), crc(e.lossless_torus), e.lossless_q16.size(), crc(e.lossless_q16),
-      e.lossless_holes.size(), crc(e.lossless_holes), sw.size(), crc(sw));
+      << "the SwingWrapper encoder or retiler output changed: update the golden values to "
+      << golden(file);
+  EXPECT_EQ(crc(file), kSwingWrapperCrc) << golden(file);
 }
 
 }  // namespace
