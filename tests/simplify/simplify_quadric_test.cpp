@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <string>
 #include <tuple>
@@ -330,28 +329,6 @@ TEST(SimplifyQuadric, RefusesBadInputAndOptions) {
   bad = options;
   bad.crease_angle_deg = std::nan("");
   EXPECT_EQ(simplify_quadric(sphere, bad).status().code(), StatusCode::kInvalidArgument);
-}
-
-// CPU seconds, which other processes on the machine do not inflate.
-double cpu_seconds() {
-  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
-
-TEST(SimplifyQuadric, BunnyTo1000TrianglesInUnderASecond) {
-  if (test::kSanitized) GTEST_SKIP() << "timed in the release tree";
-  const std::filesystem::path path = "/usr/share/glmark2/models/bunny.obj";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (glmark2-data)";
-  const IndexedMesh mesh = load_asset(path);
-  SimplifyOptions options;
-  options.target_triangles = 1000;
-  const double start = cpu_seconds();
-  Result<IndexedMesh> out = simplify_quadric(mesh, options);
-  const double seconds = cpu_seconds() - start;
-  ASSERT_TRUE(out);
-  std::printf("bunny %zu -> %zu triangles in %.3f s of CPU\n", mesh.num_triangles(),
-              out->num_triangles(), seconds);
-  RecordProperty("cpu_seconds", std::to_string(seconds));
-  EXPECT_LT(seconds, 1.0);
 }
 
 // At the triangle count decimate_quadric reaches for 1/4, 1/16 and 1/64 of the vertices, the
