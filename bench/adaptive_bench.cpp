@@ -73,12 +73,10 @@ std::vector<Variant> variants() {
   v.push_back({"estimator smoothed", o});
   o.exponent = sww::SizingExponent::kSixth;
   v.push_back({"smoothed, exponent -1/6", o});
-  // The signalled variants (their codes aim at M's own curvature; retile() centres them).
+  // The signalled variant (its codes aim at M's own curvature; retile() centres it).
   o = base;
   o.signal = sww::SizingSignal::kCodes;
   v.push_back({"codes", o});
-  o.signal = sww::SizingSignal::kCombined;
-  v.push_back({"combined (derived + codes)", o});
   o = base;
   o.signal = sww::SizingSignal::kDerivedSteps;
   v.push_back({"steps", o});
@@ -90,8 +88,6 @@ std::vector<Variant> variants() {
   v.push_back({"matched angles", o});
   o.signal = sww::SizingSignal::kCodes;
   v.push_back({"codes, matched angles", o});
-  o.signal = sww::SizingSignal::kCombined;
-  v.push_back({"combined, matched angles", o});
   // SWW_VARIANTS=a,b keeps the variants whose name contains one of them.
   const char* only = std::getenv("SWW_VARIANTS");
   if (only == nullptr || *only == '\0') return v;

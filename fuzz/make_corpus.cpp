@@ -169,9 +169,8 @@ int main(int argc, char** argv) {
   SizingOptions derived;
   derived.strength = 1;
   ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, derived);
-  // The combined codes with matched angle steps, and the steps signal.
-  ok &= add_swingwrapper(out, "ellipsoid_L02_combined_matched.swg", test::flattened_sphere(4, 0.3),
-                         0.2, adaptive(SizingSignal::kCombined, true));
+  // The steps signal. ellipsoid_L02_combined_matched.swg, the same ellipsoid with the combined
+  // signal (rule signal 2, retired), stays committed: a file the decoder refuses by its header.
   ok &= add_swingwrapper(out, "ellipsoid_L02_steps.swg", test::flattened_sphere(4, 0.3), 0.2,
                          adaptive(SizingSignal::kDerivedSteps));
   ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, {}, 80);

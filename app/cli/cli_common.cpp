@@ -32,8 +32,8 @@ namespace {
 // Every sizing signal by its name (geometry/sizing.h).
 std::map<std::string, SizingSignal> signal_names() {
   std::map<std::string, SizingSignal> names;
-  for (SizingSignal s : {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kCombined,
-                         SizingSignal::kDerivedSteps}) {
+  for (SizingSignal s :
+       {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kDerivedSteps}) {
     names[sizing_signal_name(s)] = s;
   }
   return names;
@@ -56,9 +56,8 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
   cmd->add_option("--adapt-signal", adapt->signal,
                   "With --adapt: where L_g comes from: derived (from the decoded curvature, no "
                   "side information) or codes (the encoder sends one code per vertex, -1, 0 or "
-                  "+1 grading steps, chosen from the input's own curvature) or combined (the "
-                  "derived length corrected by such codes) or steps (derived, in whole grading "
-                  "steps)")
+                  "+1 grading steps, chosen from the input's own curvature) or steps (derived, in "
+                  "whole grading steps)")
       ->transform(CLI::CheckedTransformer(signal_names(), CLI::ignore_case))
       ->capture_default_str();
   cmd->add_option("--adapt-angles", adapt->match_angle_step,

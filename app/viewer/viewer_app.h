@@ -184,7 +184,7 @@ class ViewerApp {
   bool auto_angle_bits_ = true;
   int angle_bits_ = 8;
   float adapt_strength_ = 0.0f;  // 0: uniform L
-  int adapt_signal_ = 0;         // SizingSignal: 0 derived, 1 codes, 2 combined, 3 steps
+  int adapt_signal_ = 0;         // SizingSignal: 0 derived, 1 codes, 3 steps
   bool adapt_matched_angles_ = false;
   bool auto_lift_ = true;
   // Show M' sharpened as the file says (the decoder's default); false: unsharpened. A view

@@ -82,7 +82,7 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
     options->adapt_strength = *strength;
   } else if (flag == "--adapt-signal") {
     if (!sizing_signal_from_name(value, &options->adapt_signal)) {
-      return bad_value(flag, "derived, codes, combined or steps", value);
+      return bad_value(flag, "derived, codes or steps", value);
     }
   } else if (flag == "--adapt-angles") {
     if (value != "fixed" && value != "matched") return bad_value(flag, "fixed or matched", value);
@@ -167,8 +167,8 @@ std::string viewer_usage() {
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
          "  --adapt S               adaptive edge length, strength 0..1 (default 0: uniform L)\n"
-         "  --adapt-signal derived|codes|combined|steps  L_g derived by the decoder, sent as "
-         "codes, both, or derived in whole steps\n"
+         "  --adapt-signal derived|codes|steps  L_g derived by the decoder, sent as codes, or "
+         "derived in whole steps\n"
          "  --adapt-angles fixed|matched  each angle's step fixed or matched to L_g\n"
          "  --lift auto|off         fit the decoder's lift to the input (default) or none\n"
          "  --sharpen auto|off      show M' sharpened as the file says (default) or unsharpened\n"

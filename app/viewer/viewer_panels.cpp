@@ -266,9 +266,14 @@ bool ViewerApp::panel_retile_adaptivity() {
   }
   ImGui::BeginDisabled(adapt_strength_ <= 0.0f);
   static const char* const kSignals[] = {"derived (no side info)", "codes (one per C vertex)",
-                                         "combined (derived + codes)",
                                          "steps (derived, whole steps)"};
-  changed |= ImGui::Combo("L_g signal", &adapt_signal_, kSignals, IM_ARRAYSIZE(kSignals));
+  static const SizingSignal kSignalValues[] = {SizingSignal::kDerived, SizingSignal::kCodes,
+                                               SizingSignal::kDerivedSteps};
+  int signal = adapt_signal_ == static_cast<int>(SizingSignal::kDerivedSteps) ? 2 : adapt_signal_;
+  if (ImGui::Combo("L_g signal", &signal, kSignals, IM_ARRAYSIZE(kSignals))) {
+    adapt_signal_ = static_cast<int>(kSignalValues[signal]);
+    changed = true;
+  }
   changed |= ImGui::Checkbox("angle step matched to L_g", &adapt_matched_angles_);
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("one angle bit more where L_g >= 1.19 L, one fewer where L_g <= 0.84 L");

@@ -18,7 +18,8 @@
 //           and bit 3: an adaptive edge length (geometry/sizing.h) whose five bytes follow
 //   u8      angle bits k (kMinAngleBits..kMaxAngleBits), and bit 7: a lift strength follows,
 //           bit 6: a sharpening code follows, bit 5: a denoising code follows
-//   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule]
+//   [5 x u8 with format bit 3: SizingParams strength, range, reference, grading, rule; the
+//           rule's signal value 2, the retired combined field, is refused]
 //   [u8 with angle-bits bit 7: the lift strength code 1..255 (geometry/lift.h), applied to
 //           the decoded positions once the last face is in]
 //   [u8 with angle-bits bit 6: the sharpening code (sharpen/sharpen.h): from format version 3
@@ -31,7 +32,7 @@
 //     first vertices   9 x 32 direct bits: the float32 bit patterns of x, y, z of its three
 //                      first vertices (the retiler rounded them to float)
 //     per further face the clers symbol (a 3-bit tree per context), then
-//       C   with a signalled sizing field (SizingSignal kCodes, kCombined), its code first
+//       C   with a signalled sizing field (SizingSignal::kCodes), its code first
 //           (0..2 for -1..1, context: the previous code), which sets L_g and the tip's height;
 //           then the angle code's residual against the prediction, modulo 2^k (2^(k +- 1) at
 //           gates whose bits matched_angle_bits() moves), as a signed integer (zero flag = "the

@@ -32,6 +32,10 @@ constexpr double kCodeDeadZone = 0.8;
 // kSmoothed: what a gate vertex inherited weighs as much as this many decoded edges.
 constexpr double kInheritedWeight = 4;
 
+// The signals by their value in the rule; 2 (combined) is retired.
+constexpr const char* kSignalNames[] = {"derived", "codes", "combined", "steps"};
+constexpr bool kSignalSupported[] = {true, true, false, true};
+
 uint64_t key_of(uint32_t a, uint32_t b) {
   return a < b ? (uint64_t{a} << 32) | b : (uint64_t{b} << 32) | a;
 }
@@ -64,14 +68,14 @@ Status check_sizing_params(const SizingParams& p, StatusCode code) {
   if (exponent > 2 || estimator > 2 || (p.rule & 0x80) != 0) {
     return Status(code, "sizing rule " + std::to_string(p.rule) + " is unknown");
   }
+  const auto signal = static_cast<size_t>((p.rule >> 4) & 3);
+  if (!kSignalSupported[signal]) {
+    return Status(StatusCode::kUnsupported, std::string("sizing signal '") + kSignalNames[signal] +
+                                                "' (" + std::to_string(signal) +
+                                                ") is no longer supported");
+  }
   return Status::ok();
 }
-
-namespace {
-
-constexpr const char* kSignalNames[] = {"derived", "codes", "combined", "steps"};
-
-}  // namespace
 
 const char* sizing_signal_name(SizingSignal signal) {
   return kSignalNames[static_cast<size_t>(signal) & 3];
@@ -79,7 +83,7 @@ const char* sizing_signal_name(SizingSignal signal) {
 
 bool sizing_signal_from_name(const std::string& name, SizingSignal* signal) {
   for (size_t i = 0; i < 4; ++i) {
-    if (name == kSignalNames[i]) {
+    if (kSignalSupported[i] && name == kSignalNames[i]) {
       *signal = static_cast<SizingSignal>(i);
       return true;
     }
@@ -263,18 +267,14 @@ double SizingField::estimate(uint32_t a, uint32_t b, uint32_t behind) const {
 }
 
 double SizingField::target_length(double x) const {
-  return target_length(x, reference_);
-}
-
-double SizingField::target_length(double x, double reference) const {
-  const double y = std::clamp(x / reference, 1 / kMaxRatio, kMaxRatio);
+  const double y = std::clamp(x / reference_, 1 / kMaxRatio, kMaxRatio);
   const double ratio = field_ratio(y, static_cast<SizingExponent>(params_.rule & 3));
   return edge_length_ * (1 + strength_ * (ratio - 1));
 }
 
 double SizingField::gate_length(uint32_t a, uint32_t b, uint32_t behind) {
   if (!params_.enabled()) return edge_length_;
-  if (params_.signalled() && !params_.combined()) return base_length(a, b);
+  if (params_.signalled()) return base_length(a, b);
   // The neighbours' lengths: the field moves from them by at most the grading factor.
   const double base = (vertex_length(a) + vertex_length(b)) / 2;
   double length = base;

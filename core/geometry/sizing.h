@@ -42,7 +42,9 @@ enum class SizingEstimator : uint8_t {
   kSmoothed = 2,
 };
 
-// Where L_g comes from.
+// Where L_g comes from. Value 2 was "combined", the derived field corrected by such codes; it
+// lost to the uniform L at equal bytes on every model measured and is gone:
+// check_sizing_params() refuses it by name.
 enum class SizingSignal : uint8_t {
   kDerived = 0,  // the decoded curvature estimate, graded and clamped (no side information)
   // A code per C vertex: L_g = (the gate vertices' mean length) · g^code for code -1, 0 or +1,
@@ -50,11 +52,6 @@ enum class SizingSignal : uint8_t {
   // (retile/surface_curvature.h) towards the field h ∝ κ^-e; the decoder reads it before the
   // angle. The rule's exponent applies; its estimator is not used.
   kCodes = 1,
-  // The derived field corrected by a code per C vertex: L_g = (the kDerived length) · g^code,
-  // clamped to the range; the encoder picks each code as for kCodes, from M's own curvature
-  // (centred on M's median, which only the encoder needs), and the header's reference centres
-  // the derived part as for kDerived.
-  kCombined = 2,
   // The derived field in grading steps, with no side information: L_g is the gate vertices'
   // mean length, or one grading step shorter or longer when the decoded estimate's target lies
   // more than 0.8 steps away (the encoder's rule for kCodes, on the decoded curvature): where
@@ -62,9 +59,10 @@ enum class SizingSignal : uint8_t {
   kDerivedSteps = 3,
 };
 
-// A signal's name for options and reports: "derived", "codes", "combined" or "steps".
+// A signal's name for options and reports: "derived", "codes" or "steps" (and "combined" for
+// the retired value 2, in the message that refuses it).
 const char* sizing_signal_name(SizingSignal signal);
-// The signal of a name sizing_signal_name() gives; false for any other.
+// The supported signal of a name sizing_signal_name() gives; false for any other.
 bool sizing_signal_from_name(const std::string& name, SizingSignal* signal);
 
 // The field's parameters as the stream carries them, one byte each.
@@ -81,12 +79,8 @@ struct SizingParams {
   SizingSignal signal() const {
     return enabled() ? static_cast<SizingSignal>((rule >> 4) & 3) : SizingSignal::kDerived;
   }
-  // Whether the stream carries a code per C vertex (kCodes or kCombined).
-  bool signalled() const {
-    return signal() == SizingSignal::kCodes || signal() == SizingSignal::kCombined;
-  }
-  // Whether those codes correct the derived field (kCombined) rather than the neighbours' mean.
-  bool combined() const { return signal() == SizingSignal::kCombined; }
+  // Whether the stream carries a code per C vertex (kCodes).
+  bool signalled() const { return signal() == SizingSignal::kCodes; }
   // Whether L_g moves in whole grading steps from the derived estimate (kDerivedSteps).
   bool derived_steps() const { return signal() == SizingSignal::kDerivedSteps; }
   // Whether each C vertex's angle bits follow its L_g (matched_angle_bits()).
@@ -124,7 +118,8 @@ class GateQuantizers {
   std::vector<AngleQuantizer> q_;
 };
 
-// kCorruptData (or `code`) naming the first field out of range; strength 0 is always valid.
+// kCorruptData (or `code`) naming the first field out of range, kUnsupported naming the
+// retired signal 2 (combined); strength 0 is always valid.
 Status check_sizing_params(const SizingParams& params, StatusCode code = StatusCode::kCorruptData);
 
 // The options' values as header codes (rounded; strength in 1/100, range in 1/10, the
@@ -135,10 +130,7 @@ struct SizingOptions {
   double range = 2;                // 1.1..8
   double grading = 1.25;           // 1.016..2
   double reference_curvature = 0;  // > 0
-  // kCombined: the curvature of M that its codes' target is centred on (the encoder's alone;
-  // not in the header). 0: reference_curvature.
-  double code_reference_curvature = 0;
-  bool match_angle_step = false;  // SizingParams::matched_angles()
+  bool match_angle_step = false;   // SizingParams::matched_angles()
   SizingExponent exponent = SizingExponent::kThird;
   SizingEstimator estimator = SizingEstimator::kGateAndBehind;
   SizingSignal signal = SizingSignal::kDerived;
@@ -180,11 +172,9 @@ class SizingField {
   // The field's target for an estimate x = (κ L)²: L (1 + s ((x / x_ref)^(-e/2) - 1)), before
   // grading and clamping.
   double target_length(double x) const;
-  // The same for a reference x_ref of the encoder's own (kCombined's codes).
-  double target_length(double x, double reference) const;
-  // kCodes: the gate vertices' mean length, clamped to the range (L_g for code 0). With codes,
-  // gate_length() is the base that a code in -1..1 moves by grading steps: base_length() with
-  // kCodes, the derived length with kCombined; coded_length() is L_g for a code.
+  // kCodes: the gate vertices' mean length, clamped to the range (L_g for code 0), which is
+  // what gate_length() gives and a code in -1..1 moves by grading steps; coded_length() is L_g
+  // for a code.
   double base_length(uint32_t a, uint32_t b) const;
   double coded_length(double base, int code) const;
   // The code for a target length: ±1 when the target is more than 0.8 grading steps above or

@@ -61,8 +61,6 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
   if (sizing_params_.signalled()) {
     curvature_ = std::make_unique<SurfaceCurvature>(surface_mesh, real_vertices,
                                                     options.edge_length, options.edge_length);
-    const double kl = options.adapt.code_reference_curvature * options.edge_length;
-    if (sizing_params_.combined() && kl > 0) code_reference_ = kl * kl;
   }
 }
 
@@ -187,9 +185,7 @@ void Growth::size_gate(const ActiveBoundary::Gate& gate) {
   if (curvature_) {
     // The signalled field: the code towards M's own curvature at the gate's midpoint.
     const double at = curvature_->at((grown_.positions[gate.a] + grown_.positions[gate.b]) / 2.0);
-    const double target = code_reference_ > 0 ? sizing_.target_length(at, code_reference_)
-                                              : sizing_.target_length(at);
-    pending_code_ = at >= 0 ? sizing_.code_for(l, target) : 0;
+    pending_code_ = at >= 0 ? sizing_.code_for(l, sizing_.target_length(at)) : 0;
     l = sizing_.coded_length(l, pending_code_);
   }
   scale_.edge_length = l;

@@ -172,7 +172,6 @@ class Growth {
   // The signalled sizing field: M's curvature at scale L, and the code of the current gate.
   std::unique_ptr<SurfaceCurvature> curvature_;
   int pending_code_ = 0;
-  double code_reference_ = 0;  // kCombined: x_ref of its codes' target (M's own), else 0
   SearchScratch scratch_;
   Scale scale_;    // the current gate's lengths, read by the pieces
   Scale uniform_;  // the uniform L, once the first component has fixed it

@@ -108,14 +108,8 @@ double median_curvature(const RetileResult& uniform) {
 Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
                             RetileFailure* failure) {
   if (options.adapt.strength == 0) return retile_with(mesh, options, failure);
+  if (options.adapt.reference_curvature > 0) return retile_with(mesh, options, failure);
   RetileOptions adaptive = options;
-  if (options.adapt.signal == SizingSignal::kCombined &&
-      !(options.adapt.code_reference_curvature > 0)) {
-    // Its codes aim at M's own curvature at scale L, centred on M's median as kCodes is.
-    adaptive.adapt.code_reference_curvature =
-        retiling::median_surface_curvature(mesh, options.edge_length);
-  }
-  if (options.adapt.reference_curvature > 0) return retile_with(mesh, adaptive, failure);
   if (options.adapt.signal == SizingSignal::kCodes) {
     // The signalled field is centred on M's own curvature; flat M: nothing to adapt to.
     adaptive.adapt.reference_curvature =

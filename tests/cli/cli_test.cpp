@@ -134,7 +134,7 @@ TEST_F(Cli, CornerClosingCanBeTurnedOff) {
 // --adapt-signal names the field's source in encode's and info's --json, and each file decodes.
 TEST_F(Cli, AdaptSignalIsReported) {
   const std::string in = asset("torus_g2.obj");
-  for (const char* signal : {"derived", "codes", "combined", "steps"}) {
+  for (const char* signal : {"derived", "codes", "steps"}) {
     CliRun r = run("encode " + in + " -o " + tmp("a.swg") + " --size 1500 --json --adapt 1 " +
                    "--adapt-signal " + signal);
     ASSERT_EQ(r.exit_code, 0) << signal << ": " << r.err;
@@ -148,10 +148,24 @@ TEST_F(Cli, AdaptSignalIsReported) {
     CliRun d = run("decode " + tmp("a.swg") + " -o " + tmp("a.obj"));
     EXPECT_EQ(d.exit_code, 0) << signal << ": " << d.err;
   }
-  CliRun bad = run("retile " + in + " -o " + tmp("a.obj") + " --triangles 900 --adapt 1 " +
-                   "--adapt-signal both");
-  EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.err.find("--adapt-signal"), std::string::npos) << bad.err;
+  // An unknown name, and the retired combined field.
+  for (const char* signal : {"both", "combined"}) {
+    CliRun bad = run("retile " + in + " -o " + tmp("a.obj") + " --triangles 900 --adapt 1 " +
+                     "--adapt-signal " + signal);
+    EXPECT_NE(bad.exit_code, 0) << signal;
+    EXPECT_NE(bad.err.find("--adapt-signal"), std::string::npos) << bad.err;
+  }
+  // A file written with it (a committed fuzz seed) is refused, naming the signal.
+  const std::string combined = (sww::test::assets_dir().parent_path() / "tests" / "fuzz_corpus" /
+                                "fuzz_decode_swg" / "ellipsoid_L02_combined_matched.swg")
+                                   .string();
+  for (const std::string& command :
+       {"info " + combined, "decode " + combined + " -o " + tmp("c.obj")}) {
+    CliRun r = run(command);
+    EXPECT_NE(r.exit_code, 0) << command;
+    EXPECT_NE(r.err.find("sizing signal 'combined' (2) is no longer supported"), std::string::npos)
+        << r.err;
+  }
 }
 
 // A --largest search that finds no workable L stops at a bounded finest L (not at L / 1024,

@@ -442,14 +442,25 @@ void expect_streams_like_whole(const std::vector<uint8_t>& file) {
 
 // The fuzzers' corpora of whole files: the valid files of fuzz_decode_swg, and those of
 // fuzz_stream_chunks (4 bytes of chunk seed first, then a file whose CRC the fuzzer fixes),
-// among them the input of a fixed bug (a header promising gigabytes that never come).
+// among them the input of a fixed bug (a header promising gigabytes that never come). One seed
+// was written with the retired combined sizing signal: both decoders refuse it by its header.
 TEST(StreamDecoder, FuzzCorpusDecodesAlikeWholeAndStreamed) {
   const std::filesystem::path corpus = test::assets_dir().parent_path() / "tests" / "fuzz_corpus";
   size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(corpus / "fuzz_decode_swg")) {
     SCOPED_TRACE(entry.path().string());
     const std::vector<uint8_t> file = read_file(entry.path());
-    ASSERT_TRUE(decode_swg(file).is_ok());
+    Result<IndexedMesh> whole = decode_swg(file);
+    if (entry.path().filename() == "ellipsoid_L02_combined_matched.swg") {
+      ASSERT_FALSE(whole.is_ok());
+      EXPECT_EQ(whole.status().code(), StatusCode::kUnsupported);
+      EXPECT_EQ(whole.status().message(),
+                "swingwrapper: header: sizing signal 'combined' (2) is no longer supported");
+      StreamDecoder d;
+      EXPECT_EQ(d.feed(file.data(), file.size()).message(), whole.status().message());
+    } else {
+      ASSERT_TRUE(whole.is_ok()) << whole.status().message();
+    }
     expect_streams_like_whole(file);
     ++files;
   }

@@ -446,29 +446,6 @@ TEST(SwingWrapperAdaptive, SignalledCodesRoundTripBitForBit) {
   }
 }
 
-// The combined variant: the derived field, corrected by one code per C vertex towards M's own
-// curvature. The decoder derives the same field and applies the same codes.
-TEST(SwingWrapperAdaptive, CombinedCodesCorrectTheDerivedFieldBitForBit) {
-  Result<RetileResult> derived = retile_ellipsoid(SizingSignal::kDerived);
-  Result<RetileResult> r = retile_ellipsoid(SizingSignal::kCombined);
-  ASSERT_TRUE(derived.is_ok()) << derived.status().message();
-  ASSERT_TRUE(r.is_ok()) << r.status().message();
-  ASSERT_TRUE(r->sizing.combined());
-  EXPECT_STREQ(r->sizing.signal_name(), "combined");
-  EXPECT_EQ(r->reference_curvature, derived->reference_curvature);  // the same centre
-  ASSERT_EQ(r->sizing_codes.size(), r->angle_codes.size());
-  size_t moves = 0;
-  for (int8_t code : r->sizing_codes) moves += code != 0 ? 1 : 0;
-  EXPECT_GT(moves, 10u) << "the derived estimate misses M's curvature in places";
-  EXPECT_LT(moves, r->sizing_codes.size() / 2);
-  EXPECT_NE(r->c_lengths, derived->c_lengths);
-  expect_round_trip(*r);
-  SwingWrapperEncodeStats stats;
-  const std::vector<uint8_t> file = encode_or_die(*r, {}, &stats);
-  EXPECT_GT(stats.sizing_bytes, 0u);
-  expect_streams_byte_by_byte(file);
-}
-
 // The derived field in whole grading steps: no side information, and the decoder takes the same
 // steps.
 TEST(SwingWrapperAdaptive, DerivedStepsRoundTripBitForBit) {
@@ -497,7 +474,7 @@ TEST(SwingWrapperAdaptive, DerivedStepsRoundTripBitForBit) {
 // on both sides alike, with each of the three signals.
 TEST(SwingWrapperAdaptive, MatchedAngleStepRoundTripsBitForBit) {
   for (SizingSignal signal :
-       {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kCombined}) {
+       {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kDerivedSteps}) {
     // A range of 3: L_g reaches past 2^(1/4) L either way.
     Result<RetileResult> fixed = retile_ellipsoid(signal, false, 3);
     Result<RetileResult> r = retile_ellipsoid(signal, true, 3);
@@ -562,6 +539,15 @@ TEST(SwingWrapperAdaptive, HeaderRejectsBadParameters) {
   }
   EXPECT_EQ(decode_swg(rewrap(file, 3, 5)).status().message(),
             "swingwrapper: header: sizing range must be in 11..80, got 5");
+  // The retired combined field (rule signal 2) is refused by name, with or without matched
+  // angles.
+  for (uint8_t rule : {0x20, 0x60}) {
+    Result<IndexedMesh> decoded = decode_swg(rewrap(file, 6, rule));
+    ASSERT_FALSE(decoded.is_ok()) << int{rule};
+    EXPECT_EQ(decoded.status().code(), StatusCode::kUnsupported);
+    EXPECT_EQ(decoded.status().message(),
+              "swingwrapper: header: sizing signal 'combined' (2) is no longer supported");
+  }
   // A retiling whose parameters are out of range is refused by the encoder.
   RetileResult bad = *r;
   bad.sizing.range = 200;

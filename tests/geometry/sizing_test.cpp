@@ -56,7 +56,11 @@ TEST(Sizing, ParamsOutOfRangeAreRejected) {
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 0; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.grading = 65; }).code(), StatusCode::kCorruptData);
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 3; }).code(), StatusCode::kCorruptData);
-  EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x20; }).is_ok());  // kCombined
+  EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x10; }).is_ok());  // kCodes
+  // The retired combined signal, by name.
+  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x20; }).code(), StatusCode::kUnsupported);
+  EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x20; }).message(),
+            "sizing signal 'combined' (2) is no longer supported");
   EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x30; }).is_ok());  // kDerivedSteps
   EXPECT_TRUE(with([](SizingParams& p) { p.rule = 0x40; }).is_ok());  // matched angles
   EXPECT_EQ(with([](SizingParams& p) { p.rule = 0x80; }).code(), StatusCode::kCorruptData);

@@ -51,10 +51,12 @@ TEST(ViewerOptions, ParsesTheAdaptiveEdgeLengthAndTheLift) {
   EXPECT_FALSE(options->auto_lift);
   EXPECT_FALSE(options->sharpen);
   EXPECT_TRUE(options->error_on_input);
-  options = parse_viewer_options({"--adapt-signal", "combined", "--adapt-angles", "matched"});
+  options = parse_viewer_options({"--adapt-signal", "steps", "--adapt-angles", "matched"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();
-  EXPECT_EQ(options->adapt_signal, SizingSignal::kCombined);
+  EXPECT_EQ(options->adapt_signal, SizingSignal::kDerivedSteps);
   EXPECT_TRUE(options->adapt_matched_angles);
+  // The retired combined field is no option any more.
+  EXPECT_FALSE(parse_viewer_options({"--adapt-signal", "combined"}).is_ok());
   EXPECT_FALSE(parse_viewer_options({"--adapt-angles", "on"}).is_ok());
   options = parse_viewer_options({"--view", "lg"});
   ASSERT_TRUE(options.is_ok()) << options.status().message();

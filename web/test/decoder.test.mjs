@@ -72,11 +72,20 @@ function randomChunks(seed) {
 }
 
 const goldens = goldenFiles();
+// Seeds that both decoders refuse: written with a sizing signal since retired.
+const refused = new Map([
+  ['ellipsoid_L02_combined_matched.swg', "sizing signal 'combined' (2) is no longer supported"],
+]);
 
 test('the committed .swg files decode bit for bit as natively', async () => {
   assert.ok(goldens.length >= 8, `only ${goldens.length} golden files`);
   for (const g of goldens) {
     const got = await expectSameWhole(g.bytes, g.name);
+    if (refused.has(g.name)) {
+      assert.equal(got, null, `${g.name}: refused`);
+      assert.ok(nativeDump(g.bytes).json.message.endsWith(refused.get(g.name)), `${g.name}: message`);
+      continue;
+    }
     assert.ok(got && got.indices.length > 0, `${g.name}: decodes to triangles`);
   }
 });
