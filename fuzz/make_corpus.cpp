@@ -169,10 +169,13 @@ int main(int argc, char** argv) {
   SizingOptions derived;
   derived.strength = 1;
   ok &= add_swingwrapper(out, "sphere3_L04_adapt.swg", test::sphere(3), 0.4, derived);
-  // The steps signal. ellipsoid_L02_combined_matched.swg, the same ellipsoid with the combined
-  // signal (rule signal 2, retired), stays committed: a file the decoder refuses by its header.
+  // The steps signal, and the derived field with matched angle steps.
+  // ellipsoid_L02_combined_matched.swg, the same ellipsoid with the combined signal (rule
+  // signal 2, retired), stays committed: a file the decoder refuses by its header.
   ok &= add_swingwrapper(out, "ellipsoid_L02_steps.swg", test::flattened_sphere(4, 0.3), 0.2,
                          adaptive(SizingSignal::kDerivedSteps));
+  ok &= add_swingwrapper(out, "ellipsoid_L02_matched.swg", test::flattened_sphere(4, 0.3), 0.2,
+                         adaptive(SizingSignal::kDerived, true));
   ok &= add_swingwrapper(out, "torus_L03_lift.swg", test::torus(30, 14), 0.3, {}, 80);
   // cube_L03_sharpen_denoise.swg, the same cube with face-split code 55, was written by format
   // version 2, whose sharpening byte was a threshold alone: the committed file stays, for the
