@@ -30,11 +30,11 @@ Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
 namespace {
 
 // Every sizing signal by its name (geometry/sizing.h).
-std::map<std::string, SizingSignal> signal_names() {
-  std::map<std::string, SizingSignal> names;
+std::vector<std::string> signal_names() {
+  std::vector<std::string> names;
   for (SizingSignal s :
        {SizingSignal::kDerived, SizingSignal::kCodes, SizingSignal::kDerivedSteps}) {
-    names[sizing_signal_name(s)] = s;
+    names.push_back(sizing_signal_name(s));
   }
   return names;
 }
@@ -53,13 +53,17 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
                   "With --adapt: the largest factor between L_g and its gate's lengths")
       ->check(CLI::Range(1.016, 2.0))
       ->capture_default_str();
-  cmd->add_option("--adapt-signal", adapt->signal,
-                  "With --adapt: where L_g comes from: derived (from the decoded curvature, no "
-                  "side information) or codes (the encoder sends one code per vertex, -1, 0 or "
-                  "+1 grading steps, chosen from the input's own curvature) or steps (derived, in "
-                  "whole grading steps)")
-      ->transform(CLI::CheckedTransformer(signal_names(), CLI::ignore_case))
-      ->capture_default_str();
+  // By name: the signal's values are single bytes, which CLI11 would print raw in its help and
+  // its errors.
+  cmd->add_option_function<std::string>(
+         "--adapt-signal",
+         [adapt](const std::string& name) { sizing_signal_from_name(name, &adapt->signal); },
+         "With --adapt: where L_g comes from: derived (from the decoded curvature, no side "
+         "information) or codes (the encoder sends one code per vertex, -1, 0 or +1 grading "
+         "steps, chosen from the input's own curvature) or steps (derived, in whole grading "
+         "steps)")
+      ->transform(CLI::IsMember(signal_names(), CLI::ignore_case))
+      ->default_str(sizing_signal_name(SizingSignal::kDerived));
   cmd->add_option("--adapt-angles", adapt->match_angle_step,
                   "With --adapt: each angle's step fixed (k bits) or matched to L_g (k + 1 bits "
                   "where L_g >= 1.19 L, k - 1 where L_g <= 0.84 L)")
