@@ -219,7 +219,12 @@ Result<MixedEncoding> encode_single(const IndexedMesh& mesh, const MixedEncodeSe
   report.retile = retiled.candidate;
   report.simplify = simplified.candidate;
   if (!choose(report)) {
-    return want_retile ? retiled.status : simplified.status;
+    if (!(want_retile && want_simplify)) return want_retile ? retiled.status : simplified.status;
+    // Neither fits: both reasons, under the retiling's code (kRetileFailure when it failed).
+    const Status& s = retiled.status.is_ok() ? simplified.status : retiled.status;
+    return Status(s.code(), "fits in neither mode at " + std::to_string(budget) +
+                                " bytes: retiling: " + report.retile.failure +
+                                "; simplification: " + report.simplify.failure);
   }
   if (report.chosen == EncodeMode::kRetile) {
     out.file = retiled.result->best.file;
