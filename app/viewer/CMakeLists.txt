@@ -22,7 +22,8 @@ add_library(sww_viewer_logic STATIC
   stream_demo.cpp
   viewer_options.cpp)
 target_include_directories(sww_viewer_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(sww_viewer_logic PUBLIC sww_core glm::glm Threads::Threads PkgConfig::STB)
+target_link_libraries(sww_viewer_logic PUBLIC sww_core sww_compare glm::glm Threads::Threads
+                                              PkgConfig::STB)
 
 # GLSL from shaders/ embedded as string constants (regenerated when a shader changes).
 set(sww_shaders

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
 #include <unordered_map>
 
 #include "edge_lengths.h"
@@ -206,6 +208,9 @@ double coding_error_max(const RetiledModel& retiled, bool on_input) {
   if (retiled.sharpened) {
     take(on_input ? retiled.sharpened->input_distances : retiled.sharpened->vertex_distances);
   }
+  if (retiled.simplified) {
+    take(on_input ? retiled.simplified->input_distances : retiled.simplified->vertex_distances);
+  }
   return largest;
 }
 
@@ -234,29 +239,18 @@ ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen) {
 
 namespace {
 
-// The codec's settings for the viewer's: the retiler's options, k and the lift as asked (the
-// lift's strength fitted by the encoder when auto, none otherwise).
-SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings) {
-  SwingWrapperEncodeSettings codec;
-  codec.retile.snap_threshold_rel = settings.snap_threshold_rel;
-  codec.retile.close_corners = settings.close_corners;
-  codec.retile.angle_bits = settings.angle_bits;
-  codec.auto_angle_bits = settings.auto_angle_bits;
-  codec.retile.adapt.strength = settings.adapt_strength;
-  codec.retile.adapt.signal = settings.adapt_signal;
-  codec.retile.adapt.match_angle_step = settings.adapt_matched_angles;
-  codec.auto_lift = settings.auto_lift;
-  codec.codec.lift = 0;
-  return codec;
-}
+// The job's progress for the retiling trials: each trial's outcome (kept in `trials`) and the
+// triangles the trials under way have grown.
+struct TrialProgress {
+  std::function<void(const SwingWrapperTrial&)> on_trial;
+  std::function<void(size_t, size_t)> on_growth;
+};
 
-// encode_to_size with the job's progress: each trial's outcome (kept in `trials`) and the
-// triangles the trials under way have grown; cancelled between trials.
-Result<TargetSizeResult> encode_near_target(const LoadedModel& model,
-                                            const SwingWrapperEncodeSettings& codec,
-                                            TargetSizeOptions target, JobProgress& progress,
-                                            std::vector<SwingWrapperTrial>* trials) {
-  auto on_trial = [&](const SwingWrapperTrial& trial) {
+TrialProgress trial_progress(const TargetSizeOptions& target, JobProgress& progress,
+                             std::vector<SwingWrapperTrial>* trials) {
+  TrialProgress out;
+  const int max_trials = target.max_trials;
+  out.on_trial = [&progress, trials, max_trials](const SwingWrapperTrial& trial) {
     trials->push_back(trial);
     char stage[96];
     if (trial.ok) {
@@ -266,17 +260,83 @@ Result<TargetSizeResult> encode_near_target(const LoadedModel& model,
       std::snprintf(stage, sizeof stage, "coding: trial %zu, L = %.4g: retiling failed",
                     trials->size(), trial.requested_length);
     }
-    const double share = static_cast<double>(trials->size()) / target.max_trials;
-    progress.set(static_cast<float>(0.75 * std::min(share, 1.0)), stage);
+    const double share = static_cast<double>(trials->size()) / max_trials;
+    progress.set(static_cast<float>(0.6 * std::min(share, 1.0)), stage);
   };
   // The trials under way (two at once on two cores) show the triangles they have grown.
-  target.on_growth = [&progress](size_t trial, size_t triangles) {
+  out.on_growth = [&progress](size_t trial, size_t triangles) {
     char stage[96];
     std::snprintf(stage, sizeof stage, "coding: trial %zu, %zu triangles grown", trial, triangles);
     progress.set(progress.fraction(), stage);
   };
-  return encode_to_size(model.mesh, codec, target, on_trial,
+  return out;
+}
+
+// encode_mixed() in the mode asked, with the job's progress; cancelled between trials.
+Result<MixedEncoding> encode_in_mode(const LoadedModel& model,
+                                     const SwingWrapperEncodeSettings& codec,
+                                     const RetileSettings& settings, JobProgress& progress,
+                                     std::vector<SwingWrapperTrial>* trials) {
+  MixedEncodeSettings mixed;
+  mixed.mode = settings.mode;
+  mixed.retile = codec;
+  mixed.size.target_bytes = static_cast<size_t>(settings.target_bytes);
+  const TrialProgress report = trial_progress(mixed.size, progress, trials);
+  mixed.size.on_growth = report.on_growth;
+  return encode_mixed(model.mesh, mixed, report.on_trial,
+                      [&progress] { return progress.is_cancelled(); });
+}
+
+// encode_to_size of the whole M, for the retiling views of a file of several parts.
+Result<TargetSizeResult> encode_near_target(const LoadedModel& model,
+                                            const SwingWrapperEncodeSettings& codec,
+                                            TargetSizeOptions target, JobProgress& progress,
+                                            std::vector<SwingWrapperTrial>* trials) {
+  const TrialProgress report = trial_progress(target, progress, trials);
+  target.on_growth = report.on_growth;
+  return encode_to_size(model.mesh, codec, target, report.on_trial,
                         [&progress] { return progress.is_cancelled(); });
+}
+
+// A file decoded (as delivered, sharpened when flagged) and measured against M.
+Result<CodingView> view_of(const LoadedModel& model, std::vector<uint8_t> file) {
+  CodingView view;
+  Result<IndexedMesh> decoded = decode_swg(file);
+  if (!decoded) return decoded.status();
+  view.mesh = std::move(*decoded);
+  view.triangles = view.mesh.num_triangles();
+  view.swg = std::make_shared<const std::vector<uint8_t>>(std::move(file));
+  SWW_RETURN_IF_ERROR(measure_against(model, view.mesh, &view.vertex_distances, &view.distance));
+  Result<std::vector<double>> input = input_distances_to(model, view.mesh);
+  if (!input) return input.status();
+  view.input_distances = std::move(*input);
+  return view;
+}
+
+// The simplification of the whole M at the target: the one-part coding's own candidate, or a
+// search of its own.
+Status show_simplified(const LoadedModel& model, const RetileSettings& settings,
+                       std::optional<SimplifiedEncoding> done, JobProgress& progress,
+                       RetiledModel* out) {
+  progress.set(0.65f, "simplifying at the same bytes");
+  const Clock::time_point start = Clock::now();
+  if (!done) {
+    Result<SimplifiedEncoding> simplified =
+        encode_simplified_to_size(model.mesh, static_cast<size_t>(settings.target_bytes));
+    if (!simplified) {
+      if (simplified.status().code() == StatusCode::kCancelled) return simplified.status();
+      out->simplify_failure = simplified.status().message();
+      return Status::ok();
+    }
+    done = std::move(*simplified);
+  }
+  const int bits = done->quantization_bits;
+  Result<CodingView> view = view_of(model, std::move(done->file));
+  if (!view) return view.status().with_context("decoding the simplified .swg");
+  view->quantization_bits = bits;
+  view->encode_ms = ms_since(start);
+  out->simplified = std::move(*view);
+  return Status::ok();
 }
 
 // The options of the step-by-step rerun after no trial retiled: the paper's L for the target
@@ -350,6 +410,20 @@ Status measure_coding(const LoadedModel& model, JobProgress& progress, RetiledMo
 
 }  // namespace
 
+SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings) {
+  SwingWrapperEncodeSettings codec;
+  codec.retile.snap_threshold_rel = settings.snap_threshold_rel;
+  codec.retile.close_corners = settings.close_corners;
+  codec.retile.angle_bits = settings.angle_bits;
+  codec.auto_angle_bits = settings.auto_angle_bits;
+  codec.retile.adapt.strength = settings.adapt_strength;
+  codec.retile.adapt.signal = settings.adapt_signal;
+  codec.retile.adapt.match_angle_step = settings.adapt_matched_angles;
+  codec.auto_lift = settings.auto_lift;
+  codec.codec.lift = 0;
+  return codec;
+}
+
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress) {
   RetiledModel out;
@@ -358,25 +432,60 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
   TargetSizeOptions target;
   target.target_bytes = static_cast<size_t>(settings.target_bytes);
 
-  // encode_near_target: real retilings and encodings until the file is near the target.
+  // encode_in_mode: the delivered file, with a one-part coding's two candidates.
   progress.set(0.0f, "coding: trial 1");
   const Clock::time_point start = Clock::now();
-  Result<TargetSizeResult> coded = encode_near_target(model, codec, target, progress, &out.trials);
+  Result<MixedEncoding> mixed = encode_in_mode(model, codec, settings, progress, &out.trials);
   out.encode_ms = ms_since(start);
-
-  // show_failure: no trial retiled; a step-by-step rerun shows where sampling fails.
-  if (!coded) {
-    if (coded.status().code() != StatusCode::kRetileFailure) return coded.status();
+  // show_failure: nothing fits, not even a retiling; a step-by-step rerun at the paper's L
+  // shows where sampling fails.
+  if (!mixed) {
+    if (mixed.status().code() != StatusCode::kRetileFailure) return mixed.status();
     const RetileOptions options =
         failure_rerun_options(model, settings, codec.retile, target.target_bytes);
     SWW_RETURN_IF_ERROR(show_failure(model, options, progress, &out));
-    if (!out.failure) out.failure_message = coded.status().message();
+    if (!out.failure) out.failure_message = mixed.status().message();
+    progress.set(1.0f, "done");
+    return out;
+  }
+  out.delivered = std::make_shared<const std::vector<uint8_t>>(std::move(mixed->file));
+  out.parts = std::move(mixed->parts);
+  std::optional<TargetSizeResult> retiling = std::move(mixed->retiling);
+  std::optional<SimplifiedEncoding> simplification = std::move(mixed->simplified);
+  if (out.parts.size() > 1) {
+    Result<CodingView> view = view_of(model, *out.delivered);
+    if (!view) return view.status().with_context("decoding the parts .swg");
+    out.mixed = std::move(*view);
+  } else if (!retiling) {
+    out.retile_skipped = out.parts.empty() ? std::string() : out.parts.front().retile.failure;
+    if (out.retile_skipped.empty()) out.retile_skipped = "not asked (mode simplify)";
+  }
+
+  // encode_near_target: the retiling of the whole M when the file holds several parts.
+  if (out.parts.size() > 1) {
+    if (progress.is_cancelled()) return cancelled();
+    out.trials.clear();
+    Result<TargetSizeResult> coded =
+        encode_near_target(model, codec, target, progress, &out.trials);
+    if (coded) {
+      retiling = std::move(*coded);
+    } else if (coded.status().code() == StatusCode::kRetileFailure) {
+      out.retile_skipped = "the whole model does not retile: " + coded.status().message();
+    } else {
+      return coded.status();
+    }
+  }
+
+  // show_simplified: the other candidate at the same bytes.
+  if (progress.is_cancelled()) return cancelled();
+  SWW_RETURN_IF_ERROR(show_simplified(model, settings, std::move(simplification), progress, &out));
+  if (!retiling) {
     progress.set(1.0f, "done");
     return out;
   }
 
   // take_best: the file and the views of the trial the rate control chose.
-  SWW_RETURN_IF_ERROR(take_best(std::move(*coded), &out));
+  SWW_RETURN_IF_ERROR(take_best(std::move(*retiling), &out));
 
   // decode_delivered: timing, and the receiver's mesh must be the delivered M'.
   if (progress.is_cancelled()) return cancelled();

@@ -1,7 +1,8 @@
 // The viewer's work, off the UI thread: loading a model and coding it losslessly (stream demo,
-// stats, error map of the decoded mesh), and coding it with SwingWrapper at a target size
-// (codec/rate_control.h chooses L by real trials), with the partition, clers and error views and
-// the rate-distortion points of the result, and M' sharpened when the encoder flagged the file.
+// stats, error map of the decoded mesh), and coding it at a target size in the mode asked
+// (mixed/mixed_encoder.h: retiled or simplified per part, auto by default): the retiling's
+// partition, clers and error views (codec/rate_control.h chooses L by real trials), M' sharpened
+// when the encoder flagged the file, and the simplification at the same bytes beside it.
 #pragma once
 
 #include <array>
@@ -49,6 +50,25 @@ struct RetileSettings {
   SizingSignal adapt_signal = SizingSignal::kDerived;
   bool adapt_matched_angles = false;  // the angle step matched to L_g (SizingOptions)
   bool auto_lift = true;              // the encoder fits the lift strength; false: no lift
+  // Which representation the delivered file uses (encode --mode): auto picks per part.
+  EncodeMode mode = EncodeMode::kAuto;
+};
+
+// The codec's settings for the viewer's: the retiler's options, k and the lift as asked (the
+// lift's strength fitted by the encoder when auto, none otherwise).
+SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings);
+
+// A coding of M other than the retiling the views are built on: the simplification at the same
+// bytes, or the delivered file when it holds several parts. Decoded and measured against M.
+struct CodingView {
+  std::shared_ptr<const std::vector<uint8_t>> swg;
+  size_t triangles = 0;
+  int quantization_bits = 0;  // the simplification's grid (0 for a parts file)
+  double encode_ms = 0;
+  IndexedMesh mesh;
+  std::vector<double> vertex_distances;  // per vertex of `mesh`, to M
+  std::vector<double> input_distances;   // per vertex of M, to `mesh`
+  SurfaceDistance distance;              // M versus `mesh`
 };
 
 // The sharpened M' (sharpen/sharpen.h) of a flagged file: what a decoder delivers by default.
@@ -65,6 +85,19 @@ struct SharpenedView {
 
 struct RetiledModel {
   RetileSettings settings;
+  // The file the mode gives (what `encode --mode` writes; the stream plays it and "Save .swg"
+  // writes it) and, per part, the mode chosen, both candidates and why (encode_mixed()).
+  std::shared_ptr<const std::vector<uint8_t>> delivered;
+  std::vector<PartReport> parts;
+  // The whole of M simplified at the target (the other candidate of a one-part retiling), and
+  // the delivered file decoded when it holds several parts; simplify_failure says why there is
+  // no simplification.
+  std::optional<CodingView> simplified;
+  std::string simplify_failure;
+  std::optional<CodingView> mixed;
+  // Why the retiling views are empty though nothing failed: the mode asked for simplification,
+  // or auto judged the budget past what retiling serves (mixed_encoder.h).
+  std::string retile_skipped;
   // The SwingWrapper coding, when a trial retiled (encoded); otherwise `failure` says why.
   bool encoded = false;
   std::shared_ptr<const std::vector<uint8_t>> swg;  // the .swg of M', shared with the stream demo
@@ -126,9 +159,10 @@ struct ShownCoding {
 };
 ShownCoding shown_coding(const RetiledModel& retiled, bool sharpen);
 
-// The error map's scale for a coding, mesh units: the largest finite distance of M' and, when
-// there is one, of the sharpened M', so that the toggle compares both on one scale; per vertex
-// of M' (to M), or per vertex of M (to M') when `on_input`.
+// The error map's scale for a coding, mesh units: the largest finite distance of M', of the
+// sharpened M' when there is one and of the simplification, so that the toggle and the two
+// candidates side by side compare on one scale; per vertex of the coded meshes (to M), or per
+// vertex of M (to them) when `on_input`.
 double coding_error_max(const RetiledModel& retiled, bool on_input = false);
 
 // The decode options that match the toggle: as the file says (kAuto) when on, kOff when off.
@@ -139,11 +173,13 @@ DecodeOptions sharpen_decode_options(bool sharpen);
 void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
                      std::vector<Clers>* labels);
 
-// Codes `model` with SwingWrapper at about settings.target_bytes (encode_to_size, one progress
-// step per trial, cancel checked between trials), decodes the file and measures M'. When no
-// trial retiles, this is not an error: the result then holds the failure of the first trial's L
-// and M' as far as that run got. Errors: kInvalidArgument from the retiler's options, kCancelled,
-// kCorruptData when the file does not decode to M'.
+// Codes `model` at about settings.target_bytes in settings.mode (encode_mixed(), one progress
+// step per retiling trial, cancel checked between trials), and the views: the retiling of the
+// whole M (the one-part auto or retile coding's own; a search of its own when the file holds
+// several parts) decoded and measured, and the simplification of the whole M at the same bytes.
+// When no trial retiles, this is not an error: the result then holds the failure of the first
+// trial's L and M' as far as that run got. Errors: kInvalidArgument from the retiler's options,
+// kCancelled, kCorruptData when the file does not decode to M'.
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress);
 

@@ -76,8 +76,12 @@ glm::mat4 OrbitCamera::projection(float aspect) const {
   // Near and far planes bracket the scene sphere, kept positive when the eye is inside it.
   const float near_plane = std::max(distance_ - scene_radius_ * 1.5f, distance_ * 1e-3f);
   const float far_plane = distance_ + scene_radius_ * 1.5f;
-  return glm::perspective(glm::radians(kFovYDegrees), std::max(aspect, 1e-3f), near_plane,
-                          far_plane);
+  // A viewport taller than wide (two views side by side) keeps the field of view across it, so
+  // that the scene sphere framed by reset() fits both ways.
+  const float a = std::max(aspect, 1e-3f);
+  const float half_fov = glm::radians(kFovYDegrees) * 0.5f;
+  const float fov_y = a >= 1.0f ? 2.0f * half_fov : 2.0f * std::atan(std::tan(half_fov) / a);
+  return glm::perspective(fov_y, a, near_plane, far_plane);
 }
 
 glm::vec3 OrbitCamera::project(const glm::vec3& point, const glm::vec2& viewport_size) const {

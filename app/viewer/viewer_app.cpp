@@ -19,6 +19,14 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   adapt_signal_ = static_cast<int>(options.adapt_signal);
   adapt_matched_angles_ = options.adapt_matched_angles;
   auto_lift_ = options.auto_lift;
+  mode_ = static_cast<int>(options.mode);
+  // Scripted captures show the plot only when its budgets were given.
+  const bool scripted = !options.screenshot_path.empty() || options.benchmark_frames > 0;
+  show_rd_plot_ = !scripted || options.rd_rates_given;
+  if (options.beside) {
+    side_by_side_ = true;
+    second_view_ = *options.beside;
+  }
   sharpen_ = options.sharpen;
   error_on_input_ = options.error_on_input;
   std::error_code ec;

@@ -99,6 +99,10 @@ class ViewerApp {
   void poll_jobs();
   void on_model_loaded(LoadedModel model);
   void on_retiled(RetiledModel retiled);
+  // The rate-distortion plot's points, a budget at a time on the worker, after the coding's job
+  // (a finished point of another model is dropped; its job is never joined on the UI thread).
+  void poll_rd_job();
+  void start_rd_sample();
   // The finished coding's display (unless a step-through shows its own), as the sharpen
   // toggle says.
   void show_retiled();
@@ -128,6 +132,8 @@ class ViewerApp {
   // decoder (viewer_buffers.cpp).
   void upload_original();
   void upload_error();
+  // The simplified candidate coloured by its error, on upload_error()'s scale.
+  void upload_simplified();
   void upload_lengths();
   void upload_retile_display();
   void upload_step_overlay();
@@ -148,6 +154,9 @@ class ViewerApp {
   void panel_file();
   void panel_view();
   void panel_retile();
+  // The mode asked for the delivered file, and what each part chose and why.
+  bool panel_mode();
+  void panel_parts();
   // The retile panel's settings, and its adaptive edge length L_g's (strength, signal, matched
   // angle step): true when one changed (a slider on release).
   bool panel_retile_settings();
@@ -158,7 +167,9 @@ class ViewerApp {
   void panel_messages();
   void window_file_browser();
   void save_outputs(int what);
-  void plot_rate_distortion();
+  // The plot of the retiling, the simplification and the reference against bytes, over the
+  // views.
+  void window_rate_distortion();
 
   // The legend over one view (viewer_legends.cpp).
   void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
@@ -172,7 +183,10 @@ class ViewerApp {
   std::shared_ptr<const LoadedModel> model_;
   std::shared_ptr<const IndexedMesh> model_mesh_;  // shared with the step source
   std::optional<RetiledModel> retiled_;
-  RdCurve rd_curve_;
+  RdPlot rd_plot_;
+  BackgroundJob<RdSample> rd_job_;
+  std::shared_ptr<const LoadedModel> rd_model_;  // the model rd_job_ measures
+  std::vector<size_t> rd_pending_;               // budgets still to measure, smallest first
   BackgroundJob<LoadedModel> load_job_;
   BackgroundJob<RetiledModel> retile_job_;
   std::string loading_path_;
@@ -187,6 +201,7 @@ class ViewerApp {
   int adapt_signal_ = 0;         // SizingSignal: 0 derived, 1 codes, 3 steps
   bool adapt_matched_angles_ = false;
   bool auto_lift_ = true;
+  int mode_ = 0;  // EncodeMode: 0 auto, 1 retile, 2 simplify
   // Show M' sharpened as the file says (the decoder's default); false: unsharpened. A view
   // setting: it changes how the file is decoded, not the file.
   bool sharpen_ = true;
@@ -198,6 +213,7 @@ class ViewerApp {
   ViewKind second_view_ = ViewKind::kClers;
   MeshStyle style_;
   bool show_paths_ = true;
+  bool show_rd_plot_ = true;
   bool show_step_overlay_ = true;
 
   // Step-through.
@@ -215,6 +231,7 @@ class ViewerApp {
   GlBuffer paths_buf_{GlBuffer::Kind::kLines};
   GlBuffer clers_buf_{GlBuffer::Kind::kMesh};
   GlBuffer error_buf_{GlBuffer::Kind::kMesh};
+  GlBuffer simplified_buf_{GlBuffer::Kind::kMesh};
   GlBuffer lengths_buf_{GlBuffer::Kind::kMesh};
   GlBuffer stream_buf_{GlBuffer::Kind::kMesh};
   GlBuffer step_lines_buf_{GlBuffer::Kind::kLines};

@@ -71,6 +71,25 @@ void ViewerApp::upload_error() {
   colors.per_vertex = &vertex_colors;
   const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
   error_buf_.upload_indexed(data.vertices, data.indices);
+  upload_simplified();  // on the same scale
+}
+
+void ViewerApp::upload_simplified() {
+  simplified_buf_.clear();
+  if (!model_ || !retiled_ || !retiled_->simplified) return;
+  const CodingView& view = *retiled_->simplified;
+  const bool on_input = error_on_input_;
+  const IndexedMesh& mesh = on_input ? model_->mesh : view.mesh;
+  const std::vector<double>& distances = on_input ? view.input_distances : view.vertex_distances;
+  // The error view's scale (coding_error_max() spans both candidates) when it has one.
+  double scale = retiled_->measured ? error_max_ : 0.0;
+  if (!(scale > 0)) scale = coding_error_max(*retiled_, on_input);
+  const std::vector<Rgba8> vertex_colors = error_vertex_colors(distances, scale);
+  const std::vector<glm::vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
+  SoupColors colors;
+  colors.per_vertex = &vertex_colors;
+  const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
+  simplified_buf_.upload_indexed(data.vertices, data.indices);
 }
 
 void ViewerApp::upload_lengths() {
@@ -163,10 +182,21 @@ void ViewerApp::upload_failure_overlay(const RetileFailure& failure,
 void ViewerApp::reset_stream() {
   if (!model_) return;
   stream_.set_decode_options(sharpen_decode_options(sharpen_));
-  if (retiled_ && retiled_->encoded) {
-    stream_.reset(retiled_->swg);
-    stream_label_ = "SwingWrapper .swg of M' (target " +
-                    std::to_string(retiled_->settings.target_bytes) + " B)";
+  if (retiled_ && retiled_->delivered) {
+    stream_.reset(retiled_->delivered);
+    const std::string target =
+        " (target " + std::to_string(retiled_->settings.target_bytes) + " B)";
+    const std::vector<PartReport>& parts = retiled_->parts;
+    if (parts.size() > 1) {
+      size_t retiled = 0;
+      for (const PartReport& part : parts) retiled += part.chosen == EncodeMode::kRetile ? 1 : 0;
+      stream_label_ = "parts .swg of M, " + std::to_string(retiled) + " retiled and " +
+                      std::to_string(parts.size() - retiled) + " simplified" + target;
+    } else if (!parts.empty() && parts.front().chosen == EncodeMode::kSimplify) {
+      stream_label_ = "simplified lossless .swg of M" + target;
+    } else {
+      stream_label_ = "SwingWrapper .swg of M'" + target;
+    }
   } else {
     stream_.reset(model_->swg);
     stream_label_ = "lossless .swg of M (no retiling yet)";

@@ -29,6 +29,22 @@ Status ViewerApp::prepare_synchronously(bool retile) {
       add_message(true, "retile: " + retiled.status().message());
     }
   }
+  // The rate-distortion plot, when its budgets were given: every point before the frame.
+  if (options_.rd_rates_given && retile) {
+    const RetileSettings settings = current_settings();
+    for (size_t budget : rd_pending_) {
+      Result<RdSample> sample =
+          BackgroundJob<RdSample>::run_here([this, budget, &settings](JobProgress& progress) {
+            return measure_rd_sample(*model_, budget, settings, progress);
+          });
+      if (sample) {
+        rd_plot_.add(*sample);
+      } else {
+        add_message(true, "rate-distortion plot: " + sample.status().message());
+      }
+    }
+  }
+  rd_pending_.clear();
   if (options_.steps > 0) prepare_step_through_synchronously(options_.steps);
   stream_.seek_fraction(options_.stream_fraction);
   advance_stream(0.0f);
@@ -85,6 +101,8 @@ size_t ViewerApp::displayed_triangles() const {
       return stream_buf_.count() / 3;
     case ViewKind::kLengths:
       return lengths_buf_.count() / 3;
+    case ViewKind::kSimplified:
+      return simplified_buf_.count() / 3;
   }
   return 0;
 }
@@ -109,8 +127,29 @@ std::string ViewerApp::summary() const {
             << retiled_->sharpened->distance.symmetric.rms_pct << " %";
       }
       out << ", shown " << (shown().sharpened ? "sharpened" : "unsharpened");
+    } else if (!retiled_->retile_skipped.empty()) {
+      out << " (not retiled: " << retiled_->retile_skipped << ")";
     } else {
       out << " (failed)";
+    }
+    if (!retiled_->parts.empty()) {
+      out << "; coded " << (retiled_->delivered ? retiled_->delivered->size() : 0)
+          << " bytes, parts";
+      for (const PartReport& part : retiled_->parts) {
+        out << " " << (part.chosen == EncodeMode::kRetile ? "retiled" : "simplified");
+      }
+    }
+    if (retiled_->simplified) {
+      out << "; simplified " << retiled_->simplified->triangles << " triangles, "
+          << retiled_->simplified->swg->size() << " bytes, L2 "
+          << retiled_->simplified->distance.symmetric.rms_pct << " %";
+    }
+  }
+  if (!rd_plot_.samples().empty()) {
+    out << "; rate-distortion points";
+    for (const RdSample& sample : rd_plot_.samples()) {
+      out << " " << sample.budget << ":";
+      for (const RdValue& v : sample.values) out << (v.ok ? "+" : "-");
     }
   }
   out << "; stream plays the " << stream_label_;

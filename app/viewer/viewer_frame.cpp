@@ -69,6 +69,9 @@ void ViewerApp::render_view(ViewKind view, const ViewportRect& rect) {
     case ViewKind::kLengths:
       renderer_.draw_mesh(lengths_buf_, v, p, {true, style_.wireframe, style_.ambient});
       break;
+    case ViewKind::kSimplified:
+      renderer_.draw_mesh(simplified_buf_, v, p, style_);
+      break;
   }
   if (view == ViewKind::kPartition || view == ViewKind::kClers) {
     if (stepper_ && show_step_overlay_) renderer_.draw_lines(step_lines_buf_, v, p, 0.0f, true);

@@ -21,11 +21,13 @@ RetileSettings ViewerApp::current_settings() const {
   s.adapt_signal = static_cast<SizingSignal>(adapt_signal_);
   s.adapt_matched_angles = adapt_matched_angles_;
   s.auto_lift = auto_lift_;
+  s.mode = static_cast<EncodeMode>(mode_);
   return s;
 }
 
 bool ViewerApp::busy() const {
-  return load_job_.active() || retile_job_.active() || step_create_job_.active();
+  return load_job_.active() || retile_job_.active() || step_create_job_.active() ||
+         rd_job_.active() || !rd_pending_.empty();
 }
 
 void ViewerApp::open_model(const std::string& path) {
@@ -53,6 +55,7 @@ void ViewerApp::poll_jobs() {
       add_message(true, "retile: " + retiled.status().message());
     }
   }
+  poll_rd_job();
   if (step_create_job_.done()) {
     Result<std::unique_ptr<StepSource>> source = step_create_job_.take();
     if (source) {
@@ -73,7 +76,9 @@ void ViewerApp::on_model_loaded(LoadedModel model) {
   retiled_.reset();
   display_ = RetileDisplay();
   shown_failure_.reset();
-  rd_curve_.clear();
+  rd_plot_.clear();
+  rd_pending_ = rd_budgets(model_->mesh.num_triangles(), options_.rd_rates);
+  rd_job_.cancel();  // its point, of the previous model, is dropped when it ends
   const MeshBounds& b = model_->bounds;
   camera_.reset(glm::vec3(b.center()), static_cast<float>(b.diagonal() * 0.5));
   upload_original();
@@ -103,11 +108,14 @@ void ViewerApp::start_retile() {
 
 void ViewerApp::on_retiled(RetiledModel retiled) {
   retiled_ = std::move(retiled);
-  if (retiled_->measured) {
-    rd_curve_.add({retiled_->settings.target_bytes, retiled_->stats.total_bytes,
-                   retiled_->distance.symmetric.rms_pct, retiled_->distance.symmetric.max_pct});
+  for (size_t i = 0; i < retiled_->parts.size(); ++i) {
+    const PartReport& part = retiled_->parts[i];
+    add_message(false, (retiled_->parts.size() > 1 ? "part " + std::to_string(i + 1) + ": " : "") +
+                           part.reason);
   }
-  if (!retiled_->encoded) {
+  if (!retiled_->retile_skipped.empty()) {
+    add_message(false, "retiling: " + retiled_->retile_skipped);
+  } else if (!retiled_->encoded) {
     add_message(true, "retile failed: " + retiled_->failure_message);
     shown_failure_ = retiled_->failure;
     // Scripted captures keep the whole model in frame (the marker and the reason still show);
@@ -124,10 +132,40 @@ void ViewerApp::on_retiled(RetiledModel retiled) {
     add_message(false, text.str());
     if (!retiled_->within_tolerance) add_message(false, "size missed: " + retiled_->note);
   }
+  if (!retiled_->simplify_failure.empty()) {
+    add_message(false, "simplification: " + retiled_->simplify_failure);
+  }
   reset_stream();
   show_retiled();
   upload_error();
   upload_lengths();
+}
+
+void ViewerApp::poll_rd_job() {
+  if (rd_job_.done()) {
+    const bool current = rd_model_ == model_;
+    Result<RdSample> sample = rd_job_.take();
+    rd_model_.reset();
+    if (sample && current) {
+      rd_plot_.add(*sample);
+    } else if (!sample && sample.status().code() != StatusCode::kCancelled) {
+      add_message(true, "rate-distortion plot: " + sample.status().message());
+    }
+  }
+  // The coding the user waits for goes first: a point starts once no coding runs.
+  if (!rd_job_.active() && !retile_job_.active() && !load_job_.active()) start_rd_sample();
+}
+
+void ViewerApp::start_rd_sample() {
+  if (!model_ || rd_pending_.empty()) return;
+  const size_t budget = rd_pending_.front();
+  rd_pending_.erase(rd_pending_.begin());
+  rd_model_ = model_;
+  std::shared_ptr<const LoadedModel> model = model_;
+  const RetileSettings settings = current_settings();
+  rd_job_.start([model, budget, settings](JobProgress& progress) {
+    return measure_rd_sample(*model, budget, settings, progress);
+  });
 }
 
 ShownCoding ViewerApp::shown() const {

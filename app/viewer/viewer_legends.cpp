@@ -95,6 +95,40 @@ void stream_view_legend(const StreamDemo& stream, const std::string& label) {
                                             : "sharpened when flagged");
 }
 
+// Which candidate a one-part coding delivers: "(delivered)" after the chosen one's line.
+const char* delivered_tag(const RetiledModel* retiled, EncodeMode mode) {
+  if (!retiled || retiled->parts.size() != 1) return "";
+  return retiled->parts.front().chosen == mode ? "  (delivered)" : "";
+}
+
+// The coding's line over the error view: the retiling's bytes and L2.
+void retiled_line(const RetiledModel* retiled) {
+  if (!retiled || !retiled->measured) return;
+  ImGui::Text("retiled: %zu B, %zu triangles", retiled->stats.total_bytes,
+              retiled->mesh.num_triangles());
+  ImGui::Text("L2 %.4f %%%s", retiled->distance.symmetric.rms_pct,
+              delivered_tag(retiled, EncodeMode::kRetile));
+}
+
+// The simplified view's legend: the candidate's file, its error on the error view's scale.
+void simplified_view_legend(const RetiledModel* retiled, double error_max, double diagonal) {
+  if (!retiled || !retiled->simplified) {
+    ImGui::TextDisabled("%s", retiled && !retiled->simplify_failure.empty()
+                                  ? retiled->simplify_failure.c_str()
+                                  : "no simplification yet");
+    return;
+  }
+  const CodingView& v = *retiled->simplified;
+  ImGui::Text("simplified: %zu B, %zu triangles, q = %d", v.swg->size(), v.triangles,
+              v.quantization_bits);
+  ImGui::Text("L2 %.4f %%%s", v.distance.symmetric.rms_pct,
+              delivered_tag(retiled, EncodeMode::kSimplify));
+  ImGui::TextDisabled("on the error view's scale");
+  color_bar([](double t) { return error_color(t); });
+  const double diag = std::max(diagonal, 1e-300);
+  ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max / diag);
+}
+
 // Where sampling failed, and why.
 void failure_note(const RetileFailure& failure) {
   ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "sampling failed at step %zu", failure.step);
@@ -124,7 +158,14 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
   } else if (view == ViewKind::kPartition) {
     ImGui::Text("%zu triangloids", display_.mesh.num_triangles());
   } else if (view == ViewKind::kError && model_) {
+    retiled_line(retiled_ ? &*retiled_ : nullptr);
     error_view_legend(error_source_, error_max_, model_->bounds.diagonal());
+  } else if (view == ViewKind::kSimplified && model_) {
+    const RetiledModel* r = retiled_ ? &*retiled_ : nullptr;
+    const double scale = r && r->measured ? error_max_
+                         : r              ? coding_error_max(*r, error_on_input_)
+                                          : 0;
+    simplified_view_legend(r, scale, model_->bounds.diagonal());
   } else if (view == ViewKind::kLengths) {
     lengths_view_legend(retiled_ ? &*retiled_ : nullptr, length_min_, length_max_, length_span_);
   } else if (view == ViewKind::kStream) {

@@ -1,6 +1,7 @@
 // Command-line parsing for swingwrapper-viewer (see viewer_options.h).
 #include "viewer_options.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -12,8 +13,8 @@
 namespace sww::viewer {
 namespace {
 
-constexpr std::array<const char*, kNumViewKinds> kViewNames = {"original", "partition", "clers",
-                                                               "error",    "stream",    "L_g"};
+constexpr std::array<const char*, kNumViewKinds> kViewNames = {
+    "original", "partition", "clers", "error", "stream", "L_g", "simplified"};
 
 Status bad_value(const std::string& flag, const std::string& expected, const std::string& value) {
   return Status(StatusCode::kInvalidArgument,
@@ -40,14 +41,49 @@ std::optional<double> parse_double(const std::string& text) {
   return value;
 }
 
+// "off" (no plot) or a comma-separated list of rates in (0, 64] bits per input triangle, at most
+// 12, in increasing order.
+Status parse_rates(const std::string& flag, const std::string& value, std::vector<double>* rates) {
+  rates->clear();
+  if (value == "off") return Status::ok();
+  const char* expected = "off or up to 12 increasing rates in (0, 64] bits per triangle";
+  size_t begin = 0;
+  while (begin <= value.size()) {
+    const size_t end = std::min(value.find(',', begin), value.size());
+    const auto rate = parse_double(value.substr(begin, end - begin));
+    if (!rate || *rate <= 0.0 || *rate > 64.0 || (!rates->empty() && *rate <= rates->back()) ||
+        rates->size() == 12) {
+      return bad_value(flag, expected, value);
+    }
+    rates->push_back(*rate);
+    begin = end + 1;
+  }
+  return Status::ok();
+}
+
 // Applies one "--flag value" pair to `options`.
 Status apply_flag(const std::string& flag, const std::string& value, ViewerOptions* options) {
   if (flag == "--screenshot") {
     options->screenshot_path = value;
   } else if (flag == "--view") {
     const auto view = parse_view_name(value);
-    if (!view) return bad_value(flag, "original, partition, clers, error, stream or L_g", value);
+    if (!view) {
+      return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
+    }
     options->view = *view;
+  } else if (flag == "--beside") {
+    const auto view = parse_view_name(value);
+    if (!view) {
+      return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
+    }
+    options->beside = *view;
+  } else if (flag == "--mode") {
+    const auto mode = encode_mode_from_name(value);
+    if (!mode) return bad_value(flag, "auto, retile or simplify", value);
+    options->mode = *mode;
+  } else if (flag == "--rd-rates") {
+    SWW_RETURN_IF_ERROR(parse_rates(flag, value, &options->rd_rates));
+    options->rd_rates_given = true;
   } else if (flag == "--size") {
     const auto size = parse_uint(value);
     if (!size || *size == 0) return bad_value(flag, "a positive number of bytes", value);
@@ -162,7 +198,12 @@ std::string viewer_usage() {
          ")\n"
          "  --screenshot PATH       render one 1280x800 frame after the work is done, write a PNG, "
          "exit\n"
-         "  --view NAME             original, partition, clers, error, stream or L_g\n"
+         "  --view NAME             original, partition, clers, error, stream, L_g or simplified\n"
+         "  --beside NAME           a second view side by side with the first\n"
+         "  --mode auto|retile|simplify  the delivered file's representation (auto: per part, the "
+         "better of the two)\n"
+         "  --rd-rates R,R,...|off  the rate-distortion plot's budgets in bits per input triangle "
+         "(default 0.1,0.4,1,2,4)\n"
          "  --size BYTES            SwingWrapper target file size (the codec searches L)\n"
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"

@@ -19,10 +19,12 @@ namespace sww::viewer {
 
 // The views of the main window; the order is the order of the view switcher.
 // kLengths colours M' by the adaptive edge length L_g relative to L.
-enum class ViewKind { kOriginal = 0, kPartition, kClers, kError, kStream, kLengths };
-constexpr int kNumViewKinds = 6;
+// kSimplified: the simplification of M at the same bytes, coloured by its error on the error
+// view's scale (beside the error view: the two candidates on one scale).
+enum class ViewKind { kOriginal = 0, kPartition, kClers, kError, kStream, kLengths, kSimplified };
+constexpr int kNumViewKinds = 7;
 
-const char* view_name(ViewKind view);  // "original", "partition", ..., "L_g"
+const char* view_name(ViewKind view);  // "original", "partition", ..., "L_g", "simplified"
 // A view's name; "lg" is accepted for "L_g".
 std::optional<ViewKind> parse_view_name(const std::string& name);
 
@@ -33,6 +35,7 @@ struct ViewerOptions {
   std::string model_path = kDefaultModelPath;
   std::string screenshot_path;  // empty: interactive
   ViewKind view = ViewKind::kOriginal;
+  std::optional<ViewKind> beside;     // a second view side by side with `view`
   uint64_t target_size_bytes = 4000;  // the SwingWrapper target file size
   double snap_threshold_rel = 0.5;    // snap radius as a fraction of L
   bool close_corners = true;          // corner closing for valence 6 (false: the paper's rule)
@@ -41,7 +44,12 @@ struct ViewerOptions {
   double adapt_strength = 0;  // the adaptive edge length's strength 0..1 (0: uniform L)
   SizingSignal adapt_signal = SizingSignal::kDerived;
   bool adapt_matched_angles = false;
-  bool auto_lift = true;  // the encoder fits the lift; false: no lift
+  bool auto_lift = true;                // the encoder fits the lift; false: no lift
+  EncodeMode mode = EncodeMode::kAuto;  // the delivered file's representation, per part
+  // The rate-distortion plot's budgets, in bits per input triangle; empty: no plot. Scripted
+  // captures compute them before the frame, interactive sessions in the background.
+  std::vector<double> rd_rates = {0.1, 0.4, 1, 2, 4};
+  bool rd_rates_given = false;  // --rd-rates was given (captures plot only then)
   // The views and the stream show M' sharpened as the file says; false: unsharpened.
   bool sharpen = true;
   // The error view colours M' by its vertices' distances to M; true: M by its vertices'

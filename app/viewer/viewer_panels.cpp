@@ -41,6 +41,19 @@ void stat_row(const char* name, const char* format, double original, double reti
 
 constexpr double kNone = NAN;
 
+// The rate-distortion plot's colours: retiled blue, simplified orange, the reference grey.
+Rgba8 rd_series_color(RdSeries series) {
+  switch (series) {
+    case RdSeries::kRetiled:
+      return {110, 170, 255, 255};
+    case RdSeries::kSimplified:
+      return {255, 160, 60, 255};
+    case RdSeries::kReference:
+      return {170, 170, 170, 255};
+  }
+  return {255, 255, 255, 255};
+}
+
 // What the codec chose for a coding: the sharpen and denoise flags with the encoder's L2
 // estimates, L and k, and the range of L_g.
 void coding_choices(const RetiledModel& retiled, double diagonal, double length_min,
@@ -97,6 +110,7 @@ void ViewerApp::build_ui() {
   panel_messages();
   ImGui::End();
   if (browser_open_) window_file_browser();
+  if (show_rd_plot_) window_rate_distortion();
   const std::vector<ViewKind> views = shown_views();
   const float width = viewport_width_ / static_cast<float>(views.size());
   for (size_t i = 0; i < views.size(); ++i) {
@@ -186,6 +200,7 @@ void ViewerApp::panel_view() {
   ImGui::Checkbox("wireframe", &style_.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("paths", &show_paths_);
+  ImGui::Checkbox("rate-distortion plot", &show_rd_plot_);
   if (ImGui::Checkbox("error on M (its distance to M')", &error_on_input_)) upload_error();
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip(
@@ -202,8 +217,10 @@ void ViewerApp::panel_view() {
 
 void ViewerApp::panel_retile() {
   if (!ImGui::CollapsingHeader("Retile", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  // panel_retile_settings: a slider released or a box ticked re-retiles.
-  const bool changed = panel_retile_settings();
+  // panel_mode, panel_retile_settings: a choice made, a slider released or a box ticked
+  // re-codes.
+  bool changed = panel_mode();
+  changed |= panel_retile_settings();
   // The sharpen toggle: a view setting, it changes how the file is decoded, not the file.
   if (ImGui::Checkbox("sharpen (as the encoder decided)", &sharpen_)) on_sharpen_toggled();
   if (ImGui::IsItemHovered()) {
@@ -218,10 +235,74 @@ void ViewerApp::panel_retile() {
   } else if (model_) {
     ImGui::TextDisabled("L and k: chosen by the codec for the target size");
   }
+  panel_parts();
   // Retile on a change or on request; the job's progress with its cancel button.
   if (changed) start_retile();
   if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
   job_row("retile", retile_job_);
+}
+
+bool ViewerApp::panel_mode() {
+  static const char* const kModes[] = {"auto (per part, the better)", "retile", "simplify"};
+  const bool changed = ImGui::Combo("mode", &mode_, kModes, IM_ARRAYSIZE(kModes));
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "the delivered file's representation: auto encodes each part both ways at its share of "
+        "the bytes and keeps the lower L2; retile: SwingWrapper alone; simplify: quadric "
+        "simplification, coded losslessly");
+  }
+  return changed;
+}
+
+void ViewerApp::panel_parts() {
+  if (!retiled_ || retiled_->parts.empty()) return;
+  const RetiledModel& r = *retiled_;
+  const size_t bytes = r.delivered ? r.delivered->size() : 0;
+  ImGui::Text("coded: %zu B in %zu part%s", bytes, r.parts.size(), r.parts.size() > 1 ? "s" : "");
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("parts", 4, flags)) return;
+  ImGui::TableSetupColumn("part, budget");
+  ImGui::TableSetupColumn("mode");
+  ImGui::TableSetupColumn("retiled L2 %");
+  ImGui::TableSetupColumn("simplified L2 %");
+  ImGui::TableHeadersRow();
+  // A candidate's cell: its L2 (the chosen one in green), its file in the tooltip, or "-" with
+  // the reason.
+  auto candidate = [](const ModeCandidate& c, bool chosen) {
+    ImGui::TableNextColumn();
+    if (c.ok && c.l2_pct > 0) {
+      const ImVec4 color = chosen ? ImVec4(0.5f, 1.0f, 0.5f, 1.0f) : ImVec4(1, 1, 1, 1);
+      ImGui::TextColored(color, "%.4f", c.l2_pct);
+    } else {
+      ImGui::TextDisabled("%s", c.ok ? "(not measured)" : "-");
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%zu B, %zu triangles, %.1f s%s%s", c.bytes, c.triangles, c.seconds,
+                        c.failure.empty() ? "" : "\n", c.failure.c_str());
+    }
+  };
+  for (size_t i = 0; i < r.parts.size(); ++i) {
+    const PartReport& p = r.parts[i];
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu: %zu B", i + 1, p.budget_bytes);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%zu components, %zu triangles", p.components, p.input_triangles);
+    }
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(p.chosen == EncodeMode::kRetile ? "retiled" : "simplified");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.reason.c_str());
+    candidate(p.retile, p.chosen == EncodeMode::kRetile);
+    candidate(p.simplify, p.chosen == EncodeMode::kSimplify);
+  }
+  ImGui::EndTable();
+  if (r.parts.size() == 1) ImGui::TextWrapped("%s", r.parts.front().reason.c_str());
+  if (r.mixed) {
+    ImGui::Text("the parts file: L2 %.4f %% diag", r.mixed->distance.symmetric.rms_pct);
+  }
+  if (!r.retile_skipped.empty() && r.parts.size() > 1) {
+    ImGui::TextWrapped("retiling views: %s", r.retile_skipped.c_str());
+  }
 }
 
 bool ViewerApp::panel_retile_settings() {
@@ -430,31 +511,77 @@ void ViewerApp::panel_stats() {
       ImGui::PopStyleColor();
     }
   }
-  plot_rate_distortion();
 }
 
-void ViewerApp::plot_rate_distortion() {
-  const std::vector<RdPlotPoint> points = rd_curve_.plot_points();
-  if (points.empty()) return;
-  const RdPoint& lo = rd_curve_.points().front();
-  const RdPoint& hi = rd_curve_.points().back();
-  ImGui::Text("L2 %% diag vs file bytes (%zu sizes)", points.size());
+void ViewerApp::window_rate_distortion() {
+  if (!model_ || options_.rd_rates.empty()) return;
+  // A window at the bottom right of the views, over them.
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, io.DisplaySize.y - 10.0f),
+                          ImGuiCond_FirstUseEver, ImVec2(1, 1));
+  ImGui::SetNextWindowSize(ImVec2(430.0f, 0.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (!ImGui::Begin("Rate-distortion", &show_rd_plot_, ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::End();
+    return;
+  }
+  // The current coding's files, marked: the retiling and the simplification at the target.
+  std::vector<RdValue> marks;
+  if (retiled_ && retiled_->measured) {
+    marks.push_back({true, retiled_->stats.total_bytes, retiled_->distance.symmetric.rms_pct});
+  }
+  if (retiled_ && retiled_->simplified) {
+    marks.push_back({true, retiled_->simplified->swg->size(),
+                     retiled_->simplified->distance.symmetric.rms_pct});
+  }
+  const uint64_t target = retiled_ ? retiled_->settings.target_bytes
+                                   : static_cast<uint64_t>(std::max(target_bytes_, 1));
+  const RdLayout layout = rd_plot_.layout(static_cast<size_t>(target), marks);
+  const size_t total = rd_plot_.samples().size() + rd_pending_.size() + (rd_job_.active() ? 1 : 0);
+  ImGui::Text("L2 %% diag vs bytes, log-log (%zu of %zu budgets)", rd_plot_.samples().size(),
+              total);
+  if (rd_job_.active()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", rd_job_.stage().c_str());
+  }
   const ImVec2 p = ImGui::GetCursorScreenPos();
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, 70.0f);
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 110.0f);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(30, 40, 60, 255));
-  // x: log of the file size between the smallest and the largest; y: L2 from 0 up.
   auto at = [&](const RdPlotPoint& q) {
-    return ImVec2(p.x + 6.0f + q.x * (size.x - 12.0f),
-                  p.y + size.y - 6.0f - q.y * (size.y - 12.0f));
+    return ImVec2(p.x + 8.0f + q.x * (size.x - 16.0f),
+                  p.y + size.y - 8.0f - q.y * (size.y - 16.0f));
   };
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (i > 0) draw->AddLine(at(points[i - 1]), at(points[i]), IM_COL32(120, 170, 255, 255), 1.5f);
-    draw->AddCircleFilled(at(points[i]), 3.0f, IM_COL32(255, 255, 255, 255));
+  if (layout.target_x >= 0) {
+    const float x = at({layout.target_x, 0}).x;
+    draw->AddLine(ImVec2(x, p.y + 2), ImVec2(x, p.y + size.y - 2), IM_COL32(255, 255, 255, 110),
+                  1.0f);
+  }
+  for (int i = 0; i < kNumRdSeries; ++i) {
+    const std::vector<RdPlotPoint>& curve = layout.curves[static_cast<size_t>(i)];
+    const Rgba8 c = rd_series_color(static_cast<RdSeries>(i));
+    const ImU32 color = IM_COL32(c.r, c.g, c.b, 255);
+    for (size_t j = 0; j < curve.size(); ++j) {
+      if (j > 0) draw->AddLine(at(curve[j - 1]), at(curve[j]), color, 1.5f);
+      draw->AddCircleFilled(at(curve[j]), 2.5f, color);
+    }
+  }
+  for (const RdPlotPoint& m : layout.marks) {
+    draw->AddCircle(at(m), 5.0f, IM_COL32(255, 255, 255, 255), 0, 1.5f);
   }
   ImGui::Dummy(size);
-  ImGui::TextDisabled("%zu B: %.4f %%   %zu B: %.4f %%", lo.file_bytes, lo.l2_pct, hi.file_bytes,
-                      hi.l2_pct);
+  if (layout.bytes_hi > 0) {
+    ImGui::TextDisabled("%.0f - %.0f B, L2 %.3g - %.3g %%", layout.bytes_lo, layout.bytes_hi,
+                        layout.l2_lo, layout.l2_hi);
+  }
+  for (int i = 0; i < kNumRdSeries; ++i) {
+    if (i > 0) ImGui::SameLine();
+    const Rgba8 c = rd_series_color(static_cast<RdSeries>(i));
+    ImGui::TextColored(ImVec4(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f), "%s",
+                       rd_series_name(static_cast<RdSeries>(i)));
+  }
+  ImGui::TextDisabled("white line: the target; rings: the current coding's two files");
+  ImGui::End();
 }
 
 void ViewerApp::panel_messages() {

@@ -180,6 +180,7 @@ void expect_sharpened_view(const std::string& path, uint64_t target_bytes) {
   ASSERT_TRUE(model.is_ok()) << model.status().message();
   RetileSettings settings;
   settings.target_bytes = target_bytes;
+  settings.mode = EncodeMode::kRetile;  // auto would simplify these small parts at such budgets
   Result<RetiledModel> retiled = retile_model(*model, settings, progress);
   ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
   ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
@@ -276,6 +277,87 @@ TEST(ModelPipeline, PartitionBoundariesSeparateTriangloids) {
   EXPECT_EQ(lines[0][0], glm::dvec3(0, 0, 0));
   EXPECT_EQ(lines[0][1], glm::dvec3(1, 1, 0));
   EXPECT_TRUE(partition_boundaries(square, {4, 4}).empty());
+}
+
+// Auto on a CAD part at 4 bits per triangle: the simplification wins, the file delivered is the
+// simplified one, the retiling beside it still has its views, and one error scale spans both.
+TEST(ModelPipeline, AutoDeliversTheBetterCandidateWithTheOtherBesideIt) {
+  JobProgress progress;
+  Result<LoadedModel> model =
+      load_model((test::assets_dir() / "cad" / "bracket_g4.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok()) << model.status().message();
+  RetileSettings settings;
+  settings.target_bytes = 278;
+  Result<RetiledModel> r = retile_model(*model, settings, progress);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_EQ(r->parts.size(), 1u);
+  const PartReport& part = r->parts.front();
+  EXPECT_EQ(part.chosen, EncodeMode::kSimplify) << part.reason;
+  ASSERT_TRUE(part.retile.ok && part.simplify.ok) << part.reason;
+  EXPECT_LT(part.simplify.l2_pct, part.retile.l2_pct);
+  ASSERT_TRUE(r->simplified.has_value());
+  ASSERT_NE(r->delivered, nullptr);
+  EXPECT_EQ(*r->delivered, *r->simplified->swg);
+  EXPECT_LE(r->delivered->size(), 278u);
+  EXPECT_EQ(r->simplified->vertex_distances.size(), r->simplified->mesh.num_vertices());
+  EXPECT_EQ(r->simplified->input_distances.size(), model->mesh.num_vertices());
+  EXPECT_NEAR(r->simplified->distance.symmetric.rms_pct, part.simplify.l2_pct,
+              0.05 * part.simplify.l2_pct);
+  // The retiling, with its views, is the one the report measured.
+  ASSERT_TRUE(r->encoded && r->measured);
+  EXPECT_EQ(r->swg->size(), part.retile.bytes);
+  EXPECT_FALSE(r->partition_ids.empty());
+  const double scale = coding_error_max(*r);
+  for (double d : r->simplified->vertex_distances) EXPECT_LE(d, scale);
+  for (double d : r->vertex_distances) EXPECT_LE(d, scale);
+}
+
+// Simplification asked: no retiling runs (and nothing failed), the delivered file is the
+// simplification, and it decodes to a closed mesh of M's genus.
+TEST(ModelPipeline, SimplifyModeDeliversTheSimplificationAlone) {
+  JobProgress progress;
+  Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g2.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  RetileSettings settings;
+  settings.target_bytes = 800;
+  settings.mode = EncodeMode::kSimplify;
+  Result<RetiledModel> r = retile_model(*model, settings, progress);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  EXPECT_FALSE(r->encoded);
+  EXPECT_FALSE(r->failure.has_value());
+  EXPECT_FALSE(r->retile_skipped.empty());
+  ASSERT_TRUE(r->simplified.has_value());
+  ASSERT_NE(r->delivered, nullptr);
+  EXPECT_EQ(*r->delivered, *r->simplified->swg);
+  Result<IndexedMesh> decoded = decode_swg(*r->delivered);
+  ASSERT_TRUE(decoded.is_ok());
+  MeshReport report;
+  ASSERT_TRUE(validate_mesh(*decoded, ValidateOptions{}, &report).is_ok());
+  EXPECT_EQ(report.topology.genus, 2);
+  EXPECT_EQ(report.topology.num_boundary_loops, 0u);
+}
+
+// Two components: the file holds two parts, decoded and measured as delivered, while the
+// retiling and simplification views are of the whole model at the same bytes.
+TEST(ModelPipeline, TwoComponentsAreCodedAsParts) {
+  JobProgress progress;
+  Result<LoadedModel> model =
+      load_model((test::assets_dir() / "two_spheres.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  RetileSettings settings;
+  settings.target_bytes = 1200;
+  Result<RetiledModel> r = retile_model(*model, settings, progress);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_EQ(r->parts.size(), 2u);
+  ASSERT_TRUE(r->mixed.has_value());
+  ASSERT_NE(r->delivered, nullptr);
+  EXPECT_EQ(*r->mixed->swg, *r->delivered);
+  EXPECT_LE(r->delivered->size(), 1200u * 103 / 100);
+  EXPECT_GT(r->mixed->distance.symmetric.rms_pct, 0.0);
+  ASSERT_TRUE(r->encoded) << r->retile_skipped;
+  EXPECT_LE(r->swg->size(), 1200u * 103 / 100);
+  ASSERT_TRUE(r->simplified.has_value());
+  EXPECT_LE(r->simplified->swg->size(), 1200u);
 }
 
 }  // namespace

@@ -151,7 +151,49 @@ TEST_P(ViewerScreenshot, BunnyViewIsNotBlank) {
 
 INSTANTIATE_TEST_SUITE_P(Views, ViewerScreenshot,
                          ::testing::Values("original", "partition", "clers", "error", "stream",
-                                           "L_g"));
+                                           "L_g", "simplified"));
+
+// Both candidates on one error scale beside each other, with the rate-distortion plot of the
+// three codings: on a CAD part at 4 bits per triangle auto delivers the simplification (lower
+// L2), the stream plays it, and the plot has the points that fit at 2, 4 and 8 bits.
+TEST(ViewerGui, CandidatesSideBySideWithTheirPlot) {
+  SWW_REQUIRE_DISPLAY();
+  const fs::path model = test::assets_dir() / "cad" / "bracket_g4.obj";
+  const fs::path png = fs::temp_directory_path() / "sww_view_candidates.png";
+  fs::remove(png);
+  const RunResult run = run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
+                                   "' --view error --beside simplified --size 278 --rd-rates "
+                                   "2,4,8");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("parts simplified"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("stream plays the simplified lossless .swg"), std::string::npos)
+      << run.output;
+  std::smatch m;
+  const std::regex simplified("simplified (\\d+) triangles, (\\d+) bytes");
+  ASSERT_TRUE(std::regex_search(run.output, m, simplified)) << run.output;
+  EXPECT_LE(std::stoi(m[2].str()), 278 * 103 / 100);
+  // The retiling beside it: "retiled 570 triangles, L 0.25, 280 bytes (target 278), L2 0.8 %".
+  const std::regex retiled("retiled (\\d+) triangles, L [0-9.e-]+, (\\d+) bytes");
+  ASSERT_TRUE(std::regex_search(run.output, m, retiled)) << run.output;
+  EXPECT_LE(std::stoi(m[2].str()), 278 * 103 / 100);
+  // "rate-distortion points 139:--- 278:++- 556:+++": retiled, simplified, reference. At 139
+  // bytes nothing fits the bracket (its smallest simplification has 58 triangles), at 278 the
+  // reference does not, at 556 all three do.
+  const std::regex points("rate-distortion points 139:--- 278:\\+\\+- 556:\\+\\+\\+");
+  EXPECT_TRUE(std::regex_search(run.output, points)) << run.output;
+  Result<RgbImage> image = read_image(png.string());
+  ASSERT_TRUE(image.is_ok()) << image.status().message();
+  // Each half of the 3D area shows its candidate.
+  const int half = kPanelWidth + (image->width - kPanelWidth) / 2;
+  for (const PixelRect& area : {PixelRect{kPanelWidth, 0, half, image->height},
+                                PixelRect{half, 0, image->width, image->height}}) {
+    const ImageStats stats =
+        measure_image(*image, area, {{area.x1 - 400, 0, area.x1, 260}}, kBackground);
+    EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
+  }
+  fs::copy_file(png, kept_screenshot("error-simplified"), fs::copy_options::overwrite_existing);
+  fs::remove(png);
+}
 
 TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   SWW_REQUIRE_DISPLAY();
@@ -200,7 +242,8 @@ TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   fs::remove(png);
 }
 
-// The error view of a flagged CAD model with the sharpen toggle on and off: on shows the
+// The error view of a flagged CAD model retiled (at 2,000 bytes auto would not retile its 256
+// triangles) with the sharpen toggle on and off: on shows the
 // sharpened M' (more triangles, lower L2, printed in the summary), off M' as coded. Both
 // captures are kept as screenshots/view-error-sharpened.png and view-error-unsharpened.png.
 TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
@@ -215,7 +258,7 @@ TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
     fs::remove(png);
     const RunResult run =
         run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
-                   "' --view error --size 2000 --sharpen " + (on ? "auto" : "off"));
+                   "' --view error --size 2000 --mode retile --sharpen " + (on ? "auto" : "off"));
     ASSERT_EQ(run.exit_code, 0) << run.output;
     // "retiled 1234 triangles, L ..., L2 0.05 %; sharpen flag 44, denoise code 5, sharpened
     // 1300 triangles, L2 0.03 %, shown sharpened"
