@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <glm/geometric.hpp>
 #include <limits>
 #include <numeric>
 #include <thread>
@@ -438,6 +437,53 @@ Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
   return out;
 }
 
+// The whole mesh simplified as one part against `as_parts`: one simplification spends the budget
+// across the components by one error order, and one header serves them all, which wins where
+// the parts are many and small (ten linked tori at 1 bit per triangle: a tenth of the parts
+// file's L2). The lower measured L2 is the file; the parts' failure is not final when the whole
+// fits.
+Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
+                                          const MixedEncodeSettings& settings, size_t components,
+                                          Result<MixedEncoding> as_parts) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<SimplifiedEncoding> whole =
+      encode_simplified_to_size(mesh, settings.size.target_bytes, settings.simplify);
+  if (!whole.is_ok()) return as_parts;
+  std::string against;
+  if (as_parts.is_ok()) {
+    Result<SurfaceDistance> d =
+        measure_surface_distance(mesh, as_parts->decoded, settings.simplify.measure);
+    if (!d.is_ok()) return d.status().with_context("measuring the parts file");
+    if (d->symmetric.rms_pct <= whole->l2_pct) return as_parts;
+    against = " against " + percent(d->symmetric.rms_pct) + " as " +
+              std::to_string(as_parts->parts.size()) + " parts";
+  } else {
+    against = "; as parts: " + as_parts.status().message();
+  }
+  MixedEncoding out;
+  PartReport report;
+  report.components = components;
+  report.input_triangles = mesh.triangles.size();
+  report.area = surface_area(mesh);
+  report.budget_bytes = settings.size.target_bytes;
+  report.chosen = EncodeMode::kSimplify;
+  report.retile.failure = "not tried on the whole mesh (its parts were)";
+  ModeCandidate& s = report.simplify;
+  s.tried = s.ok = true;
+  s.bytes = whole->file.size();
+  s.triangles = whole->triangles;
+  s.l2_pct = whole->l2_pct;
+  s.rms = whole->l2_pct / 100.0 * bounding_box_diagonal(mesh);
+  s.seconds = seconds_since(start);
+  report.reason = "simplified as one part of " + std::to_string(components) + " components: L2 " +
+                  percent(whole->l2_pct) + against;
+  out.parts.push_back(std::move(report));
+  out.file = whole->file;
+  out.decoded = whole->decoded;
+  out.simplified = std::move(*whole);
+  return out;
+}
+
 }  // namespace
 
 const char* encode_mode_name(EncodeMode mode) {
@@ -457,87 +503,6 @@ std::optional<EncodeMode> encode_mode_from_name(const std::string& name) {
     if (name == encode_mode_name(m)) return m;
   }
   return std::nullopt;
-}
-
-std::vector<IndexedMesh> split_into_parts(const IndexedMesh& mesh,
-                                          std::vector<size_t>* components_per_part) {
-  // Components by a union-find over the vertices of each face.
-  std::vector<uint32_t> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const Triangle& t : mesh.triangles) {
-    const uint32_t a = find(t[0]);
-    for (size_t k = 1; k < 3; ++k) {
-      const uint32_t b = find(t[k]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  // Number the components in the order of their first face; their areas.
-  std::vector<uint32_t> id_of_root(mesh.positions.size(), UINT32_MAX);
-  std::vector<uint32_t> face_component(mesh.triangles.size());
-  std::vector<double> area;
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    uint32_t& id = id_of_root[find(t[0])];
-    if (id == UINT32_MAX) {
-      id = static_cast<uint32_t>(area.size());
-      area.push_back(0);
-    }
-    face_component[f] = id;
-    const glm::dvec3& p = mesh.positions[t[0]];
-    area[id] += 0.5 * glm::length(glm::cross(mesh.positions[t[1]] - p, mesh.positions[t[2]] - p));
-  }
-  // The largest components with a large enough share are parts of their own, the rest one.
-  const double total = std::accumulate(area.begin(), area.end(), 0.0);
-  std::vector<uint32_t> by_area(area.size());
-  std::iota(by_area.begin(), by_area.end(), 0u);
-  std::stable_sort(by_area.begin(), by_area.end(),
-                   [&](uint32_t a, uint32_t b) { return area[a] > area[b]; });
-  const uint32_t rest = static_cast<uint32_t>(area.size());
-  std::vector<uint32_t> group(area.size(), rest);
-  size_t own = 0;
-  for (uint32_t c : by_area) {
-    if (own + 1 >= kMaxParts || area[c] < kOwnPartAreaShare * total) break;
-    group[c] = c;
-    ++own;
-  }
-  // Parts numbered in the order of their first face.
-  std::vector<uint32_t> part_of_group(area.size() + 1, UINT32_MAX);
-  std::vector<uint32_t> part_of_face(mesh.triangles.size());
-  std::vector<size_t> counts;
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    uint32_t& p = part_of_group[group[face_component[f]]];
-    if (p == UINT32_MAX) {
-      p = static_cast<uint32_t>(counts.size());
-      counts.push_back(0);
-    }
-    part_of_face[f] = p;
-  }
-  for (size_t c = 0; c < area.size(); ++c) ++counts[part_of_group[group[c]]];
-  // Each part's vertices and faces in input order.
-  std::vector<IndexedMesh> parts(counts.size());
-  std::vector<std::vector<uint32_t>> vertex_maps(
-      counts.size(), std::vector<uint32_t>(mesh.positions.size(), UINT32_MAX));
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    for (uint32_t v : mesh.triangles[f]) vertex_maps[part_of_face[f]][v] = 0;
-  }
-  for (size_t p = 0; p < parts.size(); ++p) {
-    for (size_t v = 0; v < mesh.positions.size(); ++v) {
-      if (vertex_maps[p][v] == UINT32_MAX) continue;
-      vertex_maps[p][v] = static_cast<uint32_t>(parts[p].positions.size());
-      parts[p].positions.push_back(mesh.positions[v]);
-    }
-  }
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const std::vector<uint32_t>& map = vertex_maps[part_of_face[f]];
-    const Triangle& t = mesh.triangles[f];
-    parts[part_of_face[f]].triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
-  }
-  if (components_per_part != nullptr) *components_per_part = counts;
-  return parts;
 }
 
 double modelled_error(const PartModel& part, size_t bytes) {
@@ -612,7 +577,10 @@ Result<MixedEncoding> encode_mixed(const IndexedMesh& mesh, const MixedEncodeSet
   std::vector<size_t> components;
   std::vector<IndexedMesh> parts = split_into_parts(mesh, &components);
   if (parts.size() <= 1) return encode_single(mesh, settings, progress, cancelled);
-  return encode_parts(settings, std::move(parts), components, cancelled);
+  const size_t components_in_all = std::accumulate(components.begin(), components.end(), size_t{0});
+  Result<MixedEncoding> as_parts = encode_parts(settings, std::move(parts), components, cancelled);
+  if (!as_parts.is_ok() && as_parts.status().code() == StatusCode::kCancelled) return as_parts;
+  return or_simplified_whole(mesh, settings, components_in_all, std::move(as_parts));
 }
 
 }  // namespace sww

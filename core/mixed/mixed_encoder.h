@@ -17,9 +17,13 @@
 //     law through two probe encodes (at 0.6 and 1.6 times its share by area), the lower of the
 //     two modes taken at every b, and the budgets are those that minimise the summed E at the
 //     total (bisection on the slope). Each part is then encoded both ways at its budget and the
-//     better kept; the file holds the parts in a table (codec/parts_codec.h).
+//     better kept; the file holds the parts in a table (codec/parts_codec.h). The whole mesh
+//     simplified as one part is measured against that file (one error order across the
+//     components, one header for all: it wins where the parts are many and small), and the
+//     lower L2 is the file; it is the file too where the parts do not fit.
 // Work: one part costs one retiling search and one simplification search; n parts cost 4 n
-// probes and 2 n final encodes. Everything is deterministic: the same file for any thread count.
+// probes, 2 n final encodes and one simplification search of the whole. Everything is
+// deterministic: the same file for any thread count.
 #pragma once
 
 #include <cstddef>

@@ -153,6 +153,33 @@ TEST(EncodeMixed, SmoothBesideFlatBecomesPartsOfBothKinds) {
   EXPECT_EQ(streamed.positions, a->decoded.positions);
 }
 
+TEST(EncodeMixed, ManySmallPartsAreSimplifiedAsOne) {
+  // Eight small spheres in a row: as eight parts, eight payload headers; simplified as one
+  // part, one header and one error order across them.
+  IndexedMesh mesh = test::sphere(2);
+  for (int i = 1; i < 8; ++i) mesh = test::merged(mesh, test::sphere(2), {2.5 * i, 0, 0});
+  ASSERT_EQ(split_into_parts(mesh).size(), 8u);
+  // At 450 bytes eight parts do not fit; at 600 they do, at five times the whole's L2.
+  for (const size_t budget : {450, 600}) {
+    SCOPED_TRACE(budget);
+    Result<MixedEncoding> a = encode(mesh, budget, EncodeMode::kAuto);
+    ASSERT_TRUE(a.is_ok()) << a.status().message();
+    ASSERT_EQ(a->parts.size(), 1u);
+    const PartReport& p = a->parts[0];
+    EXPECT_EQ(p.components, 8u) << p.reason;
+    EXPECT_EQ(p.chosen, EncodeMode::kSimplify);
+    EXPECT_NE(p.reason.find("simplified as one part of 8 components"), std::string::npos)
+        << p.reason;
+    EXPECT_EQ(a->file[5], static_cast<uint8_t>(ContainerMode::kLossless));
+    EXPECT_LE(a->file.size(), budget);
+    // The same file as the simplification of the whole, and its L2 as measured.
+    Result<MixedEncoding> s = encode(mesh, budget, EncodeMode::kSimplify);
+    ASSERT_TRUE(s.is_ok());
+    EXPECT_EQ(a->file, s->file);
+    EXPECT_NEAR(l2_of(mesh, a->file), p.simplify.l2_pct, 0.02 * p.simplify.l2_pct);
+  }
+}
+
 TEST(EncodeMixed, ZeroTargetIsRefused) {
   EXPECT_EQ(encode(test::sphere(2), 0, EncodeMode::kAuto).status().code(),
             StatusCode::kInvalidArgument);
