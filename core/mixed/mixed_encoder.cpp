@@ -439,9 +439,9 @@ Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
 
 // The whole mesh simplified as one part against `as_parts`: one simplification spends the budget
 // across the components by one error order, and one header serves them all, which wins where
-// the parts are many and small (ten linked tori at 1 bit per triangle: a tenth of the parts
-// file's L2). The lower measured L2 is the file; the parts' failure is not final when the whole
-// fits.
+// the parts are many and small (ten linked tori at 1 bit per triangle: a sixth of the parts
+// file's L2). The lower measured L2 is the file; the parts' failure, or a parts file past the
+// budget, is not final when the whole fits.
 Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
                                           const MixedEncodeSettings& settings, size_t components,
                                           Result<MixedEncoding> as_parts) {
@@ -450,6 +450,15 @@ Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
       encode_simplified_to_size(mesh, settings.size.target_bytes, settings.simplify);
   if (!whole.is_ok()) return as_parts;
   std::string against;
+  // A parts file past the budget (a part encoded above its share because nothing fitted
+  // there) is no candidate beside a whole that fits.
+  const double limit =
+      static_cast<double>(settings.size.target_bytes) * (1.0 + settings.size.tolerance);
+  if (as_parts.is_ok() && static_cast<double>(as_parts->file.size()) > limit) {
+    as_parts =
+        Status(StatusCode::kRetileFailure, "the parts file misses the budget (" +
+                                               std::to_string(as_parts->file.size()) + " bytes)");
+  }
   if (as_parts.is_ok()) {
     Result<SurfaceDistance> d =
         measure_surface_distance(mesh, as_parts->decoded, settings.simplify.measure);
