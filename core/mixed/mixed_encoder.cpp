@@ -390,17 +390,29 @@ Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
                                                     std::to_string(parts.size()) + " parts");
   }
   const size_t available = target - overhead;
-  // Probe each part at two budgets around its share by area.
+  // Probe each part at two budgets around its share by area; a part that fits at neither (a
+  // small component whose share is below its smallest file) is probed at twice the budget until
+  // one fits or the budget is spent, so that its model has a point to split by.
   std::vector<PartModel> models(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) {
     const double share = static_cast<double>(available) * parts[i].area / total_area;
-    for (double f : {kProbeLow, kProbeHigh}) {
-      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
-      const size_t budget = std::max(kMinPartBytes, static_cast<size_t>(std::lround(f * share))) +
-                            kContainerHeaderSize;
+    auto probe_at = [&](size_t budget) {
       const PartReport probe = encode_part(parts[i], settings, budget, cancelled, nullptr, nullptr);
       add_probe(models[i].retile, probe.retile, budget, parts[i].area);
       add_probe(models[i].simplify, probe.simplify, budget, parts[i].area);
+    };
+    size_t budget = 0;
+    for (double f : {kProbeLow, kProbeHigh}) {
+      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+      budget = std::max(kMinPartBytes, static_cast<size_t>(std::lround(f * share))) +
+               kContainerHeaderSize;
+      probe_at(budget);
+    }
+    while (models[i].retile.points.empty() && models[i].simplify.points.empty() &&
+           budget < available + kContainerHeaderSize) {
+      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+      budget = std::min(2 * budget, available + kContainerHeaderSize);
+      probe_at(budget);
     }
     models[i].min_bytes = kMinPartBytes;
   }
@@ -540,8 +552,9 @@ std::vector<size_t> split_budget(const std::vector<PartModel>& parts, size_t tot
     const double lambda = std::exp(log_lambda);
     std::vector<size_t> out(n);
     for (size_t i = 0; i < n; ++i) {
+      // A part that no mode models (nothing fitted it) is left its minimum.
       double best = kInfinity;
-      out[i] = grid[i].back().first;
+      out[i] = grid[i].front().first;
       for (const auto& [b, e] : grid[i]) {
         const double cost = e + lambda * static_cast<double>(b);
         if (cost < best) {

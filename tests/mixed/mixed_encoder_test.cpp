@@ -81,6 +81,15 @@ TEST(SplitBudget, EqualSlopeAtTheTotal) {
   std::vector<PartModel> floor = parts;
   floor[0].retile.min_bytes = 2500;
   EXPECT_GE(split_budget(floor, 6000)[0], 2500u);
+  // A part that no mode models (nothing fitted it) is left its minimum, not the whole total,
+  // and the others share the rest by their slopes.
+  std::vector<PartModel> unmodelled = parts;
+  unmodelled[0] = PartModel{};
+  unmodelled[0].min_bytes = 48;
+  const std::vector<size_t> u = split_budget(unmodelled, 6000);
+  EXPECT_LE(u[0], 60u);
+  EXPECT_EQ(u[0] + u[1] + u[2], 6000u);
+  EXPECT_NEAR(static_cast<double>(u[1]) / static_cast<double>(u[2]), 2.0 / 3.0, 0.05);
 }
 
 // The symmetric L2 of `file`'s mesh against `mesh`, in % of its diagonal.
