@@ -460,7 +460,11 @@ Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
   const auto start = std::chrono::steady_clock::now();
   Result<SimplifiedEncoding> whole =
       encode_simplified_to_size(mesh, settings.size.target_bytes, settings.simplify);
-  if (!whole.is_ok()) return as_parts;
+  if (!whole.is_ok()) {
+    if (as_parts.is_ok() || whole.status().code() == StatusCode::kCancelled) return as_parts;
+    return Status(as_parts.status().code(), "as parts: " + as_parts.status().message() +
+                                                "; simplified whole: " + whole.status().message());
+  }
   std::string against;
   // A parts file past the budget (a part encoded above its share because nothing fitted
   // there) is no candidate beside a whole that fits.
