@@ -32,6 +32,7 @@
 #include <memory>
 #include <vector>
 
+#include "codec/lossless_grid.h"
 #include "codec/payload_decoder.h"
 #include "common/status.h"
 #include "edgebreaker/clers.h"
@@ -40,7 +41,6 @@
 namespace sww {
 
 constexpr int kDefaultQuantizationBits = 12;
-constexpr int kMaxQuantizationBits = 24;
 
 struct LosslessEncodeOptions {
   int quantization_bits = kDefaultQuantizationBits;

@@ -203,7 +203,8 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
   const ClersTraversal& t = *traversal;
 
   // Quantize, in decode order.
-  const Quantizer quantizer = Quantizer::fit(mesh.positions, options.quantization_bits);
+  const Quantizer quantizer =
+      Quantizer::on(fit_lossless_grid(mesh.positions, options.quantization_bits));
   PredictionMesh pm = quantize_in_decode_order(mesh, t, quantizer);
 
   // Payload header.

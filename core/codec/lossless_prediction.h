@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "codec/lossless_grid.h"
 #include "codec/lossless_models.h"
 #include "common/numeric.h"
 #include "entropy/range_coder.h"
@@ -35,18 +36,12 @@ struct Quantizer {
   double step = 1;
   int32_t max_q = 0;
 
-  // The grid of `bits` bits per coordinate over the bounding cube of `points` (not empty).
-  static Quantizer fit(const std::vector<glm::dvec3>& points, int bits) {
+  // The quantizer of `grid` (fit_lossless_grid()).
+  static Quantizer on(const LosslessGrid& grid) {
     Quantizer qz;
-    glm::dvec3 lo = points[0], hi = points[0];
-    for (const glm::dvec3& p : points) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    qz.min = lo;
-    qz.max_q = static_cast<int32_t>((1u << bits) - 1);
-    qz.step = extent > 0 ? extent / qz.max_q : 1.0;
+    qz.min = grid.min;
+    qz.step = grid.step;
+    qz.max_q = static_cast<int32_t>(grid.max_index);
     return qz;
   }
 

@@ -566,19 +566,6 @@ IndexedMesh SimplificationSequence::mesh_after(size_t collapses) const {
   return replay(collapses, nullptr);
 }
 
-QuantizationGrid QuantizationGrid::fit(const std::vector<glm::dvec3>& positions, int bits) {
-  bits = std::clamp(bits, 1, 30);
-  QuantizationGrid grid;
-  grid.max_index = static_cast<uint32_t>((uint64_t{1} << bits) - 1);
-  if (positions.empty()) return grid;
-  glm::dvec3 lo = positions[0], hi = positions[0];
-  for (const glm::dvec3& p : positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  grid.min = lo;
-  grid.step = extent > 0 ? extent / grid.max_index : 1.0;
-  return grid;
-}
-
 IndexedMesh SimplificationSequence::mesh_on_grid(size_t collapses, int quantization_bits) const {
   std::vector<uint32_t> output_of_input;
   IndexedMesh out = replay(collapses, &output_of_input);
@@ -588,7 +575,7 @@ IndexedMesh SimplificationSequence::mesh_on_grid(size_t collapses, int quantizat
   for (size_t v = 0; v < output_of_input.size(); ++v) {
     if (output_of_input[v] != kInvalidIndex) quadrics[output_of_input[v]] += quadrics_[v];
   }
-  const QuantizationGrid grid = QuantizationGrid::fit(out.positions, quantization_bits);
+  const LosslessGrid grid = fit_lossless_grid(out.positions, quantization_bits);
   glm::dvec3 lo = out.positions[0], hi = out.positions[0];
   for (const glm::dvec3& p : out.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});

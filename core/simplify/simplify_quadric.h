@@ -44,6 +44,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "codec/lossless_grid.h"
 #include "common/status.h"
 #include "mesh/indexed_mesh.h"
 #include "simplify/quadric.h"
@@ -121,12 +122,12 @@ class SimplificationSequence {
   IndexedMesh mesh_at(size_t triangles) const { return mesh_after(collapses_for(triangles)); }
 
   // mesh_after(collapses) placed for the lossless coder at `quantization_bits` (clamped to
-  // 1..30): each vertex moves to the corner of its cell of the coder's grid (QuantizationGrid::
-  // fit of that mesh) where the quadric it has gathered (the planes of every input face merged into
-  // it) is lowest, instead of the nearest grid point the coder would round it to. The vertices on
-  // the bounding box's lower faces, and on the upper faces along its longest side, keep their
-  // coordinate there, so that the grid the coder fits to the result is the same grid. Same
-  // vertices and faces as mesh_after(collapses).
+  // 1..kMaxQuantizationBits): each vertex moves to the corner of its cell of the coder's grid
+  // (fit_lossless_grid() of that mesh) where the quadric it has gathered (the planes of every input
+  // face merged into it) is lowest, instead of the nearest grid point the coder would round it to.
+  // The vertices on the bounding box's lower faces, and on the upper faces along its longest side,
+  // keep their coordinate there, so that the grid the coder fits to the result is the same grid.
+  // Same vertices and faces as mesh_after(collapses).
   IndexedMesh mesh_on_grid(size_t collapses, int quantization_bits) const;
 
  private:
@@ -138,18 +139,6 @@ class SimplificationSequence {
   std::vector<EdgeCollapse> collapses_;
   glm::dvec3 centre_{0.0};         // the quadrics are relative to it
   std::vector<Quadric> quadrics_;  // each input vertex's, before any collapse
-};
-
-// The quantization grid of the lossless coder (codec/lossless_codec.h) for `mesh` at `bits`
-// bits per coordinate: origin at the bounding box's minimum, spacing its longest side over
-// 2^bits - 1 (1 for a single point), bits clamped to 1..30. Grid point i along an axis is
-// min + i * step.
-struct QuantizationGrid {
-  glm::dvec3 min{0.0};
-  double step = 1;
-  uint32_t max_index = 0;  // 2^bits - 1
-
-  static QuantizationGrid fit(const std::vector<glm::dvec3>& positions, int bits);
 };
 
 // Simplifies `mesh` to options.target_triangles (see SimplifyOptions for what is reached):

@@ -39,7 +39,8 @@ void expect_lossless_round_trip(const IndexedMesh& mesh, int qbits = 12) {
     ASSERT_LE(std::abs(d.z), bound);
   }
   // Bit for bit: every decoded position is the grid point of its quantized input position.
-  const lossless::Quantizer grid = lossless::Quantizer::fit(mesh.positions, qbits);
+  const lossless::Quantizer grid =
+      lossless::Quantizer::on(fit_lossless_grid(mesh.positions, qbits));
   for (size_t v = 0; v < decoded->num_vertices(); ++v) {
     const glm::dvec3 expected = grid.dequantize(grid.quantize(mesh.positions[order[v]]));
     ASSERT_EQ(decoded->positions[v], expected) << "vertex " << v;

@@ -269,8 +269,8 @@ TEST(SimplificationSequence, MeshOnGridIsOnTheCodersGrid) {
     const IndexedMesh on_grid = seq->mesh_on_grid(k, bits);
     EXPECT_EQ(on_grid.triangles, plain.triangles);
     ASSERT_EQ(on_grid.num_vertices(), plain.num_vertices());
-    const QuantizationGrid grid = QuantizationGrid::fit(on_grid.positions, bits);
-    const QuantizationGrid plain_grid = QuantizationGrid::fit(plain.positions, bits);
+    const LosslessGrid grid = fit_lossless_grid(on_grid.positions, bits);
+    const LosslessGrid plain_grid = fit_lossless_grid(plain.positions, bits);
     EXPECT_EQ(grid.min, plain_grid.min);
     EXPECT_EQ(grid.step, plain_grid.step);
     LosslessEncodeOptions options;
