@@ -1,5 +1,5 @@
-// Little-endian integers, IEEE-754 doubles and LEB128 varints over byte buffers, with bounds
-// checks that name the field, offset and bytes left on failure.
+// Little-endian integers, IEEE-754 floats and doubles and LEB128 varints over byte buffers, with
+// bounds checks that name the field, offset and bytes left on failure.
 #include "bitstream/byte_io.h"
 
 #include <cstring>
@@ -32,6 +32,13 @@ void ByteWriter::put_u32(uint32_t value) {
 }
 void ByteWriter::put_u64(uint64_t value) {
   put_le(bytes_, value, 8);
+}
+
+void ByteWriter::put_f32(float value) {
+  static_assert(sizeof(float) == sizeof(uint32_t), "binary32 floats expected");
+  uint32_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  put_u32(bits);
 }
 
 void ByteWriter::put_f64(double value) {
@@ -93,6 +100,14 @@ Result<uint32_t> ByteReader::get_u32(const char* what) {
 Result<uint64_t> ByteReader::get_u64(const char* what) {
   SWW_RETURN_IF_ERROR(require(8, "u64", what));
   return load_le(8);
+}
+
+Result<float> ByteReader::get_f32(const char* what) {
+  SWW_RETURN_IF_ERROR(require(4, "f32", what));
+  const auto bits = static_cast<uint32_t>(load_le(4));
+  float value = 0.0f;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
 }
 
 Result<double> ByteReader::get_f64(const char* what) {

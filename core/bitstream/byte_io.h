@@ -1,8 +1,8 @@
 // ByteWriter and ByteReader: the byte-level layer under every .swg section.
 //
-// Fixed-width integers are little-endian; doubles are their IEEE-754 bit pattern (exact round
-// trip, NaN payloads included); varints are unsigned LEB128 (7 bits per byte, low group first,
-// high bit = "more follows"), at most 10 bytes for a uint64_t.
+// Fixed-width integers are little-endian; floats and doubles are their IEEE-754 bit pattern
+// (exact round trip, NaN payloads included); varints are unsigned LEB128 (7 bits per byte, low
+// group first, high bit = "more follows"), at most 10 bytes for a uint64_t.
 //
 // ByteReader never reads outside [data, data + size): every get_* checks the bytes left first and
 // fails with a Status that names what was being read, its offset and how many bytes remain, e.g.
@@ -31,6 +31,8 @@ class ByteWriter {
   void put_u16(uint16_t value);
   void put_u32(uint32_t value);
   void put_u64(uint64_t value);
+  // The exact IEEE-754 binary32 bit pattern of `value`, as a u32.
+  void put_f32(float value);
   // The exact IEEE-754 binary64 bit pattern of `value`, as a u64.
   void put_f64(double value);
   // Unsigned LEB128, 1 to kMaxVarintBytes bytes, always the shortest form.
@@ -59,6 +61,7 @@ class ByteReader {
   Result<uint16_t> get_u16(const char* what = nullptr);
   Result<uint32_t> get_u32(const char* what = nullptr);
   Result<uint64_t> get_u64(const char* what = nullptr);
+  Result<float> get_f32(const char* what = nullptr);
   Result<double> get_f64(const char* what = nullptr);
   // kTruncated when the input ends inside the varint; kCorruptData when it is longer than
   // kMaxVarintBytes or its value does not fit in 64 bits. Non-shortest forms are accepted.

@@ -105,16 +105,21 @@ const char* container_mode_name(ContainerMode mode) {
   return "unknown";
 }
 
-uint8_t container_version(ContainerMode mode) {
-  return mode == ContainerMode::kParts ? kFirstPartsVersion : kFirstSharpenPlanVersion;
+uint8_t container_version(ContainerMode mode, bool compact_grid) {
+  if (mode == ContainerMode::kParts) return kFirstPartsVersion;
+  if (mode == ContainerMode::kLossless && compact_grid) return kFirstCompactGridVersion;
+  return kFirstSharpenPlanVersion;
 }
 
-std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload) {
+namespace {
+
+std::vector<uint8_t> wrap_payload(ContainerMode mode, const std::vector<uint8_t>& payload,
+                                  uint8_t version) {
   SWW_ASSERT(payload.size() <= std::numeric_limits<uint32_t>::max());
+  SWW_ASSERT(version >= container_version(mode) && version <= kFormatVersion);
   ByteWriter writer;
   writer.reserve(kContainerHeaderSize + payload.size());
   writer.put_bytes(kContainerMagic, sizeof kContainerMagic);
-  const uint8_t version = container_version(mode);
   writer.put_u8(version);
   writer.put_u8(static_cast<uint8_t>(mode));
   writer.put_u16(0);
@@ -127,13 +132,24 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
   return writer.take();
 }
 
+}  // namespace
+
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload) {
+  return wrap_payload(mode, payload, container_version(mode));
+}
+
 std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload_header,
-                                    const std::vector<uint8_t>& body) {
+                                    const std::vector<uint8_t>& body, uint8_t version) {
   std::vector<uint8_t> payload;
   payload.reserve(payload_header.size() + body.size());
   payload.insert(payload.end(), payload_header.begin(), payload_header.end());
   payload.insert(payload.end(), body.begin(), body.end());
-  return wrap_container(mode, payload);
+  return wrap_payload(mode, payload, version);
+}
+
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload_header,
+                                    const std::vector<uint8_t>& body) {
+  return wrap_container(mode, payload_header, body, container_version(mode));
 }
 
 Result<ContainerHeader> parse_container_header(const uint8_t* data, size_t size) {

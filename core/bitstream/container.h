@@ -36,13 +36,18 @@ constexpr uint8_t kContainerMagic[4] = {'S', 'W', 'G', 0x1A};
 // (sharpen/sharpen.h); version 2 payloads keep their two face-split passes. Lossless payloads
 // are the same in versions 2 and 3.
 // Version 4: files of several parts (ContainerMode::kParts, codec/parts_codec.h), each a
-// lossless or SwingWrapper payload read as in version 3. Lossless and SwingWrapper files are
-// still written as version 3 (container_version()), so that they stay what they were.
+// lossless or SwingWrapper payload read as in version 3; and lossless payloads whose grid is
+// stored as floats (the compact grid, bit 7 of the quantization bits byte: codec/
+// lossless_codec.h), in lossless files and parts alike. Lossless files without a compact grid
+// and SwingWrapper files are still written as version 3 (container_version()), so that they
+// stay what they were.
 constexpr uint8_t kFormatVersion = 4;
 // The first version whose SwingWrapper sharpening byte is a plan (SharpenPlan).
 constexpr uint8_t kFirstSharpenPlanVersion = 3;
 // The first version with files of several parts.
 constexpr uint8_t kFirstPartsVersion = 4;
+// The first version whose lossless payloads may store their grid as floats.
+constexpr uint8_t kFirstCompactGridVersion = 4;
 // The first version whose lossless payloads this decoder reads: version 1's averaged every
 // parallelogram, and its files are refused with kUnsupported rather than misread.
 constexpr uint8_t kFirstLosslessVersion = 2;
@@ -55,8 +60,8 @@ enum class ContainerMode : uint8_t {
 };
 
 // The version a file of `mode` is written with: the oldest that reads it (3 for lossless and
-// SwingWrapper files, 4 for parts).
-uint8_t container_version(ContainerMode mode);
+// SwingWrapper files, 4 for parts and for lossless files whose payload has a compact grid).
+uint8_t container_version(ContainerMode mode, bool compact_grid = false);
 
 // "lossless", "swingwrapper", "parts" or "unknown".
 const char* container_mode_name(ContainerMode mode);
@@ -89,6 +94,10 @@ std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_
 // The same for a payload written as its own header followed by its body, as the coders do.
 std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload_header,
                                     const std::vector<uint8_t>& body);
+// The same in a container of format `version`, from container_version(mode) to kFormatVersion
+// (the caller's invariant, SWW_ASSERT).
+std::vector<uint8_t> wrap_container(ContainerMode mode, const std::vector<uint8_t>& payload_header,
+                                    const std::vector<uint8_t>& body, uint8_t version);
 
 // Checks the first kContainerHeaderSize bytes only, so that a streaming decoder can learn the
 // mode and payload size before the payload arrives. Fails with:

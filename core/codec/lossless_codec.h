@@ -12,8 +12,11 @@
 //
 // Payload layout (container mode kLossless), all of it in stream order so that a prefix decodes:
 //   varint  vertices (with dummies), faces (with dummy faces), components, dummies
-//   u8      quantization bits q
-//   f64 x4  bounding-box minimum (x, y, z) and quantization step
+//   u8      quantization bits q in bits 0-6; bit 7 (kCompactGridFlag) set for a compact grid
+//   f64 x4  bounding-box minimum (x, y, z) and quantization step, or with bit 7 set
+//   f32 x4  the same rounded to floats (the minimum towards -infinity, the step towards
+//           +infinity; fit_lossless_grid() in lossless_grid.h), 16 bytes fewer, from format
+//           version 4 (a version 3 file with bit 7 set is corrupt)
 //   range-coded body:
 //     connectivity  one clers symbol per face after each component's first, each coded with the
 //                   two previous symbols as context; an M is followed by its stacked loop's
@@ -32,6 +35,7 @@
 #include <memory>
 #include <vector>
 
+#include "bitstream/container.h"
 #include "codec/lossless_grid.h"
 #include "codec/payload_decoder.h"
 #include "common/status.h"
@@ -42,8 +46,16 @@ namespace sww {
 
 constexpr int kDefaultQuantizationBits = 12;
 
+// Bit 7 of the payload header's quantization bits byte: the grid is stored as floats.
+constexpr uint8_t kCompactGridFlag = 0x80;
+
 struct LosslessEncodeOptions {
   int quantization_bits = kDefaultQuantizationBits;
+  // Store the grid in floats (16 bytes fewer) where the float grid holds every position within
+  // half a step (fit_lossless_grid() with compact; otherwise the double grid, as without): the
+  // file is then format version 4. Worth it for files of a few hundred bytes (the
+  // simplification's); off, files stay as version 3 wrote them, byte for byte.
+  bool compact_grid = false;
 };
 
 struct LosslessEncodeStats {
@@ -55,6 +67,7 @@ struct LosslessEncodeStats {
   size_t components = 0, holes = 0, handles = 0;
   std::array<size_t, kNumClersSymbols> labels{};  // C, L, E, R, S, M counts (dummy faces too)
   double quantization_step = 0;  // the grid spacing; each coordinate is within step / 2
+  bool compact_grid = false;     // the grid went into the header as floats (version 4 file)
 };
 
 // Encodes a manifold, consistently oriented mesh (see load_mesh). `vertex_order`, when given,
@@ -69,16 +82,18 @@ struct LosslessHeader {
   uint64_t vertices = 0;  // with one dummy vertex per hole
   uint64_t faces = 0;     // with the faces of the hole fans
   uint64_t components = 0;
-  uint64_t holes = 0;  // dummy vertices
-  int quantization_bits = 0;
+  uint64_t holes = 0;            // dummy vertices
+  int quantization_bits = 0;     // bits 0-6 of the byte
+  bool compact_grid = false;     // bit 7: the grid stored as floats
   glm::dvec3 grid_min{0.0};      // the quantization grid's origin (bounding-box minimum)
   double quantization_step = 0;  // its spacing
   size_t header_bytes = 0;       // bytes of the payload header
 };
 
 // Reads the payload header from the first `size` bytes of a lossless payload (without the
-// container header). kTruncated when they end inside it, kCorruptData for an overlong varint;
-// the values are not checked against each other or the payload size (the decoder does that).
+// container header), its grid as doubles or floats as bit 7 of the bits byte says. kTruncated
+// when they end inside it, kCorruptData for an overlong varint; the values are not checked
+// against each other, the payload size or the format version (the decoder does that).
 Result<LosslessHeader> read_lossless_header(const uint8_t* payload, size_t size);
 
 // Decodes a lossless payload (without the container header) fed in chunks of any size.
@@ -88,7 +103,9 @@ class LosslessPayloadDecoder final : public PayloadDecoder {
  public:
   // `payload_size` is the payload's declared size (from the container header): it bounds the
   // counts the header may claim, and the payload is complete once that many bytes are fed.
-  explicit LosslessPayloadDecoder(size_t payload_size);
+  // `version`: the container's format version; a compact grid is kCorruptData before
+  // kFirstCompactGridVersion.
+  explicit LosslessPayloadDecoder(size_t payload_size, uint8_t version = kFormatVersion);
   ~LosslessPayloadDecoder() override;
   LosslessPayloadDecoder(LosslessPayloadDecoder&&) noexcept;
   LosslessPayloadDecoder& operator=(LosslessPayloadDecoder&&) noexcept;

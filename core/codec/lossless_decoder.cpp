@@ -42,6 +42,8 @@ struct LosslessPayloadDecoder::State : PayloadFeed {
 
   Phase phase = Phase::kHeader;
 
+  uint8_t version = kFormatVersion;  // the container's
+
   // Header.
   uint64_t num_vertices = 0, num_faces = 0, num_components = 0, num_dummies = 0;
   Quantizer quantizer;
@@ -97,12 +99,19 @@ Result<LosslessHeader> read_lossless_header(const uint8_t* payload, size_t size)
   }
   Result<uint8_t> bits = reader.get_u8("quantization bits");
   if (!bits.is_ok()) return bits.status();
-  h.quantization_bits = *bits;
+  h.quantization_bits = *bits & 0x7F;
+  h.compact_grid = (*bits & kCompactGridFlag) != 0;
   double fields[4] = {0, 0, 0, 0};
   for (double& field : fields) {
-    Result<double> value = reader.get_f64("quantizer");
-    if (!value.is_ok()) return value.status();
-    field = *value;
+    if (h.compact_grid) {
+      Result<float> value = reader.get_f32("quantizer");
+      if (!value.is_ok()) return value.status();
+      field = *value;
+    } else {
+      Result<double> value = reader.get_f64("quantizer");
+      if (!value.is_ok()) return value.status();
+      field = *value;
+    }
   }
   h.grid_min = {fields[0], fields[1], fields[2]};
   h.quantization_step = fields[3];
@@ -131,9 +140,17 @@ Status check_header_counts(const LosslessHeader& h, size_t payload_size) {
   return Status::ok();
 }
 
-// The quantization grid of the header; kCorruptData unless every grid point dequantizes to a
-// finite coordinate, the far corner of the grid too.
-Result<Quantizer> header_quantizer(const LosslessHeader& h) {
+// The quantization grid of the header in a file of format `version`; kCorruptData for a compact
+// grid before kFirstCompactGridVersion, and unless every grid point dequantizes to a finite
+// coordinate, the far corner of the grid too.
+Result<Quantizer> header_quantizer(const LosslessHeader& h, uint8_t version) {
+  if (h.compact_grid && version < kFirstCompactGridVersion) {
+    return Status(StatusCode::kCorruptData,
+                  "the quantization bits byte (" + std::to_string(h.quantization_bits | 0x80) +
+                      ") sets bit 7, a compact grid, which format version " +
+                      std::to_string(version) + " does not have (from version " +
+                      std::to_string(kFirstCompactGridVersion) + ")");
+  }
   const int bits = h.quantization_bits;
   SWW_RETURN_IF_ERROR(
       check_in_range(bits, 1, kMaxQuantizationBits, "quantization bits", StatusCode::kCorruptData));
@@ -171,7 +188,7 @@ Status LosslessPayloadDecoder::State::read_header() {
   if (Status counts = check_header_counts(*h, payload_size); !counts.is_ok()) {
     return fail(counts.with_context("lossless header"));
   }
-  Result<Quantizer> grid = header_quantizer(*h);
+  Result<Quantizer> grid = header_quantizer(*h, version);
   if (!grid.is_ok()) return fail(grid.status().with_context("lossless header"));
   num_vertices = h->vertices;
   num_faces = h->faces;
@@ -324,9 +341,10 @@ void LosslessPayloadDecoder::State::expose_triangles_of(uint32_t /*v*/) {
   }
 }
 
-LosslessPayloadDecoder::LosslessPayloadDecoder(size_t payload_size)
+LosslessPayloadDecoder::LosslessPayloadDecoder(size_t payload_size, uint8_t version)
     : state_(std::make_unique<State>()) {
   state_->payload_size = payload_size;
+  state_->version = version;
 }
 LosslessPayloadDecoder::~LosslessPayloadDecoder() = default;
 LosslessPayloadDecoder::LosslessPayloadDecoder(LosslessPayloadDecoder&&) noexcept = default;

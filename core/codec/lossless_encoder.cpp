@@ -108,17 +108,22 @@ PredictionMesh quantize_in_decode_order(const IndexedMesh& mesh, const ClersTrav
 }
 
 ByteWriter write_payload_header(const ClosedMesh& closed, const ClersTraversal& t,
-                                int quantization_bits, const Quantizer& quantizer) {
+                                int quantization_bits, const LosslessGrid& grid) {
   ByteWriter header;
   header.put_varint(closed.num_vertices);
   header.put_varint(t.triangles.size());
   header.put_varint(t.clers.component_starts.size());
   header.put_varint(closed.num_dummies);
-  header.put_u8(static_cast<uint8_t>(quantization_bits));
-  header.put_f64(quantizer.min.x);
-  header.put_f64(quantizer.min.y);
-  header.put_f64(quantizer.min.z);
-  header.put_f64(quantizer.step);
+  header.put_u8(static_cast<uint8_t>(quantization_bits | (grid.compact ? kCompactGridFlag : 0)));
+  const double fields[4] = {grid.min.x, grid.min.y, grid.min.z, grid.step};
+  for (double field : fields) {
+    // A compact grid's values are floats: the conversion is exact.
+    if (grid.compact) {
+      header.put_f32(static_cast<float>(field));
+    } else {
+      header.put_f64(field);
+    }
+  }
   return header;
 }
 
@@ -202,13 +207,14 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
   if (!traversal.is_ok()) return traversal.status();
   const ClersTraversal& t = *traversal;
 
-  // Quantize, in decode order.
-  const Quantizer quantizer =
-      Quantizer::on(fit_lossless_grid(mesh.positions, options.quantization_bits));
+  // Quantize, in decode order, on the grid the header will hold.
+  const LosslessGrid grid =
+      fit_lossless_grid(mesh.positions, options.quantization_bits, options.compact_grid);
+  const Quantizer quantizer = Quantizer::on(grid);
   PredictionMesh pm = quantize_in_decode_order(mesh, t, quantizer);
 
   // Payload header.
-  const ByteWriter header = write_payload_header(closed, t, options.quantization_bits, quantizer);
+  const ByteWriter header = write_payload_header(closed, t, options.quantization_bits, grid);
 
   // Connectivity: the clers string, then the holes.
   RangeEncoder encoder;
@@ -220,11 +226,14 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
   // Geometry.
   const std::vector<uint32_t> geometry_order = encode_geometry(*geometry_models, pm, encoder);
   const std::vector<uint8_t> body = encoder.finish();
-  std::vector<uint8_t> file = wrap_container(ContainerMode::kLossless, header.bytes(), body);
+  std::vector<uint8_t> file =
+      wrap_container(ContainerMode::kLossless, header.bytes(), body,
+                     container_version(ContainerMode::kLossless, grid.compact));
 
   if (stats != nullptr) {
     *stats = encode_stats(mesh, closed, t, quantizer,
                           {file.size(), header.size(), connectivity_bytes, body.size()});
+    stats->compact_grid = grid.compact;
   }
   if (vertex_order != nullptr) {
     vertex_order->clear();

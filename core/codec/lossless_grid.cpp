@@ -1,12 +1,69 @@
-// The lossless coder's quantization grid for a set of positions (lossless_grid.h).
+// The lossless coder's quantization grid for a set of positions (lossless_grid.h): the double
+// grid of the bounding box, and its rounding to floats with the check that it still holds every
+// position within half a step.
 #include "codec/lossless_grid.h"
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <glm/common.hpp>
+#include <limits>
+#include <optional>
 
 namespace sww {
+namespace {
 
-LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bits) {
+// `x` rounded to float towards +infinity (`up`) or -infinity; none when that is not a finite
+// float.
+std::optional<float> to_float(double x, bool up) {
+  if (!(std::fabs(x) <= static_cast<double>(FLT_MAX))) return std::nullopt;
+  float f = static_cast<float>(x);  // the nearest float, at most FLT_MAX in magnitude
+  const float inf = std::numeric_limits<float>::infinity();
+  if (up && static_cast<double>(f) < x) f = std::nextafter(f, inf);
+  if (!up && static_cast<double>(f) > x) f = std::nextafter(f, -inf);
+  if (!std::isfinite(f)) return std::nullopt;
+  return f;
+}
+
+// The double grid rounded to floats, or none when a value is not a float in range (the step a
+// normal one: a subnormal step would be coarser than the double grid by more than rounding).
+std::optional<LosslessGrid> rounded_to_floats(const LosslessGrid& grid) {
+  LosslessGrid g = grid;
+  const std::optional<float> step = to_float(grid.step, true);
+  if (!step || *step < FLT_MIN) return std::nullopt;
+  g.step = *step;
+  for (int k = 0; k < 3; ++k) {
+    const std::optional<float> min = to_float(grid.min[k], false);
+    if (!min) return std::nullopt;
+    g.min[k] = *min;
+  }
+  g.compact = true;
+  return g;
+}
+
+// Whether every coordinate rounds to a grid point in range that lies within step / 2 of it,
+// computed as the coder quantizes and the decoder dequantizes. Half a step is what rounding to
+// the nearest index leaves; a coordinate at a cell's middle (the centre of a symmetric part
+// sits there: 2^bits - 1 steps span the box) may end up off by that and a few units in the last
+// place of the values, which counts as within.
+bool holds_within_half_step(const LosslessGrid& g, const std::vector<glm::dvec3>& positions) {
+  const auto max_index = static_cast<double>(g.max_index);
+  for (const glm::dvec3& p : positions) {
+    for (int k = 0; k < 3; ++k) {
+      const double t = std::round((p[k] - g.min[k]) / g.step);
+      if (!(t >= 0 && t <= max_index)) return false;
+      const double grid_point = g.min[k] + t * g.step;
+      const double rounding =
+          4 * DBL_EPSILON * std::max({std::fabs(p[k]), std::fabs(g.min[k]), std::fabs(grid_point)});
+      if (!(std::fabs(grid_point - p[k]) <= g.step / 2 + rounding)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bits, bool compact) {
   bits = std::clamp(bits, 1, kMaxQuantizationBits);
   LosslessGrid grid;
   grid.max_index = (uint32_t{1} << bits) - 1;
@@ -19,6 +76,9 @@ LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bit
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   grid.min = lo;
   grid.step = extent > 0 ? extent / grid.max_index : 1.0;
+  if (!compact) return grid;
+  const std::optional<LosslessGrid> floats = rounded_to_floats(grid);
+  if (floats && holds_within_half_step(*floats, positions)) return *floats;
   return grid;
 }
 

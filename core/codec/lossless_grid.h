@@ -19,11 +19,27 @@ struct LosslessGrid {
   glm::dvec3 min{0.0};
   double step = 1;
   uint32_t max_index = 0;  // 2^bits - 1
+  // min and step are floats, which the payload header stores in 16 bytes instead of 32.
+  bool compact = false;
+
+  bool operator==(const LosslessGrid& o) const {
+    return min == o.min && step == o.step && max_index == o.max_index && compact == o.compact;
+  }
+  bool operator!=(const LosslessGrid& o) const { return !(*this == o); }
 };
 
 // The grid of `bits` bits per coordinate (clamped to 1..kMaxQuantizationBits) over the
 // bounding box of `positions`: origin at the box's minimum, spacing its longest side over
 // 2^bits - 1 (1 when the box is a point or `positions` is empty).
-LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bits);
+//
+// With `compact`, the compact grid where it serves: the minimum rounded towards -infinity to
+// float and the step towards +infinity, so that the grid starts at or below the box and is no
+// finer than the double one; taken (compact set) only when every coordinate of `positions` then
+// lies within step / 2 of a grid point with an index in 0..max_index. Otherwise (a box far
+// from the origin, whose float minimum lies more than half a step below it or whose far side
+// the float grid does not reach; a step or coordinate out of the floats' normal range) the
+// double grid, compact clear.
+LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bits,
+                               bool compact = false);
 
 }  // namespace sww

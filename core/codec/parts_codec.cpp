@@ -183,7 +183,7 @@ Status PartsPayloadDecoder::State::read_table(const uint8_t*& data, size_t& size
 void PartsPayloadDecoder::State::start_part() {
   const PartEntry& part = parts[current];
   if (part.mode == ContainerMode::kLossless) {
-    decoder = std::make_unique<LosslessPayloadDecoder>(part.payload_size);
+    decoder = std::make_unique<LosslessPayloadDecoder>(part.payload_size, version);
   } else {
     decoder = std::make_unique<SwingWrapperPayloadDecoder>(part.payload_size, options, version);
   }

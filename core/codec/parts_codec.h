@@ -11,7 +11,8 @@
 //     varint  payload size in bytes, at least 1
 //     varint  triangles of the decoded part, as decoded by default (checked when the part ends,
 //             unless the sharpening is forced on or off, which changes a retiled part's count)
-//   the parts' payloads, in table order, each exactly as a file of its mode carries it
+//   the parts' payloads, in table order, each exactly as a file of its mode carries it (a
+//             lossless part's grid may be compact, as in a version 4 lossless file)
 // The table's sizes add up to the payload size exactly. The decoded mesh is the union of the
 // parts: each part's vertices follow the previous parts', its triangles likewise.
 #pragma once

@@ -61,7 +61,7 @@ Status StreamDecoder::feed(const uint8_t* data, size_t size) {
                                std::to_string(kFirstLosslessVersion) +
                                "): re-encode it from its mesh with this version"));
       }
-      payload_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size);
+      payload_ = std::make_unique<LosslessPayloadDecoder>(header_.payload_size, header_.version);
     } else if (header_.mode == ContainerMode::kSwingWrapper) {
       payload_ = std::make_unique<SwingWrapperPayloadDecoder>(header_.payload_size, options_,
                                                               header_.version);

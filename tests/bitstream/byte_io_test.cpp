@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <random>
 
@@ -50,6 +51,31 @@ TEST(ByteIo, DoublesRoundTripBitForBit) {
   ByteWriter one;
   one.put_f64(1.0);
   EXPECT_EQ(one.bytes(), (std::vector<uint8_t>{0, 0, 0, 0, 0, 0, 0xF0, 0x3F}));
+}
+
+TEST(ByteIo, FloatsRoundTripBitForBit) {
+  const float values[] = {0.0f,
+                          -0.0f,
+                          1.0f / 3.0f,
+                          -3e38f,
+                          std::numeric_limits<float>::denorm_min(),
+                          std::numeric_limits<float>::infinity(),
+                          std::numeric_limits<float>::quiet_NaN()};
+  ByteWriter w;
+  for (float v : values) w.put_f32(v);
+  EXPECT_EQ(w.size(), 4 * std::size(values));
+  ByteReader r(w.bytes().data(), w.size());
+  for (float v : values) {
+    Result<float> got = r.get_f32();
+    ASSERT_TRUE(got.is_ok());
+    EXPECT_EQ(std::memcmp(&v, &*got, sizeof v), 0) << v;
+  }
+  EXPECT_EQ(r.get_f32("step").status().message(),
+            "step (f32) at offset 28 needs 4 bytes, 0 remain");
+  // 1.0f is 0x3F800000.
+  ByteWriter one;
+  one.put_f32(1.0f);
+  EXPECT_EQ(one.bytes(), (std::vector<uint8_t>{0, 0, 0x80, 0x3F}));
 }
 
 TEST(ByteIo, VarintRoundTripAndLengths) {

@@ -1,6 +1,7 @@
-// Files of several parts: the union of lossless and SwingWrapper parts decodes to the parts'
-// own meshes side by side, whole, byte by byte and in random chunks; the table's damage, a
-// wrong triangle count and every prefix fail with a message that names the part or the table.
+// Files of several parts: the union of lossless and SwingWrapper parts (one lossless part with a
+// compact grid) decodes to the parts' own meshes side by side, whole, byte by byte and in random
+// chunks; the table's damage, a wrong triangle count and every prefix fail with a message that
+// names the part or the table.
 #include "codec/parts_codec.h"
 
 #include <random>
@@ -31,7 +32,8 @@ PartPayload part(const std::vector<uint8_t>& file, bool simplified = false) {
   return p.is_ok() ? *p : PartPayload{};
 }
 
-// Three parts: a lossless torus, a retiled sphere and a lossless sphere with holes.
+// Three parts: a lossless torus, a retiled sphere and a lossless sphere with holes, flagged as
+// simplified and with a compact grid, as the simplification writes them.
 struct Sample {
   std::vector<std::vector<uint8_t>> files;
   std::vector<uint8_t> parts_file;
@@ -44,9 +46,11 @@ const Sample& sample() {
     Result<IndexedMesh> holes =
         load_mesh((test::assets_dir() / "sphere_3holes.obj").string(), {}, nullptr);
     EXPECT_TRUE(holes.is_ok());
+    LosslessEncodeOptions compact;
+    compact.compact_grid = true;
     out.files = {test::lossless_file(test::torus(12, 8)),
                  test::swingwrapper_file(test::sphere(4), 1500),
-                 test::lossless_file(holes.is_ok() ? *holes : IndexedMesh{})};
+                 test::lossless_file(holes.is_ok() ? *holes : IndexedMesh{}, compact)};
     std::vector<PartPayload> parts;
     for (size_t i = 0; i < out.files.size(); ++i) {
       parts.push_back(part(out.files[i], i == 2));
@@ -223,9 +227,10 @@ TEST(Parts, AreRefusedBeforeVersionFourAndCannotNest) {
             "mode parts in a format version 3 file (parts exist from version 4)");
   EXPECT_EQ(part_from_file(sample().parts_file, 0, false).status().code(),
             StatusCode::kInvalidArgument);
-  // Lossless and SwingWrapper files keep version 3.
+  // Lossless and SwingWrapper files keep version 3, but for a compact grid.
   EXPECT_EQ(sample().files[0][4], 3u);
   EXPECT_EQ(sample().files[1][4], 3u);
+  EXPECT_EQ(sample().files[2][4], kFirstCompactGridVersion);
 }
 
 }  // namespace

@@ -39,10 +39,13 @@ struct Sample {
   bool hole_faces = false;  // SwingWrapper faces that close holes, not delivered
 };
 
-// Real files of both modes, closed and with holes, encoded once.
+// Real files of both modes, closed and with holes, encoded once; one lossless file with a
+// compact grid (format version 4).
 const std::vector<Sample>& samples() {
   static const std::vector<Sample> all = [] {
     const IndexedMesh holes = load_asset("sphere_3holes.obj");
+    LosslessEncodeOptions compact;
+    compact.compact_grid = true;
     return std::vector<Sample>{
         {"lossless torus", test::lossless_file(load_asset("torus_g1.obj")),
          ContainerMode::kLossless},
@@ -55,9 +58,15 @@ const std::vector<Sample>& samples() {
         {"swingwrapper with dummy holes",
          test::swingwrapper_file(holes, 1500, HoleMode::kDummyFans), ContainerMode::kSwingWrapper,
          true},
+        {"lossless compact grid with holes", test::lossless_file(holes, compact),
+         ContainerMode::kLossless},
     };
   }();
   return all;
+}
+
+TEST(StreamDecoder, CompactGridSampleIsAVersionFourFile) {
+  EXPECT_EQ(samples().back().file[4], kFirstCompactGridVersion);
 }
 
 void expect_same_mesh(const IndexedMesh& got, const IndexedMesh& expected) {

@@ -42,9 +42,10 @@ inline std::vector<uint8_t> rewrap(ContainerMode mode, const std::vector<uint8_t
   return with_valid_crc(std::move(file));
 }
 
-// A lossless file of `mesh` with the default options (empty, with a test failure, on error).
-inline std::vector<uint8_t> lossless_file(const IndexedMesh& mesh) {
-  Result<std::vector<uint8_t>> file = encode_lossless(mesh, {});
+// A lossless file of `mesh` (empty, with a test failure, on error).
+inline std::vector<uint8_t> lossless_file(const IndexedMesh& mesh,
+                                          const LosslessEncodeOptions& options = {}) {
+  Result<std::vector<uint8_t>> file = encode_lossless(mesh, options);
   EXPECT_TRUE(file.is_ok()) << file.status().message();
   return file.is_ok() ? *file : std::vector<uint8_t>{};
 }
