@@ -61,11 +61,13 @@ class CountSearch {
 Result<Probe> CountSearch::probe(size_t collapses) {
   Probe p;
   p.collapses = collapses;
+  // The compact grid, for the placement and the coder alike: 16 bytes count in these files.
   const IndexedMesh mesh =
-      on_grid_ ? sequence_.mesh_on_grid(collapses, bits_) : sequence_.mesh_after(collapses);
+      on_grid_ ? sequence_.mesh_on_grid(collapses, bits_, true) : sequence_.mesh_after(collapses);
   p.triangles = mesh.num_triangles();
   LosslessEncodeOptions options;
   options.quantization_bits = bits_;
+  options.compact_grid = true;
   Result<std::vector<uint8_t>> file = encode_lossless(mesh, options);
   ++encodes_;
   if (!file.is_ok()) return file.status();

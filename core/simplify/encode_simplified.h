@@ -5,16 +5,17 @@
 // The search. The input is simplified once as far as the rules allow, recording the collapses
 // (SimplificationSequence). For each quantization q in [min, max], the count is searched on the
 // sequence, each probe a mesh of the sequence placed on q's grid (mesh_on_grid, unless
-// place_on_grid is off) and encoded: the smallest mesh first (when even it does not fit, q has
-// no candidate), then the input (taken whole when it fits), then between the most collapses
-// known not to fit and the fewest known to fit: the count that fitted at the previous q, then
-// the secant through the last two probes (triangles against bytes), the bracket's middle when
-// the secant leaves the bracket or two steps did not halve it. It stops when the bracket closes
-// or a fitting file is within `size_tolerance` of the budget. File sizes are far from monotone
-// near the input (a regular input codes in fewer bits per triangle than its first
-// simplifications) and jitter by a few bytes from one count to the next, so the result is the
-// fitting file with the most triangles among those tried, which may be a few triangles short of
-// the largest fitting count.
+// place_on_grid is off) and encoded with the compact grid (LosslessEncodeOptions::compact_grid:
+// 16 bytes fewer, a format version 4 file, unless the model lies too far from the origin): the
+// smallest mesh first (when even it does not fit, q has no candidate), then the input (taken whole
+// when it fits), then between the most collapses known not to fit and the fewest known to fit: the
+// count that fitted at the previous q, then the secant through the last two probes (triangles
+// against bytes), the bracket's middle when the secant leaves the bracket or two steps did not
+// halve it. It stops when the bracket closes or a fitting file is within `size_tolerance` of the
+// budget. File sizes are far from monotone near the input (a regular input codes in fewer bits per
+// triangle than its first simplifications) and jitter by a few bytes from one count to the next, so
+// the result is the fitting file with the most triangles among those tried, which may be a few
+// triangles short of the largest fitting count.
 //
 // The choice. Each q's file is decoded with the container decoder (decode_swg) and screened
 // (symmetric L2 against the input with `screening_samples` samples per direction); the
@@ -75,7 +76,7 @@ struct SimplifiedCandidate {
 };
 
 struct SimplifiedEncoding {
-  std::vector<uint8_t> file;  // a lossless .swg file (container mode kLossless)
+  std::vector<uint8_t> file;  // a lossless .swg file (container mode kLossless), compact grid
   IndexedMesh decoded;        // decode_swg(file): what was measured
   size_t triangles = 0;
   int quantization_bits = 0;

@@ -34,10 +34,11 @@
 // point at the vertex they merged into (a union-find over the first k entries), the kept ones
 // take their last recorded position, and a face survives when its three vertices still map to
 // three different vertices (the link condition guarantees that only the faces of the collapsed
-// edges degenerate). That is O(vertices + faces) per call, whatever k. mesh_on_grid(k, q) is the
-// same mesh with its vertices placed on the lossless coder's grid at q bits by their quadrics
-// (the quadrics are additive: a merged vertex's is the sum of its input vertices', which the
-// sequence keeps), a quantization-aware placement for the rate search.
+// edges degenerate). That is O(vertices + faces) per call, whatever k. mesh_on_grid(k, q, compact)
+// is the same mesh with its vertices placed on the lossless coder's grid at q bits (the compact,
+// float grid as the simplification codes it) by their quadrics (the quadrics are additive: a
+// merged vertex's is the sum of its input vertices', which the sequence keeps), a
+// quantization-aware placement for the rate search.
 #pragma once
 
 #include <cstddef>
@@ -122,18 +123,27 @@ class SimplificationSequence {
   IndexedMesh mesh_at(size_t triangles) const { return mesh_after(collapses_for(triangles)); }
 
   // mesh_after(collapses) placed for the lossless coder at `quantization_bits` (clamped to
-  // 1..kMaxQuantizationBits): each vertex moves to the corner of its cell of the coder's grid
-  // (fit_lossless_grid() of that mesh) where the quadric it has gathered (the planes of every input
-  // face merged into it) is lowest, instead of the nearest grid point the coder would round it to.
-  // The vertices on the bounding box's lower faces, and on the upper faces along its longest side,
-  // keep their coordinate there, so that the grid the coder fits to the result is the same grid.
+  // 1..kMaxQuantizationBits), with a compact grid or not as the coder will be asked
+  // (LosslessEncodeOptions::compact_grid): each vertex moves to the corner of its cell of the
+  // coder's grid (fit_lossless_grid() of that mesh) where the quadric it has gathered (the
+  // planes of every input face merged into it) is lowest, instead of the nearest grid point the
+  // coder would round it to; the vertices that hold the bounding box (on its lower faces, and on
+  // the upper faces along its longest side) go to their nearest grid point. So every coordinate
+  // is a grid point, as the decoder computes it, and the coder keeps it bit for bit, as long as
+  // the grid the coder fits to the result is the same grid. Where it is not (the new box's
+  // sides round to other floats, or its far side to another double step), the box's own
+  // coordinates stay where they are and the others stay inside the box, which keeps the grid.
   // Same vertices and faces as mesh_after(collapses).
-  IndexedMesh mesh_on_grid(size_t collapses, int quantization_bits) const;
+  IndexedMesh mesh_on_grid(size_t collapses, int quantization_bits, bool compact_grid) const;
 
  private:
   // The mesh after `collapses` and, for each input vertex, the output vertex it merged into
   // (kInvalidIndex for unused vertices).
   IndexedMesh replay(size_t collapses, std::vector<uint32_t>* output_of_input) const;
+  // Moves each vertex of `mesh` to the grid point among its choices (the grid lines around each
+  // coordinate, see mesh_on_grid) where its quadric is lowest; `keep_box` keeps the box.
+  void place_on_grid(IndexedMesh& mesh, const std::vector<Quadric>& quadrics,
+                     const LosslessGrid& grid, bool keep_box) const;
 
   IndexedMesh input_;
   std::vector<EdgeCollapse> collapses_;

@@ -1,6 +1,7 @@
-// encode_simplified_to_size: the file fits the budget, decodes (decode_swg) to exactly the mesh
-// that was measured, its error is what the search reports, the work stays within the bound the
-// header states, and budgets or options that cannot work are refused.
+// encode_simplified_to_size: the file fits the budget, has the compact grid (16 bytes below the
+// double grid's file of the same mesh), decodes (decode_swg) to exactly the mesh that was
+// measured, its error is what the search reports, the work stays within the bound the header
+// states, and budgets or options that cannot work are refused.
 #include "simplify/encode_simplified.h"
 
 #include <gtest/gtest.h>
@@ -50,6 +51,9 @@ void expect_encoding_holds(const SimplificationSequence& seq, size_t budget,
                                                        e->file.size() - kContainerHeaderSize);
   ASSERT_TRUE(header) << header.status().message();
   EXPECT_EQ(header->quantization_bits, e->quantization_bits);
+  // With the compact grid, in a version 4 file.
+  EXPECT_TRUE(header->compact_grid);
+  EXPECT_EQ(e->file[4], kFirstCompactGridVersion);
   // The error reported is the error of that mesh.
   Result<SurfaceDistance> d = measure_surface_distance(seq.input(), *decoded, options.measure);
   ASSERT_TRUE(d);
@@ -109,6 +113,46 @@ TEST(EncodeSimplified, WithoutScreeningOrGridPlacement) {
   Result<IndexedMesh> decoded = decode_swg(e->file);
   ASSERT_TRUE(decoded);
   EXPECT_TRUE(same_bits(*decoded, e->decoded));
+}
+
+// The file is the compact grid's encoding of the placed mesh, 16 bytes below the double grid's
+// of the same mesh, which decodes to the same positions.
+TEST(EncodeSimplified, CompactGridSavesSixteenBytesAtTheSameMesh) {
+  const IndexedMesh torus = test::torus(64, 32);
+  Result<SimplificationSequence> seq = SimplificationSequence::build(torus, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  SimplifiedSizeOptions options;
+  options.measure.samples_per_direction = 50'000;
+  for (size_t budget : {150, 300, 700}) {
+    SCOPED_TRACE(budget);
+    Result<SimplifiedEncoding> e = encode_sequence_to_size(*seq, budget, options);
+    ASSERT_TRUE(e) << e.status().message();
+    const IndexedMesh placed =
+        seq->mesh_on_grid(seq->collapses_for(e->triangles), e->quantization_bits, true);
+    LosslessEncodeOptions lossless;
+    lossless.quantization_bits = e->quantization_bits;
+    lossless.compact_grid = true;
+    Result<std::vector<uint8_t>> compact = encode_lossless(placed, lossless);
+    lossless.compact_grid = false;
+    LosslessEncodeStats stats;
+    Result<std::vector<uint8_t>> wide = encode_lossless(placed, lossless, &stats);
+    ASSERT_TRUE(compact && wide);
+    EXPECT_EQ(*compact, e->file);
+    EXPECT_EQ(compact->size() + 16, wide->size());
+    EXPECT_EQ((*wide)[4], 3);
+    Result<IndexedMesh> a = decode_swg(*compact);
+    Result<IndexedMesh> b = decode_swg(*wide);
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->triangles, b->triangles);
+    for (size_t v = 0; v < a->num_vertices(); ++v) {
+      const glm::dvec3 d = a->positions[v] - b->positions[v];
+      ASSERT_LE(std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}),
+                1e-9 * stats.quantization_step)
+          << v;
+    }
+    std::printf("budget %zu: %zu bytes with the compact grid, %zu with doubles\n", budget,
+                compact->size(), wide->size());
+  }
 }
 
 TEST(EncodeSimplified, TakesTheInputWholeWhenItFits) {

@@ -255,9 +255,62 @@ TEST(SimplificationSequence, ReplaysEveryCount) {
   EXPECT_EQ(first.positions, mesh.positions);
 }
 
-// The vertices of mesh_on_grid sit on the lossless coder's grid: encoding keeps them where they
-// are (the decoded positions are the same, vertex for vertex), and they are closer to the
-// input's surface than the coder's own rounding.
+// Whether every coordinate of `mesh` is a point of `grid` as the decoder computes it.
+bool all_on_grid(const IndexedMesh& mesh, const LosslessGrid& grid) {
+  for (const glm::dvec3& p : mesh.positions) {
+    for (int k = 0; k < 3; ++k) {
+      const double t = std::round((p[k] - grid.min[k]) / grid.step);
+      if (grid.min[k] + t * grid.step != p[k]) return false;
+    }
+  }
+  return true;
+}
+
+// mesh_on_grid(k, bits, compact) and the lossless file of it: the grid the coder fits to the
+// placed mesh is the one of the plain mesh, the decoded positions are the placed ones (bit for
+// bit when `exact`, else within `tolerance` steps), and, with `measure`, closer to the input's
+// surface than the coder's own rounding. Returns the file.
+std::vector<uint8_t> expect_on_coders_grid(const SimplificationSequence& seq, size_t k, int bits,
+                                           bool compact, bool exact, double tolerance = 0,
+                                           bool measure = true) {
+  const IndexedMesh plain = seq.mesh_after(k);
+  const IndexedMesh on_grid = seq.mesh_on_grid(k, bits, compact);
+  EXPECT_EQ(on_grid.triangles, plain.triangles);
+  EXPECT_EQ(on_grid.num_vertices(), plain.num_vertices());
+  const LosslessGrid grid = fit_lossless_grid(on_grid.positions, bits, compact);
+  EXPECT_EQ(grid, fit_lossless_grid(plain.positions, bits, compact));
+  EXPECT_EQ(all_on_grid(on_grid, grid), exact);
+  LosslessEncodeOptions options;
+  options.quantization_bits = bits;
+  options.compact_grid = compact;
+  std::vector<uint32_t> order;
+  Result<std::vector<uint8_t>> file = encode_lossless(on_grid, options, nullptr, &order);
+  EXPECT_TRUE(file) << file.status().message();
+  if (!file) return {};
+  EXPECT_EQ((*file)[4], grid.compact ? 4 : 3);
+  Result<IndexedMesh> decoded = decode_swg(*file);
+  EXPECT_TRUE(decoded) << decoded.status().message();
+  if (!decoded) return {};
+  EXPECT_EQ(order.size(), decoded->num_vertices());
+  for (size_t v = 0; v < order.size(); ++v) {
+    const glm::dvec3 d = decoded->positions[v] - on_grid.positions[order[v]];
+    EXPECT_LE(std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}), tolerance * grid.step) << v;
+  }
+  if (!measure) return *file;
+  Result<std::vector<uint8_t>> rounded = encode_lossless(plain, options);
+  EXPECT_TRUE(rounded);
+  Result<SurfaceDistance> d_grid = measure_surface_distance(seq.input(), *decoded);
+  Result<SurfaceDistance> d_round = measure_surface_distance(seq.input(), *decode_swg(*rounded));
+  EXPECT_TRUE(d_grid && d_round);
+  if (d_grid && d_round) {
+    EXPECT_LT(d_grid->symmetric.rms_pct, d_round->symmetric.rms_pct);
+  }
+  return *file;
+}
+
+// The vertices of mesh_on_grid sit on the lossless coder's compact grid, exactly: encoding
+// keeps them where they are, and they are closer to the input's surface than the coder's own
+// rounding. On the double grid too, within rounding.
 TEST(SimplificationSequence, MeshOnGridIsOnTheCodersGrid) {
   const IndexedMesh mesh = test::torus(64, 32);
   Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
@@ -265,33 +318,81 @@ TEST(SimplificationSequence, MeshOnGridIsOnTheCodersGrid) {
   const size_t k = seq->collapses_for(1000);
   for (int bits : {6, 9, 12}) {
     SCOPED_TRACE(bits);
-    const IndexedMesh plain = seq->mesh_after(k);
-    const IndexedMesh on_grid = seq->mesh_on_grid(k, bits);
-    EXPECT_EQ(on_grid.triangles, plain.triangles);
-    ASSERT_EQ(on_grid.num_vertices(), plain.num_vertices());
-    const LosslessGrid grid = fit_lossless_grid(on_grid.positions, bits);
-    const LosslessGrid plain_grid = fit_lossless_grid(plain.positions, bits);
-    EXPECT_EQ(grid.min, plain_grid.min);
-    EXPECT_EQ(grid.step, plain_grid.step);
-    LosslessEncodeOptions options;
-    options.quantization_bits = bits;
-    std::vector<uint32_t> order;
-    Result<std::vector<uint8_t>> file = encode_lossless(on_grid, options, nullptr, &order);
-    ASSERT_TRUE(file) << file.status().message();
-    Result<IndexedMesh> decoded = decode_swg(*file);
-    ASSERT_TRUE(decoded) << decoded.status().message();
-    ASSERT_EQ(order.size(), decoded->num_vertices());
-    for (size_t v = 0; v < order.size(); ++v) {
-      const glm::dvec3 d = decoded->positions[v] - on_grid.positions[order[v]];
-      EXPECT_LE(std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}), 1e-9 * grid.step) << v;
-    }
-    Result<std::vector<uint8_t>> rounded = encode_lossless(plain, options);
-    ASSERT_TRUE(rounded);
-    Result<SurfaceDistance> d_grid = measure_surface_distance(mesh, *decoded);
-    Result<SurfaceDistance> d_round = measure_surface_distance(mesh, *decode_swg(*rounded));
-    ASSERT_TRUE(d_grid && d_round);
-    EXPECT_LT(d_grid->symmetric.rms_pct, d_round->symmetric.rms_pct);
+    const std::vector<uint8_t> compact = expect_on_coders_grid(*seq, k, bits, true, true);
+    const std::vector<uint8_t> wide = expect_on_coders_grid(*seq, k, bits, false, true, 1e-9);
   }
+}
+
+TEST(SimplificationSequence, MeshOnGridAwayFromTheOrigin) {
+  IndexedMesh mesh = test::torus(48, 24);
+  for (glm::dvec3& p : mesh.positions) p += glm::dvec3(0.1, -0.3, 7.7);
+  Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  for (int bits : {6, 9, 12, 16}) {
+    SCOPED_TRACE(bits);
+    expect_on_coders_grid(*seq, seq->collapses_for(600), bits, true, true);
+  }
+}
+
+// Far from the origin the coder falls back to the double grid, and the placement with it.
+TEST(SimplificationSequence, MeshOnGridFarFromTheOrigin) {
+  IndexedMesh mesh = test::torus(48, 24);
+  for (glm::dvec3& p : mesh.positions) p += glm::dvec3(2.5e6, 0, 0);
+  Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
+  ASSERT_TRUE(seq) << seq.status().message();
+  const std::vector<uint8_t> file =
+      expect_on_coders_grid(*seq, seq->collapses_for(600), 12, true, true, 1e-6, false);
+  ASSERT_FALSE(file.empty());
+  EXPECT_EQ(file[4], 3);
+}
+
+// Where the placed box would span another grid (mostly from 17 bits, where the float step's
+// rounding adds up to about a step over the box), the box's own coordinates stay and the grid
+// with them: the coder keeps every other coordinate bit for bit, and rounds the box's (a
+// float's rounding of the minimum away) by at most half a step.
+TEST(SimplificationSequence, MeshOnGridKeepsTheGridAtEveryQuantization) {
+  const IndexedMesh base = test::torus(24, 12);
+  size_t kept_box = 0;
+  for (double offset : {1e-10, 1e-3, 0.37, 3.3, 123.456, 1e4 + 0.3}) {
+    IndexedMesh mesh = base;
+    for (glm::dvec3& p : mesh.positions) p = p * 0.77 + glm::dvec3(offset, -offset / 2, 2 * offset);
+    Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
+    ASSERT_TRUE(seq) << seq.status().message();
+    for (bool compact : {true, false}) {
+      for (int bits = 4; bits <= kMaxQuantizationBits; ++bits) {
+        SCOPED_TRACE(testing::Message() << "offset " << offset << ", " << bits << " bits"
+                                        << (compact ? ", compact" : ""));
+        const size_t k = seq->collapses_for(200);
+        const IndexedMesh placed = seq->mesh_on_grid(k, bits, compact);
+        const bool exact = all_on_grid(placed, fit_lossless_grid(placed.positions, bits, compact));
+        kept_box += exact ? 0 : 1;
+        const std::vector<uint8_t> file =
+            expect_on_coders_grid(*seq, k, bits, compact, exact, exact ? 0 : 0.5, false);
+        if (exact || file.empty()) continue;
+        // Only the box's own coordinates move.
+        glm::dvec3 lo = placed.positions[0], hi = placed.positions[0];
+        for (const glm::dvec3& p : placed.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        std::vector<uint32_t> order;
+        LosslessEncodeOptions options;
+        options.quantization_bits = bits;
+        options.compact_grid = compact;
+        Result<std::vector<uint8_t>> again = encode_lossless(placed, options, nullptr, &order);
+        ASSERT_TRUE(again);
+        EXPECT_EQ(*again, file);
+        Result<IndexedMesh> decoded = decode_swg(*again);
+        ASSERT_TRUE(decoded);
+        for (size_t v = 0; v < order.size(); ++v) {
+          for (int a = 0; a < 3; ++a) {
+            const double x = placed.positions[order[v]][a];
+            if (x != lo[a] && x != hi[a]) {
+              ASSERT_EQ(decoded->positions[v][a], x) << v;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(kept_box, 0u);
 }
 
 TEST(SimplifyQuadric, RefusesBadInputAndOptions) {
