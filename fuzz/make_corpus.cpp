@@ -21,6 +21,7 @@
 #include "mesh/mesh_io.h"
 #include "retile/retiler.h"
 #include "sharpen/sharpen.h"
+#include "simplify/encode_simplified.h"
 #include "simplify/simplify_quadric.h"
 #include "support/synthetic_meshes.h"
 
@@ -90,6 +91,21 @@ bool add_swingwrapper(const fs::path& out, const std::string& name, const Indexe
     return false;
   }
   return add_file(out, name, *file);
+}
+
+// What the simplification writes at a small budget: a lossless file with the compact grid
+// (format version 4).
+bool add_simplified(const fs::path& out, const std::string& name, const IndexedMesh& mesh,
+                    size_t budget) {
+  SimplifiedSizeOptions options;
+  options.measure.samples_per_direction = 20'000;
+  options.screening_samples = 5'000;
+  Result<SimplifiedEncoding> e = encode_simplified_to_size(mesh, budget, options);
+  if (!e.is_ok()) {
+    std::fprintf(stderr, "sww_fuzz_corpus: %s: %s\n", name.c_str(), e.status().message().c_str());
+    return false;
+  }
+  return add_file(out, name, e->file);
 }
 
 // A file of three parts: a lossless sphere, a retiled sphere and a cube simplified to its 12
@@ -186,5 +202,7 @@ int main(int argc, char** argv) {
                        sharpen_code(56, SharpenPlan::kTwoCreasesThenFaces), denoise_code(5, 2, 1));
   // Version 4: parts of both modes, one of them simplified.
   ok &= add_parts(out, "parts_lossless_retiled_simplified.swg");
+  // Version 4: a simplified lossless file with the compact grid.
+  ok &= add_simplified(out, "torus_16x8_simplified_compact.swg", test::torus(16, 8), 160);
   return ok ? 0 : 1;
 }
