@@ -18,7 +18,8 @@
 //   geometry/denoise.h          the decoder's denoiser: denoise_mesh(), denoise_params()
 //   sharpen/sharpen.h           the decoder's sharpener: sharpen_mesh(), SharpenStats
 //   codec/lossless_codec.h      encode_lossless(), LosslessEncodeOptions and Stats,
-//                               read_lossless_header(), kMaxQuantizationBits
+//                               read_lossless_header(), and from codec/lossless_grid.h
+//                               fit_lossless_grid(), LosslessGrid, kMaxQuantizationBits
 //   codec/swingwrapper_codec.h  encode_swingwrapper(), SwingWrapperEncodeOptions and Stats,
 //                               parse_swingwrapper_header()
 //   codec/rate_control.h        rate control: encode_to_size(), encode_mesh_swingwrapper(),
