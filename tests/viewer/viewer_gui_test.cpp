@@ -176,10 +176,10 @@ TEST(ViewerGui, CandidatesSideBySideWithTheirPlot) {
   const std::regex retiled("retiled (\\d+) triangles, L [0-9.e-]+, (\\d+) bytes");
   ASSERT_TRUE(std::regex_search(run.output, m, retiled)) << run.output;
   EXPECT_LE(std::stoi(m[2].str()), 278 * 103 / 100);
-  // "rate-distortion points 139:--- 278:++- 556:+++": retiled, simplified, reference. At 139
-  // bytes nothing fits the bracket (its smallest simplification has 58 triangles), at 278 the
-  // reference does not, at 556 all three do.
-  const std::regex points("rate-distortion points 139:--- 278:\\+\\+- 556:\\+\\+\\+");
+  // "rate-distortion points 139:-+- 278:++- 556:+++": retiled, simplified, reference. At 139
+  // bytes only the simplification fits the bracket (with the compact grid), at 278 the reference
+  // does not, at 556 all three do.
+  const std::regex points("rate-distortion points 139:-\\+- 278:\\+\\+- 556:\\+\\+\\+");
   EXPECT_TRUE(std::regex_search(run.output, points)) << run.output;
   Result<RgbImage> image = read_image(png.string());
   ASSERT_TRUE(image.is_ok()) << image.status().message();
