@@ -22,6 +22,17 @@ constexpr Rgba8 kPathColor{20, 20, 20, 255};
 constexpr Rgba8 kHighlightColor{255, 255, 255, 255};
 constexpr Rgba8 kOriginalColor{190, 175, 150, 255};
 
+// `mesh` coloured by its per-vertex `distances` on the error scale from 0 to `scale`.
+void upload_error_colours(const IndexedMesh& mesh, const std::vector<double>& distances,
+                          double scale, GlBuffer& buffer) {
+  const std::vector<Rgba8> vertex_colors = error_vertex_colors(distances, scale);
+  const std::vector<glm::vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
+  SoupColors colors;
+  colors.per_vertex = &vertex_colors;
+  const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
+  buffer.upload_indexed(data.vertices, data.indices);
+}
+
 glm::dvec3 position_or_zero(const std::vector<glm::dvec3>& positions, uint32_t v) {
   return v < positions.size() ? positions[v] : glm::dvec3(0.0);
 }
@@ -65,12 +76,7 @@ void ViewerApp::upload_error() {
       if (std::isfinite(d)) error_max_ = std::max(error_max_, d);
     }
   }
-  const std::vector<Rgba8> vertex_colors = error_vertex_colors(distances, error_max_);
-  const std::vector<glm::vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
-  SoupColors colors;
-  colors.per_vertex = &vertex_colors;
-  const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
-  error_buf_.upload_indexed(data.vertices, data.indices);
+  upload_error_colours(mesh, distances, error_max_, error_buf_);
   upload_simplified();  // on the same scale
 }
 
@@ -84,12 +90,7 @@ void ViewerApp::upload_simplified() {
   // The error view's scale (coding_error_max() spans both candidates) when it has one.
   double scale = retiled_->measured ? error_max_ : 0.0;
   if (!(scale > 0)) scale = coding_error_max(*retiled_, on_input);
-  const std::vector<Rgba8> vertex_colors = error_vertex_colors(distances, scale);
-  const std::vector<glm::vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
-  SoupColors colors;
-  colors.per_vertex = &vertex_colors;
-  const IndexedDrawData data = build_indexed(mesh.positions, mesh.triangles, normals, colors);
-  simplified_buf_.upload_indexed(data.vertices, data.indices);
+  upload_error_colours(mesh, distances, scale, simplified_buf_);
 }
 
 void ViewerApp::upload_lengths() {
