@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -181,7 +182,12 @@ Result<std::vector<Fit>> fits_per_bits(const SimplificationSequence& sequence, s
   screening.samples_per_direction = options.screening_samples;
   std::vector<Fit> fits;
   size_t hint = 0;
+  double best_screened = std::numeric_limits<double>::infinity();
+  int worse_in_a_row = 0;
   for (int q = options.min_quantization_bits; q <= options.max_quantization_bits; ++q) {
+    // Past the best q the error rises with q (fewer triangles fit, and the finer grid no longer
+    // pays): stop after that many screened fits in a row above the best.
+    if (options.stop_after_worse > 0 && worse_in_a_row >= options.stop_after_worse) break;
     CountSearch search(sequence, budget_bytes, q, options);
     Result<std::optional<Probe>> fit = search.run(hint);
     *encodes += search.encodes();
@@ -200,6 +206,12 @@ Result<std::vector<Fit>> fits_per_bits(const SimplificationSequence& sequence, s
       Result<SurfaceDistance> d = measure_surface_distance(sequence.input(), *decoded, screening);
       if (!d.is_ok()) return d.status();
       f.candidate.screening_l2_pct = d->symmetric.rms_pct;
+      if (d->symmetric.rms_pct < best_screened) {
+        best_screened = d->symmetric.rms_pct;
+        worse_in_a_row = 0;
+      } else {
+        ++worse_in_a_row;
+      }
     }
     fits.push_back(std::move(f));
   }

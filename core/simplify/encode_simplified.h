@@ -61,6 +61,9 @@ struct SimplifiedSizeOptions {
   // `measure`, which decides.
   uint64_t screening_samples = 100'000;
   size_t finalists = 2;
+  // With screening: q goes up from min until this many screened fits in a row lie above the
+  // best one (the error as a function of q falls to one minimum, then rises); 0: every q.
+  int stop_after_worse = 2;
 };
 
 // One quantization's best fit, decoded and measured. Errors are symmetric, in % of the input's

@@ -177,6 +177,32 @@ TEST(EncodeSimplified, CadPartAtSeveralBudgets) {
   for (size_t budget : {1000, 3000, 8000}) expect_encoding_holds(*seq, budget, options);
 }
 
+// The search stops two quantizations past the best screened one: the same file as the search of
+// every q, from fewer encodes where the error rises past its best q (where it keeps falling, as
+// when the whole input fits, every q is tried).
+TEST(EncodeSimplified, StopsPastTheBestQuantization) {
+  Result<IndexedMesh> plate =
+      load_mesh((test::assets_dir() / "cad" / "plate_g22.obj").string(), {}, nullptr);
+  ASSERT_TRUE(plate) << plate.status().message();
+  size_t stopped = 0;
+  for (const IndexedMesh& mesh : {*plate, test::torus(48, 24)}) {
+    Result<SimplificationSequence> seq = SimplificationSequence::build(mesh, {});
+    ASSERT_TRUE(seq) << seq.status().message();
+    for (size_t budget : {600, 2000}) {
+      SCOPED_TRACE(budget);
+      SimplifiedSizeOptions every;
+      every.stop_after_worse = 0;
+      Result<SimplifiedEncoding> a = encode_sequence_to_size(*seq, budget);
+      Result<SimplifiedEncoding> b = encode_sequence_to_size(*seq, budget, every);
+      ASSERT_TRUE(a && b);
+      EXPECT_EQ(a->file, b->file);
+      EXPECT_LE(a->encodes, b->encodes);
+      if (a->candidates.size() < b->candidates.size()) ++stopped;
+    }
+  }
+  EXPECT_GE(stopped, 2u);
+}
+
 TEST(EncodeSimplified, RefusesWhatCannotFit) {
   const IndexedMesh torus = test::torus(24, 12);
   Result<SimplifiedEncoding> e = encode_simplified_to_size(torus, 20);
