@@ -179,11 +179,9 @@ int main(int argc, char** argv) {
     if (!gl_status) {
       rc = fail(gl_status.message());
     } else if (scripted) {
-      // The stream view plays the coded file; the simplified view is the coding's other
-      // candidate. Every view but the original needs the coding, the one beside it too.
-      const auto needs_coding = [](ViewKind view) { return view != ViewKind::kOriginal; };
-      const bool retile =
-          needs_coding(options.view) || (options.beside && needs_coding(*options.beside));
+      // Every view but the original needs the coding (the one beside it too).
+      const bool retile = options.view != ViewKind::kOriginal ||
+                          (options.beside && *options.beside != ViewKind::kOriginal);
       // A step-through capture shows the stepping state, not a finished retile.
       const bool retile_now = retile && options.steps == 0;
       const Status status = app.prepare_synchronously(retile_now);

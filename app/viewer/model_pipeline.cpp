@@ -408,6 +408,27 @@ Status measure_coding(const LoadedModel& model, JobProgress& progress, RetiledMo
   return Status::ok();
 }
 
+// The retiling's views: take_best (the file and the views of the trial the rate control
+// chose), decode_delivered (timing; the receiver's mesh must be the delivered M'),
+// measure_coding (M' against M) and decode_sharpened (what the receiver gets by default when
+// the encoder flagged the file).
+Status show_retiling(const LoadedModel& model, TargetSizeResult retiling, JobProgress& progress,
+                     RetiledModel* out) {
+  SWW_RETURN_IF_ERROR(take_best(std::move(retiling), out));
+  if (progress.is_cancelled()) return cancelled();
+  SWW_RETURN_IF_ERROR(decode_delivered(progress, out));
+  if (progress.is_cancelled()) return cancelled();
+  SWW_RETURN_IF_ERROR(measure_coding(model, progress, out));
+  if (out->stats.sharpen != 0) {
+    if (progress.is_cancelled()) return cancelled();
+    progress.set(0.92f, "decoding and measuring (sharpened M')");
+    Result<SharpenedView> sharpened = decode_sharpened(model, *out->swg);
+    if (!sharpened) return sharpened.status().with_context("sharpening the decoded M'");
+    out->sharpened = std::move(*sharpened);
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings) {
@@ -484,25 +505,9 @@ Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings
     return out;
   }
 
-  // take_best: the file and the views of the trial the rate control chose.
-  SWW_RETURN_IF_ERROR(take_best(std::move(*retiling), &out));
-
-  // decode_delivered: timing, and the receiver's mesh must be the delivered M'.
-  if (progress.is_cancelled()) return cancelled();
-  SWW_RETURN_IF_ERROR(decode_delivered(progress, &out));
-
-  // measure_coding: M' against M.
-  if (progress.is_cancelled()) return cancelled();
-  SWW_RETURN_IF_ERROR(measure_coding(model, progress, &out));
-
-  // decode_sharpened: what the receiver gets by default when the encoder flagged the file.
-  if (out.stats.sharpen != 0) {
-    if (progress.is_cancelled()) return cancelled();
-    progress.set(0.92f, "decoding and measuring (sharpened M')");
-    Result<SharpenedView> sharpened = decode_sharpened(model, *out.swg);
-    if (!sharpened) return sharpened.status().with_context("sharpening the decoded M'");
-    out.sharpened = std::move(*sharpened);
-  }
+  // show_retiling: the file and the views of the trial the rate control chose, decoded and
+  // measured.
+  SWW_RETURN_IF_ERROR(show_retiling(model, std::move(*retiling), progress, &out));
   progress.set(1.0f, "done");
   return out;
 }

@@ -61,17 +61,10 @@ Status parse_rates(const std::string& flag, const std::string& value, std::vecto
   return Status::ok();
 }
 
-// Applies one "--flag value" pair to `options`.
-Status apply_flag(const std::string& flag, const std::string& value, ViewerOptions* options) {
-  if (flag == "--screenshot") {
-    options->screenshot_path = value;
-  } else if (flag == "--view") {
-    const auto view = parse_view_name(value);
-    if (!view) {
-      return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
-    }
-    options->view = *view;
-  } else if (flag == "--beside") {
+// The coding's mode and the captures' second view and plot: nullopt for any other flag.
+std::optional<Status> apply_coding_flag(const std::string& flag, const std::string& value,
+                                        ViewerOptions* options) {
+  if (flag == "--beside") {
     const auto view = parse_view_name(value);
     if (!view) {
       return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
@@ -84,6 +77,23 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
   } else if (flag == "--rd-rates") {
     SWW_RETURN_IF_ERROR(parse_rates(flag, value, &options->rd_rates));
     options->rd_rates_given = true;
+  } else {
+    return std::nullopt;
+  }
+  return Status::ok();
+}
+
+// Applies one "--flag value" pair to `options`.
+Status apply_flag(const std::string& flag, const std::string& value, ViewerOptions* options) {
+  if (std::optional<Status> applied = apply_coding_flag(flag, value, options)) return *applied;
+  if (flag == "--screenshot") {
+    options->screenshot_path = value;
+  } else if (flag == "--view") {
+    const auto view = parse_view_name(value);
+    if (!view) {
+      return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
+    }
+    options->view = *view;
   } else if (flag == "--size") {
     const auto size = parse_uint(value);
     if (!size || *size == 0) return bad_value(flag, "a positive number of bytes", value);

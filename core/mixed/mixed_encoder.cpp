@@ -359,6 +359,39 @@ Result<PartPayload> encode_final_part(const Part& part, const PartModel& model,
   return payload;
 }
 
+// Each part's rate models from probes at two budgets around its share by area; a part that fits
+// at neither (a small component whose share is below its smallest file) is probed at twice the
+// budget until one fits or the budget is spent, so that its model has a point to split by.
+Result<std::vector<PartModel>> probe_parts(const std::vector<Part>& parts,
+                                           const MixedEncodeSettings& settings, size_t available,
+                                           double total_area,
+                                           const std::function<bool()>& cancelled) {
+  std::vector<PartModel> models(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const double share = static_cast<double>(available) * parts[i].area / total_area;
+    auto probe_at = [&](size_t budget) {
+      const PartReport probe = encode_part(parts[i], settings, budget, cancelled, nullptr, nullptr);
+      add_probe(models[i].retile, probe.retile, budget, parts[i].area);
+      add_probe(models[i].simplify, probe.simplify, budget, parts[i].area);
+    };
+    size_t budget = 0;
+    for (double f : {kProbeLow, kProbeHigh}) {
+      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+      budget = std::max(kMinPartBytes, static_cast<size_t>(std::lround(f * share))) +
+               kContainerHeaderSize;
+      probe_at(budget);
+    }
+    while (models[i].retile.points.empty() && models[i].simplify.points.empty() &&
+           budget < available + kContainerHeaderSize) {
+      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
+      budget = std::min(2 * budget, available + kContainerHeaderSize);
+      probe_at(budget);
+    }
+    models[i].min_bytes = kMinPartBytes;
+  }
+  return models;
+}
+
 Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
                                    std::vector<IndexedMesh> meshes,
                                    const std::vector<size_t>& components,
@@ -390,32 +423,10 @@ Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
                                                     std::to_string(parts.size()) + " parts");
   }
   const size_t available = target - overhead;
-  // Probe each part at two budgets around its share by area; a part that fits at neither (a
-  // small component whose share is below its smallest file) is probed at twice the budget until
-  // one fits or the budget is spent, so that its model has a point to split by.
-  std::vector<PartModel> models(parts.size());
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const double share = static_cast<double>(available) * parts[i].area / total_area;
-    auto probe_at = [&](size_t budget) {
-      const PartReport probe = encode_part(parts[i], settings, budget, cancelled, nullptr, nullptr);
-      add_probe(models[i].retile, probe.retile, budget, parts[i].area);
-      add_probe(models[i].simplify, probe.simplify, budget, parts[i].area);
-    };
-    size_t budget = 0;
-    for (double f : {kProbeLow, kProbeHigh}) {
-      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
-      budget = std::max(kMinPartBytes, static_cast<size_t>(std::lround(f * share))) +
-               kContainerHeaderSize;
-      probe_at(budget);
-    }
-    while (models[i].retile.points.empty() && models[i].simplify.points.empty() &&
-           budget < available + kContainerHeaderSize) {
-      if (cancelled && cancelled()) return Status(StatusCode::kCancelled, "cancelled");
-      budget = std::min(2 * budget, available + kContainerHeaderSize);
-      probe_at(budget);
-    }
-    models[i].min_bytes = kMinPartBytes;
-  }
+  Result<std::vector<PartModel>> probed =
+      probe_parts(parts, settings, available, total_area, cancelled);
+  if (!probed.is_ok()) return probed.status();
+  const std::vector<PartModel>& models = *probed;
   std::vector<size_t> budgets = split_budget(models, available);
   // The final encodes, both ways, the better kept: smallest budget first, so that the largest
   // part, last, takes what the others left or overran.

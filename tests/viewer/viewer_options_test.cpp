@@ -63,6 +63,25 @@ TEST(ViewerOptions, ParsesTheAdaptiveEdgeLengthAndTheLift) {
   EXPECT_EQ(options->view, ViewKind::kLengths);
 }
 
+TEST(ViewerOptions, ParsesTheModeTheSecondViewAndThePlot) {
+  Result<ViewerOptions> o = parse_viewer_options(
+      {"m.obj", "--mode", "simplify", "--beside", "simplified", "--rd-rates", "0.1,1,4"});
+  ASSERT_TRUE(o.is_ok()) << o.status().message();
+  EXPECT_EQ(o->mode, EncodeMode::kSimplify);
+  ASSERT_TRUE(o->beside.has_value());
+  EXPECT_EQ(*o->beside, ViewKind::kSimplified);
+  EXPECT_EQ(o->rd_rates, (std::vector<double>{0.1, 1, 4}));
+  EXPECT_TRUE(o->rd_rates_given);
+  Result<ViewerOptions> off = parse_viewer_options({"--rd-rates", "off"});
+  ASSERT_TRUE(off.is_ok());
+  EXPECT_TRUE(off->rd_rates.empty());
+  const Result<ViewerOptions> defaults = parse_viewer_options({});
+  EXPECT_EQ(defaults->mode, EncodeMode::kAuto);
+  EXPECT_FALSE(defaults->beside.has_value());
+  EXPECT_EQ(defaults->rd_rates, (std::vector<double>{0.1, 0.4, 1, 2, 4}));
+  EXPECT_FALSE(defaults->rd_rates_given);
+}
+
 TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
   const std::vector<std::vector<std::string>> bad = {
       {"--size", "abc"},       {"--size", "0"},          {"--size", "-5"},
@@ -71,7 +90,9 @@ TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
       {"--frobnicate", "1"},   {"a.obj", "b.obj"},       {"--benchmark-frames", "0"},
       {"--corners", "yes"},    {"--adapt", "1.5"},       {"--adapt", "-0.1"},
       {"--adapt-signal", "x"}, {"--lift", "on"},         {"--sharpen", "on"},
-      {"--error-on", "M"}};
+      {"--error-on", "M"},     {"--mode", "best"},       {"--beside", "top"},
+      {"--rd-rates", "1,0.5"}, {"--rd-rates", "0"},      {"--rd-rates", "1,,2"},
+      {"--combined", "1"}};
   for (const auto& args : bad) {
     Result<ViewerOptions> options = parse_viewer_options(args);
     ASSERT_FALSE(options.is_ok()) << args.front();
