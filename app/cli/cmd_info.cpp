@@ -77,6 +77,8 @@ Result<uint64_t> add_lossless_header(const ContainerView& view, nlohmann::json* 
   j["holes"] = h->holes;
   j["quantization_bits"] = h->quantization_bits;
   j["quantization_step"] = h->quantization_step;
+  // The grid's origin and step as stored: four floats (the compact grid) or four doubles.
+  j["grid"] = h->compact_grid ? "float" : "double";
   j["header_bytes"] = kContainerHeaderSize + h->header_bytes;
   return h->faces;
 }
@@ -153,7 +155,7 @@ void print_info(const InfoArgs& args, const ContainerView& view, size_t bytes,
   for (const char* key : {"triangles", "vertices", "components", "holes", "angle_bits", "lift",
                           "sharpen", "sharpen_degrees", "sharpen_passes", "denoise", "adapt",
                           "clers_context", "angle_prediction", "quantization_bits",
-                          "quantization_step", "header_bytes", "payload_bytes"}) {
+                          "quantization_step", "grid", "header_bytes", "payload_bytes"}) {
     if (j.contains(key)) std::printf("  %-18s %s\n", key, j[key].dump().c_str());
   }
   if (j.contains("parts")) {

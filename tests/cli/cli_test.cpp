@@ -1,6 +1,7 @@
 // The command-line tool as a user runs it: encode/decode round trips, --json fields, error
 // messages that name the file, non-zero exits, and output files left untouched on failure.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -33,9 +34,12 @@ std::string read_text(const fs::path& path) {
 class Cli : public testing::Test {
  protected:
   void SetUp() override {
+    // One folder per test and process: the release and the sanitizer trees may run the same
+    // test at once.
     dir_ =
         fs::temp_directory_path() /
-        ("sww-cli-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+        ("sww-cli-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
+         "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -224,6 +228,14 @@ TEST_F(Cli, ModeIsChosenAndReported) {
   CliRun info = run("info " + tmp("a.swg") + " --json");
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_EQ(nlohmann::json::parse(info.out)["mode"], "lossless");
+  // The simplification's file has the compact grid (format version 4); --lossless keeps doubles.
+  EXPECT_EQ(nlohmann::json::parse(info.out)["grid"], "float") << info.out;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["version"], 4) << info.out;
+  CliRun l = run("encode " + cad + " -o " + tmp("l.swg") + " --lossless");
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  CliRun linfo = run("info " + tmp("l.swg") + " --json");
+  ASSERT_EQ(linfo.exit_code, 0) << linfo.err;
+  EXPECT_EQ(nlohmann::json::parse(linfo.out)["grid"], "double") << linfo.out;
   // Forced modes.
   CliRun s = run("encode " + cad + " -o " + tmp("s.swg") + " --size 1400 --mode simplify");
   ASSERT_EQ(s.exit_code, 0) << s.err;
