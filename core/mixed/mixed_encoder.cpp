@@ -145,10 +145,32 @@ SimplifyOutcome simplify_at(const SimplificationSequence& sequence, double diago
   return out;
 }
 
+// The simplification of a whole mesh at `budget`: its sequence built, then simplify_at(); a
+// mesh the simplifier refuses is a failed candidate.
+SimplifyOutcome simplify_whole(const IndexedMesh& mesh, const MixedEncodeSettings& settings,
+                               size_t budget) {
+  Result<SimplificationSequence> sequence =
+      SimplificationSequence::build(mesh, settings.simplify.simplify);
+  if (!sequence.is_ok()) {
+    SimplifyOutcome out;
+    out.candidate.tried = true;
+    out.candidate.failure = sequence.status().message();
+    out.status = sequence.status();
+    return out;
+  }
+  return simplify_at(*sequence, bounding_box_diagonal(mesh), settings, budget);
+}
+
 std::string percent(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g%%", value);
   return text;
+}
+
+// Neither candidate of `report` fits at `budget` bytes: both reasons.
+Status neither_fits(StatusCode code, size_t budget, const PartReport& report) {
+  return Status(code, "fits in neither mode at " + std::to_string(budget) + " bytes: retiling: " +
+                          report.retile.failure + "; simplification: " + report.simplify.failure);
 }
 
 // Picks between the two candidates of `report`; false when neither is usable.
@@ -185,19 +207,7 @@ Result<MixedEncoding> encode_single(const IndexedMesh& mesh, const MixedEncodeSe
   const bool want_retile = settings.mode != EncodeMode::kSimplify;
   const bool want_simplify = settings.mode != EncodeMode::kRetile;
   SimplifyOutcome simplified;
-  Status sequence_status;
-  auto run_simplify = [&] {
-    Result<SimplificationSequence> sequence =
-        SimplificationSequence::build(mesh, settings.simplify.simplify);
-    if (!sequence.is_ok()) {
-      sequence_status = sequence.status();
-      simplified.candidate.tried = true;
-      simplified.candidate.failure = sequence.status().message();
-      simplified.status = sequence.status();
-      return;
-    }
-    simplified = simplify_at(*sequence, bounding_box_diagonal(mesh), settings, budget);
-  };
+  auto run_simplify = [&] { simplified = simplify_whole(mesh, settings, budget); };
   std::thread worker;
   if (want_simplify && want_retile) {
     worker = std::thread(run_simplify);
@@ -221,9 +231,7 @@ Result<MixedEncoding> encode_single(const IndexedMesh& mesh, const MixedEncodeSe
     if (!(want_retile && want_simplify)) return want_retile ? retiled.status : simplified.status;
     // Neither fits: both reasons, under the retiling's code (kRetileFailure when it failed).
     const Status& s = retiled.status.is_ok() ? simplified.status : retiled.status;
-    return Status(s.code(), "fits in neither mode at " + std::to_string(budget) +
-                                " bytes: retiling: " + report.retile.failure +
-                                "; simplification: " + report.simplify.failure);
+    return neither_fits(s.code(), budget, report);
   }
   if (report.chosen == EncodeMode::kRetile) {
     out.file = retiled.result->best.file;
@@ -346,9 +354,7 @@ Result<PartPayload> encode_final_part(const Part& part, const PartModel& model,
     const double fitted =
         std::min(lowest_trusted(model.retile), lowest_trusted(model.simplify)) / kExtrapolateDown;
     if (fitted == kInfinity || fitted <= static_cast<double>(budget)) {
-      return Status(StatusCode::kRetileFailure,
-                    "fits in neither mode at " + std::to_string(budget) + " bytes: retiling: " +
-                        report.retile.failure + "; simplification: " + report.simplify.failure);
+      return neither_fits(StatusCode::kRetileFailure, budget, report);
     }
     return encode_final_part(part, model, settings, static_cast<size_t>(fitted), cancelled, report);
   }
@@ -468,13 +474,11 @@ Result<MixedEncoding> encode_parts(const MixedEncodeSettings& settings,
 Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
                                           const MixedEncodeSettings& settings, size_t components,
                                           Result<MixedEncoding> as_parts) {
-  const auto start = std::chrono::steady_clock::now();
-  Result<SimplifiedEncoding> whole =
-      encode_simplified_to_size(mesh, settings.size.target_bytes, settings.simplify);
-  if (!whole.is_ok()) {
-    if (as_parts.is_ok() || whole.status().code() == StatusCode::kCancelled) return as_parts;
+  SimplifyOutcome whole = simplify_whole(mesh, settings, settings.size.target_bytes);
+  if (!whole.candidate.ok) {
+    if (as_parts.is_ok() || whole.status.code() == StatusCode::kCancelled) return as_parts;
     return Status(as_parts.status().code(), "as parts: " + as_parts.status().message() +
-                                                "; simplified whole: " + whole.status().message());
+                                                "; simplified whole: " + whole.candidate.failure);
   }
   std::string against;
   // A parts file past the budget (a part encoded above its share because nothing fitted
@@ -490,7 +494,11 @@ Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
     Result<SurfaceDistance> d =
         measure_surface_distance(mesh, as_parts->decoded, settings.simplify.measure);
     if (!d.is_ok()) return d.status().with_context("measuring the parts file");
-    if (d->symmetric.rms_pct <= whole->l2_pct) return as_parts;
+    if (d->symmetric.rms_pct <= whole.candidate.l2_pct) {
+      // The parts win; the whole's simplification stays with them (the viewer shows it).
+      as_parts->simplified = std::move(whole.result);
+      return as_parts;
+    }
     against = " against " + percent(d->symmetric.rms_pct) + " as " +
               std::to_string(as_parts->parts.size()) + " parts";
   } else {
@@ -504,19 +512,13 @@ Result<MixedEncoding> or_simplified_whole(const IndexedMesh& mesh,
   report.budget_bytes = settings.size.target_bytes;
   report.chosen = EncodeMode::kSimplify;
   report.retile.failure = "not tried on the whole mesh (its parts were)";
-  ModeCandidate& s = report.simplify;
-  s.tried = s.ok = true;
-  s.bytes = whole->file.size();
-  s.triangles = whole->triangles;
-  s.l2_pct = whole->l2_pct;
-  s.rms = whole->l2_pct / 100.0 * bounding_box_diagonal(mesh);
-  s.seconds = seconds_since(start);
+  report.simplify = whole.candidate;
   report.reason = "simplified as one part of " + std::to_string(components) + " components: L2 " +
-                  percent(whole->l2_pct) + against;
+                  percent(whole.candidate.l2_pct) + against;
   out.parts.push_back(std::move(report));
-  out.file = whole->file;
-  out.decoded = whole->decoded;
-  out.simplified = std::move(*whole);
+  out.file = whole.result->file;
+  out.decoded = whole.result->decoded;
+  out.simplified = std::move(whole.result);
   return out;
 }
 

@@ -83,8 +83,9 @@ struct MixedEncoding {
   std::vector<uint8_t> file;
   IndexedMesh decoded;  // decode_swg(file)
   std::vector<PartReport> parts;
-  // The search of a retiled single-part file (for its trials and statistics), and of a
-  // simplified one.
+  // The retiling search of a one-part mesh (for its trials and statistics), and the
+  // simplification of the whole mesh: a one-part mesh's candidate, or the whole simplified as
+  // one part beside the parts of several (the file when it won).
   std::optional<TargetSizeResult> retiling;
   std::optional<SimplifiedEncoding> simplified;
 };
