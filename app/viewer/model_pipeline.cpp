@@ -44,6 +44,18 @@ Status measure_against(const LoadedModel& model, const IndexedMesh& test,
   return Status::ok();
 }
 
+// Both sides of a coding's error: measure_against(), and per vertex of M its distance to `test`
+// (input_distances_to()).
+Status measure_both_ways(const LoadedModel& model, const IndexedMesh& test,
+                         std::vector<double>* vertex_distance, std::vector<double>* input_distance,
+                         SurfaceDistance* distance) {
+  SWW_RETURN_IF_ERROR(measure_against(model, test, vertex_distance, distance));
+  Result<std::vector<double>> input = input_distances_to(model, test);
+  if (!input) return input.status();
+  *input_distance = std::move(*input);
+  return Status::ok();
+}
+
 }  // namespace
 
 std::vector<std::vector<glm::dvec3>> partition_boundaries(const IndexedMesh& partition,
@@ -188,10 +200,8 @@ Result<SharpenedView> decode_sharpened(const LoadedModel& model, const std::vect
   view.labels = decoder.labels();
   view.split_faces =
       static_cast<size_t>(std::count(view.labels.begin(), view.labels.end(), kSplitFaceLabel));
-  SWW_RETURN_IF_ERROR(measure_against(model, view.mesh, &view.vertex_distances, &view.distance));
-  Result<std::vector<double>> input = input_distances_to(model, view.mesh);
-  if (!input) return input.status();
-  view.input_distances = std::move(*input);
+  SWW_RETURN_IF_ERROR(measure_both_ways(model, view.mesh, &view.vertex_distances,
+                                        &view.input_distances, &view.distance));
   return view;
 }
 
@@ -306,10 +316,8 @@ Result<CodingView> view_of(const LoadedModel& model, std::vector<uint8_t> file) 
   view.mesh = std::move(*decoded);
   view.triangles = view.mesh.num_triangles();
   view.swg = std::make_shared<const std::vector<uint8_t>>(std::move(file));
-  SWW_RETURN_IF_ERROR(measure_against(model, view.mesh, &view.vertex_distances, &view.distance));
-  Result<std::vector<double>> input = input_distances_to(model, view.mesh);
-  if (!input) return input.status();
-  view.input_distances = std::move(*input);
+  SWW_RETURN_IF_ERROR(measure_both_ways(model, view.mesh, &view.vertex_distances,
+                                        &view.input_distances, &view.distance));
   return view;
 }
 
@@ -399,10 +407,8 @@ Status decode_delivered(JobProgress& progress, RetiledModel* out) {
 Status measure_coding(const LoadedModel& model, JobProgress& progress, RetiledModel* out) {
   progress.set(0.85f, "measuring (M' vs M)");
   const Clock::time_point measure_start = Clock::now();
-  SWW_RETURN_IF_ERROR(measure_against(model, out->mesh, &out->vertex_distances, &out->distance));
-  Result<std::vector<double>> input = input_distances_to(model, out->mesh);
-  if (!input) return input.status();
-  out->input_distances = std::move(*input);
+  SWW_RETURN_IF_ERROR(measure_both_ways(model, out->mesh, &out->vertex_distances,
+                                        &out->input_distances, &out->distance));
   out->measure_ms = ms_since(measure_start);
   out->measured = true;
   return Status::ok();

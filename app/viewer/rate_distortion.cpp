@@ -93,8 +93,7 @@ std::vector<size_t> rd_budgets(size_t triangles, const std::vector<double>& rate
   for (double rate : rates) {
     const auto budget =
         static_cast<size_t>(std::llround(rate * static_cast<double>(triangles) / 8.0));
-    if (budget < kMinBudget) continue;
-    if (out.empty() || out.back() != budget) out.push_back(budget);
+    if (budget >= kMinBudget) out.push_back(budget);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -126,20 +125,21 @@ Result<RdSample> measure_rd_sample(const LoadedModel& model, size_t budget,
   if (progress.is_cancelled()) return Status(StatusCode::kCancelled, "cancelled");
   std::snprintf(stage, sizeof stage, "%zu B: retiling", budget);
   progress.set(0.4f, stage);
-  TargetSizeOptions target;
-  target.target_bytes = budget;
-  Result<TargetSizeResult> retiled =
-      encode_to_size(model.mesh, codec_settings(settings), target, {},
-                     [&progress] { return progress.is_cancelled(); });
+  Result<SwingWrapperMeasured> retiled =
+      swingwrapper_at_size(model.mesh, budget, codec_settings(settings),
+                           [&progress] { return progress.is_cancelled(); });
   if (progress.is_cancelled()) return Status(StatusCode::kCancelled, "cancelled");
-  if (retiled && static_cast<double>(retiled->best.file.size()) <= limit) {
-    progress.set(0.9f, "measuring the retiling");
-    Result<IndexedMesh> decoded = decode_swg(retiled->best.file);
-    if (!decoded) return decoded.status().with_context("decoding the retiled .swg");
-    Result<SurfaceDistance> d = measure_surface_distance(model.mesh, *decoded);
-    if (!d) return d.status();
-    sample.values[static_cast<size_t>(RdSeries::kRetiled)] = {true, retiled->best.file.size(),
-                                                              d->symmetric.rms_pct};
+  // A retiling that fails or misses the budget has no point; one whose own file does not decode
+  // is an error.
+  if (!retiled) {
+    const StatusCode code = retiled.status().code();
+    if (code == StatusCode::kCorruptData || code == StatusCode::kTruncated ||
+        code == StatusCode::kUnsupported) {
+      return retiled.status().with_context("decoding the retiled .swg");
+    }
+  } else if (static_cast<double>(retiled->measured.bytes) <= limit) {
+    sample.values[static_cast<size_t>(RdSeries::kRetiled)] = {true, retiled->measured.bytes,
+                                                              retiled->measured.l2_pct};
   }
   progress.set(1.0f, "done");
   return sample;

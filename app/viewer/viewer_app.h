@@ -91,7 +91,6 @@ class ViewerApp {
   // One line for scripted runs: triangle counts, the file the stream plays and the label
   // histogram of the clers view.
   std::string summary() const;
-  bool busy() const;
   size_t displayed_triangles() const;
 
  private:
@@ -237,6 +236,8 @@ class ViewerApp {
   GlBuffer step_lines_buf_{GlBuffer::Kind::kLines};
   GlBuffer failure_lines_buf_{GlBuffer::Kind::kLines};
   double error_max_ = 0;  // scale of the error map, mesh units
+  // The simplified view's scale, coding_error_max(): the error view's, spanning both candidates.
+  double simplified_error_max_ = 0;
   std::string error_source_;
   // The L_g view's scale: the smallest and largest face ratio L_g / L, and the colour span.
   double length_min_ = 1, length_max_ = 1, length_span_ = 1;

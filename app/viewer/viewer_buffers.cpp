@@ -82,15 +82,15 @@ void ViewerApp::upload_error() {
 
 void ViewerApp::upload_simplified() {
   simplified_buf_.clear();
+  simplified_error_max_ = 0;
   if (!model_ || !retiled_ || !retiled_->simplified) return;
   const CodingView& view = *retiled_->simplified;
   const bool on_input = error_on_input_;
   const IndexedMesh& mesh = on_input ? model_->mesh : view.mesh;
   const std::vector<double>& distances = on_input ? view.input_distances : view.vertex_distances;
-  // The error view's scale (coding_error_max() spans both candidates) when it has one.
-  double scale = retiled_->measured ? error_max_ : 0.0;
-  if (!(scale > 0)) scale = coding_error_max(*retiled_, on_input);
-  upload_error_colours(mesh, distances, scale, simplified_buf_);
+  // The error view's scale: coding_error_max() spans both candidates.
+  simplified_error_max_ = coding_error_max(*retiled_, on_input);
+  upload_error_colours(mesh, distances, simplified_error_max_, simplified_buf_);
 }
 
 void ViewerApp::upload_lengths() {

@@ -25,11 +25,6 @@ RetileSettings ViewerApp::current_settings() const {
   return s;
 }
 
-bool ViewerApp::busy() const {
-  return load_job_.active() || retile_job_.active() || step_create_job_.active() ||
-         rd_job_.active() || !rd_pending_.empty();
-}
-
 void ViewerApp::open_model(const std::string& path) {
   loading_path_ = path;
   add_message(false, "opening " + path);

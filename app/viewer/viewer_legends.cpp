@@ -123,10 +123,7 @@ void simplified_view_legend(const RetiledModel* retiled, double error_max, doubl
               v.quantization_bits);
   ImGui::Text("L2 %.4f %%%s", v.distance.symmetric.rms_pct,
               delivered_tag(retiled, EncodeMode::kSimplify));
-  ImGui::TextDisabled("on the error view's scale");
-  color_bar([](double t) { return error_color(t); });
-  const double diag = std::max(diagonal, 1e-300);
-  ImGui::Text("0 %%%*s%.4f %% diag", 18, "", 100.0 * error_max / diag);
+  error_view_legend("on the error view's scale", error_max, diagonal);
 }
 
 // Where sampling failed, and why.
@@ -161,11 +158,8 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
     retiled_line(retiled_ ? &*retiled_ : nullptr);
     error_view_legend(error_source_, error_max_, model_->bounds.diagonal());
   } else if (view == ViewKind::kSimplified && model_) {
-    const RetiledModel* r = retiled_ ? &*retiled_ : nullptr;
-    const double scale = r && r->measured ? error_max_
-                         : r              ? coding_error_max(*r, error_on_input_)
-                                          : 0;
-    simplified_view_legend(r, scale, model_->bounds.diagonal());
+    simplified_view_legend(retiled_ ? &*retiled_ : nullptr, simplified_error_max_,
+                           model_->bounds.diagonal());
   } else if (view == ViewKind::kLengths) {
     lengths_view_legend(retiled_ ? &*retiled_ : nullptr, length_min_, length_max_, length_span_);
   } else if (view == ViewKind::kStream) {

@@ -208,10 +208,11 @@ Result<BaselineResult> baseline_at_budget(const IndexedMesh& mesh, size_t budget
 }
 
 Result<SwingWrapperMeasured> swingwrapper_at_size(const IndexedMesh& mesh, size_t target_bytes,
-                                                  const SwingWrapperEncodeSettings& settings) {
+                                                  const SwingWrapperEncodeSettings& settings,
+                                                  const std::function<bool()>& cancelled) {
   TargetSizeOptions options;
   options.target_bytes = target_bytes;
-  Result<TargetSizeResult> r = encode_to_size(mesh, settings, options);
+  Result<TargetSizeResult> r = encode_to_size(mesh, settings, options, {}, cancelled);
   if (!r.is_ok()) return r.status();
   // Measure what the decoder returns, not the encoder's copy.
   Result<IndexedMesh> decoded = decode_swg(r->best.file);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,8 +60,10 @@ struct SwingWrapperMeasured {
 };
 
 // SwingWrapper at `target_bytes` (encode_to_size), decoded and measured against `mesh`.
+// `cancelled`, when given, is asked as encode_to_size() asks it (kCancelled).
 Result<SwingWrapperMeasured> swingwrapper_at_size(const IndexedMesh& mesh, size_t target_bytes,
-                                                  const SwingWrapperEncodeSettings& settings);
+                                                  const SwingWrapperEncodeSettings& settings,
+                                                  const std::function<bool()>& cancelled = {});
 
 struct MixedMeasured {
   MeasuredMesh measured;
