@@ -145,11 +145,11 @@ Status check_header_counts(const LosslessHeader& h, size_t payload_size) {
 // coordinate, the far corner of the grid too.
 Result<Quantizer> header_quantizer(const LosslessHeader& h, uint8_t version) {
   if (h.compact_grid && version < kFirstCompactGridVersion) {
-    return Status(StatusCode::kCorruptData,
-                  "the quantization bits byte (" + std::to_string(h.quantization_bits | 0x80) +
-                      ") sets bit 7, a compact grid, which format version " +
-                      std::to_string(version) + " does not have (from version " +
-                      std::to_string(kFirstCompactGridVersion) + ")");
+    return Status(
+        StatusCode::kCorruptData,
+        "the quantization bits byte (" + std::to_string(h.quantization_bits | kCompactGridFlag) +
+            ") sets bit 7, a compact grid, which format version " + std::to_string(version) +
+            " does not have (from version " + std::to_string(kFirstCompactGridVersion) + ")");
   }
   const int bits = h.quantization_bits;
   SWW_RETURN_IF_ERROR(
