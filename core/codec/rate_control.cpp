@@ -208,13 +208,20 @@ double first_edge_length(double area, size_t target_bytes) {
 }
 
 Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
-                                                      const SwingWrapperEncodeSettings& settings) {
+                                                      const SwingWrapperEncodeSettings& settings,
+                                                      RetileFailure* failure) {
   RetileOptions options = settings.retile;
   if (settings.auto_angle_bits) {
     options.angle_bits = auto_angle_bits(options.edge_length, bounding_box_diagonal(mesh));
   }
-  Result<RetileResult> retiled = retile(mesh, options);
-  if (!retiled.is_ok()) return retiled.status();
+  RetileFailure report;
+  Result<RetileResult> retiled = retile(mesh, options, &report);
+  if (!retiled.is_ok()) {
+    if (failure != nullptr && retiled.status().code() == StatusCode::kRetileFailure) {
+      *failure = report;
+    }
+    return retiled.status();
+  }
   SwingWrapperEncoding out;
   SwingWrapperEncodeOptions codec = settings.codec;
   codec.angle_bits = options.angle_bits;
@@ -269,6 +276,7 @@ struct SizeSearch {
 struct Attempt {
   double length = 0;
   Result<SwingWrapperEncoding> encoded = Status(StatusCode::kCancelled, "not run");
+  std::optional<RetileFailure> failure;  // the retiler's report, when it failed
   double seconds = 0;
 };
 
@@ -319,7 +327,12 @@ Attempt attempt(const AttemptContext& context, double length, size_t number, siz
   Attempt a;
   a.length = length;
   const auto start = std::chrono::steady_clock::now();
-  a.encoded = encode_mesh_swingwrapper(context.mesh, run);
+  RetileFailure failure;
+  a.encoded = encode_mesh_swingwrapper(context.mesh, run, &failure);
+  if (!a.encoded.is_ok() && a.encoded.status().code() == StatusCode::kRetileFailure &&
+      !failure.stage.empty()) {
+    a.failure = failure;
+  }
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (a.encoded.is_ok() &&
       within_tolerance(a.encoded->file.size(), context.target, context.options)) {
@@ -341,6 +354,8 @@ Result<SwingWrapperTrial> judge(Attempt& a, SwingWrapperEncodeSettings& run, dou
     if (a.encoded.status().code() != StatusCode::kRetileFailure) return a.encoded.status();
     if (search.first_failure.is_ok()) search.first_failure = a.encoded.status();
     trial.failure = a.encoded.status().message();
+    trial.retile_failure = std::move(a.failure);
+    trial.angle_bits = run.retile.angle_bits;
     out.smallest_failed_length =
         out.smallest_failed_length == 0 ? a.length : std::min(out.smallest_failed_length, a.length);
     return trial;

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,9 +54,13 @@ struct SwingWrapperEncodeSettings {
 // One retiling plus encoding at a given L.
 struct SwingWrapperTrial {
   double requested_length = 0;
-  int angle_bits = 0;
+  int angle_bits = 0;  // k of the trial's retiling (failed or not)
   bool ok = false;
   std::string failure;  // why the retiling failed, when !ok
+  // Where and at which step it failed, when !ok: the report of retile()'s first run (its
+  // seed, no repairs), so that a Retiler created with the trial's L and k stops at the same
+  // step. Empty when the failure was no retiling failure of a run (e.g. a bad option).
+  std::optional<RetileFailure> retile_failure;
   size_t bytes = 0;
   double seconds = 0;
 };
@@ -78,9 +83,11 @@ Status fit_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSettings&
                       SharpenFit* sharpen, DenoiseFit* denoise);
 
 // Retiles `mesh` at settings.retile.edge_length (or the automatic k) and encodes it.
-// kRetileFailure when L does not fit the shape.
+// kRetileFailure when L does not fit the shape; `failure`, when given, then receives retile()'s
+// report (the first run's: where, at which step and why), and is left alone otherwise.
 Result<SwingWrapperEncoding> encode_mesh_swingwrapper(const IndexedMesh& mesh,
-                                                      const SwingWrapperEncodeSettings& settings);
+                                                      const SwingWrapperEncodeSettings& settings,
+                                                      RetileFailure* failure = nullptr);
 
 struct TargetSizeOptions {
   size_t target_bytes = 0;

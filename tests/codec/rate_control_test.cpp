@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <set>
 
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"
+#include "retile/retiler.h"
 #include "support/synthetic_meshes.h"
 #include "support/test_support.h"
 
@@ -115,6 +117,60 @@ TEST(TargetSizeCallbacks, CancelStopsWithinATrial) {
 }
 
 // The first L is the paper's at first_bits_per_triangle() instead of 4 bits per triangle.
+// A trial whose retiling fails carries the retiler's report, not only its text: a Retiler made
+// at the trial's L and k (retile()'s first run: the default seed, no repairs) stops at the
+// report's step, in the same stage, at the same gate and face. On the thin plate at 1,000 bytes
+// the search's first, coarse trials fail (L exceeds its bars, 0.1 wide and 0.04 thick) and the
+// bisection towards finer L retiles (four trials: three failures, then 4,696 bytes).
+TEST(TargetSizeTrials, FailedTrialsCarryTheirRetileFailure) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "cad" / "thin_plate_g12.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  TargetSizeOptions options;
+  options.target_bytes = 1000;
+  options.max_trials = 4;
+  std::vector<SwingWrapperTrial> seen;
+  const SwingWrapperEncodeSettings settings;
+  Result<TargetSizeResult> r = encode_to_size(
+      *mesh, settings, options, [&seen](const SwingWrapperTrial& t) { seen.push_back(t); });
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_EQ(seen.size(), r->trials.size());
+  size_t failed = 0, retiled = 0;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    SCOPED_TRACE("trial " + std::to_string(i + 1));
+    const SwingWrapperTrial& t = r->trials[i];
+    EXPECT_EQ(seen[i].ok, t.ok);
+    EXPECT_EQ(t.angle_bits, r->trials.front().angle_bits);  // k stays the first trial's
+    if (t.ok) {
+      EXPECT_FALSE(t.retile_failure.has_value());
+      ++retiled;
+      continue;
+    }
+    ++failed;
+    ASSERT_TRUE(t.retile_failure.has_value()) << t.failure;
+    ASSERT_TRUE(seen[i].retile_failure.has_value());
+    EXPECT_EQ(seen[i].retile_failure->step, t.retile_failure->step);
+    EXPECT_FALSE(t.retile_failure->stage.empty());
+    EXPECT_NE(t.failure.find(t.retile_failure->stage), std::string::npos) << t.failure;
+    if (failed > 2) continue;  // two replays are enough
+    RetileOptions replay = settings.retile;
+    replay.edge_length = t.requested_length;
+    replay.angle_bits = t.angle_bits;
+    Result<std::unique_ptr<Retiler>> retiler = Retiler::create(*mesh, replay);
+    ASSERT_TRUE(retiler.is_ok()) << retiler.status().message();
+    EXPECT_EQ((*retiler)->run().code(), StatusCode::kRetileFailure);
+    const RetileFailure* again = (*retiler)->failure();
+    ASSERT_NE(again, nullptr);
+    EXPECT_EQ(again->step, t.retile_failure->step);
+    EXPECT_EQ(again->stage, t.retile_failure->stage);
+    EXPECT_EQ(again->gate_a, t.retile_failure->gate_a);
+    EXPECT_EQ(again->gate_b, t.retile_failure->gate_b);
+    EXPECT_EQ(again->original_face, t.retile_failure->original_face);
+  }
+  EXPECT_GT(failed, 0u);
+  EXPECT_GT(retiled, 0u);
+}
+
 TEST(TargetSizeFirstLength, IsThePapersAtFewerBitsPerTriangle) {
   const double area = 2.5;
   const size_t bytes = 4000;

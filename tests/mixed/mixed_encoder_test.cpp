@@ -8,9 +8,11 @@
 
 #include "codec/parts_codec.h"
 #include "codec/stream_decoder.h"
+#include "mesh/mesh_io.h"
 #include "mesh/mesh_measures.h"
 #include "metrics/surface_distance.h"
 #include "support/synthetic_meshes.h"
+#include "support/test_support.h"
 
 namespace sww {
 namespace {
@@ -187,6 +189,37 @@ TEST(EncodeMixed, ManySmallPartsAreSimplifiedAsOne) {
     EXPECT_EQ(a->file, s->file);
     EXPECT_NEAR(l2_of(mesh, a->file), p.simplify.l2_pct, 0.02 * p.simplify.l2_pct);
   }
+}
+
+// The retiling trials of a one-part auto coding keep their RetileFailure on both ways out: as
+// `progress` sees them and in the result's search (the viewer lists them from the first). The
+// thin plate at 1,000 bytes: the first trials fail, the simplification is delivered.
+TEST(EncodeMixed, KeepsTheRetilingTrialsFailures) {
+  Result<IndexedMesh> mesh =
+      load_mesh((test::assets_dir() / "cad" / "thin_plate_g12.obj").string(), {}, nullptr);
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  MixedEncodeSettings settings;
+  settings.size.target_bytes = 1000;
+  settings.size.max_trials = 4;
+  std::vector<SwingWrapperTrial> seen;
+  Result<MixedEncoding> r =
+      encode_mixed(*mesh, settings, [&seen](const SwingWrapperTrial& t) { seen.push_back(t); });
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  ASSERT_TRUE(r->retiling.has_value());
+  const std::vector<SwingWrapperTrial>& kept = r->retiling->trials;
+  ASSERT_EQ(seen.size(), kept.size());
+  size_t failed = 0;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    SCOPED_TRACE("trial " + std::to_string(i + 1));
+    EXPECT_EQ(seen[i].requested_length, kept[i].requested_length);
+    if (kept[i].ok) continue;
+    ++failed;
+    ASSERT_TRUE(kept[i].retile_failure.has_value()) << kept[i].failure;
+    ASSERT_TRUE(seen[i].retile_failure.has_value()) << seen[i].failure;
+    EXPECT_EQ(seen[i].retile_failure->step, kept[i].retile_failure->step);
+    EXPECT_EQ(seen[i].retile_failure->original_face, kept[i].retile_failure->original_face);
+  }
+  EXPECT_GT(failed, 0u);
 }
 
 TEST(EncodeMixed, ZeroTargetIsRefused) {
