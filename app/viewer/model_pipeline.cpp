@@ -437,6 +437,66 @@ Status show_retiling(const LoadedModel& model, TargetSizeResult retiling, JobPro
 
 }  // namespace
 
+RetileOptions trial_retile_options(const RetileSettings& settings, const SwingWrapperTrial& trial) {
+  RetileOptions options = codec_settings(settings).retile;
+  options.adapt = SizingOptions{};
+  options.edge_length = trial.requested_length;
+  options.angle_bits = trial.angle_bits;
+  return options;
+}
+
+namespace {
+
+// Length mode: the retiling and encoding at exactly settings.edge_length, kept as a trial of
+// its own; its failure shown as show_failure() shows a size search's.
+Result<RetiledModel> retile_at_length(const LoadedModel& model, const RetileSettings& settings,
+                                      JobProgress& progress) {
+  RetiledModel out;
+  out.settings = settings;
+  SwingWrapperEncodeSettings codec = codec_settings(settings);
+  codec.retile.edge_length = settings.edge_length;
+  codec.retile.on_progress = [&progress](size_t triangles) {
+    char stage[96];
+    std::snprintf(stage, sizeof stage, "coding at L: %zu triangles grown", triangles);
+    progress.set(0.3f, stage);
+    return !progress.is_cancelled();
+  };
+  SwingWrapperTrial trial;
+  trial.requested_length = settings.edge_length;
+  trial.angle_bits = settings.auto_angle_bits
+                         ? auto_angle_bits(settings.edge_length, bounding_box_diagonal(model.mesh))
+                         : settings.angle_bits;
+  progress.set(0.0f, "coding at L");
+  const Clock::time_point start = Clock::now();
+  RetileFailure failure;
+  Result<SwingWrapperEncoding> encoded = encode_mesh_swingwrapper(model.mesh, codec, &failure);
+  out.encode_ms = ms_since(start);
+  trial.seconds = out.encode_ms / 1000.0;
+  if (!encoded) {
+    if (encoded.status().code() != StatusCode::kRetileFailure) return encoded.status();
+    trial.failure = encoded.status().message();
+    if (!failure.stage.empty()) trial.retile_failure = failure;
+    out.trials.push_back(trial);
+    SWW_RETURN_IF_ERROR(show_failure(model, trial_retile_options(settings, trial), progress, &out));
+    if (!out.failure) out.failure_message = trial.failure;
+    progress.set(1.0f, "done");
+    return out;
+  }
+  trial.ok = true;
+  trial.bytes = encoded->file.size();
+  trial.angle_bits = encoded->stats.angle_bits;
+  out.trials.push_back(trial);
+  out.delivered = std::make_shared<const std::vector<uint8_t>>(encoded->file);
+  TargetSizeResult at_length;
+  at_length.best = std::move(*encoded);
+  at_length.within_tolerance = true;  // no target to miss
+  SWW_RETURN_IF_ERROR(show_retiling(model, std::move(at_length), progress, &out));
+  progress.set(1.0f, "done");
+  return out;
+}
+
+}  // namespace
+
 SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings) {
   SwingWrapperEncodeSettings codec;
   codec.retile.snap_threshold_rel = settings.snap_threshold_rel;
@@ -453,6 +513,7 @@ SwingWrapperEncodeSettings codec_settings(const RetileSettings& settings) {
 
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress) {
+  if (settings.length_mode()) return retile_at_length(model, settings, progress);
   RetiledModel out;
   out.settings = settings;
   const SwingWrapperEncodeSettings codec = codec_settings(settings);

@@ -52,6 +52,10 @@ struct RetileSettings {
   bool auto_lift = true;              // the encoder fits the lift strength; false: no lift
   // Which representation the delivered file uses (encode --mode): auto picks per part.
   EncodeMode mode = EncodeMode::kAuto;
+  // Length mode: > 0 retiles and encodes at exactly this L (encode --length; no size search,
+  // no simplification, target_bytes unused), so that a failing L can be reproduced.
+  double edge_length = 0;
+  bool length_mode() const { return edge_length > 0; }
 };
 
 // The codec's settings for the viewer's: the retiler's options, k and the lift as asked (the
@@ -103,6 +107,8 @@ struct RetiledModel {
   std::shared_ptr<const std::vector<uint8_t>> swg;  // the .swg of M', shared with the stream demo
   SwingWrapperEncodeStats stats;  // real byte counts; stats.edge_length is L as decoded
   double requested_length = 0;    // the L given to the retiler
+  // The size search's trials in order (in length mode the one retiling at L), each failed one
+  // with its RetileFailure.
   std::vector<SwingWrapperTrial> trials;
   bool within_tolerance = false;
   std::string note;  // why the target size was missed, when it was
@@ -173,13 +179,22 @@ DecodeOptions sharpen_decode_options(bool sharpen);
 void drop_hole_faces(const std::vector<uint8_t>& holes, IndexedMesh* mesh,
                      std::vector<Clers>* labels);
 
+// The options of a Retiler that replays `trial`'s first run, the one whose failure the trial
+// reports (retile()'s first seed, no repairs): the settings' snap and corner closing at the
+// trial's L and k, with a uniform field (an adaptive field's centre comes from a retiling).
+// Stepped to its end it stops at trial.retile_failure->step for a uniform trial.
+RetileOptions trial_retile_options(const RetileSettings& settings, const SwingWrapperTrial& trial);
+
 // Codes `model` at about settings.target_bytes in settings.mode (encode_mixed(), one progress
 // step per retiling trial, cancel checked between trials), and the views: the retiling of the
 // whole M (the one-part auto or retile coding's own; a search of its own when the file holds
 // several parts) decoded and measured, and the simplification of the whole M at the same bytes.
 // When no trial retiles, this is not an error: the result then holds the failure of the first
-// trial's L and M' as far as that run got. Errors: kInvalidArgument from the retiler's options,
-// kCancelled, kCorruptData when the file does not decode to M'.
+// trial's L and M' as far as that run got. In length mode (settings.edge_length > 0) it is
+// encode_mesh_swingwrapper() at that L alone, as `swingwrapper encode --length` writes it,
+// decoded and measured; when it fails, the failure and M' as far as the failing run got. Errors:
+// kInvalidArgument from the retiler's options, kCancelled, kCorruptData when the file does not
+// decode to M'.
 Result<RetiledModel> retile_model(const LoadedModel& model, const RetileSettings& settings,
                                   JobProgress& progress);
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "codec/stream_decoder.h"
 #include "support/test_support.h"
@@ -90,6 +91,66 @@ TEST(ModelPipeline, CodesAnAssetNearTheTargetSize) {
   EXPECT_EQ(retiled->vertex_distances.size(), retiled->mesh.num_vertices());
   EXPECT_GT(retiled->distance.symmetric.rms_pct, 0.0);
   EXPECT_FLOAT_EQ(progress.fraction(), 1.0f);
+}
+
+// Length mode: the file at exactly L is `swingwrapper encode --length`'s
+// (encode_mesh_swingwrapper() at that L), kept as the one trial, decoded and measured.
+TEST(ModelPipeline, LengthModeCodesAtExactlyL) {
+  JobProgress progress;
+  Result<LoadedModel> model = load_model((test::assets_dir() / "torus_g1.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok());
+  RetileSettings settings;
+  settings.edge_length = edge_length_for_triangles(model->mesh, 800);
+  Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_TRUE(retiled->encoded) << retiled->failure_message;
+  EXPECT_EQ(retiled->requested_length, settings.edge_length);
+  ASSERT_EQ(retiled->trials.size(), 1u);
+  EXPECT_TRUE(retiled->trials[0].ok);
+  EXPECT_EQ(retiled->trials[0].requested_length, settings.edge_length);
+  EXPECT_EQ(retiled->trials[0].bytes, retiled->swg->size());
+  EXPECT_EQ(retiled->trials[0].angle_bits, retiled->stats.angle_bits);
+  EXPECT_TRUE(retiled->within_tolerance);  // no target to miss
+  EXPECT_TRUE(retiled->measured);
+  SwingWrapperEncodeSettings codec = codec_settings(settings);
+  codec.retile.edge_length = settings.edge_length;
+  Result<SwingWrapperEncoding> at_length = encode_mesh_swingwrapper(model->mesh, codec);
+  ASSERT_TRUE(at_length.is_ok()) << at_length.status().message();
+  EXPECT_TRUE(at_length->file == *retiled->swg);
+  ASSERT_NE(retiled->delivered, nullptr);
+  EXPECT_TRUE(*retiled->delivered == *retiled->swg);
+}
+
+// Length mode at an L near the thin plate's bars (0.1 wide, 0.04 thick) fails: the trial
+// carries the RetileFailure, the views show the run as far as it got, and a Retiler made with
+// trial_retile_options() stops at the same step.
+TEST(ModelPipeline, LengthModeShowsTheFailureOfAFailingL) {
+  JobProgress progress;
+  Result<LoadedModel> model =
+      load_model((test::assets_dir() / "cad" / "thin_plate_g12.obj").string(), progress);
+  ASSERT_TRUE(model.is_ok()) << model.status().message();
+  RetileSettings settings;
+  settings.edge_length = 0.08;
+  Result<RetiledModel> retiled = retile_model(*model, settings, progress);
+  ASSERT_TRUE(retiled.is_ok()) << retiled.status().message();
+  ASSERT_FALSE(retiled->encoded);
+  ASSERT_EQ(retiled->trials.size(), 1u);
+  const SwingWrapperTrial& trial = retiled->trials[0];
+  EXPECT_FALSE(trial.ok);
+  EXPECT_FALSE(trial.failure.empty());
+  ASSERT_TRUE(trial.retile_failure.has_value()) << trial.failure;
+  ASSERT_TRUE(retiled->failure.has_value()) << retiled->failure_message;
+  EXPECT_EQ(retiled->failure->step, trial.retile_failure->step);
+  EXPECT_EQ(retiled->failure->original_face, trial.retile_failure->original_face);
+  EXPECT_EQ(retiled->failure_message, retiled->failure->message());
+  const RetileOptions options = trial_retile_options(settings, trial);
+  EXPECT_EQ(options.edge_length, 0.08);
+  EXPECT_EQ(options.angle_bits, trial.angle_bits);
+  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(model->mesh, options);
+  ASSERT_TRUE(retiler.is_ok()) << retiler.status().message();
+  EXPECT_EQ((*retiler)->run().code(), StatusCode::kRetileFailure);
+  ASSERT_NE((*retiler)->failure(), nullptr);
+  EXPECT_EQ((*retiler)->failure()->step, trial.retile_failure->step);
 }
 
 TEST(ModelPipeline, ExplicitAngleBitsReachTheFile) {
