@@ -54,6 +54,7 @@ add_executable(swingwrapper-viewer
   viewer_legends.cpp
   viewer_panels.cpp
   viewer_step_through.cpp
+  viewer_trials.cpp
   "${sww_shader_header}")
 target_include_directories(swingwrapper-viewer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(swingwrapper-viewer PRIVATE sww_viewer_logic sww_glad glfw PkgConfig::IMGUI)

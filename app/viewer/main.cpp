@@ -78,6 +78,16 @@ int run_screenshot(ViewerApp& app, GLFWwindow* window, const ViewerOptions& opti
   return 0;
 }
 
+// Whether a capture codes the model before its frame: every view but the original needs the
+// coding (the one beside it too), and so does a trial of its size search. A step-through
+// capture shows the stepping state instead, unless it is a trial's (it follows its coding).
+bool capture_codes_first(const ViewerOptions& options) {
+  const bool coded_view = options.view != ViewKind::kOriginal ||
+                          (options.beside && *options.beside != ViewKind::kOriginal) ||
+                          options.show_trial > 0;
+  return coded_view && (options.steps == 0 || options.show_trial > 0);
+}
+
 int run_benchmark(ViewerApp& app, GLFWwindow* window, const ViewerOptions& options) {
   using Clock = std::chrono::steady_clock;
   glfwSwapInterval(0);
@@ -179,12 +189,7 @@ int main(int argc, char** argv) {
     if (!gl_status) {
       rc = fail(gl_status.message());
     } else if (scripted) {
-      // Every view but the original needs the coding (the one beside it too).
-      const bool retile = options.view != ViewKind::kOriginal ||
-                          (options.beside && *options.beside != ViewKind::kOriginal);
-      // A step-through capture shows the stepping state, not a finished retile.
-      const bool retile_now = retile && options.steps == 0;
-      const Status status = app.prepare_synchronously(retile_now);
+      const Status status = app.prepare_synchronously(capture_codes_first(options));
       if (!status) {
         rc = fail(status.message());
       } else {

@@ -20,6 +20,8 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   adapt_matched_angles_ = options.adapt_matched_angles;
   auto_lift_ = options.auto_lift;
   mode_ = static_cast<int>(options.mode);
+  length_mode_ = options.edge_length > 0;
+  edge_length_ = options.edge_length;
   // Scripted captures show the plot only when its budgets were given.
   const bool scripted = !options.screenshot_path.empty() || options.benchmark_frames > 0;
   show_rd_plot_ = !scripted || options.rd_rates_given;

@@ -16,6 +16,8 @@
 //   viewer_input.cpp         mouse, keys, dropped files, the flight to a failure
 //   viewer_capture.cpp       the scripted captures, screenshots, summary()
 //   viewer_panels.cpp        build_ui(): the panels and the file browser
+//   viewer_trials.cpp        the length mode's L, the last size search's trials, the failure
+//                            report and the step-through of a failure
 //   viewer_legends.cpp       the legend over each view
 #pragma once
 
@@ -117,12 +119,18 @@ class ViewerApp {
   // otherwise the paper's first guess for the target size.
   RetileOptions step_through_options() const;
   void start_step_through();
+  // A step-through with `options`, run to its end or failure once it is ready, its panel open.
+  void start_failure_step_through(const RetileOptions& options);
   void stop_step_through();
   void refresh_step_display();
 
   // Captures (viewer_capture.cpp).
-  // A --steps capture: the step-through run on this thread up to `steps`, its gate framed.
+  // A --steps capture: the step-through run on this thread up to `steps`, its gate framed (or
+  // the failure it stopped at).
   void prepare_step_through_synchronously(size_t steps);
+  // A --show-trial capture: the search's trial `index` (from 0) retiled in length mode on this
+  // thread, and when it fails the step-through run to the failure.
+  void show_trial_synchronously(size_t index);
   // F12: names the next screenshot after the model, the view and a counter, unless one is
   // pending.
   void request_screenshot();
@@ -161,6 +169,16 @@ class ViewerApp {
   bool panel_retile_settings();
   bool panel_retile_adaptivity();
   void panel_step();
+  // The length mode (viewer_trials.cpp): its L beside the target bytes (true when it changed,
+  // on release), the failure report of the coding shown, the last size search's trials, and
+  // "Show this trial": length mode at the trial's L and k, a failed trial's step-through run
+  // to its failure.
+  bool panel_length();
+  void panel_failure();
+  void panel_trials();
+  void show_trial(size_t index);
+  // Length mode at `trial`'s L and k, as the panel's controls show it.
+  void set_length_mode(const SwingWrapperTrial& trial);
   void panel_stream();
   void panel_stats();
   void panel_messages();
@@ -201,6 +219,9 @@ class ViewerApp {
   bool adapt_matched_angles_ = false;
   bool auto_lift_ = true;
   int mode_ = 0;  // EncodeMode: 0 auto, 1 retile, 2 simplify
+  // Length mode: code at exactly edge_length_ instead of searching L for the target bytes.
+  bool length_mode_ = false;
+  double edge_length_ = 0;
   // Show M' sharpened as the file says (the decoder's default); false: unsharpened. A view
   // setting: it changes how the file is decoded, not the file.
   bool sharpen_ = true;
@@ -215,8 +236,19 @@ class ViewerApp {
   bool show_rd_plot_ = true;
   bool show_step_overlay_ = true;
 
+  // The last size search's trials (not replaced by a length-mode coding), its target, and the
+  // trial shown in length mode (-1: none).
+  std::vector<SwingWrapperTrial> search_trials_;
+  uint64_t search_target_bytes_ = 0;
+  int shown_trial_ = -1;
+  // Frames left in which the panel scrolls to the failure report (captures of a failure: the
+  // first frame lays the panel out, the next one can scroll that far).
+  int scroll_to_failure_frames_ = 0;
+
   // Step-through.
   std::unique_ptr<StepController> stepper_;
+  bool step_to_failure_ = false;  // run the next step-through to its end once it is ready
+  bool open_step_panel_ = false;  // open the step-through's header once
   BackgroundJob<std::unique_ptr<StepSource>> step_create_job_;
   int step_count_ = 10;
   float step_speed_ = 20.0f;

@@ -3,6 +3,7 @@
 // failure's overlays, and the stream demo's mesh as the decoder grows it (see viewer_app.h).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "palette.h"
 #include "viewer_app.h"
@@ -185,8 +186,12 @@ void ViewerApp::reset_stream() {
   stream_.set_decode_options(sharpen_decode_options(sharpen_));
   if (retiled_ && retiled_->delivered) {
     stream_.reset(retiled_->delivered);
+    char at_length[64];
+    std::snprintf(at_length, sizeof at_length, " (at L = %.5g)", retiled_->settings.edge_length);
     const std::string target =
-        " (target " + std::to_string(retiled_->settings.target_bytes) + " B)";
+        retiled_->settings.length_mode()
+            ? std::string(at_length)
+            : " (target " + std::to_string(retiled_->settings.target_bytes) + " B)";
     const std::vector<PartReport>& parts = retiled_->parts;
     if (parts.size() > 1) {
       size_t retiled = 0;

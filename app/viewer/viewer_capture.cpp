@@ -9,6 +9,30 @@
 #include "viewer_app.h"
 
 namespace sww::viewer {
+namespace {
+
+// "trials 10 (6 failed): 1 L=0.0812 k=6 1712 B, 2 L=0.1 k=6 failed at step 57 (path), ...".
+std::string trials_summary(const std::vector<SwingWrapperTrial>& trials) {
+  std::ostringstream out;
+  size_t failed = 0;
+  for (const SwingWrapperTrial& t : trials) failed += t.ok ? 0 : 1;
+  out << "trials " << trials.size() << " (" << failed << " failed):";
+  for (size_t i = 0; i < trials.size(); ++i) {
+    const SwingWrapperTrial& t = trials[i];
+    out << (i > 0 ? "," : "") << " " << i + 1 << " L=" << t.requested_length
+        << " k=" << t.angle_bits;
+    if (t.ok) {
+      out << " " << t.bytes << " B";
+    } else if (t.retile_failure) {
+      out << " failed at step " << t.retile_failure->step << " (" << t.retile_failure->stage << ")";
+    } else {
+      out << " failed";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace
 
 Status ViewerApp::prepare_synchronously(bool retile) {
   const std::string path = options_.model_path;
@@ -45,7 +69,11 @@ Status ViewerApp::prepare_synchronously(bool retile) {
     }
   }
   rd_pending_.clear();
-  if (options_.steps > 0) prepare_step_through_synchronously(options_.steps);
+  if (options_.show_trial > 0 && retile) {
+    show_trial_synchronously(options_.show_trial - 1);
+  } else if (options_.steps > 0) {
+    prepare_step_through_synchronously(options_.steps);
+  }
   stream_.seek_fraction(options_.stream_fraction);
   advance_stream(0.0f);
   return Status::ok();
@@ -60,15 +88,43 @@ void ViewerApp::prepare_step_through_synchronously(size_t steps) {
     return;
   }
   stepper_ = std::make_unique<StepController>(std::move(*source));
+  shown_failure_.reset();  // the step-through's own failure, once it gets there
   stepper_->step_n(steps);
   while (stepper_->busy()) stepper_->update(0.0, 1.0);
   refresh_step_display();
-  // Frame the current gate: a step is a few L across, far smaller than the model.
+  // Frame the current gate: a step is a few L across, far smaller than the model. At a failure,
+  // refresh_step_display() started the flight to it: the capture shows where it ends.
   if (const auto& step = stepper_->last_step(); step && !shown_failure_) {
     camera_.fly_to(glm::vec3(step->circle_center), static_cast<float>(options.edge_length * 12.0),
                    1e-3f);
-    camera_.update(1.0f);
   }
+  camera_.update(1.0f);
+}
+
+void ViewerApp::show_trial_synchronously(size_t index) {
+  if (index >= search_trials_.size()) {
+    add_message(true, "--show-trial " + std::to_string(index + 1) + ": the size search made " +
+                          std::to_string(search_trials_.size()) + " trials");
+    return;
+  }
+  const SwingWrapperTrial trial = search_trials_[index];
+  set_length_mode(trial);
+  shown_trial_ = static_cast<int>(index);
+  const RetileSettings settings = current_settings();
+  Result<RetiledModel> retiled =
+      BackgroundJob<RetiledModel>::run_here([this, &settings](JobProgress& progress) {
+        return retile_model(*model_, settings, progress);
+      });
+  if (!retiled) {
+    add_message(true, "retile: " + retiled.status().message());
+    return;
+  }
+  on_retiled(std::move(*retiled));
+  if (retiled_->encoded) return;
+  // The failure: the step-through stopped at it, the panel scrolled to its report.
+  scroll_to_failure_frames_ = 2;
+  open_step_panel_ = true;
+  prepare_step_through_synchronously(StepController::kToEnd);
 }
 
 void ViewerApp::request_screenshot() {
@@ -111,9 +167,14 @@ std::string ViewerApp::summary() const {
   std::ostringstream out;
   if (!model_) return "no model";
   out << "model " << model_->mesh.num_triangles() << " triangles";
+  if (retiled_ && retiled_->settings.length_mode()) {
+    out << "; length mode at L " << retiled_->settings.edge_length;
+  }
+  if (!search_trials_.empty()) out << "; " << trials_summary(search_trials_);
   if (stepper_) {
     out << "; step-through at step " << stepper_->steps_taken()
         << (stepper_->status() ? "" : " (failed)");
+    if (shown_failure_) out << ", failure at step " << shown_failure_->step;
   } else if (retiled_) {
     out << "; retiled " << retiled_->mesh.num_triangles() << " triangles";
     if (retiled_->encoded) {
@@ -129,6 +190,8 @@ std::string ViewerApp::summary() const {
       out << ", shown " << (shown().sharpened ? "sharpened" : "unsharpened");
     } else if (!retiled_->retile_skipped.empty()) {
       out << " (not retiled: " << retiled_->retile_skipped << ")";
+    } else if (retiled_->failure) {
+      out << " (failed at step " << retiled_->failure->step << ")";
     } else {
       out << " (failed)";
     }

@@ -22,6 +22,7 @@ RetileSettings ViewerApp::current_settings() const {
   s.adapt_matched_angles = adapt_matched_angles_;
   s.auto_lift = auto_lift_;
   s.mode = static_cast<EncodeMode>(mode_);
+  s.edge_length = length_mode_ && edge_length_ > 0 ? edge_length_ : 0;
   return s;
 }
 
@@ -58,6 +59,8 @@ void ViewerApp::poll_jobs() {
       step_displayed_ = static_cast<size_t>(-1);
       shown_failure_.reset();
       add_message(false, "step-through ready");
+      if (step_to_failure_) stepper_->run_to_end();
+      step_to_failure_ = false;
     } else {
       add_message(true, "step-through: " + source.status().message());
     }
@@ -71,6 +74,9 @@ void ViewerApp::on_model_loaded(LoadedModel model) {
   retiled_.reset();
   display_ = RetileDisplay();
   shown_failure_.reset();
+  search_trials_.clear();
+  search_target_bytes_ = 0;
+  shown_trial_ = -1;
   rd_plot_.clear();
   rd_pending_ = rd_budgets(model_->mesh.num_triangles(), options_.rd_rates);
   rd_job_.cancel();  // its point, of the previous model, is dropped when it ends
@@ -103,6 +109,12 @@ void ViewerApp::start_retile() {
 
 void ViewerApp::on_retiled(RetiledModel retiled) {
   retiled_ = std::move(retiled);
+  // A size search's trials stay listed while length mode shows one of them.
+  if (!retiled_->settings.length_mode()) {
+    search_trials_ = retiled_->trials;
+    search_target_bytes_ = retiled_->settings.target_bytes;
+    shown_trial_ = -1;
+  }
   for (size_t i = 0; i < retiled_->parts.size(); ++i) {
     const PartReport& part = retiled_->parts[i];
     add_message(false, (retiled_->parts.size() > 1 ? "part " + std::to_string(i + 1) + ": " : "") +
@@ -121,9 +133,14 @@ void ViewerApp::on_retiled(RetiledModel retiled) {
   } else {
     shown_failure_.reset();
     std::ostringstream text;
-    text << "coded: " << retiled_->stats.total_bytes << " bytes (target "
-         << retiled_->settings.target_bytes << ") in " << retiled_->trials.size() << " trials, "
-         << retiled_->mesh.num_triangles() << " triangles at L = " << retiled_->stats.edge_length;
+    text << "coded: " << retiled_->stats.total_bytes << " bytes ";
+    if (retiled_->settings.length_mode()) {
+      text << "at L = " << retiled_->requested_length << " (length mode), ";
+    } else {
+      text << "(target " << retiled_->settings.target_bytes << ") in " << retiled_->trials.size()
+           << " trials, ";
+    }
+    text << retiled_->mesh.num_triangles() << " triangles at L = " << retiled_->stats.edge_length;
     add_message(false, text.str());
     if (!retiled_->within_tolerance) add_message(false, "size missed: " + retiled_->note);
   }

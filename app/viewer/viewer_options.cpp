@@ -74,6 +74,16 @@ std::optional<Status> apply_coding_flag(const std::string& flag, const std::stri
     const auto mode = encode_mode_from_name(value);
     if (!mode) return bad_value(flag, "auto, retile or simplify", value);
     options->mode = *mode;
+  } else if (flag == "--length") {
+    const auto length = parse_double(value);
+    if (!length || *length <= 0.0) return bad_value(flag, "a positive edge length", value);
+    options->edge_length = *length;
+  } else if (flag == "--show-trial") {
+    const auto trial = parse_uint(value);
+    if (!trial || *trial == 0 || *trial > 1000) {
+      return bad_value(flag, "a trial number in [1, 1000]", value);
+    }
+    options->show_trial = static_cast<size_t>(*trial);
   } else if (flag == "--rd-rates") {
     SWW_RETURN_IF_ERROR(parse_rates(flag, value, &options->rd_rates));
     options->rd_rates_given = true;
@@ -215,6 +225,10 @@ std::string viewer_usage() {
          "  --rd-rates R,R,...|off  the rate-distortion plot's budgets in bits per input triangle "
          "(default 0.1,0.4,1,2,4)\n"
          "  --size BYTES            SwingWrapper target file size (the codec searches L)\n"
+         "  --length L              length mode: retile and encode at exactly this L (no size "
+         "search)\n"
+         "  --show-trial N          after the size search, show its trial N at its L and k; a "
+         "failed one in the step-through, stopped at its failure\n"
          "  --snap F                snap threshold as a fraction of L\n"
          "  --angle-bits K|auto     bits per dihedral angle (default auto: matched to L)\n"
          "  --adapt S               adaptive edge length, strength 0..1 (default 0: uniform L)\n"

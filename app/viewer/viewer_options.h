@@ -5,7 +5,7 @@
 //                       [--snap F] [--angle-bits K|auto] [--adapt S] [--adapt-signal derived|codes]
 //                       [--lift auto|off] [--sharpen auto|off]
 //                       [--error-on coded|input] [--stream-fraction F] [--steps N]
-//                       [--benchmark-frames N]
+//                       [--length L] [--show-trial N] [--benchmark-frames N]
 #pragma once
 
 #include <cstdint>
@@ -58,6 +58,12 @@ struct ViewerOptions {
   double stream_fraction = 0.5;  // --view stream captures: the share of the file received
   int benchmark_frames = 0;      // > 0: render that many frames, print the mean time, exit
   size_t steps = 0;              // > 0: capture the step-through after that many steps
+  // > 0: length mode, the retiling and its encoding at exactly this L (no size search).
+  double edge_length = 0;
+  // > 0: after the size search, show its trial N (from 1) as "Show this trial" does: retiled
+  // at that trial's L and k in length mode, and when it failed, the step-through run to the
+  // failure with the camera at the failure point.
+  size_t show_trial = 0;
   bool show_help = false;
 };
 

@@ -90,7 +90,11 @@ void coding_choices(const RetiledModel& retiled, double diagonal, double length_
     ImGui::Text("L_g from %.2f L to %.2f L (%s)", length_min, length_max,
                 retiled.sizing.signal_name());
   }
-  ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled.trials.size());
+  if (retiled.settings.length_mode()) {
+    ImGui::TextDisabled("L as decoded; %.5g asked (length mode)", retiled.requested_length);
+  } else {
+    ImGui::TextDisabled("L as decoded; chosen by the codec in %zu trials", retiled.trials.size());
+  }
 }
 
 }  // namespace
@@ -232,10 +236,13 @@ void ViewerApp::panel_retile() {
   // coding_choices: what the codec chose for the current coding.
   if (model_ && retiled_ && retiled_->encoded) {
     coding_choices(*retiled_, model_->bounds.diagonal(), length_min_, length_max_);
-  } else if (model_) {
+  } else if (model_ && !length_mode_) {
     ImGui::TextDisabled("L and k: chosen by the codec for the target size");
   }
+  // panel_failure, panel_trials: the failure debugger (viewer_trials.cpp).
+  panel_failure();
   panel_parts();
+  panel_trials();
   // Retile on a change or on request; the job's progress with its cancel button.
   if (changed) start_retile();
   if (!retile_job_.active() && ImGui::Button("Retile now")) start_retile();
@@ -307,9 +314,12 @@ void ViewerApp::panel_parts() {
 
 bool ViewerApp::panel_retile_settings() {
   bool changed = false;
+  ImGui::BeginDisabled(length_mode_);
   ImGui::SliderInt("target bytes", &target_bytes_, 200, 200000, "%d",
                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::EndDisabled();
+  changed |= panel_length();
   ImGui::SliderFloat("snap (x L)", &snap_threshold_, 0.0f, 1.0f, "%.2f",
                      ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
@@ -364,6 +374,8 @@ bool ViewerApp::panel_retile_adaptivity() {
 }
 
 void ViewerApp::panel_step() {
+  if (open_step_panel_) ImGui::SetNextItemOpen(true);
+  open_step_panel_ = false;
   if (!ImGui::CollapsingHeader("Step-through")) return;
   if (!stepper_) {
     if (!step_create_job_.active() && ImGui::Button("Start step-through")) start_step_through();
@@ -502,9 +514,14 @@ void ViewerApp::panel_stats() {
     const double off = 100.0 * (static_cast<double>(r->stats.total_bytes) /
                                     static_cast<double>(r->settings.target_bytes) -
                                 1.0);
-    ImGui::TextDisabled("SwingWrapper: %zu B for %" PRIu64 " B asked (%+.1f %%)",
-                        r->stats.total_bytes, r->settings.target_bytes, off);
-    ImGui::TextDisabled("encode ms = %zu trials of retiling + coding", r->trials.size());
+    if (r->settings.length_mode()) {
+      ImGui::TextDisabled("SwingWrapper: %zu B at L = %.5g (length mode)", r->stats.total_bytes,
+                          r->requested_length);
+    } else {
+      ImGui::TextDisabled("SwingWrapper: %zu B for %" PRIu64 " B asked (%+.1f %%)",
+                          r->stats.total_bytes, r->settings.target_bytes, off);
+      ImGui::TextDisabled("encode ms = %zu trials of retiling + coding", r->trials.size());
+    }
     if (!r->within_tolerance) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.6f, 0.3f, 1));
       ImGui::TextWrapped("target missed: %s", r->note.c_str());

@@ -1,6 +1,7 @@
-// The viewer's step-through: the retiler's options for it (the current coding's, or the paper's
-// first guess), the job that prepares it, and the partition and clers views following its steps
-// and its failure (see viewer_app.h; the stepping itself is StepController's).
+// The viewer's step-through: the retiler's options for it (the current coding's, a failed
+// length-mode coding's run, or the paper's first guess), the job that prepares it, and the
+// partition and clers views following its steps and its failure (see viewer_app.h; the stepping
+// itself is StepController's).
 #include <memory>
 #include <optional>
 
@@ -29,6 +30,10 @@ RetileOptions ViewerApp::step_through_options() const {
     }
     return options;
   }
+  // A length-mode coding that failed: the run that failed, at its L and k.
+  if (retiled_ && retiled_->settings.length_mode() && !retiled_->trials.empty()) {
+    return trial_retile_options(retiled_->settings, retiled_->trials.front());
+  }
   options.edge_length = paper_edge_length(model_->area, current_settings().target_bytes);
   options.angle_bits = auto_angle_bits_
                            ? auto_angle_bits(options.edge_length, model_->bounds.diagonal())
@@ -38,7 +43,14 @@ RetileOptions ViewerApp::step_through_options() const {
 
 void ViewerApp::start_step_through() {
   if (!model_) return;
-  const RetileOptions options = step_through_options();
+  start_failure_step_through(step_through_options());
+  step_to_failure_ = false;
+}
+
+void ViewerApp::start_failure_step_through(const RetileOptions& options) {
+  if (!model_) return;
+  step_to_failure_ = true;
+  open_step_panel_ = true;
   std::shared_ptr<const IndexedMesh> mesh = model_mesh_;
   stepper_.reset();
   step_create_job_.start([mesh,

@@ -286,6 +286,87 @@ TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
   EXPECT_LT(l2[1], l2[0]);
 }
 
+// Pixels of the panel (left of the views) in the failure report's red (viewer_trials.cpp).
+size_t panel_red_pixels(const RgbImage& image) {
+  size_t red = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < kPanelWidth && x < image.width; ++x) {
+      const size_t at =
+          (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 3;
+      const int r = image.rgb[at], g = image.rgb[at + 1], b = image.rgb[at + 2];
+      if (r > 180 && g < 120 && b < 120) ++red;
+    }
+  }
+  return red;
+}
+
+// The failure debugger on the thin plate at 1,000 bytes, where L is larger than its bars: the
+// size search's trials listed with their failures, and trial 1 shown (--show-trial 1) as "Show
+// this trial" does: length mode at its L and k fails the same way, and the step-through runs to
+// the failure and stops at its step, the camera flown to it. The panel shows the trials table
+// and the failure report in red. Kept as screenshots/view-trial-failure.png.
+TEST(ViewerGui, FailedTrialOpensInTheStepThroughAtItsFailure) {
+  SWW_REQUIRE_DISPLAY();
+  const fs::path model = test::assets_dir() / "cad" / "thin_plate_g12.obj";
+  const fs::path png = fs::temp_directory_path() / "sww_view_trial_failure.png";
+  fs::remove(png);
+  const RunResult run = run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
+                                   "' --view partition --size 1000 --mode retile --show-trial 1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // "trials 10 (4 failed): 1 L=0.0806 k=6 failed at step 21 (snap), 2 L=0.0839 k=6 ..."
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.output, m, std::regex("trials (\\d+) \\((\\d+) failed\\):")))
+      << run.output;
+  const int trials = std::stoi(m[1].str()), failed = std::stoi(m[2].str());
+  EXPECT_GT(failed, 0) << run.output;
+  EXPECT_LT(failed, trials) << run.output;  // the search retiled at a finer L
+  const std::regex first(": 1 L=[0-9.e+-]+ k=\\d+ failed at step (\\d+) \\((\\w+)\\)");
+  ASSERT_TRUE(std::regex_search(run.output, m, first)) << "trial 1 should fail\n" << run.output;
+  const std::string failure_step = m[1].str();
+  // "step-through at step 21 (failed), failure at step 21": stopped at the trial's failure.
+  const std::regex stepped("step-through at step (\\d+) \\(failed\\), failure at step (\\d+)");
+  ASSERT_TRUE(std::regex_search(run.output, m, stepped)) << run.output;
+  EXPECT_EQ(m[2].str(), failure_step) << run.output;
+  EXPECT_EQ(m[1].str(), failure_step) << run.output;
+  Result<RgbImage> image = read_image(png.string());
+  ASSERT_TRUE(image.is_ok()) << image.status().message();
+  const ImageStats stats = view_stats(*image);
+  EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
+  EXPECT_GT(stats.distinct_colors, 50u);
+  // The failed trials' cells, the report and the step-through's "failed:" are red text.
+  EXPECT_GT(panel_red_pixels(*image), 300u);
+  fs::copy_file(png, kept_screenshot("trial-failure"), fs::copy_options::overwrite_existing);
+  fs::remove(png);
+}
+
+// Length mode from the command line: the thin plate at L = 0.08 fails (near its first trial's
+// L at 1,000 bytes); the panel shows the L beside the target bytes and the failure report in
+// red, the views M' as far as the run got. Kept as screenshots/view-length-failure.png.
+TEST(ViewerGui, LengthModeShowsTheFailureReport) {
+  SWW_REQUIRE_DISPLAY();
+  const fs::path model = test::assets_dir() / "cad" / "thin_plate_g12.obj";
+  const fs::path png = fs::temp_directory_path() / "sww_view_length_failure.png";
+  fs::remove(png);
+  const RunResult run = run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
+                                   "' --view partition --length 0.08");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("length mode at L 0.08"), std::string::npos) << run.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.output, m,
+                                std::regex("retiled (\\d+) triangles \\(failed at step (\\d+)\\)")))
+      << run.output;
+  EXPECT_GT(std::stoi(m[1].str()), 0);
+  // The views show M' up to the failing step: one triangle per step.
+  EXPECT_LE(std::stoi(m[1].str()), std::stoi(m[2].str()));
+  Result<RgbImage> image = read_image(png.string());
+  ASSERT_TRUE(image.is_ok()) << image.status().message();
+  const ImageStats stats = view_stats(*image);
+  EXPECT_GT(stats.non_background, stats.pixels / 50) << run.output;
+  EXPECT_GT(panel_red_pixels(*image), 100u);
+  fs::copy_file(png, kept_screenshot("length-failure"), fs::copy_options::overwrite_existing);
+  fs::remove(png);
+}
+
 TEST(ViewerGui, UnreadableModelFailsWithAMessage) {
   SWW_REQUIRE_DISPLAY();
   const fs::path png = fs::temp_directory_path() / "sww_view_broken.png";

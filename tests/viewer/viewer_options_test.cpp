@@ -82,6 +82,29 @@ TEST(ViewerOptions, ParsesTheModeTheSecondViewAndThePlot) {
   EXPECT_FALSE(defaults->rd_rates_given);
 }
 
+TEST(ViewerOptions, ParsesTheLengthModeAndTheTrialToShow) {
+  Result<ViewerOptions> o =
+      parse_viewer_options({"plate.obj", "--length", "0.125", "--show-trial", "3"});
+  ASSERT_TRUE(o.is_ok()) << o.status().message();
+  EXPECT_EQ(o->edge_length, 0.125);
+  EXPECT_EQ(o->show_trial, 3u);
+  const Result<ViewerOptions> defaults = parse_viewer_options({});
+  EXPECT_EQ(defaults->edge_length, 0.0);
+  EXPECT_EQ(defaults->show_trial, 0u);
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--length", "0"},
+                                             {"--length", "-1"},
+                                             {"--length", "x"},
+                                             {"--show-trial", "0"},
+                                             {"--show-trial", "1001"},
+                                             {"--show-trial", "-2"}}) {
+    Result<ViewerOptions> options = parse_viewer_options(bad);
+    ASSERT_FALSE(options.is_ok()) << bad[0] << " " << bad[1];
+    EXPECT_NE(options.status().message().find(bad[0]), std::string::npos)
+        << options.status().message();
+  }
+}
+
 TEST(ViewerOptions, RejectsBadValuesNamingTheFlag) {
   const std::vector<std::vector<std::string>> bad = {
       {"--size", "abc"},       {"--size", "0"},          {"--size", "-5"},
