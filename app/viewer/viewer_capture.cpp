@@ -179,7 +179,10 @@ std::string ViewerApp::summary() const {
     out << "; retiled " << retiled_->mesh.num_triangles() << " triangles";
     if (retiled_->encoded) {
       out << ", L " << retiled_->stats.edge_length << ", " << retiled_->stats.total_bytes
-          << " bytes (target " << retiled_->settings.target_bytes << ")";
+          << " bytes";
+      if (!retiled_->settings.length_mode()) {
+        out << " (target " << retiled_->settings.target_bytes << ")";
+      }
       if (retiled_->measured) out << ", L2 " << retiled_->distance.symmetric.rms_pct << " %";
       out << "; sharpen flag " << static_cast<int>(retiled_->stats.sharpen) << ", denoise code "
           << static_cast<int>(retiled_->stats.denoise);
