@@ -54,21 +54,44 @@ inline std::string_view next_token(std::string_view& rest) {
   return token;
 }
 
-// Iterates over the lines of a buffer, counting them from 1.
+// The length of the line terminator at the start of `rest`: 2 for CR LF, 1 for LF or a CR alone
+// (some CAD packages end lines with CR alone), 0 elsewhere.
+inline size_t line_end_length(std::string_view rest) {
+  if (rest.empty()) return 0;
+  if (rest[0] == '\n') return 1;
+  if (rest[0] != '\r') return 0;
+  return rest.size() > 1 && rest[1] == '\n' ? 2 : 1;
+}
+
+// Whether `text` ends a line with a CR that no LF follows (neither OpenMesh's readers nor a
+// plain split on LF take such files).
+inline bool has_lone_cr(std::string_view text) {
+  for (size_t i = text.find('\r'); i != std::string_view::npos; i = text.find('\r', i + 1)) {
+    if (i + 1 == text.size() || text[i + 1] != '\n') return true;
+  }
+  return false;
+}
+
+// Iterates over the lines of a buffer, counting them from 1. Lines end in LF, CR LF or a CR
+// alone; the terminator is not part of the line.
 class LineReader {
  public:
-  explicit LineReader(std::string_view text) : rest_(text) {}
+  explicit LineReader(std::string_view text) : text_(text), rest_(text) {}
   bool next(std::string_view& line) {
     if (rest_.empty()) return false;
-    const size_t end = rest_.find('\n');
+    const size_t end = std::min(rest_.find('\n'), rest_.find('\r'));
     line = rest_.substr(0, end);
-    rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+    rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end);
+    rest_.remove_prefix(line_end_length(rest_));
     ++number_;
     return true;
   }
   size_t number() const { return number_; }
+  // The offset in the text just past the last line read and its terminator.
+  size_t offset() const { return text_.size() - rest_.size(); }
 
  private:
+  std::string_view text_;
   std::string_view rest_;
   size_t number_ = 0;
 };
@@ -143,7 +166,9 @@ class TokenReader {
   TokenReader(std::string_view text, size_t first_line) : rest_(text), line_(first_line) {}
   bool next(std::string_view& token) {
     while (!rest_.empty() && (is_space(rest_[0]) || rest_[0] == '\n')) {
-      if (rest_[0] == '\n') ++line_;
+      // A line ends at LF, CR LF (counted once, at its LF) or a CR alone.
+      const bool lone_cr = rest_[0] == '\r' && line_end_length(rest_) == 1;
+      if (rest_[0] == '\n' || lone_cr) ++line_;
       rest_.remove_prefix(1);
     }
     if (rest_.empty()) return false;

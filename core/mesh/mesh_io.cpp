@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "common/file_io.h"
+#include "mesh/file_scan.h"
 #include "mesh/gltf_io.h"
 #include "mesh/mesh_checks.h"
 #include "mesh/mesh_precheck.h"
@@ -113,6 +114,21 @@ Result<IndexedMesh> triangulate_soup(PolygonSoup soup, bool is_stl, MeshReport& 
   return mesh;
 }
 
+// `text` with every line ending (CR LF, or a CR alone) made LF, as OpenMesh's readers split
+// lines.
+std::string lf_line_ends(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out.push_back(text[i]);
+    } else if (i + 1 == text.size() || text[i + 1] != '\n') {
+      out.push_back('\n');
+    }
+  }
+  return out;
+}
+
 // The file's polygons, pre-checked, then from OpenMesh's reader or, for the PLY files it would
 // misread, ours.
 Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t>& bytes,
@@ -124,7 +140,11 @@ Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t
   // Nothing to read: OpenMesh's OFF reader misreads some such headers and allocates without
   // bound (found by fuzz_mesh_readers), so it is not asked.
   if (declared.faces == 0) return PolygonSoup{};
-  Result<PolygonSoup> soup = read_with_openmesh(path);
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const bool text_format = format == MeshFormat::kObj || format == MeshFormat::kOff;
+  Result<PolygonSoup> soup = text_format && scan::has_lone_cr(text)
+                                 ? read_text_with_openmesh(path, lf_line_ends(text))
+                                 : read_with_openmesh(path);
   if (!soup) return soup.status();
   SWW_RETURN_IF_ERROR(compare_counts(declared, *soup));
   return soup;

@@ -7,7 +7,9 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <exception>
+#include <filesystem>
 #include <mutex>
+#include <sstream>
 
 namespace sww {
 namespace {
@@ -102,9 +104,9 @@ class MuteOpenMesh {
   bool was_enabled_;
 };
 
-}  // namespace
-
-Result<PolygonSoup> read_with_openmesh(const std::string& path) {
+// One read through OpenMesh's IOManager: from the file at `path`, or, when `text` is given, from
+// that text with `path`'s extension.
+Result<PolygonSoup> read_serialised(const std::string& path, const std::string* text) {
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
   PolygonSoup soup;
@@ -113,12 +115,28 @@ Result<PolygonSoup> read_with_openmesh(const std::string& path) {
   bool ok = false;
   try {
     const MuteOpenMesh mute;
-    ok = om::IO::IOManager().read(path, importer, options);
+    if (text != nullptr) {
+      std::istringstream stream(*text);
+      const std::string ext = std::filesystem::path(path).extension().string();
+      ok = om::IO::IOManager().read(stream, ext.empty() ? ext : ext.substr(1), importer, options);
+    } else {
+      ok = om::IO::IOManager().read(path, importer, options);
+    }
   } catch (const std::exception& e) {
     return Status(StatusCode::kParseError, std::string("OpenMesh's reader failed: ") + e.what());
   }
   if (!ok) return Status(StatusCode::kParseError, "OpenMesh's reader could not read the file");
   return soup;
+}
+
+}  // namespace
+
+Result<PolygonSoup> read_with_openmesh(const std::string& path) {
+  return read_serialised(path, nullptr);
+}
+
+Result<PolygonSoup> read_text_with_openmesh(const std::string& path, const std::string& text) {
+  return read_serialised(path, &text);
 }
 
 }  // namespace sww

@@ -15,4 +15,8 @@ namespace sww {
 // OpenMesh's own error output is muted during the read.
 Result<PolygonSoup> read_with_openmesh(const std::string& path);
 
+// The same for the text of a file (OBJ or OFF) given in memory, its format from `path`'s
+// extension: how files whose lines end in a CR alone are read once their line ends are LF.
+Result<PolygonSoup> read_text_with_openmesh(const std::string& path, const std::string& text);
+
 }  // namespace sww

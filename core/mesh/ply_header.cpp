@@ -72,14 +72,16 @@ Result<PlyHeader> parse_ply_header(std::string_view text) {
     return parse_error("not a PLY file (no 'ply' magic)");
   }
   PlyHeader header;
-  size_t consumed = text.size();
+  // The magic line's terminator is the header's: a CR alone there means that end_header's CR
+  // is not followed by an LF of the header, whatever the first byte of a binary body is.
+  header.cr_line_ends = text[lines.offset() - 1] == '\r';
   while (lines.next(line)) {
     const std::string where = at_line(lines.number());
     std::string_view probe = line;
     if (next_token(probe) == "end_header") {
-      consumed = static_cast<size_t>(line.data() + line.size() - text.data());
-      if (consumed < text.size()) ++consumed;  // the newline ending the header
-      header.body_offset = consumed;
+      const auto end = static_cast<size_t>(line.data() + line.size() - text.data());
+      header.body_offset = end + (header.cr_line_ends ? std::min<size_t>(1, text.size() - end)
+                                                      : line_end_length(text.substr(end)));
       header.body_first_line = lines.number() + 1;
       return header;
     }

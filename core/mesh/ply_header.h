@@ -70,6 +70,9 @@ struct PlyHeader {
   std::vector<PlyElement> elements;
   size_t body_offset = 0;
   size_t body_first_line = 0;
+  // The header's lines end in a CR alone (as one CAD package writes them): OpenMesh's reader
+  // cannot read such a file, read_ply() can.
+  bool cr_line_ends = false;
 };
 
 inline std::string plural_name(const std::string& element) {

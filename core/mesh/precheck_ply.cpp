@@ -165,8 +165,12 @@ Result<DeclaredCounts> precheck_ply(const std::vector<uint8_t>& bytes) {
   Result<PlyHeader> header = parse_ply_header(text);
   if (!header) return header.status();
   SWW_RETURN_IF_ERROR(check_ply_elements(*header));
-  if (!openmesh_reads_ply(*header)) return own_reader_counts(*header);
-  if (header->encoding == PlyHeader::Encoding::kAscii) return walk_ply_ascii(*header, text);
+  // OpenMesh's reader splits lines at LF only: lines ending in a CR alone go to read_ply().
+  const bool ascii = header->encoding == PlyHeader::Encoding::kAscii;
+  const bool lone_cr =
+      header->cr_line_ends || (ascii && has_lone_cr(text.substr(header->body_offset)));
+  if (lone_cr || !openmesh_reads_ply(*header)) return own_reader_counts(*header);
+  if (ascii) return walk_ply_ascii(*header, text);
   return walk_ply_binary(*header, bytes);
 }
 
