@@ -8,23 +8,33 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "command.h"
 #include "sww.h"
 
 namespace sww::cli {
 
-Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
+Result<IndexedMesh> load_input(const std::string& path, bool repair, bool weld, bool quiet,
                                MeshReport* report) {
   LoadOptions options;
   options.repair = repair;
+  options.weld = weld;
   MeshReport local;
   MeshReport* r = report != nullptr ? report : &local;
   Result<IndexedMesh> mesh = load_mesh(path, options, r);
-  if (mesh.is_ok() && !quiet) {
-    for (const std::string& warning : r->warnings) {
+  if (!mesh.is_ok()) return mesh;
+  for (const std::string& warning : r->warnings) {
+    add_load_note(warning);
+    if (!quiet) {
       std::fprintf(stderr, "swingwrapper: warning: %s: %s\n", path.c_str(), warning.c_str());
     }
   }
   return mesh;
+}
+
+void add_no_weld_flag(CLI::App* cmd, bool* no_weld) {
+  cmd->add_flag("--no-weld", *no_weld,
+                "Keep the file's vertices: do not join vertices at the same position (the seams "
+                "of per-vertex normals and texture coordinates)");
 }
 
 namespace {

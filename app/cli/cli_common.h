@@ -10,10 +10,14 @@
 
 namespace sww::cli {
 
-// Loads a mesh (with --repair when asked); prints the loader's warnings to stderr unless
-// `quiet`. The report, when given, receives the counts.
-Result<IndexedMesh> load_input(const std::string& path, bool repair, bool quiet,
+// Loads a mesh (with --repair when asked; welded unless `weld` is false, --no-weld); prints the
+// loader's warnings to stderr unless `quiet`, and records them for --json (add_load_note()).
+// The report, when given, receives the counts.
+Result<IndexedMesh> load_input(const std::string& path, bool repair, bool weld, bool quiet,
                                MeshReport* report = nullptr);
+
+// --no-weld for the commands that load meshes: `*no_weld` is set when given.
+void add_no_weld_flag(CLI::App* cmd, bool* no_weld);
 
 // --adapt STRENGTH, --adapt-range R and --adapt-grading G (RetileOptions::adapt) for the
 // commands that retile; the reference curvature is left to retile().

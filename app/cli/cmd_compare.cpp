@@ -25,6 +25,7 @@ struct CompareArgs {
   std::vector<size_t> sizes = {500, 1000, 2000, 4000, 8000, 16000};
   bool json = false;
   bool repair = false;
+  bool no_weld = false;
 };
 
 struct Row {
@@ -195,7 +196,7 @@ void print_table(const CompareArgs& args, const IndexedMesh& mesh, const std::ve
 
 void run_compare(const CompareArgs& args) {
   const Stopwatch total;
-  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
+  Result<IndexedMesh> mesh = load_input(args.input, args.repair, !args.no_weld, args.json);
   if (!mesh) return fail(mesh.status().message());
   std::vector<Row> rows;
   for (size_t size : args.sizes) {
@@ -255,6 +256,7 @@ void setup_compare(CLI::App& app) {
   cmd->add_option("--plot", args->plot, "Also write a rate-distortion plot (PNG, gnuplot)");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
+  add_no_weld_flag(cmd, &args->no_weld);
   cmd->callback([args]() { run_compare(*args); });
 }
 

@@ -30,7 +30,9 @@ struct EncodeArgs {
   bool corners = true;
   bool json = false;
   bool repair = false;
-  int threads = 0;  // --size trials at once; 0: two when two cores are free
+  bool no_weld = false;
+  bool weld = false;  // --lossless keeps the file's vertices unless given --weld
+  int threads = 0;    // --size trials at once; 0: two when two cores are free
   SizingOptions adapt;
   std::string lift = "auto";     // auto, off, or a strength in (0, 1)
   std::string sharpen = "auto";  // auto (decided by measuring against the input) or off
@@ -443,7 +445,8 @@ void run_at_length(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwa
 
 void run_encode(const EncodeArgs& args) {
   const Stopwatch total;
-  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
+  Result<IndexedMesh> mesh =
+      load_input(args.input, args.repair, args.lossless ? args.weld : !args.no_weld, args.json);
   if (!mesh) return fail(mesh.status().message());
   const double load_seconds = total.seconds();
   if (args.lossless) return run_lossless(args, *mesh, total, load_seconds);
@@ -508,6 +511,11 @@ void setup_encode(CLI::App& app) {
   mode->needs(size);
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
+  add_no_weld_flag(cmd, &args->no_weld);
+  cmd->add_flag("--weld", args->weld,
+                "With --lossless: join vertices at the same position (the default of --size and "
+                "--length; a lossless file keeps the file's vertices otherwise)")
+      ->excludes("--no-weld");
   cmd->callback([args]() {
     if (!args->lossless && args->size == 0 && args->length <= 0) {
       return fail(args->input + ": give --size BYTES, --length L or --lossless");

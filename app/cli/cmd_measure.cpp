@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_common.h"
 #include "command.h"
 #include "sww.h"
 
@@ -19,6 +20,7 @@ struct MeasureArgs {
   std::string test_path;
   bool json = false;
   bool repair = false;
+  bool no_weld = false;
   uint64_t samples = 0;
   uint64_t seed = kDefaultMeasureSeed;
   uint32_t threads = 0;
@@ -56,6 +58,7 @@ void run_measure(const MeasureArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   LoadOptions load_options;
   load_options.repair = args.repair;
+  load_options.weld = !args.no_weld;
   Result<IndexedMesh> ref = load_mesh(args.ref_path, load_options, nullptr);
   if (!ref) return fail(ref.status().message());
   Result<IndexedMesh> test = load_mesh(args.test_path, load_options, nullptr);
@@ -106,6 +109,7 @@ void setup_measure(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");
   cmd->add_flag("--repair", args->repair,
                 "Load non-manifold meshes by splitting vertices and dropping faces");
+  add_no_weld_flag(cmd, &args->no_weld);
   cmd->callback([args]() { run_measure(*args); });
 }
 

@@ -25,6 +25,7 @@ struct RetileArgs {
   bool corners = true;
   bool json = false;
   bool repair = false;
+  bool no_weld = false;
   bool largest = false;
   SizingOptions adapt;
 };
@@ -173,7 +174,7 @@ void print_retile(const RetileArgs& args, const IndexedMesh& mesh, const RetileR
 
 void run_retile(const RetileArgs& args) {
   const Stopwatch total;
-  Result<IndexedMesh> mesh = load_input(args.input, args.repair, args.json);
+  Result<IndexedMesh> mesh = load_input(args.input, args.repair, !args.no_weld, args.json);
   if (!mesh) return fail(mesh.status().message());
   const double load_seconds = total.seconds();
   // Retile; a failure's report goes to --json.
@@ -238,6 +239,7 @@ void setup_retile(CLI::App& app) {
       "Search the largest L that retiles (bisection), starting from --length/--triangles");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--repair", args->repair, "Repair non-manifold input");
+  add_no_weld_flag(cmd, &args->no_weld);
   cmd->callback([args, cmd]() {
     if (args->length <= 0 && args->triangles == 0) {
       return fail("retile: give --length L or --triangles N");

@@ -23,8 +23,12 @@ void set_exit_code(int code);
 // Prints "swingwrapper: error: <message>" to stderr and sets exit code 1.
 void fail(const std::string& message);
 
-// Prints `value` as one JSON object on stdout.
+// Prints `value` as one JSON object on stdout, with the notes of loading the input (below) as
+// "load_notes" when there are any.
 void print_json(const nlohmann::json& value);
+
+// Records one note of loading an input mesh ("welded 1,438 seam vertices"), for print_json().
+void add_load_note(const std::string& note);
 
 // The label histogram as {"C": n, "L": n, "E": n, "R": n, "S": n, "M": n}.
 nlohmann::json labels_json(const std::array<size_t, 6>& counts);

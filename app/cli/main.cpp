@@ -38,8 +38,23 @@ void fail(const std::string& message) {
   set_exit_code(1);
 }
 
+std::vector<std::string>& load_notes() {
+  static std::vector<std::string> notes;
+  return notes;
+}
+
+void add_load_note(const std::string& note) {
+  load_notes().push_back(note);
+}
+
 void print_json(const nlohmann::json& value) {
-  std::cout << value.dump(2) << std::endl;
+  if (!value.is_object() || load_notes().empty()) {
+    std::cout << value.dump(2) << std::endl;
+    return;
+  }
+  nlohmann::json with_notes = value;
+  with_notes["load_notes"] = load_notes();
+  std::cout << with_notes.dump(2) << std::endl;
 }
 
 nlohmann::json labels_json(const std::array<size_t, 6>& counts) {

@@ -172,6 +172,7 @@ Result<IndexedMesh> load_mesh_in_context(const std::string& path, const LoadOpti
   }
   ValidateOptions validate_options;
   validate_options.repair = options.repair;
+  validate_options.weld = options.weld;
   return validate_mesh(std::move(mesh).value(), validate_options, &report);
 }
 

@@ -26,6 +26,10 @@ struct LoadOptions {
   // See ValidateOptions::repair: split non-manifold vertices and drop the faces that cannot be
   // kept instead of refusing the file.
   bool repair = false;
+  // See ValidateOptions::weld: vertices at exactly the same position become one (the seams of
+  // per-vertex normals and UVs), except where that would spoil an edge. Off keeps the file's
+  // vertices (`--no-weld`; `encode --lossless` keeps them unless given `--weld`).
+  bool weld = true;
 };
 
 // Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, .glb,

@@ -1,6 +1,7 @@
-// Validation pipeline: each step either passes, repairs and records what it did in the report,
-// or fails naming the first offending element. Steps work on the triangle list and keep, per
-// face, its input number so that messages name faces as the user's file numbers them.
+// Validation pipeline: welding when asked (weld.h), then each step either passes, repairs and
+// records what it did in the report, or fails naming the first offending element. Steps work on
+// the triangle list and keep, per face, its input number so that messages name faces as the
+// user's file numbers them.
 #include "mesh/mesh_validate.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 
 #include "mesh/corner_table.h"
 #include "mesh/mesh_checks.h"
+#include "mesh/weld.h"
 
 namespace sww {
 namespace {
@@ -360,11 +362,12 @@ std::vector<std::vector<uint32_t>> vertex_fans(const CornerTable& table,
 }
 
 // Vertices whose faces form several fans (touching cones, bow ties). Repair gives every fan
-// after the first its own copy of the vertex.
-void handle_non_manifold_vertices(WorkMesh& work, const CornerTable& table, bool repair,
+// after the first its own copy of the vertex. A welded vertex (`joined`) is split so whatever
+// the options: the file had its fans apart.
+void handle_non_manifold_vertices(WorkMesh& work, const CornerTable& table,
+                                  const std::vector<uint8_t>& joined, bool repair,
                                   MeshReport& report, std::vector<std::string>& refusals) {
   const std::vector<uint32_t> bad = table.non_manifold_vertices();
-  report.non_manifold_vertices = bad.size();
   if (bad.empty()) return;
   std::vector<uint32_t> slot(table.num_vertices(), kInvalidIndex);
   for (size_t i = 0; i < bad.size(); ++i) slot[bad[i]] = static_cast<uint32_t>(i);
@@ -374,17 +377,31 @@ void handle_non_manifold_vertices(WorkMesh& work, const CornerTable& table, bool
   }
   std::vector<bool> visited(table.num_corners(), false);
   std::string example;
+  size_t welded = 0;
   for (size_t i = 0; i < bad.size(); ++i) {
     const auto fans = vertex_fans(table, corners[i], visited);
-    if (i == 0) example = "vertex " + str(bad[0]) + " (" + str(fans.size()) + " fans)";
+    const bool was_welded = bad[i] < joined.size() && joined[bad[i]] != 0;
+    welded += was_welded ? 1 : 0;
+    if (example.empty() && !was_welded) {
+      example = "vertex " + str(bad[i]) + " (" + str(fans.size()) + " fans)";
+    }
     for (size_t k = 1; k < fans.size(); ++k) {
       const auto copy = static_cast<uint32_t>(work.mesh.positions.size());
       work.mesh.positions.push_back(work.mesh.positions[bad[i]]);
       for (uint32_t c : fans[k]) work.mesh.triangles[c / 3][c % 3] = copy;
-      ++report.vertices_split;
+      ++(was_welded ? report.welded_vertices_split : report.vertices_split);
     }
   }
-  const std::string what = plural(bad.size(), "non-manifold vertex", "non-manifold vertices");
+  if (welded > 0) {
+    report.warnings.push_back(
+        "split " + plural(welded, "welded vertex", "welded vertices") +
+        " whose faces meet in several fans (bow ties welding made) into one copy per fan (" +
+        plural(report.welded_vertices_split, "vertex", "vertices") + " added)");
+  }
+  report.non_manifold_vertices = bad.size() - welded;
+  if (report.non_manifold_vertices == 0) return;
+  const std::string what =
+      plural(report.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices");
   if (!repair) {
     refusals.push_back(what + ", e.g. " + example);
     return;
@@ -394,7 +411,7 @@ void handle_non_manifold_vertices(WorkMesh& work, const CornerTable& table, bool
                             example);
 }
 
-std::string joined(const std::vector<std::string>& parts) {
+std::string joined_text(const std::vector<std::string>& parts) {
   std::string text;
   for (const std::string& part : parts) text += (text.empty() ? "" : "; ") + part;
   return text;
@@ -412,12 +429,15 @@ void remove_unreferenced_vertices(WorkMesh& work, MeshReport& report) {
     remap[v] = next;
     mesh.positions[next++] = mesh.positions[v];
   }
-  report.unreferenced_vertices_removed = mesh.positions.size() - next;
-  if (report.unreferenced_vertices_removed == 0) return;
+  // The vertices welding replaced are the weld's to report.
+  const size_t removed = mesh.positions.size() - next;
+  report.unreferenced_vertices_removed = removed - std::min(removed, report.vertices_welded);
+  if (removed == 0) return;
   mesh.positions.resize(next);
   for (Triangle& t : mesh.triangles) {
     for (uint32_t& v : t) v = remap[v];
   }
+  if (report.unreferenced_vertices_removed == 0) return;
   report.warnings.push_back("removed " + plural(report.unreferenced_vertices_removed,
                                                 "unreferenced vertex", "unreferenced vertices"));
 }
@@ -426,14 +446,33 @@ Result<CornerTable> build_table(const IndexedMesh& mesh) {
   return CornerTable::build(mesh.triangles, static_cast<uint32_t>(mesh.positions.size()));
 }
 
-}  // namespace
+// A count with thousands separators: "1,438".
+std::string grouped(size_t n) {
+  std::string digits = str(n);
+  for (size_t i = digits.size(); i > 3; i -= 3) digits.insert(i - 3, ",");
+  return digits;
+}
 
-Result<IndexedMesh> validate_mesh(IndexedMesh mesh, const ValidateOptions& options,
-                                  MeshReport* report_out) {
-  MeshReport scratch;
-  MeshReport& report = report_out != nullptr ? *report_out : scratch;
-  if (report.input_vertices == 0) report.input_vertices = mesh.positions.size();
-  if (report.input_triangles == 0) report.input_triangles = mesh.triangles.size();
+// Welds `mesh` (weld.h) and says what it did; returns which vertices stand for several.
+std::vector<uint8_t> weld_and_report(IndexedMesh& mesh, MeshReport& report) {
+  WeldResult weld = weld_by_position(mesh);
+  report.vertices_welded = weld.vertices_welded;
+  report.weld_kept_apart = weld.vertices_kept_apart;
+  if (weld.vertices_welded > 0) {
+    report.warnings.push_back("welded " + grouped(weld.vertices_welded) +
+                              (weld.vertices_welded == 1 ? " seam vertex" : " seam vertices"));
+  }
+  if (weld.vertices_kept_apart > 0) {
+    report.warnings.push_back(
+        "kept " + plural(weld.vertices_kept_apart, "vertex", "vertices") +
+        " at the position of another apart, where welding would give an edge more than two "
+        "faces or make two faces alike");
+  }
+  return std::move(weld.joined);
+}
+
+Result<IndexedMesh> validate_once(IndexedMesh mesh, const ValidateOptions& options,
+                                  MeshReport& report) {
   if (mesh.triangles.empty()) return invalid("the mesh has no faces");
   if (mesh.positions.size() >= kInvalidIndex || mesh.triangles.size() >= kInvalidIndex / 3) {
     return invalid("the mesh is too large for 32-bit corner ids");
@@ -442,7 +481,10 @@ Result<IndexedMesh> validate_mesh(IndexedMesh mesh, const ValidateOptions& optio
   SWW_RETURN_IF_ERROR(check_coordinates(mesh));
   SWW_RETURN_IF_ERROR(check_indices(mesh));
   report.duplicate_vertices = count_duplicate_vertices(mesh.positions);
-  if (report.duplicate_vertices > 0) {
+  std::vector<uint8_t> joined;
+  if (options.weld && report.duplicate_vertices > 0) {
+    joined = weld_and_report(mesh, report);
+  } else if (report.duplicate_vertices > 0) {
     report.warnings.push_back(plural(report.duplicate_vertices, "vertex shares", "vertices share") +
                               " the position of another vertex; kept as separate vertices");
   }
@@ -458,22 +500,49 @@ Result<IndexedMesh> validate_mesh(IndexedMesh mesh, const ValidateOptions& optio
   SWW_RETURN_IF_ERROR(orient_faces(work, report));
   Result<CornerTable> table = build_table(work.mesh);
   if (!table) return Status(StatusCode::kInternal, table.status().message());
-  handle_non_manifold_vertices(work, *table, options.repair, report, refusals);
+  handle_non_manifold_vertices(work, *table, joined, options.repair, report, refusals);
   if (!refusals.empty()) {
     // Nothing was repaired for the caller.
     report.faces_dropped = 0;
     report.vertices_split = 0;
     report.faces_flipped = 0;
-    return invalid(joined(refusals) + "; rerun with --repair");
+    return invalid(joined_text(refusals) + "; rerun with --repair");
   }
   remove_unreferenced_vertices(work, report);
   // The final table, for the topology of what is returned (unchanged unless vertices moved).
-  if (report.vertices_split > 0 || report.unreferenced_vertices_removed > 0) {
+  if (report.vertices_split + report.welded_vertices_split > 0 ||
+      report.unreferenced_vertices_removed > 0) {
     table = build_table(work.mesh);
     if (!table) return Status(StatusCode::kInternal, table.status().message());
   }
   report.topology = compute_topology(*table);
   return std::move(work.mesh);
+}
+
+}  // namespace
+
+Result<IndexedMesh> validate_mesh(IndexedMesh mesh, const ValidateOptions& options,
+                                  MeshReport* report_out) {
+  MeshReport scratch;
+  MeshReport& report = report_out != nullptr ? *report_out : scratch;
+  if (report.input_vertices == 0) report.input_vertices = mesh.positions.size();
+  if (report.input_triangles == 0) report.input_triangles = mesh.triangles.size();
+  if (!options.weld) return validate_once(std::move(mesh), options, report);
+  const MeshReport before = report;
+  IndexedMesh file_vertices = mesh;
+  Result<IndexedMesh> welded = validate_once(std::move(mesh), options, report);
+  if (welded || report.vertices_welded == 0 ||
+      welded.status().message().find("not orientable") == std::string::npos) {
+    return welded;
+  }
+  // A seam joined with a twist (a Moebius strip cut open): the file's vertices again.
+  report = before;
+  ValidateOptions unwelded = options;
+  unwelded.weld = false;
+  Result<IndexedMesh> kept = validate_once(std::move(file_vertices), unwelded, report);
+  report.warnings.push_back(
+      "kept the file's vertices: welding them would make a component non-orientable");
+  return kept;
 }
 
 }  // namespace sww

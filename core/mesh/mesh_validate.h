@@ -17,6 +17,10 @@ struct ValidateOptions {
   // Make non-manifold input usable instead of refusing it: drop duplicate faces, drop the faces
   // beyond two at a non-manifold edge, and split each non-manifold vertex into one copy per fan.
   bool repair = false;
+  // Join vertices at exactly the same position (weld.h: seams of per-vertex normals and UVs),
+  // except where that would give an edge more than two faces or make two faces alike; a bow
+  // tie made by welding is split per fan without `repair`. load_mesh() welds by default.
+  bool weld = false;
 };
 
 // What loading and validation found and changed. Counts are of input elements unless noted.
@@ -27,7 +31,10 @@ struct MeshReport {
   size_t input_triangles = 0;           // after triangulation
   size_t degenerate_faces_removed = 0;  // zero-area triangles (always removed)
   size_t unreferenced_vertices_removed = 0;
-  size_t duplicate_vertices = 0;      // vertices at the position of another one (kept)
+  size_t duplicate_vertices = 0;      // vertices at the position of another one
+  size_t vertices_welded = 0;         // of those, joined to another (ValidateOptions::weld)
+  size_t weld_kept_apart = 0;         // of those, kept apart: welding would spoil an edge
+  size_t welded_vertices_split = 0;   // copies added where welding made a bow tie
   size_t duplicate_faces = 0;         // faces with the vertex set of an earlier face
   size_t non_manifold_edges = 0;      // edges with more than two faces
   size_t non_manifold_vertices = 0;   // vertices whose faces form more than one fan
@@ -38,9 +45,11 @@ struct MeshReport {
   TopologyInfo topology;              // of the returned mesh
 };
 
-// Checks `mesh` and returns the cleaned mesh: degenerate faces and unreferenced vertices removed
-// (vertices renumbered, order kept), inconsistently oriented faces flipped and, with
-// `options.repair`, non-manifold elements repaired. The result always builds a CornerTable.
+// Checks `mesh` and returns the cleaned mesh: with `options.weld`, vertices at one position
+// joined; degenerate faces and unreferenced vertices removed (vertices renumbered, order kept),
+// inconsistently oriented faces flipped and, with `options.repair`, non-manifold elements
+// repaired. The result always builds a CornerTable. Where welding would make a component
+// non-orientable, the mesh is validated again without welding (and a warning says so).
 //
 // Fails with kInvalidMesh, naming the element, on: no faces, a NaN or infinite coordinate, an
 // index out of range, a face repeating a vertex, a non-orientable component; and, unless

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_test_util.h"
 #include "support/test_support.h"
 
 namespace {
@@ -451,6 +453,37 @@ TEST_F(Cli, ExistingOutputIsLeftUntouched) {
   size_t files = 0;
   for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 5u);  // keep.swg, keep.obj, bad.swg, stdout.txt, stderr.txt
+}
+
+// A textured UV sphere as exporters write it (a UV seam and a vertex per pole column) is welded
+// into one closed surface and retiles at 2,000 bytes; --no-weld keeps the open sheet (which the
+// retiler cannot wrap). --lossless keeps the file's vertices unless given --weld.
+TEST_F(Cli, SeamedSphereIsWeldedAndRetiles) {
+  const std::string in = tmp("sphere.obj");
+  ASSERT_TRUE(sww::save_mesh(in, sww::test::seamed_uv_sphere(32, 64)).is_ok());
+  CliRun sized = run("encode " + in + " -o " + tmp("a.swg") + " --size 2000 --json");
+  ASSERT_EQ(sized.exit_code, 0) << sized.err;
+  const nlohmann::json a = nlohmann::json::parse(sized.out);
+  ASSERT_TRUE(a.contains("load_notes")) << sized.out;
+  EXPECT_EQ(a["load_notes"][0], "welded 157 seam vertices");
+  CliRun retiled = run("encode " + in + " -o " + tmp("r.swg") + " --size 2000 --mode retile");
+  ASSERT_EQ(retiled.exit_code, 0) << retiled.err;
+  EXPECT_NE(retiled.err.find("warning: " + in + ": welded 157 seam vertices"), std::string::npos)
+      << retiled.err;
+  CliRun unwelded =
+      run("encode " + in + " -o " + tmp("u.swg") + " --size 2000 --mode simplify --no-weld --json");
+  ASSERT_EQ(unwelded.exit_code, 0) << unwelded.err;
+  EXPECT_EQ(nlohmann::json::parse(unwelded.out)["load_notes"][0],
+            "159 vertices share the position of another vertex; kept as separate vertices");
+  CliRun lossless = run("encode " + in + " -o " + tmp("l.swg") + " --lossless --json");
+  ASSERT_EQ(lossless.exit_code, 0) << lossless.err;
+  EXPECT_EQ(nlohmann::json::parse(lossless.out)["vertices"].get<size_t>(), 33u * 65u - 2u);
+  CliRun lossless_welded =
+      run("encode " + in + " -o " + tmp("w.swg") + " --lossless --weld --json");
+  ASSERT_EQ(lossless_welded.exit_code, 0) << lossless_welded.err;
+  EXPECT_EQ(nlohmann::json::parse(lossless_welded.out)["vertices"].get<size_t>(), 31u * 64u + 2u);
+  EXPECT_NE(run("encode " + in + " -o " + tmp("x.swg") + " --weld --no-weld --lossless").exit_code,
+            0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -52,6 +53,58 @@ inline IndexedMesh tetrahedron() {
   IndexedMesh mesh;
   mesh.positions = {{0.0, 0.0, 0.0}, {1.5, 0.0, 0.0}, {0.0, 1.25, 0.0}, {0.0, 0.0, 0.375}};
   mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  return mesh;
+}
+
+// A unit cube as glTF and OBJ exporters write it with per-face normals: every face has its own
+// four vertices (24, where the solid has 8), two triangles each, outward-facing.
+inline IndexedMesh seamed_cube() {
+  IndexedMesh mesh;
+  // Each face: its fixed axis, the side, and two in-plane axes ordered for an outward normal.
+  const int faces[6][4] = {{0, 1, 1, 2}, {0, 0, 2, 1}, {1, 1, 2, 0},
+                           {1, 0, 0, 2}, {2, 1, 0, 1}, {2, 0, 1, 0}};
+  for (const auto& f : faces) {
+    const auto base = static_cast<uint32_t>(mesh.positions.size());
+    const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& c : corner) {
+      glm::dvec3 p(0.0);
+      p[f[0]] = f[1];
+      p[f[2]] = c[0];
+      p[f[3]] = c[1];
+      mesh.positions.push_back(p);
+    }
+    mesh.triangles.push_back({base, base + 1, base + 2});
+    mesh.triangles.push_back({base, base + 2, base + 3});
+  }
+  return mesh;
+}
+
+// A UV sphere of radius 1 as texturing exporters write it: `rings` bands from pole to pole and
+// `segments` around, one more column than segments (the UV seam's copy of the first) and a
+// pole vertex per column; one triangle per pole quad. Welded, it is a closed genus-0 surface of
+// (rings - 1) * segments + 2 vertices and 2 * segments * (rings - 1) triangles.
+inline IndexedMesh seamed_uv_sphere(uint32_t rings, uint32_t segments) {
+  IndexedMesh mesh;
+  const double pi = 3.14159265358979323846;
+  const auto id = [segments](uint32_t i, uint32_t j) { return i * (segments + 1) + j; };
+  for (uint32_t i = 0; i <= rings; ++i) {
+    const double theta = pi * i / rings;
+    for (uint32_t j = 0; j <= segments; ++j) {
+      const double phi = 2 * pi * (j % segments) / segments;  // the seam: the same doubles
+      if (i == 0 || i == rings) {
+        mesh.positions.emplace_back(0.0, 0.0, i == 0 ? 1.0 : -1.0);
+      } else {
+        mesh.positions.emplace_back(std::sin(theta) * std::cos(phi),
+                                    std::sin(theta) * std::sin(phi), std::cos(theta));
+      }
+    }
+  }
+  for (uint32_t i = 0; i < rings; ++i) {
+    for (uint32_t j = 0; j < segments; ++j) {
+      if (i + 1 < rings) mesh.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      if (i > 0) mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
   return mesh;
 }
 

@@ -17,9 +17,10 @@ struct Loaded {
   MeshReport report;
 };
 
-Loaded load_model(const std::filesystem::path& path, bool repair) {
+Loaded load_model(const std::filesystem::path& path, bool repair, bool weld = true) {
   LoadOptions options;
   options.repair = repair;
+  options.weld = weld;
   MeshReport report;
   Result<IndexedMesh> mesh = load_mesh(path.string(), options, &report);
   return {std::move(mesh), std::move(report)};
@@ -124,13 +125,13 @@ TEST(MeshModels, SuzanneNeedsRepair) {
   expect_builds_corner_table(*loaded.mesh);
 }
 
-TEST(MeshModels, TeapotNeedsRepair) {
+TEST(MeshModels, TeapotNeedsRepairWithItsOwnVertices) {
   SWW_REQUIRE_MODEL(path, "teapot.obj");
-  Loaded refused = load_model(path, false);
+  Loaded refused = load_model(path, false, false);
   ASSERT_FALSE(refused.mesh);
   EXPECT_EQ(refused.mesh.status().code(), StatusCode::kInvalidMesh);
   EXPECT_HAS_SUBSTR(refused.mesh.status().message(), "38 non-manifold vertices, e.g. vertex ");
-  Loaded loaded = load_model(path, true);
+  Loaded loaded = load_model(path, true, false);
   ASSERT_TRUE(loaded.mesh) << loaded.mesh.status().message();
   std::printf("teapot.obj with repair: %s\n", summary(loaded.report).c_str());
   EXPECT_EQ(loaded.report.non_manifold_vertices, 38u);
@@ -142,6 +143,19 @@ TEST(MeshModels, TeapotNeedsRepair) {
   EXPECT_EQ(loaded.report.topology.num_components, 19u);
   EXPECT_EQ(loaded.report.topology.num_boundary_loops, 25u);
   EXPECT_EQ(loaded.report.topology.genus, 0);
+  expect_builds_corner_table(*loaded.mesh);
+}
+
+// Welded (the default), the teapot's 403 seam vertices join its patches, and the pinches that
+// made 38 non-manifold vertices were seams: it loads without repair.
+TEST(MeshModels, TeapotWeldsWithoutRepair) {
+  SWW_REQUIRE_MODEL(path, "teapot.obj");
+  Loaded loaded = load_model(path, false);
+  ASSERT_TRUE(loaded.mesh) << loaded.mesh.status().message();
+  std::printf("teapot.obj welded: %s\n", summary(loaded.report).c_str());
+  EXPECT_EQ(loaded.report.vertices_welded, 403u);
+  EXPECT_EQ(loaded.report.non_manifold_vertices, 0u);
+  EXPECT_EQ(loaded.mesh->num_triangles(), 6320u);
   expect_builds_corner_table(*loaded.mesh);
 }
 
