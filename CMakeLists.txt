@@ -67,6 +67,10 @@ find_package(glm REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 # Debian's tinygltf: a shared library built from tiny_gltf.h (target TinyGLTF::TinyGLTF).
 find_package(TinyGLTF CONFIG REQUIRED)
+# Draco (the comparison baseline's coder, and the glTF reader's KHR_draco_mesh_compression) and
+# meshoptimizer (libmeshoptimizer-dev, the glTF reader's EXT_meshopt_compression).
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(assets)

@@ -32,9 +32,11 @@ target_include_directories(sww_mesh_base PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sww_mesh_base PUBLIC sww_common)
 target_compile_options(sww_mesh_base PRIVATE ${SWW_CORE_WARNINGS})
 sww_module(mesh DEPS sww_mesh_base OpenMeshCore Threads::Threads EXCLUDE corner_table.cpp mesh_measures.cpp)
-# glTF I/O (mesh/gltf_io.cpp, the only includer of tiny_gltf.h): Debian's tinygltf is a shared
-# library built from the header, so none of it is compiled here.
-target_link_libraries(sww_mesh PRIVATE TinyGLTF::TinyGLTF)
+# glTF I/O (mesh/gltf_*.cpp, the only includers of tiny_gltf.h): Debian's tinygltf is a shared
+# library built from the header, so none of it is compiled here. Compressed glTF primitives go
+# through Draco (KHR_draco_mesh_compression, mesh/gltf_draco.cpp) and meshoptimizer
+# (EXT_meshopt_compression, mesh/gltf_accessors.cpp), both Debian packages.
+target_link_libraries(sww_mesh PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer)
 sww_module(metrics DEPS sww_mesh_base Threads::Threads)
 sww_module(geometry DEPS sww_common glm::glm)
 # The decoder's sharpener (core/sharpen/): plain geometry on the flat triangle list.
@@ -47,14 +49,13 @@ sww_module(simplify DEPS sww_codec sww_metrics sww_mesh)
 # sww_mixed: per part, retiling or simplification at a byte budget (mixed/mixed_encoder.h).
 sww_module(mixed DEPS sww_codec sww_simplify sww_metrics sww_mesh)
 
-# sww_core: the whole codec library, what app/ links against. It needs neither Draco nor
-# OpenMesh's tools.
+# sww_core: the whole codec library, what app/ links against. It needs neither Draco's encoder
+# nor OpenMesh's tools (the glTF reader decodes Draco primitives).
 add_library(sww_core INTERFACE)
 target_link_libraries(sww_core INTERFACE sww_mixed sww_codec sww_mesh)
 
 # sww_compare: the comparison baseline (quadric decimation + Draco) and the measured
 # SwingWrapper side, for `swingwrapper compare` and the benchmarks. OpenMesh's decimater and
-# Draco stay private to compare.cpp.
-find_package(draco CONFIG REQUIRED)
+# Draco's encoder stay private to compare.cpp.
 sww_module(compare DEPS sww_mixed sww_codec sww_metrics sww_mesh)
 target_link_libraries(sww_compare PRIVATE draco::draco OpenMeshTools)

@@ -11,7 +11,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev python3-glad libgl-dev libgl1-mesa-dri
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libtinygltf-dev
-  libdraco-dev draco
+  libdraco-dev draco libmeshoptimizer-dev
   glmark2-data gnuplot-nox
   xvfb xauth clang-14 libclang-rt-14-dev
   emscripten node-acorn chromium

@@ -25,7 +25,8 @@ endfunction()
 
 sww_test_suite(bitstream DEPS sww_bitstream)
 sww_test_suite(entropy DEPS sww_entropy)
-sww_test_suite(mesh DEPS sww_mesh TinyGLTF::TinyGLTF)
+# The glTF tests write Draco- and meshopt-compressed primitives with those libraries' encoders.
+sww_test_suite(mesh DEPS sww_mesh TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer)
 sww_test_suite(metrics DEPS sww_metrics sww_assets_lib)
 sww_test_suite(geometry DEPS sww_geometry)
 sww_test_suite(sharpen DEPS sww_sharpen)

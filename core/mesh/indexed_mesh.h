@@ -2,10 +2,9 @@
 // OpenMesh types stay inside mesh/ and retile/; everything else works on this and on CornerTable.
 #pragma once
 
-#include <glm/vec3.hpp>
-
 #include <array>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <vector>
 
 namespace sww {

@@ -7,7 +7,7 @@
 // or misread (triangle strips, per-face lists such as texture coordinates, ...) are read by our
 // own reader instead (ply_reader.h). OpenMesh's readers work in single precision, and ours
 // rounds alike: loaded coordinates are floats widened to double. glTF goes through tinygltf
-// (gltf_io.h: triangle primitives of every mesh, node transforms ignored). Saving uses our own
+// (gltf_io.h: the scene's triangle primitives placed by their node transforms). Saving uses our own
 // writers, and tinygltf's for glTF.
 #pragma once
 
@@ -35,7 +35,8 @@ struct LoadOptions {
 // Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, .glb,
 // .gltf, any case). Every message starts with `path: `. Fails with
 //   kUnsupported   unknown extension, binary OFF, coordinates beyond single-precision range,
-//                  glTF requiring an extension or with sparse or non-float positions;
+//                  glTF requiring an extension that changes positions and is not read, or
+//                  referring to a file outside its folder;
 //   kIoError       missing or unreadable file;
 //   kParseError    empty, malformed or truncated file ("header declares 34835 vertices, file ends
 //                  after 1200"), OpenMesh reading fewer elements than the file declares, a glTF

@@ -272,10 +272,13 @@ TEST_F(GltfInput, MissingOrWrongPositions) {
   expect_refused(j, StatusCode::kParseError, "indices accessor 0 is not an unsigned");
 }
 
+// Draco, meshopt and quantization are read (gltf_scene_test.cpp); an extension that places or
+// changes positions otherwise is refused by name.
 TEST_F(GltfInput, RequiredExtensionIsRefused) {
-  json_["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-  json_["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-  expect_refused(json_, StatusCode::kUnsupported, "requires the extensions KHR_draco_mesh");
+  json_["extensionsUsed"] = {"EXT_mesh_gpu_instancing", "KHR_materials_variants"};
+  json_["extensionsRequired"] = {"EXT_mesh_gpu_instancing", "KHR_materials_variants"};
+  expect_refused(json_, StatusCode::kUnsupported,
+                 "requires the extension EXT_mesh_gpu_instancing, which the reader does not");
 }
 
 TEST_F(GltfInput, PointsAloneHaveNoTriangles) {
