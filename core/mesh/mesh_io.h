@@ -7,7 +7,7 @@
 // or misread (triangle strips, per-face lists such as texture coordinates, ...) are read by our
 // own reader instead (ply_reader.h). OpenMesh's readers work in single precision, and ours
 // rounds alike: loaded coordinates are floats widened to double. glTF goes through tinygltf
-// (gltf_io.h: triangle primitives of every mesh, node transforms ignored). Saving uses our own
+// (gltf_io.h: the scene's triangle primitives placed by their node transforms). Saving uses our own
 // writers, and tinygltf's for glTF.
 #pragma once
 
@@ -26,12 +26,17 @@ struct LoadOptions {
   // See ValidateOptions::repair: split non-manifold vertices and drop the faces that cannot be
   // kept instead of refusing the file.
   bool repair = false;
+  // See ValidateOptions::weld: vertices at exactly the same position become one (the seams of
+  // per-vertex normals and UVs), except where that would spoil an edge. Off keeps the file's
+  // vertices (`--no-weld`; `encode --lossless` keeps them unless given `--weld`).
+  bool weld = true;
 };
 
 // Loads the mesh at `path`; the format comes from the extension (.obj, .ply, .off, .stl, .glb,
 // .gltf, any case). Every message starts with `path: `. Fails with
 //   kUnsupported   unknown extension, binary OFF, coordinates beyond single-precision range,
-//                  glTF requiring an extension or with sparse or non-float positions;
+//                  glTF requiring an extension that changes positions and is not read, or
+//                  referring to a file outside its folder;
 //   kIoError       missing or unreadable file;
 //   kParseError    empty, malformed or truncated file ("header declares 34835 vertices, file ends
 //                  after 1200"), OpenMesh reading fewer elements than the file declares, a glTF
