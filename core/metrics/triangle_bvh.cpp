@@ -16,6 +16,7 @@
 namespace sww {
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr uint32_t kSahBins = 16;
 // Below this depth splits follow the SAH; deeper ones split at the median, which bounds the
 // depth by kSahMaxDepth + 32 for any input (and so the traversal stack).
@@ -25,6 +26,14 @@ constexpr uint32_t kStackSize = 128;
 // a) is treated as its three edges: beyond that point the plane through it is less accurate
 // (error ~ eps / sin) than the edges are close to it (error ~ sin).
 constexpr double kDegenerateSin2 = 1e-16;
+// Ray tests: a hit within this much of a triangle's edges (in barycentric coordinates) counts,
+// so that a ray through a shared edge hits both triangles rather than neither; a ray whose
+// direction makes a sine below kParallelSin with a triangle's plane misses it.
+constexpr double kBarycentricTolerance = 1e-10;
+constexpr double kParallelSin = 1e-12;
+// A box's slab distances are widened by this fraction (more than the rounding of one
+// subtraction and one multiplication), so that no box misses a ray its triangles catch.
+constexpr double kSlabPad = 1e-12;
 
 glm::dvec3 closest_point_on_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 ab = b - a;
@@ -79,6 +88,25 @@ struct Box {
 double box_distance_sq(const glm::dvec3& p, const glm::dvec3& lo, const glm::dvec3& hi) {
   const glm::dvec3 d = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
   return glm::dot(d, d);
+}
+
+// Where the ray enters box [lo, hi] within [ray.t_min, t_far], or +infinity when it misses it.
+double box_entry(const Ray& ray, const glm::dvec3& inverse, const glm::dvec3& lo,
+                 const glm::dvec3& hi, double t_far) {
+  double t0 = ray.t_min;
+  double t1 = t_far;
+  for (int k = 0; k < 3; ++k) {
+    if (ray.direction[k] == 0.0) {
+      if (ray.origin[k] < lo[k] || ray.origin[k] > hi[k]) return kInfinity;
+      continue;
+    }
+    double a = (lo[k] - ray.origin[k]) * inverse[k];
+    double b = (hi[k] - ray.origin[k]) * inverse[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a - std::abs(a) * kSlabPad);
+    t1 = std::min(t1, b + std::abs(b) * kSlabPad);
+  }
+  return t0 <= t1 ? t0 : kInfinity;
 }
 
 // The recursive build state: triangle boxes and centroids, and the order being partitioned.
@@ -326,6 +354,86 @@ ClosestPoint TriangleBvh::search(const glm::dvec3& p, double best_sq, uint32_t b
   slot_distance_sq(p, best_slot, &result.point);
   result.distance = std::sqrt(best_sq);
   return result;
+}
+
+}  // namespace sww
+
+namespace sww {
+
+std::array<glm::dvec3, 3> TriangleBvh::triangle(uint32_t face) const {
+  SWW_ASSERT(face < slot_of_face_.size());
+  const glm::dvec3* t = &corners_[3 * static_cast<size_t>(slot_of_face_[face])];
+  return {t[0], t[1], t[2]};
+}
+
+double TriangleBvh::slot_ray_t(const Ray& ray, RayFacing facing, uint32_t slot) const {
+  // Moller-Trumbore, after the degenerate, parallel and facing checks.
+  const glm::dvec3* c = &corners_[3 * static_cast<size_t>(slot)];
+  const glm::dvec3 e1 = c[1] - c[0];
+  const glm::dvec3 e2 = c[2] - c[0];
+  const glm::dvec3 n = glm::cross(e1, e2);
+  const double nn = glm::dot(n, n);
+  if (!(nn > kDegenerateSin2 * glm::dot(e1, e1) * glm::dot(e2, e2))) return kInfinity;
+  const double along = glm::dot(n, ray.direction);
+  if (facing == RayFacing::kAway && !(along > 0.0)) return kInfinity;
+  if (!(std::abs(along) > kParallelSin * std::sqrt(nn))) return kInfinity;
+  const glm::dvec3 p = glm::cross(ray.direction, e2);
+  const double inverse = 1.0 / glm::dot(e1, p);
+  const glm::dvec3 s = ray.origin - c[0];
+  const double u = glm::dot(s, p) * inverse;
+  if (!(u >= -kBarycentricTolerance && u <= 1.0 + kBarycentricTolerance)) return kInfinity;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double v = glm::dot(ray.direction, q) * inverse;
+  if (!(v >= -kBarycentricTolerance && u + v <= 1.0 + kBarycentricTolerance)) return kInfinity;
+  const double t = glm::dot(e2, q) * inverse;
+  return t > ray.t_min && t <= ray.t_max ? t : kInfinity;
+}
+
+RayHit TriangleBvh::intersect(const Ray& ray, RayFacing facing) const {
+  RayHit best;
+  if (!is_finite(ray.origin) || !is_finite(ray.direction)) return best;
+  const glm::dvec3 inverse = 1.0 / ray.direction;  // infinite where a component is 0: unused
+  uint32_t best_slot = kInvalidIndex;
+  // Nearer child first; a node is dropped when the ray enters its box past the best hit (a box
+  // entered exactly there may still hold a tie with a lower face index).
+  struct Entry {
+    uint32_t node;
+    double t;
+  };
+  std::array<Entry, kStackSize> stack;
+  uint32_t top = 0;
+  double root_t = box_entry(ray, inverse, nodes_[0].lo, nodes_[0].hi, ray.t_max);
+  if (root_t < kInfinity) stack[top++] = {0, root_t};
+  while (top > 0) {
+    const Entry e = stack[--top];
+    if (e.t > best.t) continue;
+    const Node& n = nodes_[e.node];
+    if (n.count > 0) {
+      for (uint32_t s = n.first; s < n.first + n.count; ++s) {
+        const uint32_t face = face_of_slot_[s];
+        if (face == ray.skip_face) continue;
+        const double t = slot_ray_t(ray, facing, s);
+        if (t < best.t || (t == best.t && t < kInfinity && face < best.face)) {
+          best.t = t;
+          best.face = face;
+          best_slot = s;
+        }
+      }
+      continue;
+    }
+    const double t_far = std::min(ray.t_max, best.t);
+    Entry near_child{e.node + 1,
+                     box_entry(ray, inverse, nodes_[e.node + 1].lo, nodes_[e.node + 1].hi, t_far)};
+    Entry far_child{n.first,
+                    box_entry(ray, inverse, nodes_[n.first].lo, nodes_[n.first].hi, t_far)};
+    if (far_child.t < near_child.t) std::swap(near_child, far_child);
+    // Pushed far first, so the near one is popped next.
+    SWW_ASSERT(top + 2 <= kStackSize);
+    if (far_child.t < kInfinity) stack[top++] = far_child;
+    if (near_child.t < kInfinity) stack[top++] = near_child;
+  }
+  if (best_slot != kInvalidIndex) best.point = ray.origin + best.t * ray.direction;
+  return best;
 }
 
 }  // namespace sww

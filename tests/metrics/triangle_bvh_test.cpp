@@ -223,5 +223,149 @@ TEST(TriangleBvh, RejectsBadMeshes) {
   EXPECT_NE(r.status().message().find("vertex 2"), std::string::npos);
 }
 
+// Ray against triangle by another route: the plane's t, then the point's side of each edge.
+double brute_ray_t(const Ray& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                   RayFacing facing) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double along = glm::dot(n, ray.direction);
+  if (along == 0.0 || (facing == RayFacing::kAway && along < 0.0)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double t = glm::dot(a - ray.origin, n) / along;
+  const glm::dvec3 q = ray.origin + t * ray.direction;
+  const bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0.0 &&
+                      glm::dot(glm::cross(c - b, q - b), n) >= 0.0 &&
+                      glm::dot(glm::cross(a - c, q - c), n) >= 0.0;
+  if (!inside || !(t > ray.t_min) || !(t <= ray.t_max))
+    return std::numeric_limits<double>::infinity();
+  return t;
+}
+
+RayHit brute_ray(const IndexedMesh& mesh, const Ray& ray, RayFacing facing) {
+  RayHit best;
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (f == ray.skip_face) continue;
+    const Triangle& t = mesh.triangles[f];
+    const double d =
+        brute_ray_t(ray, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], facing);
+    if (d < best.t) {
+      best.t = d;
+      best.face = f;
+    }
+  }
+  return best;
+}
+
+glm::dvec3 random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  const glm::dvec3 d(g(rng), g(rng), g(rng));
+  return d / glm::length(d);
+}
+
+TEST(TriangleBvhRay, MatchesBruteForceOnRandomRays) {
+  const IndexedMesh mesh = assets::make_torus(1.0, 0.3, 48, 24);
+  Result<TriangleBvh> bvh = TriangleBvh::build(mesh);
+  ASSERT_TRUE(bvh.is_ok());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  int hits = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Ray ray;
+    ray.origin = {u(rng), u(rng), 0.5 * u(rng)};
+    ray.direction = random_unit(rng);
+    if (i % 3 == 1) ray.t_max = 0.8;
+    const RayFacing facing = i % 2 == 0 ? RayFacing::kAny : RayFacing::kAway;
+    const RayHit got = bvh->intersect(ray, facing);
+    const RayHit want = brute_ray(mesh, ray, facing);
+    ASSERT_EQ(got.hit(), want.hit()) << "ray " << i;
+    if (!want.hit()) continue;
+    ++hits;
+    EXPECT_NEAR(got.t, want.t, 1e-9) << "ray " << i;
+    EXPECT_EQ(got.face, want.face) << "ray " << i;
+    EXPECT_NEAR(glm::distance(got.point, ray.origin + want.t * ray.direction), 0.0, 1e-9);
+  }
+  EXPECT_GT(hits, 500);  // 724 of the 3000 rays hit
+}
+
+TEST(TriangleBvhRay, SkipFaceFacingAndRange) {
+  // Two parallel unit squares at z = 0 and z = 1, both with normal +z.
+  IndexedMesh mesh = test::make_square(0, 0, 1, 1, 0.0, 1);
+  const IndexedMesh top = test::make_square(0, 0, 1, 1, 1.0, 1);
+  const auto base = static_cast<uint32_t>(mesh.positions.size());
+  for (const glm::dvec3& p : top.positions) mesh.positions.push_back(p);
+  for (Triangle t : top.triangles) {
+    for (uint32_t& v : t) v += base;
+    mesh.triangles.push_back(t);
+  }
+  Result<TriangleBvh> bvh = TriangleBvh::build(mesh);
+  ASSERT_TRUE(bvh.is_ok());
+  Ray up;
+  up.origin = {0.3, 0.6, -1.0};
+  RayHit hit = bvh->intersect(up);
+  ASSERT_TRUE(hit.hit());
+  EXPECT_DOUBLE_EQ(hit.t, 1.0);
+  EXPECT_LT(hit.face, 2u);
+  EXPECT_DOUBLE_EQ(hit.point.z, 0.0);
+  // Skipping the face it starts on: the next square.
+  Ray from_face = up;
+  from_face.origin.z = 0.0;
+  from_face.skip_face = hit.face;
+  hit = bvh->intersect(from_face, RayFacing::kAway);
+  ASSERT_TRUE(hit.hit());
+  EXPECT_DOUBLE_EQ(hit.t, 1.0);
+  EXPECT_GE(hit.face, 2u);
+  // Downwards the squares face the ray: kAway sees neither, kAny the lower one.
+  Ray down;
+  down.origin = {0.3, 0.6, 2.0};
+  down.direction = {0, 0, -1};
+  EXPECT_FALSE(bvh->intersect(down, RayFacing::kAway).hit());
+  EXPECT_DOUBLE_EQ(bvh->intersect(down).t, 1.0);
+  down.t_max = 0.5;
+  EXPECT_FALSE(bvh->intersect(down).hit());
+  down.t_max = 3.0;
+  down.t_min = 1.5;
+  EXPECT_DOUBLE_EQ(bvh->intersect(down).t, 2.0);
+  // A ray along the squares' plane misses; one with a NaN misses.
+  Ray along;
+  along.origin = {-1, 0.5, 0};
+  along.direction = {1, 0, 0};
+  EXPECT_FALSE(bvh->intersect(along).hit());
+  along.origin.y = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(bvh->intersect(along).hit());
+}
+
+TEST(TriangleBvhRay, EdgesAndVerticesDoNotLeak) {
+  // Rays through the shared edges and vertices of a closed sphere always hit it, on one of the
+  // triangles that share the edge or vertex.
+  const IndexedMesh mesh = assets::make_icosphere(2, 1.0, test::kOrigin);
+  Result<TriangleBvh> bvh = TriangleBvh::build(mesh);
+  ASSERT_TRUE(bvh.is_ok());
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 edge_mid = 0.5 * (mesh.positions[t[k]] + mesh.positions[t[(k + 1) % 3]]);
+      for (const glm::dvec3& target : {edge_mid, mesh.positions[t[k]]}) {
+        Ray ray;
+        ray.direction = glm::normalize(target);
+        const RayHit hit = bvh->intersect(ray);
+        ASSERT_TRUE(hit.hit()) << "face " << f;
+        EXPECT_NEAR(hit.t, glm::length(target), 1e-9);
+        const Triangle& h = mesh.triangles[hit.face];
+        EXPECT_NE(std::find(h.begin(), h.end(), t[k]), h.end()) << "face " << f;
+      }
+    }
+  }
+}
+
+TEST(TriangleBvhRay, TriangleReturnsTheFacesCorners) {
+  const IndexedMesh mesh = assets::make_icosphere(1, 1.0, test::kOrigin);
+  Result<TriangleBvh> bvh = TriangleBvh::build(mesh);
+  ASSERT_TRUE(bvh.is_ok());
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const std::array<glm::dvec3, 3> c = bvh->triangle(f);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(c[k], mesh.positions[mesh.triangles[f][k]]);
+  }
+}
+
 }  // namespace
 }  // namespace sww
