@@ -31,9 +31,10 @@ constexpr double kDegenerateSin2 = 1e-16;
 // direction makes a sine below kParallelSin with a triangle's plane misses it.
 constexpr double kBarycentricTolerance = 1e-10;
 constexpr double kParallelSin = 1e-12;
-// A box's slab distances are widened by this fraction (more than the rounding of one
-// subtraction and one multiplication), so that no box misses a ray its triangles catch.
-constexpr double kSlabPad = 1e-12;
+// A box's far slab distances are stretched by this factor (more than the rounding of one
+// subtraction and one multiplication, as in Ize's 1 + 2 gamma(3)), so that no box misses a
+// ray its triangles catch.
+constexpr double kSlabPad = 1.0 + 1e-12;
 
 glm::dvec3 closest_point_on_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 ab = b - a;
@@ -91,6 +92,8 @@ double box_distance_sq(const glm::dvec3& p, const glm::dvec3& lo, const glm::dve
 }
 
 // Where the ray enters box [lo, hi] within [ray.t_min, t_far], or +infinity when it misses it.
+// `inverse` is 1 / direction; a zero component is tested apart (its slab distances could be
+// NaN).
 double box_entry(const Ray& ray, const glm::dvec3& inverse, const glm::dvec3& lo,
                  const glm::dvec3& hi, double t_far) {
   double t0 = ray.t_min;
@@ -100,11 +103,10 @@ double box_entry(const Ray& ray, const glm::dvec3& inverse, const glm::dvec3& lo
       if (ray.origin[k] < lo[k] || ray.origin[k] > hi[k]) return kInfinity;
       continue;
     }
-    double a = (lo[k] - ray.origin[k]) * inverse[k];
-    double b = (hi[k] - ray.origin[k]) * inverse[k];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a - std::abs(a) * kSlabPad);
-    t1 = std::min(t1, b + std::abs(b) * kSlabPad);
+    const double a = (lo[k] - ray.origin[k]) * inverse[k];
+    const double b = (hi[k] - ray.origin[k]) * inverse[k];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b) * kSlabPad);
   }
   return t0 <= t1 ? t0 : kInfinity;
 }

@@ -180,4 +180,34 @@ inline IndexedMesh merged(IndexedMesh a, const IndexedMesh& b, const glm::dvec3&
   return a;
 }
 
+// A closed cylinder of `radius` around the z axis from z = -height/2 to height/2, oriented
+// outward: `segments` around, `rings` bands of quads on the side, fans on the caps. Genus 0.
+inline IndexedMesh capped_cylinder(double radius, double height, uint32_t segments,
+                                   uint32_t rings) {
+  IndexedMesh m;
+  const double pi = 3.14159265358979323846;
+  for (uint32_t j = 0; j <= rings; ++j) {
+    for (uint32_t i = 0; i < segments; ++i) {
+      const double u = 2 * pi * i / segments;
+      m.positions.push_back({radius * std::cos(u), radius * std::sin(u),
+                             height * (static_cast<double>(j) / rings - 0.5)});
+    }
+  }
+  auto id = [&](uint32_t i, uint32_t j) { return j * segments + i % segments; };
+  for (uint32_t j = 0; j < rings; ++j) {
+    for (uint32_t i = 0; i < segments; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
+  const auto bottom = static_cast<uint32_t>(m.positions.size());
+  m.positions.push_back({0, 0, -height / 2});
+  m.positions.push_back({0, 0, height / 2});
+  for (uint32_t i = 0; i < segments; ++i) {
+    m.triangles.push_back({bottom, id(i + 1, 0), id(i, 0)});
+    m.triangles.push_back({bottom + 1, id(i, rings), id(i + 1, rings)});
+  }
+  return m;
+}
+
 }  // namespace sww::test
