@@ -23,3 +23,6 @@ target_compile_definitions(sww_mixed_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURC
 # The simplification path against the decimation baseline, on the shared models and the CAD parts.
 target_link_libraries(sww_simplify_bench PRIVATE sww_simplify sww_compare)
 target_compile_definitions(sww_simplify_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# The thickness map's predicted L against the found one, on the CAD parts, the tori and the
+# shared models.
+target_compile_definitions(sww_thickness_bench PRIVATE SWW_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")

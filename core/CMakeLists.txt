@@ -42,7 +42,7 @@ sww_module(geometry DEPS sww_common glm::glm)
 # The decoder's sharpener (core/sharpen/): plain geometry on the flat triangle list.
 sww_module(sharpen DEPS sww_geometry)
 sww_module(edgebreaker DEPS sww_mesh_base sww_entropy sww_geometry)
-sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker OpenMeshCore)
+sww_module(retile DEPS sww_mesh sww_geometry sww_edgebreaker sww_metrics OpenMeshCore)
 sww_module(codec DEPS sww_edgebreaker sww_retile sww_sharpen sww_metrics sww_mesh)
 # The second representation: quadric simplification, coded by the lossless coder.
 sww_module(simplify DEPS sww_codec sww_metrics sww_mesh)

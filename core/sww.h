@@ -29,8 +29,11 @@
 //   retile/retiler.h            the retiler: Retiler (step(), snapshot() for observers),
 //                               retile(), find_largest_length(), without_holes(),
 //                               edge_length_for_triangles(), RetileOptions, RetileResult,
-//                               RetileStep, RetileSnapshot, RetileFailure
+//                               RetileStep, RetileSnapshot, RetileFailure,
+//                               measure_failure_thickness()
+//   retile/length_prediction.h  predict_largest_length(): the largest L from thickness and size
 //   metrics/surface_distance.h  measure_surface_distance(), SurfaceIndex, vertex_distances()
+//   metrics/thickness.h         thickness_map(), thickness_at(), ThicknessOptions, kNoThickness
 //   compare/compare.h           the decimation + Draco baseline: baseline_at_budget(),
 //                               swingwrapper_at_size(), decimate_quadric(), draco_encode()
 //
@@ -57,6 +60,8 @@
 #include "mesh/mesh_measures.h"
 #include "mesh/mesh_validate.h"
 #include "metrics/surface_distance.h"
+#include "metrics/thickness.h"
 #include "mixed/mixed_encoder.h"
+#include "retile/length_prediction.h"
 #include "retile/retiler.h"
 #include "sharpen/sharpen.h"

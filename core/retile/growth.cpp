@@ -144,6 +144,7 @@ void Growth::describe(const StepWork& work, RetileStep* info) const {
 
 Status Growth::fail(RetileFailure f) {
   f.step = progress_.steps;
+  f.edge_length = options_.edge_length;
   progress_.failure = f;
   return Status(StatusCode::kRetileFailure, f.message());
 }

@@ -1,13 +1,41 @@
 // Retiling to the end with retries, and the search for the largest workable L (see retiler.h).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "mesh/corner_table.h"
 #include "mesh/mesh_measures.h"
+#include "metrics/triangle_bvh.h"
 #include "retile/retiler.h"
 #include "retile/surface_curvature.h"
 
 namespace sww {
+namespace {
+
+// M's BVH for the failures' thickness, built at the first failure that needs it and shared by
+// the retilings of one retile() or find_largest_length() call.
+class FailureBvh {
+ public:
+  explicit FailureBvh(const IndexedMesh& mesh) : mesh_(mesh) {}
+  void measure(RetileFailure* failure) {
+    if (!built_) {
+      built_ = true;
+      Result<TriangleBvh> bvh = TriangleBvh::build(mesh_);
+      if (bvh.is_ok()) bvh_ = std::move(*bvh);
+    }
+    if (bvh_) measure_failure_thickness(mesh_, failure, &*bvh_);
+  }
+
+ private:
+  const IndexedMesh& mesh_;
+  bool built_ = false;
+  std::optional<TriangleBvh> bvh_;
+};
+
+Result<RetileResult> retile_measured(const IndexedMesh& mesh, const RetileOptions& options,
+                                     RetileFailure* failure, FailureBvh* bvh);
+
+}  // namespace
 
 double edge_length_for_triangles(const IndexedMesh& mesh, double triangles) {
   return std::sqrt(4 * surface_area(mesh) / (std::sqrt(3.0) * triangles));
@@ -18,12 +46,13 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
   if (!(options.edge_length > 0))
     return Status(StatusCode::kInvalidArgument, "the starting L must be positive");
   LargestLength best;
+  FailureBvh bvh(mesh);
   double ok_length = 0, bad_length = 0;
   auto trial = [&](double length_to_try) -> Result<bool> {
     RetileOptions o = options;
     o.edge_length = length_to_try;
     RetileFailure why;
-    Result<RetileResult> r = retile(mesh, o, &why);
+    Result<RetileResult> r = retile_measured(mesh, o, &why, &bvh);
     ++best.runs;
     if (r.is_ok()) {
       ok_length = length_to_try;
@@ -107,6 +136,15 @@ double median_curvature(const RetileResult& uniform) {
 
 Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
                             RetileFailure* failure) {
+  FailureBvh bvh(mesh);
+  return retile_measured(mesh, options, failure, &bvh);
+}
+
+namespace {
+
+// retile() without the thickness.
+Result<RetileResult> retile_unmeasured(const IndexedMesh& mesh, const RetileOptions& options,
+                                       RetileFailure* failure) {
   if (options.adapt.strength == 0) return retile_with(mesh, options, failure);
   if (options.adapt.reference_curvature > 0) return retile_with(mesh, options, failure);
   RetileOptions adaptive = options;
@@ -127,7 +165,19 @@ Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& option
   return retile_with(mesh, adaptive, failure);
 }
 
-namespace {
+// retile(), its failure's thickness measured and in its message.
+Result<RetileResult> retile_measured(const IndexedMesh& mesh, const RetileOptions& options,
+                                     RetileFailure* failure, FailureBvh* bvh) {
+  RetileFailure why;
+  Result<RetileResult> result = retile_unmeasured(mesh, options, &why);
+  if (result.is_ok() || result.status().code() != StatusCode::kRetileFailure || why.stage.empty()) {
+    if (failure != nullptr && !why.stage.empty()) *failure = why;
+    return result;
+  }
+  bvh->measure(&why);
+  if (failure != nullptr) *failure = why;
+  return Status(StatusCode::kRetileFailure, why.message());
+}
 
 // The choices of the latest steps (at most kRepairDepth) whose triangles touch the failing
 // gate's ends, most recent first: the ones a repair forbids in turn.

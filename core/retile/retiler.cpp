@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "common/checks.h"
 #include "mesh/corner_table.h"
 #include "mesh/mesh_checks.h"
+#include "metrics/thickness.h"
+#include "metrics/triangle_bvh.h"
 #include "retile/growth.h"
 #include "retile/hole_patches.h"
 
@@ -27,7 +31,28 @@ std::string RetileFailure::message() const {
   std::snprintf(where, sizeof(where), " at (%.6g, %.6g, %.6g)", point.x, point.y, point.z);
   text += where;
   if (triangloid >= 0) text += "; against triangloid " + std::to_string(triangloid);
+  if (thickness < std::numeric_limits<double>::infinity() && edge_length > 0) {
+    char cause[96];
+    std::snprintf(cause, sizeof(cause), "; the part is %.3g thick here, L = %.3g", thickness,
+                  edge_length);
+    text += cause;
+  }
   return text;
+}
+
+void measure_failure_thickness(const IndexedMesh& mesh, RetileFailure* failure,
+                               const TriangleBvh* bvh) {
+  std::optional<TriangleBvh> own;
+  if (bvh == nullptr) {
+    Result<TriangleBvh> built = TriangleBvh::build(mesh);
+    if (!built.is_ok()) return;
+    own = std::move(*built);
+    bvh = &*own;
+  }
+  if (bvh->num_triangles() != mesh.num_triangles()) return;
+  uint32_t face = failure->original_face;
+  if (face >= mesh.num_triangles()) face = bvh->closest_point(failure->point).face;
+  failure->thickness = thickness_at(*bvh, failure->point, face);
 }
 
 namespace {

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,7 @@ namespace sww {
 namespace retiling {
 class Growth;
 }
+class TriangleBvh;  // metrics/triangle_bvh.h
 
 // How the boundary loops (holes) of M are retiled.
 enum class HoleMode : uint8_t {
@@ -101,8 +103,23 @@ struct RetileFailure {
   uint32_t original_face = kInvalidIndex;  // the input face holding `point`
   uint32_t gate_a = kInvalidIndex, gate_b = kInvalidIndex;  // retiled vertices of the gate
   int32_t triangloid = -1;  // the triangloid it ran into, when there is one
+  double edge_length = 0;   // the run's L (RetileOptions::edge_length)
+  // The local thickness of M at `point` (metrics/thickness.h: the median ray length across the
+  // part), which the circle of radius L·√3/2 crosses where it is less; +infinity when unknown.
+  // retile() and find_largest_length() measure it; a Retiler run alone leaves it unknown
+  // (measure_failure_thickness() fills it).
+  double thickness = std::numeric_limits<double>::infinity();
+  // One line: stage, step and reason, gate, face and point, triangloid, and where the thickness
+  // is known "; the part is 0.04 thick here, L = 0.24".
   std::string message() const;
 };
+
+// Fills failure->thickness: the thickness of `mesh` (the mesh that was retiled) at
+// failure->point, on failure->original_face or else on the face of `mesh` nearest the point.
+// `bvh` is TriangleBvh::build(mesh) when the caller has it; without it one is built for the
+// call (O(n log n)). Leaves it unknown when the mesh has no triangles.
+void measure_failure_thickness(const IndexedMesh& mesh, RetileFailure* failure,
+                               const TriangleBvh* bvh = nullptr);
 
 // What one step did, for the viewer and the tests.
 struct RetileStep {
@@ -239,7 +256,8 @@ double edge_length_for_triangles(const IndexedMesh& mesh, double triangles);
 
 // Runs the retiler to the end, retrying from other seeds (options.attempts) when a run fails,
 // then, with HoleMode::kAuto on a mesh with holes, with patches; the failure reported is the
-// first run's. `failure`, when given, receives it.
+// first run's, with M's thickness at its point measured (one BVH of M, built on failure).
+// `failure`, when given, receives it.
 Result<RetileResult> retile(const IndexedMesh& mesh, const RetileOptions& options,
                             RetileFailure* failure = nullptr);
 
@@ -256,7 +274,8 @@ struct LargestLength {
   RetileFailure failure;     // why failed_length failed
   int runs = 0;
 };
-// `failure`, when given, receives the last failure's report (also when no L works).
+// `failure`, when given, receives the last failure's report (also when no L works). The
+// failures' thicknesses are measured on one BVH of M, built at the first failure.
 Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileOptions& options,
                                           int runs = 12, RetileFailure* failure = nullptr);
 
