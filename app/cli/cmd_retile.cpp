@@ -82,7 +82,17 @@ nlohmann::json failure_json(const RetileFailure& f) {
            {f.gate_a == kInvalidIndex ? -1 : static_cast<int64_t>(f.gate_a),
             f.gate_b == kInvalidIndex ? -1 : static_cast<int64_t>(f.gate_b)}},
           {"triangloid", f.triangloid},
+          {"edge_length", f.edge_length},
+          // M's thickness at the point (null when unknown): the circle of radius L·√3/2
+          // crosses the part where it is less.
+          {"thickness", f.thickness < kNoThickness ? nlohmann::json(f.thickness) : nullptr},
           {"message", f.message()}};
+}
+
+// The predicted largest L (retile/length_prediction.h) for --largest; 0 when it cannot be had.
+double predicted_length(const IndexedMesh& mesh) {
+  Result<LengthPrediction> p = predict_largest_length(mesh);
+  return p.is_ok() ? p->edge_length : 0;
 }
 
 // The retiler's options from the command's (L from --triangles when given).
@@ -130,37 +140,40 @@ Status write_partition(const std::string& path, const RetileResult& result) {
 // What --json prints for a retiling M' of `mesh`.
 nlohmann::json retile_json(const RetileArgs& args, const IndexedMesh& mesh,
                            const RetileOptions& options, const RetileResult& result,
-                           const IndexedMesh& retiled, double failed_length, double load_seconds,
-                           const Stopwatch& total) {
+                           const IndexedMesh& retiled, double failed_length, double predicted,
+                           double load_seconds, const Stopwatch& total) {
   size_t hole_faces = 0;
   for (uint8_t h : result.hole_faces) hole_faces += h;
   const RetileStats& s = result.stats;
-  return {{"input", args.input},
-          {"output", args.output},
-          {"length", result.edge_length},
-          {"requested_length", options.edge_length},
-          {"smallest_failed_length", failed_length},
-          {"triangles", retiled.num_triangles()},
-          {"vertices", retiled.num_vertices()},
-          {"hole_faces", hole_faces},
-          {"hole_mode",
-           result.dummy_vertices.empty() ? (hole_faces == 0 ? "none" : "patches") : "fans"},
-          {"close_corners", options.close_corners},
-          {"corner_closings", s.corner_closings},
-          {"input_triangles", mesh.num_triangles()},
-          {"labels", labels_json(s.labels)},
-          {"valence6_fraction", s.valence6_fraction},
-          {"adapt", adapt_json(result)},
-          {"paths", {{"plane", s.plane_paths}, {"fallback", s.fallback_paths}}},
-          {"timings",
-           {{"load_seconds", load_seconds},
-            {"retile_seconds", s.seconds},
-            {"total_seconds", total.seconds()}}}};
+  nlohmann::json j = {
+      {"input", args.input},
+      {"output", args.output},
+      {"length", result.edge_length},
+      {"requested_length", options.edge_length},
+      {"smallest_failed_length", failed_length},
+      {"triangles", retiled.num_triangles()},
+      {"vertices", retiled.num_vertices()},
+      {"hole_faces", hole_faces},
+      {"hole_mode",
+       result.dummy_vertices.empty() ? (hole_faces == 0 ? "none" : "patches") : "fans"},
+      {"close_corners", options.close_corners},
+      {"corner_closings", s.corner_closings},
+      {"input_triangles", mesh.num_triangles()},
+      {"labels", labels_json(s.labels)},
+      {"valence6_fraction", s.valence6_fraction},
+      {"adapt", adapt_json(result)},
+      {"paths", {{"plane", s.plane_paths}, {"fallback", s.fallback_paths}}},
+      {"timings",
+       {{"load_seconds", load_seconds},
+        {"retile_seconds", s.seconds},
+        {"total_seconds", total.seconds()}}}};
+  if (args.largest) j["predicted_largest_length"] = predicted;
+  return j;
 }
 
 // The text report: counts, L, labels and paths.
 void print_retile(const RetileArgs& args, const IndexedMesh& mesh, const RetileResult& result,
-                  const IndexedMesh& retiled) {
+                  const IndexedMesh& retiled, double failed_length, double predicted) {
   const RetileStats& s = result.stats;
   std::printf("%s: %zu triangles -> %zu triangles, %zu vertices (L = %.6g)\n", args.input.c_str(),
               mesh.num_triangles(), retiled.num_triangles(), retiled.num_vertices(),
@@ -170,6 +183,12 @@ void print_retile(const RetileArgs& args, const IndexedMesh& mesh, const RetileR
               100 * s.valence6_fraction);
   std::printf("paths: %zu plane walks, %zu graph fallbacks; retiling took %.3f s\n", s.plane_paths,
               s.fallback_paths, s.seconds);
+  if (args.largest) {
+    std::printf(
+        "largest L: %.6g found (smallest failed: %.6g), %.6g predicted from thickness "
+        "and size\n",
+        result.edge_length, failed_length, predicted);
+  }
 }
 
 void run_retile(const RetileArgs& args) {
@@ -182,11 +201,14 @@ void run_retile(const RetileArgs& args) {
   RetileFailure failure;
   double failed_length = 0;
   Result<RetileResult> result = retile_mesh(args, *mesh, &options, &failure, &failed_length);
+  const double predicted = args.largest ? predicted_length(*mesh) : 0;
   if (!result) {
     if (args.json && result.status().code() == StatusCode::kRetileFailure) {
-      print_json({{"input", args.input},
-                  {"length", options.edge_length},
-                  {"failure", failure_json(failure)}});
+      nlohmann::json j = {{"input", args.input},
+                          {"length", options.edge_length},
+                          {"failure", failure_json(failure)}};
+      if (args.largest) j["predicted_largest_length"] = predicted;
+      print_json(j);
     }
     return fail(args.input + ": " + result.status().message());
   }
@@ -200,10 +222,10 @@ void run_retile(const RetileArgs& args) {
   }
   // Report.
   if (args.json) {
-    return print_json(
-        retile_json(args, *mesh, options, *result, retiled, failed_length, load_seconds, total));
+    return print_json(retile_json(args, *mesh, options, *result, retiled, failed_length, predicted,
+                                  load_seconds, total));
   }
-  print_retile(args, *mesh, *result, retiled);
+  print_retile(args, *mesh, *result, retiled, failed_length, predicted);
 }
 
 void setup_retile(CLI::App& app) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -195,7 +196,57 @@ TEST_F(Cli, LargestSearchThatFailsReportsItsLastFailure) {
   EXPECT_NE(f["reason"].get<std::string>().find("L is too large"), std::string::npos);
   EXPECT_EQ(f["step"].get<int64_t>(), 0);
   EXPECT_NE(r.err.find(f["reason"].get<std::string>()), std::string::npos);
+  EXPECT_TRUE(f.contains("thickness"));
+  EXPECT_GT(f["edge_length"].get<double>(), 0.0);
+  EXPECT_TRUE(j.contains("predicted_largest_length"));
   EXPECT_FALSE(fs::exists(tmp("p.obj")));
+}
+
+// A failure where the part is thinner than the circle: the report carries M's thickness there
+// and the L, in --json and in the message.
+TEST_F(Cli, FailureReportsTheThickness) {
+  // A torus whose tube is 0.1 across (96 x 16 quads), retiled at L = 0.5.
+  const std::string in = tmp("thin.obj");
+  {
+    std::ofstream obj(in);
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < 96; ++i) {
+      for (int k = 0; k < 16; ++k) {
+        const double u = 2 * pi * i / 96, v = 2 * pi * k / 16;
+        obj << "v " << (1 + 0.05 * std::cos(v)) * std::cos(u) << " "
+            << (1 + 0.05 * std::cos(v)) * std::sin(u) << " " << 0.05 * std::sin(v) << "\n";
+      }
+    }
+    auto id = [](int i, int k) { return (i % 96) * 16 + (k % 16) + 1; };
+    for (int i = 0; i < 96; ++i) {
+      for (int k = 0; k < 16; ++k) {
+        obj << "f " << id(i, k) << " " << id(i + 1, k) << " " << id(i + 1, k + 1) << "\n";
+        obj << "f " << id(i, k) << " " << id(i + 1, k + 1) << " " << id(i, k + 1) << "\n";
+      }
+    }
+  }
+  CliRun r = run("retile " + in + " -o " + tmp("t.obj") + " --length 0.5 --json");
+  ASSERT_NE(r.exit_code, 0) << r.out;
+  const nlohmann::json f = nlohmann::json::parse(r.out)["failure"];
+  EXPECT_NEAR(f["thickness"].get<double>(), 0.1, 0.01);
+  EXPECT_DOUBLE_EQ(f["edge_length"].get<double>(), 0.5);
+  EXPECT_NE(f["message"].get<std::string>().find(" thick here, L = 0.5"), std::string::npos);
+  EXPECT_NE(r.err.find(" thick here, L = 0.5"), std::string::npos) << r.err;
+}
+
+// --largest reports the largest L it found beside the one the thickness map predicts.
+TEST_F(Cli, LargestReportsThePredictedLength) {
+  const std::string in = asset("torus_g1.obj");
+  CliRun r = run("retile " + in + " -o " + tmp("l.obj") + " --triangles 1000 --largest --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const double found = j["length"].get<double>();
+  const double predicted = j["predicted_largest_length"].get<double>();
+  EXPECT_NEAR(predicted / found, 1.0, 0.25) << "predicted " << predicted << ", found " << found;
+  CliRun text = run("retile " + in + " -o " + tmp("l.obj") + " --triangles 1000 --largest");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("largest L: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" predicted from thickness and size"), std::string::npos) << text.out;
 }
 
 TEST_F(Cli, TargetSize) {
