@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -152,28 +153,36 @@ int cost(int argc, char** argv) {
   sww::RetileOptions options;
   options.edge_length = sized->best.requested_length;
   options.angle_bits = sized->best.stats.angle_bits;
-  auto start = Clock::now();
-  sww::Result<sww::RetileResult> trial = sww::retile(*mesh, options);
-  const double trial_seconds = seconds_since(start);
-  start = Clock::now();
-  sww::Result<sww::TriangleBvh> bvh = sww::TriangleBvh::build(*mesh);
-  const double bvh_seconds = seconds_since(start);
-  if (!sww::bench::usable(bvh)) return 0;
-  for (uint32_t threads : {1u, 2u}) {
-    sww::ThicknessOptions o;
-    o.num_threads = threads;
+  // Best of three rounds of each, interleaved, so that the machine's load weighs alike.
+  double trial_seconds = 1e30, bvh_seconds = 1e30, map_seconds[2] = {1e30, 1e30};
+  size_t triangles = 0;
+  for (int round = 0; round < 3; ++round) {
+    auto start = Clock::now();
+    sww::Result<sww::RetileResult> trial = sww::retile(*mesh, options);
+    trial_seconds = std::min(trial_seconds, seconds_since(start));
+    if (!sww::bench::usable(trial)) return 0;
+    triangles = trial->mesh.num_triangles();
     start = Clock::now();
-    sww::Result<std::vector<double>> map = sww::thickness_map(*mesh, *bvh, o);
-    const double map_seconds = seconds_since(start);
-    if (!sww::bench::usable(map)) return 0;
-    std::printf("%s: %zu vertices, thickness map (%u rays, %u thread%s) %.3f s + BVH %.3f s\n",
-                path.c_str(), mesh->num_vertices(), o.rays, threads, threads > 1 ? "s" : "",
-                map_seconds, bvh_seconds);
+    sww::Result<sww::TriangleBvh> bvh = sww::TriangleBvh::build(*mesh);
+    bvh_seconds = std::min(bvh_seconds, seconds_since(start));
+    if (!sww::bench::usable(bvh)) return 0;
+    for (uint32_t threads : {1u, 2u}) {
+      sww::ThicknessOptions o;
+      o.num_threads = threads;
+      start = Clock::now();
+      sww::Result<std::vector<double>> map = sww::thickness_map(*mesh, *bvh, o);
+      map_seconds[threads - 1] = std::min(map_seconds[threads - 1], seconds_since(start));
+      if (!sww::bench::usable(map)) return 0;
+    }
   }
-  std::printf("one retiling at L = %.6g (encode --size 4000): %.3f s, %s\n", options.edge_length,
-              trial_seconds,
-              trial.is_ok() ? (std::to_string(trial->mesh.num_triangles()) + " triangles").c_str()
-                            : trial.status().message().c_str());
+  std::printf("%s: %zu vertices, best of 3\n", path.c_str(), mesh->num_vertices());
+  std::printf("thickness map (%u rays): %.3f s on 1 thread, %.3f s on 2, + BVH %.3f s\n",
+              sww::ThicknessOptions{}.rays, map_seconds[0], map_seconds[1], bvh_seconds);
+  std::printf("one retiling at L = %.6g (encode --size 4000): %.3f s, %zu triangles\n",
+              options.edge_length, trial_seconds, triangles);
+  std::printf("map / retiling: %.2f on 1 thread, %.2f on 2\n",
+              (map_seconds[0] + bvh_seconds) / trial_seconds,
+              (map_seconds[1] + bvh_seconds) / trial_seconds);
   return 0;
 }
 

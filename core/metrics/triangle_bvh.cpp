@@ -369,26 +369,28 @@ std::array<glm::dvec3, 3> TriangleBvh::triangle(uint32_t face) const {
 }
 
 double TriangleBvh::slot_ray_t(const Ray& ray, RayFacing facing, uint32_t slot) const {
-  // Moller-Trumbore, after the degenerate, parallel and facing checks.
+  // Moller-Trumbore, whose determinant is -n . direction; the degenerate and parallel checks
+  // only for a ray that passes the others (they cost a product each).
   const glm::dvec3* c = &corners_[3 * static_cast<size_t>(slot)];
   const glm::dvec3 e1 = c[1] - c[0];
   const glm::dvec3 e2 = c[2] - c[0];
   const glm::dvec3 n = glm::cross(e1, e2);
-  const double nn = glm::dot(n, n);
-  if (!(nn > kDegenerateSin2 * glm::dot(e1, e1) * glm::dot(e2, e2))) return kInfinity;
   const double along = glm::dot(n, ray.direction);
-  if (facing == RayFacing::kAway && !(along > 0.0)) return kInfinity;
-  if (!(std::abs(along) > kParallelSin * std::sqrt(nn))) return kInfinity;
-  const glm::dvec3 p = glm::cross(ray.direction, e2);
-  const double inverse = 1.0 / glm::dot(e1, p);
+  if (facing == RayFacing::kAway ? !(along > 0.0) : !(along != 0.0)) return kInfinity;
+  const double inverse = -1.0 / along;
   const glm::dvec3 s = ray.origin - c[0];
+  const glm::dvec3 p = glm::cross(ray.direction, e2);
   const double u = glm::dot(s, p) * inverse;
   if (!(u >= -kBarycentricTolerance && u <= 1.0 + kBarycentricTolerance)) return kInfinity;
   const glm::dvec3 q = glm::cross(s, e1);
   const double v = glm::dot(ray.direction, q) * inverse;
   if (!(v >= -kBarycentricTolerance && u + v <= 1.0 + kBarycentricTolerance)) return kInfinity;
   const double t = glm::dot(e2, q) * inverse;
-  return t > ray.t_min && t <= ray.t_max ? t : kInfinity;
+  if (!(t > ray.t_min && t <= ray.t_max)) return kInfinity;
+  const double nn = glm::dot(n, n);
+  if (!(nn > kDegenerateSin2 * glm::dot(e1, e1) * glm::dot(e2, e2))) return kInfinity;
+  if (!(along * along > kParallelSin * kParallelSin * nn)) return kInfinity;
+  return t;
 }
 
 RayHit TriangleBvh::intersect(const Ray& ray, RayFacing facing) const {
