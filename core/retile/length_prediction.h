@@ -18,9 +18,10 @@
 //    the far side of a thin plate or an ear, the triangles span it like a pillow's, and M' keeps
 //    M's topology all the same.
 //
-// What the rule does not see: creases and their seeds (fandisk retiles at twice the size rule's
-// triangles), and thin parts that are not on a handle (the rocker arm's thin rims lie below its
-// quantile while its handle is thick).
+// What the rule does not see (sww_thickness_bench table): sharp creases (fandisk retiles only
+// up to about 32 triangles' size), thin parts that carry no handle (the rocker arm retiles at
+// 3.6 times its 10 % thickness), components that retile with fewer triangles (suzanne's eyes,
+// about 5) or open sheets that need more (the alligator, about 17).
 #pragma once
 
 #include <cstdint>
