@@ -56,6 +56,24 @@ INSTANTIATE_TEST_SUITE_P(ToriAndPlates, PredictionOnAssets,
                            return name.substr(0, name.find('.'));
                          });
 
+// Two shared models of genus 0, where the size decides (the bunny: 0.98 of the found L; spot:
+// 1.24).
+TEST(LengthPrediction, SharedModelsWithinAQuarter) {
+  for (const char* name : {"spot.obj", "glmark2-bunny.obj"}) {
+    SWW_REQUIRE_MODEL(path, name);
+    Result<IndexedMesh> mesh = load_mesh(path.string(), {}, nullptr);
+    ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+    Result<LengthPrediction> predicted = predict_largest_length(*mesh);
+    ASSERT_TRUE(predicted.is_ok()) << predicted.status().message();
+    EXPECT_EQ(predicted->genus, 0) << name;
+    EXPECT_DOUBLE_EQ(predicted->edge_length, predicted->size_limit) << name;
+    const double found = found_length(*mesh);
+    ASSERT_GT(found, 0) << name;
+    EXPECT_NEAR(predicted->edge_length / found, 1.0, 0.25)
+        << name << ": predicted " << predicted->edge_length << ", found " << found;
+  }
+}
+
 TEST(LengthPrediction, GenusZeroIsLimitedBySizeAlone) {
   const IndexedMesh sphere = test::sphere(4);
   Result<LengthPrediction> p = predict_largest_length(sphere);
