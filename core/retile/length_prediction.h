@@ -20,8 +20,9 @@
 //
 // What the rule does not see (sww_thickness_bench table): sharp creases (fandisk retiles only
 // up to about 32 triangles' size), thin parts that carry no handle (the rocker arm retiles at
-// 3.6 times its 10 % thickness), components that retile with fewer triangles (suzanne's eyes,
-// about 5) or open sheets that need more (the alligator, about 17).
+// 3.6 times its 10 % thickness), open tubes, which are wrapped like handles (the teapot's
+// handle and spout), components that retile with fewer triangles (suzanne's eyes, about 5) or
+// open sheets that need more (the alligator, about 17).
 #pragma once
 
 #include <cstdint>
