@@ -34,9 +34,9 @@ struct ThicknessOptions {
   // Rays per point, the first along the inward normal; odd, so that the median is one of them
   // (an even count takes the lower middle). 1 to 1025.
   uint32_t rays = 9;
-  // Half-angle of the cone around the inward normal, in degrees (0 to 89). A slab of thickness
+  // Half-angle of the cone around the inward normal, in degrees, in [0, 90). A slab of thickness
   // t measures between t and t / cos(angle), a cylinder of diameter d between d cos(angle) and
-  // d / cos(angle): the median lies within 2 % of t and d at 20 degrees.
+  // d / cos(angle): the median lies within 3 % of t and d at 20 degrees.
   double cone_degrees = 20;
   // Threads for thickness_map (0: std::thread::hardware_concurrency()); the same map for any.
   uint32_t num_threads = 0;
@@ -58,7 +58,7 @@ Result<std::vector<double>> thickness_map(const IndexedMesh& mesh, const Triangl
 // The thickness at `point` of triangle `face` (an index into the mesh the BVH was built from),
 // cast against that triangle's normal from the point's closest point on it, the triangle
 // itself skipped. kNoThickness when the face is out of range or degenerate, or the rays find no
-// far wall. A few rays: microseconds on a built BVH.
+// far wall. options.rays rays: tens of microseconds on a built BVH.
 double thickness_at(const TriangleBvh& bvh, const glm::dvec3& point, uint32_t face,
                     const ThicknessOptions& options = {});
 
