@@ -33,10 +33,11 @@ constexpr double kNoThickness = std::numeric_limits<double>::infinity();
 struct ThicknessOptions {
   // Rays per point, the first along the inward normal; odd, so that the median is one of them
   // (an even count takes the lower middle). 1 to 1025.
-  uint32_t rays = 9;
+  uint32_t rays = 7;
   // Half-angle of the cone around the inward normal, in degrees, in [0, 90). A slab of thickness
   // t measures between t and t / cos(angle), a cylinder of diameter d between d cos(angle) and
-  // d / cos(angle): the median lies within 3 % of t and d at 20 degrees.
+  // d / cos(angle): the median lies within 3 % of t and d at 20 degrees (at 7 rays, a slab
+  // measures 2.6 % over).
   double cone_degrees = 20;
   // Threads for thickness_map (0: std::thread::hardware_concurrency()); the same map for any.
   uint32_t num_threads = 0;
