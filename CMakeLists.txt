@@ -26,6 +26,22 @@ else()
 endif()
 option(SWW_BUILD_WEB "Build and test the WebAssembly decoder (web/, emscripten + node)"
        ${sww_web_default})
+# The Python module (python/): Debian's pybind11 and python3-dev; the sanitizer tree skips it.
+# The module links the core's static libraries, so with it on they are built position-independent
+# (core/CMakeLists.txt), in this tree and in the package's build (python/build_backend.py), whose
+# objects are then ccache hits.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, which has python3-numpy
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python_FOUND AND NOT SWW_SANITIZE AND NOT SWW_BUILD_FUZZERS)
+  set(sww_python_default ON)
+else()
+  set(sww_python_default OFF)
+endif()
+option(SWW_BUILD_PYTHON "Build the Python module (python/, pybind11)" ${sww_python_default})
 set(SWW_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
     "Folder with the shared test meshes (tests skip when it is absent)")
 
@@ -86,6 +102,9 @@ if(SWW_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(SWW_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(SWW_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -1,6 +1,11 @@
 # The codec library, one static library per module so that dependencies point one way
 # (see the layout in README.md). No GL, GLFW or ImGui here.
 
+# The Python module (python/) links these libraries into a shared object.
+if(SWW_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 set(SWW_CORE_WARNINGS -Wconversion -Wsign-conversion)
 
 # sww_module(NAME DEPS ...): a library from core/NAME/*.cpp; header-only while it has none.
@@ -49,10 +54,14 @@ sww_module(simplify DEPS sww_codec sww_metrics sww_mesh)
 # sww_mixed: per part, retiling or simplification at a byte budget (mixed/mixed_encoder.h).
 sww_module(mixed DEPS sww_codec sww_simplify sww_metrics sww_mesh)
 
+# sww_report: the JSON reports of `info` and `measure`, for the CLI and the Python module.
+find_package(nlohmann_json CONFIG REQUIRED)
+sww_module(report DEPS sww_mixed nlohmann_json::nlohmann_json)
+
 # sww_core: the whole codec library, what app/ links against. It needs neither Draco's encoder
 # nor OpenMesh's tools (the glTF reader decodes Draco primitives).
 add_library(sww_core INTERFACE)
-target_link_libraries(sww_core INTERFACE sww_mixed sww_codec sww_mesh)
+target_link_libraries(sww_core INTERFACE sww_report sww_mixed sww_codec sww_mesh)
 
 # sww_compare: the comparison baseline (quadric decimation + Draco) and the measured
 # SwingWrapper side, for `swingwrapper compare` and the benchmarks. OpenMesh's decimater and

@@ -31,6 +31,10 @@
 //                               edge_length_for_triangles(), RetileOptions, RetileResult,
 //                               RetileStep, RetileSnapshot, RetileFailure
 //   metrics/surface_distance.h  measure_surface_distance(), SurfaceIndex, vertex_distances()
+//   mixed/encode_request.h      EncodeRequest: one encoding as the CLI's options say it,
+//                               check_encode_request(), swingwrapper_settings(), encode_request()
+//   report/reports.h            the JSON of `info` and `measure`: file_info_json(),
+//                               sizing_json(), distance_json() (nlohmann/json_fwd.hpp only)
 //   compare/compare.h           the decimation + Draco baseline: baseline_at_budget(),
 //                               swingwrapper_at_size(), decimate_quadric(), draco_encode()
 //
@@ -57,6 +61,8 @@
 #include "mesh/mesh_measures.h"
 #include "mesh/mesh_validate.h"
 #include "metrics/surface_distance.h"
+#include "mixed/encode_request.h"
 #include "mixed/mixed_encoder.h"
+#include "report/reports.h"
 #include "retile/retiler.h"
 #include "sharpen/sharpen.h"

@@ -15,6 +15,7 @@ packages=(
   glmark2-data gnuplot-nox
   xvfb xauth clang-14 libclang-rt-14-dev
   emscripten node-acorn chromium
+  python3-dev python3-venv python3-numpy python3-pytest pybind11-dev
 )
 
 missing=()

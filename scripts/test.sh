@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to every test: installs what is missing, builds the
-# release tree (g++) and one sanitizer tree (clang-14, ASan+UBSan) that holds both the test
-# suites and the libFuzzer targets, runs all tests of both trees under Xvfb, then runs each fuzz
-# target for a bounded time (SWW_FUZZ_SECONDS, default 15). Prints the time of each phase.
+# release tree (g++), installs the Python package into a venv, builds one sanitizer tree
+# (clang-14, ASan+UBSan) that holds both the test suites and the libFuzzer targets, runs all
+# tests of both trees under Xvfb, then runs each fuzz target for a bounded time
+# (SWW_FUZZ_SECONDS, default 15). Prints the time of each phase.
 # The shared test meshes are found through SWW_MODELS_DIR (default: ../shared/models).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,6 +48,18 @@ sanitizer_build() {
     -DSWW_SANITIZE=address,undefined -DSWW_BUILD_FUZZERS=ON -DSWW_BUILD_BENCHMARKS=OFF
 }
 
+# `pip install .` into a fresh venv without an index (python/build_backend.py builds in
+# build-python/, whose core objects are ccache hits of the release build's), then the installed
+# module decodes a committed file.
+python_package() {
+  local venv="$here/build/python-venv"
+  rm -rf "$venv"
+  /usr/bin/python3 -m venv --system-site-packages "$venv"
+  "$venv/bin/pip" install --no-index --quiet "$here"
+  (cd "$here/build" && "$venv/bin/python" -c 'import swingwrapper as s, sys; v, f = s.decode(open(sys.argv[1], "rb").read()); print(f"swingwrapper {s.__version__}: {len(f)} triangles")' \
+    "$here/tests/fuzz_corpus/fuzz_decode_swg/torus_L03.swg")
+}
+
 run_ctest() {
   xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir "$1" --output-on-failure -j "$jobs"
 }
@@ -59,6 +72,7 @@ fuzzing() { "$here/fuzz/run.sh" "$here/build-asan/bin" "${SWW_FUZZ_SECONDS:-15}"
 
 phase "packages" "$here/scripts/setup.sh" --packages-only
 phase "release build" release_build
+phase "python package" python_package
 phase "sanitizer build (tests and fuzzers)" sanitizer_build
 phase "release tests" release_tests
 phase "sanitizer tests" sanitizer_tests

@@ -82,14 +82,6 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt) {
       ->default_str("fixed");
 }
 
-nlohmann::json sizing_json(const SizingParams& p) {
-  return {{"strength", p.strength / 100.0},
-          {"signal", p.signal_name()},
-          {"angles", p.matched_angles() ? "matched" : "fixed"},
-          {"range", p.enabled() ? p.range / 10.0 : 1.0},
-          {"grading", 1 + p.grading / 64.0}};
-}
-
 nlohmann::json adapt_json(const RetileResult& r) {
   std::vector<double> l = r.c_lengths;
   if (l.empty()) l.push_back(r.edge_length);

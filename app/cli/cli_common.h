@@ -23,11 +23,8 @@ void add_no_weld_flag(CLI::App* cmd, bool* no_weld);
 // commands that retile; the reference curvature is left to retile().
 void add_adapt_options(CLI::App* cmd, SizingOptions* adapt);
 
-// The adaptive field's header parameters for --json (strength, signal, angles, range, grading),
-// as `info` and adapt_json() report them.
-nlohmann::json sizing_json(const SizingParams& params);
-// The sizing field of a retiling for --json: its parameters and L_g (min, max, median over the
-// C vertices), in model units and as a ratio to L.
+// The sizing field of a retiling for --json: its parameters (sizing_json(), report/reports.h) and
+// L_g (min, max, median over the C vertices), in model units and as a ratio to L.
 nlohmann::json adapt_json(const RetileResult& result);
 
 class Stopwatch {

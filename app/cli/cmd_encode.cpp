@@ -87,14 +87,6 @@ CLI::Validator lift_validator() {
       "auto|off|(0,1)");
 }
 
-// --lift as settings: fitted, none, or a fixed strength (checked by the option's validator).
-void set_lift(const std::string& lift, SwingWrapperEncodeSettings* settings) {
-  settings->auto_lift = lift == "auto";
-  if (lift == "auto" || lift == "off") return;
-  const double code = std::round(std::stod(lift) * kLiftSteps);
-  settings->codec.lift = static_cast<uint8_t>(std::clamp(code, 1.0, kLiftSteps - 1.0));
-}
-
 nlohmann::json bits_json(size_t connectivity_bytes, size_t geometry_bytes, size_t total_bytes,
                          size_t triangles) {
   const double t = triangles > 0 ? static_cast<double>(triangles) : 1;
@@ -170,24 +162,25 @@ nlohmann::json trials_json(const std::vector<SwingWrapperTrial>& trials) {
   return out;
 }
 
-// The encoder's settings from the options.
-SwingWrapperEncodeSettings swingwrapper_settings(const EncodeArgs& args) {
-  SwingWrapperEncodeSettings settings;
-  settings.retile.edge_length = args.length;
-  settings.retile.snap_threshold_rel = args.snap;
-  settings.retile.close_corners = args.corners;
-  settings.retile.adapt = args.adapt;
-  if (args.seed_vertex >= 0) settings.retile.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
-  settings.auto_angle_bits = args.angle_bits == 0;
-  settings.retile.angle_bits = args.angle_bits == 0 ? 8 : args.angle_bits;
-  set_lift(args.paper ? "off" : args.lift, &settings);
-  settings.auto_sharpen = !args.paper && args.sharpen == "auto";
-  settings.auto_denoise = !args.paper && args.denoise == "auto";
-  if (args.paper) {
-    settings.codec.clers_context = SwClersContext::kOrder2;
-    settings.codec.angle_prediction = SwAnglePrediction::kZero;
-  }
-  return settings;
+// The options as the core's request (mixed/encode_request.h), which makes the coders' settings.
+EncodeRequest encode_request_of(const EncodeArgs& args) {
+  EncodeRequest r;
+  r.lossless = args.lossless;
+  r.quantization_bits = args.qbits;
+  r.size_bytes = args.size;
+  r.length = args.length;
+  r.snap = args.snap;
+  r.angle_bits = args.angle_bits;
+  r.seed_vertex = args.seed_vertex;
+  r.paper = args.paper;
+  r.close_corners = args.corners;
+  r.threads = args.threads;
+  r.adapt = args.adapt;
+  r.lift = args.lift;
+  r.sharpen = args.sharpen;
+  r.denoise = args.denoise;
+  r.mode = args.mode;
+  return r;
 }
 
 // On a terminal, each --size trial as it ends.
@@ -389,7 +382,7 @@ void print_mixed(const EncodeArgs& args, const IndexedMesh& mesh, const MixedEnc
 void run_sized(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
                double load_seconds) {
   // The settings from the options.
-  const SwingWrapperEncodeSettings settings = swingwrapper_settings(args);
+  const SwingWrapperEncodeSettings settings = swingwrapper_settings(encode_request_of(args));
   // Encode at --size in the chosen mode.
   const Stopwatch watch;
   ProgressLine line(!args.json);
@@ -426,7 +419,7 @@ void run_sized(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch&
 void run_at_length(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch& total,
                    double load_seconds) {
   // The settings from the options.
-  const SwingWrapperEncodeSettings settings = swingwrapper_settings(args);
+  const SwingWrapperEncodeSettings settings = swingwrapper_settings(encode_request_of(args));
   // Encode at --length.
   const Stopwatch watch;
   ProgressLine line(!args.json);

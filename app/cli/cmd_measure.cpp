@@ -26,12 +26,6 @@ struct MeasureArgs {
   uint32_t threads = 0;
 };
 
-nlohmann::json stats_json(const DistanceStats& s) {
-  return {{"mean", s.mean},         {"rms", s.rms},         {"max", s.max},
-          {"mean_pct", s.mean_pct}, {"rms_pct", s.rms_pct}, {"max_pct", s.max_pct},
-          {"samples", s.samples}};
-}
-
 void print_table(const MeasureArgs& args, const IndexedMesh& ref, const IndexedMesh& test,
                  const SurfaceDistance& d, double load_seconds) {
   std::printf("reference  %s (%zu triangles)\n", args.ref_path.c_str(), ref.num_triangles());
@@ -81,18 +75,9 @@ void run_measure(const MeasureArgs& args) {
 
   // Report.
   if (!args.json) return print_table(args, *ref, *test, *d, load_seconds);
-  const double measure_seconds =
-      d->timings.build_seconds + d->timings.forward_seconds + d->timings.backward_seconds;
-  print_json({{"forward", stats_json(d->forward)},
-              {"backward", stats_json(d->backward)},
-              {"symmetric", stats_json(d->symmetric)},
-              {"diagonal", d->diagonal},
-              {"timings",
-               {{"load_seconds", load_seconds},
-                {"build_seconds", d->timings.build_seconds},
-                {"forward_seconds", d->timings.forward_seconds},
-                {"backward_seconds", d->timings.backward_seconds},
-                {"measure_seconds", measure_seconds}}}});
+  nlohmann::json j = distance_json(*d);
+  j["timings"]["load_seconds"] = load_seconds;
+  print_json(j);
 }
 
 void setup_measure(CLI::App& app) {
