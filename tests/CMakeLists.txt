@@ -54,6 +54,11 @@ if(SWW_BUILD_WEB)
            COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/decoder.test.mjs")
   set_tests_properties(web.WasmDecoderMatchesNative PROPERTIES TIMEOUT 900 COST 1000
     ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_DECODE_DUMP=$<TARGET_FILE:sww_decode_dump>;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CORPUS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/fuzz_decode_swg;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets;SWW_MODELS_DEFAULT=${SWW_MODELS_DIR}")
+  # The npm package packed, installed offline into an empty folder and imported by name.
+  add_test(NAME web.PackageInstallsAndDecodes
+           COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/package.test.mjs")
+  set_tests_properties(web.PackageInstallsAndDecodes PROPERTIES TIMEOUT 300 COST 300
+    ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_WEB_PACKAGE=${CMAKE_BINARY_DIR}/web/package;SWW_DECODE_DUMP=$<TARGET_FILE:sww_decode_dump>;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CORPUS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/fuzz_decode_swg;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets")
   # The browser demo (web/demo) in headless Chromium, when Chromium is installed; the
   # screenshots go to <build>/web/screenshots.
   find_program(SWW_CHROMIUM NAMES chromium chromium-browser)
@@ -62,6 +67,6 @@ if(SWW_BUILD_WEB)
     add_test(NAME web.DemoStreamsInChromium
              COMMAND ${SWW_NODE} --test "${CMAKE_SOURCE_DIR}/web/test/demo.test.mjs")
     set_tests_properties(web.DemoStreamsInChromium PROPERTIES TIMEOUT 600 COST 500
-      ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CHROMIUM=${SWW_CHROMIUM};SWW_PYTHON=${SWW_PYTHON};SWW_DEMO_OUT=${CMAKE_BINARY_DIR}/web/screenshots;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets;SWW_DEMO_MODEL=/usr/share/glmark2/models/bunny.obj")
+      ENVIRONMENT "SWW_WEB_DIST=${SWW_WEB_DIST};SWW_WEB_PACKAGE=${CMAKE_BINARY_DIR}/web/package;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CHROMIUM=${SWW_CHROMIUM};SWW_PYTHON=${SWW_PYTHON};SWW_DEMO_OUT=${CMAKE_BINARY_DIR}/web/screenshots;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets;SWW_DEMO_MODEL=/usr/share/glmark2/models/bunny.obj")
   endif()
 endif()

@@ -12,7 +12,7 @@
 // would detach any view into it.
 import createSwingWrapperModule from './swingwrapper_decoder.mjs';
 
-const kModes = ['', 'lossless', 'swingwrapper'];
+const kModes = ['', 'lossless', 'swingwrapper', 'parts'];
 const kSharpen = { auto: 0, on: 1, off: 2 };
 // Face labels (Decoder.labels()): the clers symbol of each triangle, then two labels of the
 // decoder's own: a component's first triangle, and a part of a triangle the sharpener split.
@@ -103,10 +103,11 @@ export class Decoder {
   get vertexCount() { return this._h ? this._m._sww_decoder_num_vertices(this._h) : 0; }
   get triangleCount() { return this._h ? this._m._sww_decoder_num_triangles(this._h) : 0; }
 
-  // Vertex positions as 32-bit floats (x, y, z per vertex), the form WebGL takes.
-  positions() { return Float32Array.from(this._positionsView()); }
+  // Vertex positions as 32-bit floats (x, y, z per vertex), the form WebGL takes, from vertex
+  // `first` on (while streaming, vertices already decoded keep their positions until done).
+  positions(first = 0) { return Float32Array.from(this._positionsView().subarray(3 * first)); }
   // Vertex positions exactly as decoded (doubles), bit for bit the native decoder's.
-  positions64() { return this._positionsView().slice(); }
+  positions64(first = 0) { return this._positionsView().slice(3 * first); }
   // The decoder's positions in the module's memory: valid until its next call.
   _positionsView() {
     this._check();
