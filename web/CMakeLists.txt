@@ -71,16 +71,19 @@ add_custom_command(OUTPUT "${dist}/swingwrapper.js"
 add_custom_target(swingwrapper_js ALL DEPENDS "${dist}/swingwrapper.js")
 
 # The npm package `swingwrapper` in <build>/web/package (`npm pack` there): the module, the
-# wasm, its TypeScript declarations, a README and package.json at the project's version (SWW_VERSION, from the top-level project()).
+# wasm, the three.js loader (swingwrapper/three), their TypeScript declarations, a README and
+# package.json at the project's version (SWW_VERSION, from the top-level project()).
 set(SWW_VERSION "0.0.0" CACHE STRING "The npm package's version (the top-level build sets it)")
 set(package "${CMAKE_CURRENT_BINARY_DIR}/package")
 configure_file(package/package.json.in "${package}/package.json" @ONLY)
-set(package_sources src/swingwrapper.js src/swingwrapper.d.ts package/README.md ../LICENSE)
+set(package_sources src/swingwrapper.js src/swingwrapper.d.ts src/three.js src/three.d.ts
+  package/README.md ../LICENSE)
 list(TRANSFORM package_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 add_custom_target(swingwrapper_package ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${package_sources}
           "${dist}/swingwrapper_decoder.mjs" "${dist}/swingwrapper_decoder.wasm" "${package}/"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different
+          "${CMAKE_CURRENT_SOURCE_DIR}/src/three.js" "${CMAKE_CURRENT_SOURCE_DIR}/src/three.d.ts"
           "${CMAKE_CURRENT_SOURCE_DIR}/src/swingwrapper.d.ts" "${dist}/"
   DEPENDS swingwrapper_decoder ${package_sources}
   COMMENT "npm package in ${package}")

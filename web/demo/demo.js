@@ -1,26 +1,24 @@
 // The streaming demo: reads a .swg through a ReadableStream (fetch() or a dropped file), at a
-// chosen bandwidth, feeds the WebAssembly decoder as bytes arrive and draws the triangles
-// complete so far with three.js. The geometry is unindexed (three vertices per triangle), so
-// that each triangle can carry its clers label's colour; its buffers double when full and the
-// draw range says how much is in use.
-//
-// While streaming, vertices already decoded keep their positions, so each step only appends
-// triangles. Once the file is done the decoder's last steps (lift, sharpening) move vertices
-// and rewrite triangles: then everything is read again from 0.
+// chosen bandwidth, and hands it to the package's three.js loader (swingwrapper/three,
+// SWGLoader.parseStream), which decodes it as the bytes arrive: each partial geometry it gives
+// is drawn at once, then the final one once the decoder's last steps (lift, sharpening) are
+// done. Coloured by clers label, each triangle takes its label's colour: the indexed geometry is
+// drawn unindexed then, three vertices per triangle.
 //
 // URL parameters: file (the .swg to stream, default /models/bunny.swg), rate (bytes per second,
 // 0 for unlimited, default 4000), stop (a fraction: stop reading there), labels=1 (colour by
 // clers label), box=X0,Y0,Z0,X1,Y1,Z1 (bounds to frame from the start).
 //
 // Sets <body data-state> to loading, then done, stopped (after ?stop=) or error, and the
-// document title to match, once the last frame is drawn.
+// document title to match, once the last frame is drawn; <body data-partials> lists the
+// triangle counts of the partial geometries drawn, data-triangles the final count.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { createDecoder, LABELS } from '/dist/swingwrapper.js';
+import { LABELS, SWGLoader } from 'swingwrapper/three';
 
 // Bandwidth steps of the slider, bytes per second; the last one is unlimited.
 const kRates = [250, 500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 128000, 256000, 1000000, Infinity];
-// Feeds per second when throttled: small enough steps that growth looks smooth.
+// Pieces per second when throttled: small enough steps that growth looks smooth.
 const kStepsPerSecond = 30;
 // The desktop viewer's clers colours (app/viewer/palette.cpp), then the decoder's own labels:
 // a component's first triangle, and the parts of a triangle that sharpening split.
@@ -29,7 +27,6 @@ const kLabelColors = {
   S: [180, 70, 220], M: [20, 220, 220], first: [240, 240, 240], split: [150, 150, 150],
 };
 const kPlainColor = [200, 196, 188];
-const kLegend = { C: 'C', L: 'L', E: 'E', R: 'R', S: 'S', M: 'M', first: 'first', split: 'split' };
 
 const params = new URLSearchParams(location.search);
 const ui = {
@@ -66,7 +63,9 @@ let userMovedCamera = false;
 controls.addEventListener('start', () => { userMovedCamera = true; });
 
 // flatShading takes face normals from screen-space derivatives: no normal attribute needed.
-const material = new THREE.MeshLambertMaterial({ vertexColors: true, flatShading: true, side: THREE.DoubleSide });
+const plainMaterial = new THREE.MeshLambertMaterial({ flatShading: true, side: THREE.DoubleSide });
+plainMaterial.color.setRGB(kPlainColor[0] / 255, kPlainColor[1] / 255, kPlainColor[2] / 255, THREE.SRGBColorSpace);
+const labelMaterial = new THREE.MeshLambertMaterial({ vertexColors: true, flatShading: true, side: THREE.DoubleSide });
 
 window.addEventListener('resize', () => {
   camera.aspect = window.innerWidth / window.innerHeight;
@@ -85,106 +84,91 @@ function nextFrame() {
   return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
 }
 
-// ---- the growing mesh --------------------------------------------------------------------
-
-const corner = new THREE.Vector3();
-
-// Triangles as three.js draws them: 9 floats of position and 9 of colour per triangle.
-class StreamMesh {
-  constructor() {
-    this.capacity = 0;
-    this.count = 0;
-    this.labels = new Uint8Array(0);
-    this.mesh = null;
-    this.box = new THREE.Box3();
-  }
-
-  reset() {
-    if (this.mesh) {
-      scene.remove(this.mesh);
-      this.mesh.geometry.dispose();
-    }
-    this.mesh = null;
-    this.capacity = 0;
-    this.count = 0;
-    this.labels = new Uint8Array(0);
-    this.box.makeEmpty();
-  }
-
-  // New buffers of at least `triangles` (doubling), holding what the old ones held.
-  reserve(triangles) {
-    if (triangles <= this.capacity) return;
-    let capacity = Math.max(1024, this.capacity);
-    while (capacity < triangles) capacity *= 2;
-    const geometry = new THREE.BufferGeometry();
-    const position = new THREE.BufferAttribute(new Float32Array(9 * capacity), 3);
-    const color = new THREE.BufferAttribute(new Float32Array(9 * capacity), 3);
-    const labels = new Uint8Array(capacity);
-    if (this.mesh) {
-      position.array.set(this.mesh.geometry.attributes.position.array.subarray(0, 9 * this.count));
-      color.array.set(this.mesh.geometry.attributes.color.array.subarray(0, 9 * this.count));
-      labels.set(this.labels.subarray(0, this.count));
-      scene.remove(this.mesh);
-      this.mesh.geometry.dispose();
-    }
-    geometry.setAttribute('position', position);
-    geometry.setAttribute('color', color);
-    geometry.setDrawRange(0, 3 * this.count);
-    this.mesh = new THREE.Mesh(geometry, material);
-    this.mesh.frustumCulled = false;
-    scene.add(this.mesh);
-    this.capacity = capacity;
-    this.labels = labels;
-  }
-
-  // Writes triangles from `first` on: `indices` into `positions`, with their labels (may be
-  // shorter than the triangles, or empty).
-  write(first, positions, indices, labels, colorByLabel) {
-    const added = indices.length / 3;
-    this.reserve(first + added);
-    const geometry = this.mesh.geometry;
-    const pos = geometry.attributes.position, col = geometry.attributes.color;
-    for (let t = 0; t < added; ++t) {
-      for (let k = 0; k < 3; ++k) {
-        const v = indices[3 * t + k], o = 9 * (first + t) + 3 * k;
-        pos.array[o] = positions[3 * v];
-        pos.array[o + 1] = positions[3 * v + 1];
-        pos.array[o + 2] = positions[3 * v + 2];
-        this.box.expandByPoint(corner.fromArray(pos.array, o));
-      }
-      this.labels[first + t] = t < labels.length ? labels[t] : 255;
-    }
-    this.count = first + added;
-    this.paint(first, this.count, colorByLabel);
-    pos.clearUpdateRanges();
-    pos.addUpdateRange(9 * first, 9 * added);
-    pos.needsUpdate = true;
-    geometry.setDrawRange(0, 3 * this.count);
-  }
-
-  // Colours triangles [from, to): their label's hue, or one plain colour.
-  paint(from, to, colorByLabel) {
-    if (!this.mesh || to <= from) return;
-    const col = this.mesh.geometry.attributes.color;
-    for (let t = from; t < to; ++t) {
-      const name = LABELS[this.labels[t]];
-      const c = colorByLabel && name ? linearColors[name] : linearColors.plain;
-      for (let k = 0; k < 3; ++k) col.array.set(c, 9 * t + 3 * k);
-    }
-    col.clearUpdateRanges();
-    col.addUpdateRange(9 * from, 9 * (to - from));
-    col.needsUpdate = true;
-  }
-}
+// ---- the mesh on screen -------------------------------------------------------------------
 
 // Colours as the shader takes them (three.js works in linear RGB, the palette is sRGB).
-const linearColors = {};
-for (const [name, rgb] of Object.entries({ ...kLabelColors, plain: kPlainColor })) {
+const linearColors = [];
+for (const name of LABELS) {
+  const rgb = kLabelColors[name] ?? kPlainColor;
   const c = new THREE.Color().setRGB(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255, THREE.SRGBColorSpace);
-  linearColors[name] = [c.r, c.g, c.b];
+  linearColors.push([c.r, c.g, c.b]);
+}
+const plainLinear = new THREE.Color().setRGB(kPlainColor[0] / 255, kPlainColor[1] / 255, kPlainColor[2] / 255, THREE.SRGBColorSpace);
+
+// The loader's geometry (indexed; its draw range says how much is in use) and, coloured by
+// label, the same triangles unindexed with one colour each.
+const shown = {
+  geometry: null,  // the loader's
+  mesh: new THREE.Mesh(new THREE.BufferGeometry(), plainMaterial),
+  coloured: null,  // the unindexed copy, while labels are on
+  triangles: 0,
+};
+shown.mesh.frustumCulled = false;
+scene.add(shown.mesh);
+
+// The triangles in use of `geometry`, unindexed, each in its label's colour.
+function labelled(geometry, triangles) {
+  const p = geometry.attributes.position.array, index = geometry.index.array;
+  const labels = geometry.userData.labels ?? new Uint8Array(0);
+  const pos = new Float32Array(9 * triangles), col = new Float32Array(9 * triangles);
+  for (let t = 0; t < triangles; ++t) {
+    const c = t < labels.length && linearColors[labels[t]] ? linearColors[labels[t]] : [plainLinear.r, plainLinear.g, plainLinear.b];
+    for (let k = 0; k < 3; ++k) {
+      const v = index[3 * t + k];
+      pos.set(p.subarray(3 * v, 3 * v + 3), 9 * t + 3 * k);
+      col.set(c, 9 * t + 3 * k);
+    }
+  }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  g.setAttribute('color', new THREE.BufferAttribute(col, 3));
+  return g;
 }
 
-const streamMesh = new StreamMesh();
+function triangleCount(geometry) {
+  const drawn = geometry.drawRange.count;
+  return Math.min(geometry.index.count, Number.isFinite(drawn) ? drawn : Infinity) / 3;
+}
+
+// Draws `geometry` (a partial or the final one from the loader).
+function show(geometry) {
+  shown.geometry = geometry;
+  shown.triangles = triangleCount(geometry);
+  redraw();
+}
+
+function redraw() {
+  if (shown.coloured) shown.coloured.dispose();
+  shown.coloured = null;
+  if (!shown.geometry) {
+    shown.mesh.geometry = new THREE.BufferGeometry();
+    return;
+  }
+  if (ui.labels.checked) {
+    shown.coloured = labelled(shown.geometry, shown.triangles);
+    shown.mesh.geometry = shown.coloured;
+    shown.mesh.material = labelMaterial;
+  } else {
+    shown.mesh.geometry = shown.geometry;
+    shown.mesh.material = plainMaterial;
+  }
+}
+
+function clearShown() {
+  shown.geometry = null;
+  shown.triangles = 0;
+  redraw();
+}
+
+// The bounds of what is on screen (the loader sets a partial geometry's; the final one's are
+// computed here).
+function shownBox() {
+  const g = shown.geometry;
+  if (!g) return new THREE.Box3();
+  if (!g.boundingBox) g.computeBoundingBox();
+  return g.boundingBox.clone();
+}
+
 const fittedBox = new THREE.Box3();
 // ?box=X0,Y0,Z0,X1,Y1,Z1: bounds to frame from the start (the whole model's, when known), so
 // that the camera stays still while the model fills them.
@@ -200,7 +184,7 @@ function boxFromParam(value) {
 // streaming the framing only grows (so the model does not jump as it fills in); `exact` fits
 // it again.
 function fitCamera(exact) {
-  const box = streamMesh.box.clone().union(givenBox);
+  const box = shownBox().union(givenBox);
   if (box.isEmpty() || userMovedCamera) return;
   if (!exact && fittedBox.containsBox(box)) return;
   fittedBox.copy(exact ? box : fittedBox.union(box));
@@ -223,7 +207,7 @@ let rate = rateFromParam(params.get('rate'));
 const stopFraction = params.has('stop') ? Number(params.get('stop')) : 1;
 ui.labels.checked = params.get('labels') === '1';
 let load = null;  // the load in progress: { cancelled }
-let lossless = false;  // the file on screen is lossless (no labels)
+const loader = new SWGLoader().setSharpen('auto');
 
 // ?rate=BYTES_PER_S; absent: 4 kB/s; 0, 'unlimited' or anything not a positive number: unlimited.
 function rateFromParam(value) {
@@ -255,126 +239,125 @@ function showError(message) {
   ui.error.textContent = message;
 }
 
+// `source` (a ReadableStream of bytes) at the current rate, in pieces, ending at the stop
+// fraction (then stats.stopped) or when another load starts.
+function throttled(source, stats, me) {
+  const reader = source.getReader();
+  let value = null, at = 0;
+  return new ReadableStream({
+    async pull(controller) {
+      for (;;) {
+        if (me.cancelled) return controller.close();
+        if (value == null || at === value.length) {
+          const next = await reader.read();
+          if (next.done) return controller.close();
+          value = next.value;
+          at = 0;
+          continue;
+        }
+        const total = stats.total || stats.size || Infinity;
+        const stopAt = stopFraction < 1 ? Math.floor(stopFraction * total) : Infinity;
+        const step = rate === Infinity ? value.length : Math.max(1, Math.ceil(rate / kStepsPerSecond));
+        const size = Math.min(value.length - at, step, Math.max(0, stopAt - stats.bytes));
+        if (size === 0) {
+          stats.stopped = true;
+          reader.cancel().catch(() => {});
+          return controller.close();
+        }
+        if (rate !== Infinity) {
+          // Each piece takes its share of time at the current rate (the slider may move).
+          const wait = stats.due - performance.now();
+          if (wait > 0) await sleep(wait);
+          stats.due = Math.max(stats.due, performance.now()) + 1000 * size / rate;
+        } else {
+          await sleep(0);
+        }
+        stats.bytes += size;
+        controller.enqueue(value.subarray(at, at + size));
+        at += size;
+        return undefined;
+      }
+    },
+    cancel() { return reader.cancel(); },
+  });
+}
+
 // Streams `stream` (a ReadableStream of bytes) named `name`, of `size` bytes if known.
 async function run(stream, name, size) {
   if (load) load.cancelled = true;
   const me = { cancelled: false };
   load = me;
-  streamMesh.reset();
+  clearShown();
   fittedBox.makeEmpty();
   userMovedCamera = false;
   fitCamera(true);
   showError('');
   setState('loading', `loading ${name}`);
+  delete document.body.dataset.triangles;
+  document.body.dataset.partials = '';
 
-  const dec = await createDecoder({ sharpen: 'auto' });
-  const reader = stream.getReader();
-  const stats = { name, bytes: 0, size, start: performance.now(), due: 0, decodeMs: 0 };
+  const stats = { name, bytes: 0, size, total: 0, start: performance.now(), due: 0, mode: '', stopped: false, partials: [] };
+  let lastShown = 0;
   let outcome = 'done';
   try {
-    outcome = await pump(reader, dec, stats, me);
+    const geometry = await loader.parseStream(throttled(stream, stats, me), {
+      total: size,
+      onProgress: ({ total }) => { stats.total = total; },
+      onPartial: (partial) => {
+        if (me.cancelled) return;
+        show(partial);
+        fitCamera(false);
+        stats.mode = partial.userData.mode;
+        stats.partials.push(shown.triangles);
+        const now = performance.now();
+        if (now - lastShown > 100) {
+          showProgress(stats, 'loading');
+          lastShown = now;
+        }
+      },
+    });
+    if (me.cancelled) return;
+    show(geometry);
+    fitCamera(true);
+    stats.mode = geometry.userData.mode;
+    document.body.dataset.triangles = String(shown.triangles);
   } catch (e) {
-    showError(`${name}: ${e.message ?? e}`);
-    outcome = 'error';
-  } finally {
-    reader.cancel().catch(() => {});
+    if (me.cancelled) return;
+    if (stats.stopped && e.code === 'truncated') {
+      outcome = 'stopped';
+    } else {
+      showError(`${name}: ${e.message ?? e}`);
+      outcome = 'error';
+    }
   }
-  if (me.cancelled) {
-    dec.dispose();
-    return;
-  }
-  if (outcome === 'done' && !dec.done && dec.error == null) {
-    showError(`${name}: the stream ended after ${dec.bytesReceived} of ${dec.totalBytes} bytes`);
-    outcome = 'error';
-  }
-  if (dec.error != null) {
-    showError(`${name}: ${dec.error}`);
-    outcome = 'error';
-  }
-  showProgress(dec, stats, outcome);
-  dec.dispose();
+  document.body.dataset.partials = stats.partials.join(',');
+  showProgress(stats, outcome);
   await nextFrame();
-  if (!me.cancelled) setState(outcome, `${outcome}, ${streamMesh.count} triangles`);
+  if (!me.cancelled) setState(outcome, `${outcome}, ${shown.triangles} triangles`);
 }
 
-// Reads, throttles and feeds until the stream ends, the stop fraction is reached, the decoder
-// fails or another load starts. Returns 'done' or 'stopped'.
-async function pump(reader, dec, stats, me) {
-  let lastShown = 0;
-  for (;;) {
-    const { value, done } = await reader.read();
-    if (done || me.cancelled) return 'done';
-    for (let at = 0; at < value.length;) {
-      if (me.cancelled) return 'done';
-      const total = dec.totalBytes || stats.size || Infinity;
-      const stopAt = stopFraction < 1 ? Math.floor(stopFraction * total) : Infinity;
-      const step = rate === Infinity ? value.length : Math.max(1, Math.ceil(rate / kStepsPerSecond));
-      const size = Math.min(value.length - at, step, Math.max(0, stopAt - stats.bytes));
-      if (size === 0) return 'stopped';
-      if (rate !== Infinity) {
-        // Each piece takes its share of time at the current rate (the slider may move).
-        const wait = stats.due - performance.now();
-        if (wait > 0) await sleep(wait);
-        if (me.cancelled) return 'done';
-        stats.due = Math.max(stats.due, performance.now()) + 1000 * size / rate;
-      }
-      feed(dec, value.subarray(at, at + size), stats);
-      at += size;
-      if (dec.error != null) return 'done';
-      const now = performance.now();
-      if (now - lastShown > 100) {
-        showProgress(dec, stats, 'loading');
-        lastShown = now;
-      }
-      if (rate === Infinity) await sleep(0);
-    }
-  }
-}
-
-// Feeds one piece and draws what it completed (everything again once the file is done).
-function feed(dec, bytes, stats) {
-  const t0 = performance.now();
-  const before = streamMesh.count;
-  dec.feed(bytes);
-  stats.bytes += bytes.length;
-  if (dec.error == null) {
-    if (dec.done) {
-      const positions = dec.positions(), indices = dec.indices(0), labels = dec.labels(0);
-      streamMesh.count = 0;
-      streamMesh.box.makeEmpty();
-      streamMesh.write(0, positions, indices, labels, ui.labels.checked);
-      fitCamera(true);
-    } else if (dec.triangleCount > before) {
-      streamMesh.write(before, dec.positions(), dec.indices(before), dec.labels(before), ui.labels.checked);
-      fitCamera(false);
-    }
-  }
-  stats.decodeMs += performance.now() - t0;
-}
-
-function showProgress(dec, stats, outcome) {
-  const total = dec.totalBytes || stats.size;
+function showProgress(stats, outcome) {
+  const total = stats.total || stats.size;
   const seconds = (performance.now() - stats.start) / 1000;
-  const expected = dec.expectedTriangles ? ` of ${dec.expectedTriangles}` : '';
-  const mode = dec.mode ? ` (${dec.mode})` : '';
+  const mode = stats.mode ? ` (${stats.mode})` : '';
   ui.progress.textContent =
     `${stats.name}${mode}: ${formatBytes(stats.bytes)} / ${total ? formatBytes(total) : '?'}, ` +
-    `${streamMesh.count}${expected} triangles, ${(stats.bytes / 1000 / Math.max(seconds, 1e-3)).toFixed(1)} kB/s, ` +
-    `decode ${stats.decodeMs.toFixed(1)} ms` + (outcome === 'loading' ? '' : `, ${outcome}`);
-  lossless = dec.mode === 'lossless';
-  showLegend();
+    `${shown.triangles} triangles, ${(stats.bytes / 1000 / Math.max(seconds, 1e-3)).toFixed(1)} kB/s` +
+    (outcome === 'loading' ? '' : `, ${outcome}`);
+  showLegend(stats.mode);
 }
 
-function showLegend() {
+function showLegend(mode) {
   ui.legend.textContent = '';
   if (!ui.labels.checked) return;
-  if (lossless) {
+  if (mode === 'lossless') {
     ui.legend.textContent = 'lossless files carry no labels';
     return;
   }
+  const labels = shown.geometry?.userData.labels ?? new Uint8Array(0);
   const counts = new Map();
-  for (let t = 0; t < streamMesh.count; ++t) {
-    const name = LABELS[streamMesh.labels[t]];
+  for (let t = 0; t < Math.min(shown.triangles, labels.length); ++t) {
+    const name = LABELS[labels[t]];
     if (name) counts.set(name, (counts.get(name) ?? 0) + 1);
   }
   for (const [name, rgb] of Object.entries(kLabelColors)) {
@@ -382,7 +365,7 @@ function showLegend() {
     const span = document.createElement('span');
     const swatch = document.createElement('i');
     swatch.style.background = `rgb(${rgb.join(',')})`;
-    span.append(swatch, `${kLegend[name]} ${counts.get(name)}`);
+    span.append(swatch, `${name} ${counts.get(name)}`);
     ui.legend.append(span);
   }
 }
@@ -416,8 +399,8 @@ ui.rate.addEventListener('input', () => { rate = kRates[Number(ui.rate.value)]; 
 showRate();
 
 ui.labels.addEventListener('change', () => {
-  streamMesh.paint(0, streamMesh.count, ui.labels.checked);
-  showLegend();
+  redraw();
+  showLegend(shown.geometry?.userData.mode);
 });
 
 ui.file.addEventListener('change', () => {

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Serves the web demo (web/demo) on 127.0.0.1: / is the page, /node_modules/ web/node_modules
-(three.js), /dist/ the built decoder (<build>/web/dist), /models/ a folder of .swg files.
+(three.js), /dist/ the built decoder and loader (<build>/web/dist, or the npm package's folder,
+as built in <build>/web/package or installed), /models/ a folder of .swg files.
 
 Usage: serve.py DIST_DIR MODELS_DIR [PORT]   (PORT 0 or absent: a free one)
 Prints "serving http://127.0.0.1:PORT/" on its first line, then logs requests to stderr.

@@ -1,6 +1,9 @@
-// The browser demo (web/demo) end to end: serve.py serves it with the built decoder and an
-// encoded model, headless Chromium (WebGL on SwiftShader) loads it once to the end and once
-// stopped half-way through the file. Both pages must reach their final state without an error
+// The browser demo (web/demo) end to end: the npm package (<build>/web/package) is packed and
+// installed offline into an empty folder, serve.py serves the demo with that installed package
+// as /dist/ (the page imports swingwrapper/three through its import map) and an encoded model,
+// and headless Chromium (WebGL on SwiftShader) loads it once to the end and once stopped
+// half-way through the file. The loader's partial geometries must grow while the bytes arrive
+// and the final one hold the native decoder's triangles. Both pages must reach their final state without an error
 // on the page, and their screenshots must show the model: the whole one covering a good part
 // of the centre, the half one clearly less but not nothing. The screenshots stay in
 // SWW_DEMO_OUT (docs/web-demo.png and docs/web-demo-half.png are copies).
@@ -10,7 +13,7 @@
 // machine is, and the screenshot is taken when the budget is used up.
 import assert from 'node:assert/strict';
 import { execFile, spawn } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -28,6 +31,7 @@ function required(name) {
 }
 
 const dist = required('SWW_WEB_DIST');
+const packageDir = required('SWW_WEB_PACKAGE');
 const cli = required('SWW_CLI');
 const chromium = required('SWW_CHROMIUM');
 const python = required('SWW_PYTHON');
@@ -44,6 +48,19 @@ const kRate = 8000;
 
 const scratch = mkdtempSync(path.join(tmpdir(), 'sww-demo-'));
 let server = null, baseUrl = '';
+let nativeTriangles = 0;
+
+// `npm pack` of the package, installed into an empty folder without the network: the folder
+// of the installed package.
+async function installPackage() {
+  const { stdout } = await run('npm', ['pack', '--json', '--pack-destination', scratch], { cwd: packageDir });
+  const tarball = path.join(scratch, JSON.parse(stdout)[0].filename);
+  const consumer = path.join(scratch, 'consumer');
+  mkdirSync(consumer);
+  writeFileSync(path.join(consumer, 'package.json'), JSON.stringify({ name: 'consumer', private: true }));
+  await run('npm', ['install', tarball, '--offline', '--no-audit', '--no-fund', '--ignore-scripts'], { cwd: consumer });
+  return path.join(consumer, 'node_modules/swingwrapper');
+}
 
 // Both pages frame the whole model's bounds from the start, so that their screenshots show the
 // model at the same scale.
@@ -69,9 +86,12 @@ before(async () => {
   const models = path.join(scratch, 'models');
   mkdirSync(models);
   await run(cli, ['encode', model, '-o', path.join(models, 'bunny.swg'), '--size', '4000']);
+  const decoded = await run(cli, ['decode', path.join(models, 'bunny.swg'), '-o', path.join(scratch, 'bunny.ply'), '--json']);
+  nativeTriangles = JSON.parse(decoded.stdout).triangles;
   await pageQueries();
+  const installed = await installPackage();
   mkdirSync(outDir, { recursive: true });
-  server = spawn(python, [path.join(web, 'demo/serve.py'), dist, models, '0'], { stdio: ['ignore', 'pipe', 'ignore'] });
+  server = spawn(python, [path.join(web, 'demo/serve.py'), installed, models, '0'], { stdio: ['ignore', 'pipe', 'ignore'] });
   baseUrl = await new Promise((resolve, reject) => {
     let text = '';
     server.stdout.on('data', (chunk) => {
@@ -128,7 +148,10 @@ function finalState(dom) {
   const state = /<body[^>]*data-state="([a-z]+)"/.exec(dom)?.[1];
   const error = /<div id="error">([^<]*)<\/div>/.exec(dom)?.[1];
   const progress = /<div id="progress">([^<]*)<\/div>/.exec(dom)?.[1];
-  return { state, error, progress };
+  const body = /<body[^>]*>/.exec(dom)?.[0] ?? '';
+  const partials = (/data-partials="([0-9,]*)"/.exec(body)?.[1] ?? '').split(',').filter(Boolean).map(Number);
+  const triangles = Number(/data-triangles="([0-9]+)"/.exec(body)?.[1] ?? NaN);
+  return { state, error, progress, partials, triangles };
 }
 
 
@@ -137,6 +160,14 @@ test('the page decodes the whole stream and ends in state done', async () => {
   assert.equal(got.error, '', `the page shows an error: ${got.error}`);
   assert.equal(got.state, 'done', `final state (progress: ${got.progress})`);
   assert.match(got.progress, /triangles/);
+  // The loader's progressive callback: the model grew while the bytes arrived, then the final
+  // geometry has the native decoder's triangles.
+  console.log(`partial triangle counts: ${got.partials.join(' ')}; final ${got.triangles}, native ${nativeTriangles}`);
+  assert.ok(got.partials.length >= 5, `only ${got.partials.length} partial geometries: ${got.partials}`);
+  for (let i = 1; i < got.partials.length; ++i) {
+    assert.ok(got.partials[i] > got.partials[i - 1], `partial counts fell: ${got.partials}`);
+  }
+  assert.equal(got.triangles, nativeTriangles, 'the final geometry\'s triangles');
 });
 
 test('the page stops half-way with ?stop=0.5', async () => {
