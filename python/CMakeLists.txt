@@ -18,5 +18,5 @@ if(SWW_BUILD_TESTS)
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    "${CMAKE_CURRENT_SOURCE_DIR}/tests")
   set_tests_properties(python.Module PROPERTIES TIMEOUT 600 COST 200
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_DECODE_DUMP=$<$<TARGET_EXISTS:sww_decode_dump>:$<TARGET_FILE:sww_decode_dump>>;SWW_CORPUS_DIR=${CMAKE_SOURCE_DIR}/tests/fuzz_corpus/fuzz_decode_swg;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SWW_CLI=$<TARGET_FILE:swingwrapper>;SWW_CORPUS_DIR=${CMAKE_SOURCE_DIR}/tests/fuzz_corpus/fuzz_decode_swg;SWW_ASSETS_DIR=${CMAKE_SOURCE_DIR}/assets")
 endif()
