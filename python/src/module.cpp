@@ -89,10 +89,12 @@ void warn(const MeshReport& report, const std::string& prefix) {
   }
 }
 
-// Validates arrays as the readers validate a file's mesh (mesh_validate.h).
-IndexedMesh validated(IndexedMesh mesh, bool repair) {
+// Validates arrays as the readers validate a file's mesh (mesh_validate.h); `weld` joins
+// vertices at one position, as load_mesh() does by default.
+IndexedMesh validated(IndexedMesh mesh, bool repair, bool weld) {
   ValidateOptions options;
   options.repair = repair;
+  options.weld = weld;
   MeshReport report;
   Result<IndexedMesh> r = [&] {
     py::gil_scoped_release release;
@@ -121,9 +123,10 @@ py::object json_to_python(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
-IndexedMesh load_checked(const std::string& path, bool repair) {
+IndexedMesh load_checked(const std::string& path, bool repair, bool weld) {
   LoadOptions options;
   options.repair = repair;
+  options.weld = weld;
   MeshReport report;
   Result<IndexedMesh> r = [&] {
     py::gil_scoped_release release;
@@ -134,25 +137,26 @@ IndexedMesh load_checked(const std::string& path, bool repair) {
   return mesh;
 }
 
-py::tuple load(const std::string& path, bool repair) {
-  return arrays_of(load_checked(path, repair));
+py::tuple load(const std::string& path, bool repair, bool weld) {
+  return arrays_of(load_checked(path, repair, weld));
 }
 
 // A mesh argument of measure(): a path, or a (vertices, faces) pair.
-IndexedMesh mesh_argument(const py::handle& object, bool repair) {
+IndexedMesh mesh_argument(const py::handle& object, bool repair, bool weld) {
   if (py::isinstance<py::str>(object) || py::hasattr(object, "__fspath__")) {
-    return load_checked(py::str(py::module_::import("os").attr("fspath")(object)), repair);
+    return load_checked(py::str(py::module_::import("os").attr("fspath")(object)), repair, weld);
   }
   py::sequence pair = py::reinterpret_borrow<py::sequence>(object);
   if (!py::isinstance<py::sequence>(object) || py::len(pair) != 2) {
     throw py::value_error("expected a path or a (vertices, faces) pair");
   }
-  return validated(mesh_of(pair[0], pair[1]), repair);
+  return validated(mesh_of(pair[0], pair[1]), repair, weld);
 }
 
 // The options of encode() past the named ones, as `swingwrapper encode` spells them with '_'
 // for '-'.
-void apply_option(const std::string& key, const py::handle& value, EncodeRequest* r, bool* repair) {
+void apply_option(const std::string& key, const py::handle& value, EncodeRequest* r, bool* repair,
+                  bool* weld) {
   if (key == "qbits") {
     r->quantization_bits = py::cast<int>(value);
   } else if (key == "snap") {
@@ -191,6 +195,8 @@ void apply_option(const std::string& key, const py::handle& value, EncodeRequest
     r->adapt.match_angle_step = name == "matched";
   } else if (key == "repair") {
     *repair = py::cast<bool>(value);
+  } else if (key == "weld") {
+    *weld = py::cast<bool>(value);
   } else {
     throw py::type_error("encode() got an unexpected keyword argument '" + key + "'");
   }
@@ -200,7 +206,7 @@ py::bytes encode(const py::handle& vertices, const py::handle& faces, const py::
                  const py::object& length, bool lossless, const std::string& mode,
                  const py::kwargs& options) {
   EncodeRequest request;
-  bool repair = false;
+  bool repair = false, weld = false;
   if (!size.is_none()) {
     const auto bytes = py::cast<int64_t>(size);
     if (bytes <= 0) throw py::value_error("--size: expected a positive number of bytes");
@@ -212,10 +218,12 @@ py::bytes encode(const py::handle& vertices, const py::handle& faces, const py::
   }
   request.lossless = lossless;
   request.mode = mode;
-  for (const auto& [key, value] : options) apply_option(py::str(key), value, &request, &repair);
+  for (const auto& [key, value] : options) {
+    apply_option(py::str(key), value, &request, &repair, &weld);
+  }
   Status checked = check_encode_request(request);
   if (!checked.is_ok()) raise(checked);
-  IndexedMesh mesh = validated(mesh_of(vertices, faces), repair);
+  IndexedMesh mesh = validated(mesh_of(vertices, faces), repair, weld);
   Result<std::vector<uint8_t>> file = [&] {
     py::gil_scoped_release release;
     return encode_request(mesh, request);
@@ -253,10 +261,10 @@ py::object info(const py::buffer& data) {
 }
 
 py::object measure(const py::handle& a, const py::handle& b, uint64_t samples, uint64_t seed,
-                   uint32_t threads, bool repair) {
+                   uint32_t threads, bool repair, bool weld) {
   const auto start = std::chrono::steady_clock::now();
-  IndexedMesh ref = mesh_argument(a, repair);
-  IndexedMesh test = mesh_argument(b, repair);
+  IndexedMesh ref = mesh_argument(a, repair, weld);
+  IndexedMesh test = mesh_argument(b, repair, weld);
   const double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MeasureOptions options;
@@ -279,15 +287,17 @@ PYBIND11_MODULE(_swingwrapper, m) {
   using namespace sww::python;
   m.doc() = "SwingWrapper mesh codec: load, encode, decode, info, measure";
   m.attr("__version__") = SWW_VERSION;
-  m.def("load", &load, py::arg("path"), py::arg("repair") = false,
+  m.def("load", &load, py::arg("path"), py::arg("repair") = false, py::arg("weld") = true,
         "Reads a mesh file (OBJ, PLY, OFF, STL, glTF) through the project's readers: (vertices "
-        "float64 (n, 3), faces uint32 (m, 3)). ValueError with the reader's message.");
+        "float64 (n, 3), faces uint32 (m, 3)), vertices at one position joined unless "
+        "weld=False (as `encode --lossless` loads). ValueError with the reader's message.");
   m.def("encode", &encode, py::arg("vertices"), py::arg("faces"), py::arg("size") = py::none(),
         py::arg("length") = py::none(), py::arg("lossless") = false, py::arg("mode") = "auto",
         "Encodes a mesh as `swingwrapper encode` does, to the same bytes: size=BYTES, "
         "length=L or lossless=True; options as the command's, with '_' for '-' (qbits, snap, "
         "angle_bits, seed_vertex, corners, lift, sharpen, denoise, paper, threads, adapt, "
-        "adapt_range, adapt_grading, adapt_signal, adapt_angles, repair).");
+        "adapt_range, adapt_grading, adapt_signal, adapt_angles, repair, and weld: join the "
+        "arrays' vertices at one position, off by default).");
   m.def("decode", &decode, py::arg("data"), py::arg("sharpen") = "auto",
         "Decodes a .swg file's bytes: (vertices, faces), as `swingwrapper decode` does.");
   m.def("info", &info, py::arg("data"),
@@ -295,7 +305,7 @@ PYBIND11_MODULE(_swingwrapper, m) {
         "timings).");
   m.def("measure", &measure, py::arg("a"), py::arg("b"), py::arg("samples") = 0,
         py::arg("seed") = sww::kDefaultMeasureSeed, py::arg("threads") = 0,
-        py::arg("repair") = false,
+        py::arg("repair") = false, py::arg("weld") = true,
         "The surface distance between two meshes (paths or (vertices, faces) pairs), as "
         "`swingwrapper measure --json` prints it.");
 }

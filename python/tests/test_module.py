@@ -49,7 +49,9 @@ CASES = [(m, s) for m in MODELS for s in SETTINGS] + [
 @pytest.mark.parametrize("model,settings", CASES, ids=lambda x: x.stem if hasattr(x, "stem") else " ".join(x[1]))
 def test_encode_writes_the_cli_bytes(cli, tmp_path, model, settings):
     kwargs, args = settings
-    v, f = sww.load(str(model))
+    # `encode --lossless` keeps the file's vertices, --size and --length weld them (the loader's
+    # default).
+    v, f = sww.load(str(model), weld=not kwargs.get("lossless", False))
     try:
         ours = sww.encode(v, f, **kwargs)
     except ValueError as e:
@@ -119,11 +121,11 @@ def test_measure_is_the_cli_json(cli, tmp_path):
 def test_load_refuses_as_the_readers_do(cli, tmp_path, path):
     done = cli("encode", path, "-o", tmp_path / "x.swg", "--lossless", check=False)
     if done.returncode == 0:  # a file the readers take (with warnings)
-        v, f = sww.load(str(path))
+        v, f = sww.load(str(path), weld=False)
         assert sww.encode(v, f, lossless=True) == (tmp_path / "x.swg").read_bytes()
         return
     with pytest.raises(ValueError) as e:
-        sww.load(str(path))
+        sww.load(str(path), weld=False)
     assert f"swingwrapper: error: {e.value}" in done.stderr
 
 
@@ -149,6 +151,7 @@ def test_damaged_files_raise_the_decoders_message(cli, tmp_path):
 def test_arrays_of_other_dtypes_give_the_same_bytes():
     v, f = sww.load(str(ASSETS / "torus_g2.obj"))
     expected = sww.encode(v, f, lossless=True)
+    assert sww.encode(v, f, lossless=True, weld=True) == expected  # welded already
     assert sww.encode(v.astype(np.float32).astype(np.float64), f, lossless=True) == expected
     assert sww.encode(np.asfortranarray(v), f.astype(np.int64), lossless=True) == expected
     assert sww.encode(v.tolist(), f.tolist(), lossless=True) == expected
