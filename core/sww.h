@@ -34,6 +34,10 @@
 //   retile/length_prediction.h  predict_largest_length(): the largest L from thickness and size
 //   metrics/surface_distance.h  measure_surface_distance(), SurfaceIndex, vertex_distances()
 //   metrics/thickness.h         thickness_map(), thickness_at(), ThicknessOptions, kNoThickness
+//   mixed/encode_request.h      EncodeRequest: one encoding as the CLI's options say it,
+//                               check_encode_request(), swingwrapper_settings(), encode_request()
+//   report/reports.h            the JSON of `info` and `measure`: file_info_json(),
+//                               sizing_json(), distance_json() (nlohmann/json_fwd.hpp only)
 //   compare/compare.h           the decimation + Draco baseline: baseline_at_budget(),
 //                               swingwrapper_at_size(), decimate_quadric(), draco_encode()
 //
@@ -61,7 +65,9 @@
 #include "mesh/mesh_validate.h"
 #include "metrics/surface_distance.h"
 #include "metrics/thickness.h"
+#include "mixed/encode_request.h"
 #include "mixed/mixed_encoder.h"
+#include "report/reports.h"
 #include "retile/length_prediction.h"
 #include "retile/retiler.h"
 #include "sharpen/sharpen.h"
