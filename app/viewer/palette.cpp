@@ -187,4 +187,35 @@ std::vector<Rgba8> length_ratio_colors(const std::vector<double>& ratios, double
   return colors;
 }
 
+Rgba8 thickness_ratio_color(double ratio) {
+  if (!(ratio > 0.0)) return Rgba8{255, 0, 255, 255};
+  if (std::isinf(ratio)) return no_thickness_color();
+  // t in [-1, 1]: -1 at the low end, 0 at 1, 1 at the high end, on the log scale.
+  const double t = ratio < 1.0 ? -std::log(ratio) / std::log(kThicknessRatioLow)
+                               : std::log(ratio) / std::log(kThicknessRatioHigh);
+  const auto f = static_cast<float>(std::min(std::abs(t), 1.0));
+  // Thinner: salmon to dark red; thicker: pale blue to deep blue.
+  static constexpr float kThinNear[3] = {0.96f, 0.50f, 0.40f};
+  static constexpr float kThinFar[3] = {0.62f, 0.02f, 0.06f};
+  static constexpr float kThickNear[3] = {0.70f, 0.80f, 0.96f};
+  static constexpr float kThickFar[3] = {0.12f, 0.24f, 0.66f};
+  const float* near = ratio < 1.0 ? kThinNear : kThickNear;
+  const float* far = ratio < 1.0 ? kThinFar : kThickFar;
+  return from_float(near[0] + (far[0] - near[0]) * f, near[1] + (far[1] - near[1]) * f,
+                    near[2] + (far[2] - near[2]) * f);
+}
+
+Rgba8 no_thickness_color() {
+  return Rgba8{150, 150, 150, 255};
+}
+
+std::vector<Rgba8> thickness_colors(const std::vector<double>& thickness, double edge_length) {
+  std::vector<Rgba8> colors(thickness.size(), no_thickness_color());
+  if (!(edge_length > 0.0)) return colors;
+  for (size_t v = 0; v < thickness.size(); ++v) {
+    if (std::isfinite(thickness[v])) colors[v] = thickness_ratio_color(thickness[v] / edge_length);
+  }
+  return colors;
+}
+
 }  // namespace sww::viewer

@@ -1,5 +1,5 @@
-// Colours of the views: one per clers label, one per triangloid, the error-map scale and the
-// diverging L_g / L scale.
+// Colours of the views: one per clers label, one per triangloid, the error-map scale, the
+// diverging L_g / L scale and the thickness / L scale.
 //
 // Label colours have clearly different hues and none is grey, so that a screenshot can be
 // classified by chromaticity (r, g, b) / (r + g + b), which diffuse shading leaves unchanged:
@@ -63,5 +63,18 @@ Rgba8 length_ratio_color(double ratio, double span);
 // The span that shows `ratios` in full: max(largest, 1 / smallest), at least 1.
 double length_ratio_span(const std::vector<double>& ratios);
 std::vector<Rgba8> length_ratio_colors(const std::vector<double>& ratios, double span);
+
+// The thickness view's scale on log(ratio), ratio = thickness / L, from kThicknessRatioLow to
+// kThicknessRatioHigh (saturated beyond): below 1, where the part is thinner than L, reds from
+// light (just below 1) to dark (at the low end); from 1 up, blues from pale to deep. The step
+// at 1 is the point of the view: the two halves never meet in one colour. A vertex without a
+// thickness (kNoThickness: an open sheet, a rim) and a non-positive L are neutral grey,
+// no_thickness_color(); non-positive or NaN ratios are magenta.
+constexpr double kThicknessRatioLow = 0.25;
+constexpr double kThicknessRatioHigh = 4.0;
+Rgba8 thickness_ratio_color(double ratio);
+Rgba8 no_thickness_color();
+// Per vertex: thickness_ratio_color(thickness[v] / edge_length), or no_thickness_color().
+std::vector<Rgba8> thickness_colors(const std::vector<double>& thickness, double edge_length);
 
 }  // namespace sww::viewer

@@ -73,5 +73,36 @@ TEST(Palette, ErrorScaleEndsAndMissingValues) {
   EXPECT_EQ(colors[3], error_color(-1.0));
 }
 
+// The thickness view's scale: reds below 1 (thinner than L), blues from 1 up, the two halves
+// apart at 1, saturated at its ends; grey where there is no thickness.
+TEST(Palette, ThicknessScaleStepsAtOne) {
+  const auto reddish = [](Rgba8 c) { return c.r > c.g + 60 && c.r > c.b + 60; };
+  const auto bluish = [](Rgba8 c) { return c.b > c.r + 30 && c.b > c.g + 10; };
+  for (double ratio : {0.1, 0.25, 0.5, 0.9, 0.999}) {
+    EXPECT_TRUE(reddish(thickness_ratio_color(ratio))) << ratio;
+  }
+  for (double ratio : {1.0, 1.001, 2.0, 4.0, 10.0}) {
+    EXPECT_TRUE(bluish(thickness_ratio_color(ratio))) << ratio;
+  }
+  // Darker towards the ends, saturated beyond them.
+  EXPECT_LT(thickness_ratio_color(0.3).g, thickness_ratio_color(0.9).g);
+  EXPECT_LT(thickness_ratio_color(3.0).r, thickness_ratio_color(1.1).r);
+  EXPECT_EQ(thickness_ratio_color(0.01), thickness_ratio_color(kThicknessRatioLow));
+  EXPECT_EQ(thickness_ratio_color(100.0), thickness_ratio_color(kThicknessRatioHigh));
+  // No thickness: neutral grey, neither half; a bad ratio magenta.
+  const Rgba8 grey = no_thickness_color();
+  EXPECT_EQ(grey.r, grey.g);
+  EXPECT_EQ(grey.g, grey.b);
+  EXPECT_EQ(thickness_ratio_color(kNoThickness), grey);
+  EXPECT_EQ(thickness_ratio_color(std::nan("")), (Rgba8{255, 0, 255, 255}));
+  // Per vertex at L = 0.1: the ratio is thickness / L.
+  const std::vector<Rgba8> colors = thickness_colors({0.05, 0.2, kNoThickness}, 0.1);
+  ASSERT_EQ(colors.size(), 3u);
+  EXPECT_EQ(colors[0], thickness_ratio_color(0.5));
+  EXPECT_EQ(colors[1], thickness_ratio_color(2.0));
+  EXPECT_EQ(colors[2], grey);
+  EXPECT_EQ(thickness_colors({0.05}, 0.0)[0], grey);
+}
+
 }  // namespace
 }  // namespace sww::viewer
