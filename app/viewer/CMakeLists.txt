@@ -1,4 +1,5 @@
-# The viewer: sww_viewer_logic (plain C++ state, camera, colours, stream timing, step-through;
+# The viewer: sww_viewer_logic (plain C++ state, camera, colours, stream timing, step-through,
+# the thickness view's data;
 # no GL, driven by tests/viewer) and swingwrapper-viewer (GLFW + GLAD + Dear ImGui, owns all GL
 # state).
 
@@ -20,6 +21,7 @@ add_library(sww_viewer_logic STATIC
   retiler_step_source.cpp
   step_controller.cpp
   stream_demo.cpp
+  thickness_view.cpp
   viewer_options.cpp)
 target_include_directories(sww_viewer_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sww_viewer_logic PUBLIC sww_core sww_compare glm::glm Threads::Threads
