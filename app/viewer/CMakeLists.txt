@@ -56,6 +56,7 @@ add_executable(swingwrapper-viewer
   viewer_legends.cpp
   viewer_panels.cpp
   viewer_step_through.cpp
+  viewer_thickness.cpp
   viewer_trials.cpp
   "${sww_shader_header}")
 target_include_directories(swingwrapper-viewer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")

@@ -19,6 +19,8 @@
 //   viewer_trials.cpp        the length mode's L, the last size search's trials, the failure
 //                            report and the step-through of a failure
 //   viewer_legends.cpp       the legend over each view
+//   viewer_thickness.cpp     M's thickness map (its job, the thickness view's colours at the
+//                            current L) and the predicted largest L in the retile panel
 #pragma once
 
 #include <array>
@@ -36,6 +38,7 @@
 #include "renderer.h"
 #include "step_controller.h"
 #include "stream_demo.h"
+#include "thickness_view.h"
 #include "viewer_options.h"
 
 namespace sww::viewer {
@@ -191,6 +194,20 @@ class ViewerApp {
   // The legend over one view (viewer_legends.cpp).
   void draw_view_overlay(ViewKind view, float x, float y, float width, float height);
 
+  // M's thickness map (viewer_thickness.cpp): measured once per model on the worker (a map of
+  // a previous model is dropped when its job ends), or on this thread for a capture.
+  void poll_thickness_job();
+  void measure_thickness_synchronously();
+  // The L the thickness view's scale is relative to: length mode's L (as the control moves),
+  // the coding's, the failed run's, or the paper's first guess for the target bytes; `source`
+  // says which.
+  double thickness_scale_length(const char** source = nullptr) const;
+  // Recolours the thickness view when its map or L changed, while a thickness view is shown.
+  void update_thickness_colours();
+  // The retile panel's lines: the size search's largest L retiled and smallest failed, and the
+  // L predicted from the thickness map, with what it means in a tooltip.
+  void panel_prediction();
+
   ViewerOptions options_;
   Renderer renderer_;
   OrbitCamera camera_;
@@ -273,6 +290,16 @@ class ViewerApp {
   std::string error_source_;
   // The L_g view's scale: the smallest and largest face ratio L_g / L, and the colour span.
   double length_min_ = 1, length_max_ = 1, length_span_ = 1;
+
+  // Thickness map: the map of thickness_of_ (null until measured), the job and the model it
+  // measures, and the view's buffer with the L it is coloured for (0: stale) and M's shares.
+  std::shared_ptr<const ThicknessView> thickness_;
+  std::shared_ptr<const LoadedModel> thickness_of_;
+  BackgroundJob<ThicknessView> thickness_job_;
+  std::shared_ptr<const LoadedModel> thickness_job_model_;
+  GlBuffer thickness_buf_{GlBuffer::Kind::kMesh};
+  double thickness_buf_length_ = 0;
+  ThicknessShares thickness_shares_;
 
   // Stream demo.
   StreamDemo stream_;

@@ -32,6 +32,36 @@ std::string trials_summary(const std::vector<SwingWrapperTrial>& trials) {
   return out.str();
 }
 
+// Whether a capture shows the thickness view, alone or beside another.
+bool thickness_view_requested(const ViewerOptions& options) {
+  return options.view == ViewKind::kThickness ||
+         (options.beside && *options.beside == ViewKind::kThickness);
+}
+
+// "; predicted largest L 0.0429722 (panel 0.04297), by thickness; map 0.01 s; thickness view at L
+// 0.08 (at L, length mode): 61.2 % of M's area thinner than L, 0 % without a thickness".
+std::string thickness_summary(const ThicknessView& view, double length, const char* source,
+                              const ThicknessShares& shares, bool shown) {
+  char text[320];
+  if (view.predicted) {
+    const LengthPrediction& p = view.prediction;
+    std::snprintf(text, sizeof text, "; predicted largest L %.9g (panel %s), by %s; map %.2f s",
+                  p.edge_length, panel_length_text(p.edge_length).c_str(),
+                  p.edge_length == p.thickness_limit ? "thickness" : "size", view.seconds);
+  } else {
+    std::snprintf(text, sizeof text, "; no predicted L (%s)", view.prediction_error.c_str());
+  }
+  std::string out = text;
+  if (shown) {
+    std::snprintf(text, sizeof text,
+                  "; thickness view at L %.6g (%s): %.1f %% of M's area thinner than L, %.1f %% "
+                  "without a thickness",
+                  length, source, 100.0 * shares.thinner, 100.0 * shares.without);
+    out += text;
+  }
+  return out;
+}
+
 }  // namespace
 
 Status ViewerApp::prepare_synchronously(bool retile) {
@@ -41,6 +71,9 @@ Status ViewerApp::prepare_synchronously(bool retile) {
   if (!model) return model.status();
   on_model_loaded(std::move(*model));
   retile_job_.stop();  // on_model_loaded started one; retile here instead
+  // The thickness map, for the thickness view and the retile panel's prediction (other
+  // captures go without: 0.75 s on the bunny).
+  if (thickness_view_requested(options_)) measure_thickness_synchronously();
   if (retile) {
     const RetileSettings settings = current_settings();
     Result<RetiledModel> retiled =
@@ -159,6 +192,8 @@ size_t ViewerApp::displayed_triangles() const {
       return lengths_buf_.count() / 3;
     case ViewKind::kSimplified:
       return simplified_buf_.count() / 3;
+    case ViewKind::kThickness:
+      return thickness_buf_.count() / 3;
   }
   return 0;
 }
@@ -171,6 +206,13 @@ std::string ViewerApp::summary() const {
     out << "; length mode at L " << retiled_->settings.edge_length;
   }
   if (!search_trials_.empty()) out << "; " << trials_summary(search_trials_);
+  if (thickness_ && thickness_of_ == model_) {
+    const char* source = "";
+    thickness_scale_length(&source);
+    // The view's numbers are those of its last colouring.
+    out << thickness_summary(*thickness_, thickness_buf_length_, source, thickness_shares_,
+                             thickness_buf_length_ > 0);
+  }
   if (stepper_) {
     out << "; step-through at step " << stepper_->steps_taken()
         << (stepper_->status() ? "" : " (failed)");

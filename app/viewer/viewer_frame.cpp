@@ -16,6 +16,7 @@ constexpr double kFrameBudgetSeconds = 0.012;
 
 void ViewerApp::begin_frame(float dt_seconds, int fb_width, int fb_height) {
   poll_jobs();
+  update_thickness_colours();
   camera_.update(dt_seconds);
   if (stepper_) {
     if (stepper_->update(dt_seconds, kFrameBudgetSeconds) > 0 || !stepper_->status()) {
@@ -71,6 +72,9 @@ void ViewerApp::render_view(ViewKind view, const ViewportRect& rect) {
       break;
     case ViewKind::kSimplified:
       renderer_.draw_mesh(simplified_buf_, v, p, style_);
+      break;
+    case ViewKind::kThickness:
+      renderer_.draw_mesh(thickness_buf_, v, p, style_);
       break;
   }
   if (view == ViewKind::kPartition || view == ViewKind::kClers) {

@@ -52,6 +52,7 @@ void ViewerApp::poll_jobs() {
     }
   }
   poll_rd_job();
+  poll_thickness_job();
   if (step_create_job_.done()) {
     Result<std::unique_ptr<StepSource>> source = step_create_job_.take();
     if (source) {
@@ -86,6 +87,11 @@ void ViewerApp::on_model_loaded(LoadedModel model) {
   upload_error();
   upload_lengths();
   upload_retile_display();
+  // The thickness map of this model comes from its own job (poll_thickness_job()).
+  thickness_.reset();
+  thickness_of_.reset();
+  thickness_buf_.clear();
+  thickness_buf_length_ = 0;
   failure_lines_buf_.clear();
   step_lines_buf_.clear();
   reset_stream();

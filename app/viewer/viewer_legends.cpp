@@ -1,5 +1,6 @@
 // The views' legends: a small ImGui window in each view's top right corner with the view's
-// name, its colours (the clers labels' counts, the error and L_g scales), the stream's progress
+// name, its colours (the clers labels' counts, the error, L_g and thickness scales), the stream's
+// progress
 // and, over the partition and clers views, the sampling failure they mark (see viewer_app.h).
 #include <imgui.h>
 
@@ -85,6 +86,41 @@ void lengths_view_legend(const RetiledModel* retiled, double length_min, double 
   ImGui::Text("min %.3f  max %.3f", length_min, length_max);
 }
 
+// The thickness view's legend: L and where it comes from, the colour scale of thickness / L
+// with its step at 1, the share of M thinner than L, the grey of vertices without a thickness,
+// and the predicted largest L.
+void thickness_view_legend(const ThicknessView* view, double length, const char* source,
+                           const ThicknessShares& shares, size_t vertices) {
+  if (view == nullptr || !(length > 0)) {
+    ImGui::TextDisabled("%s", view == nullptr ? "measuring M's thickness..." : "no L yet");
+    return;
+  }
+  ImGui::TextDisabled("M's thickness / L, L = %.4g (%s)", length, source);
+  const double span = kThicknessRatioHigh / kThicknessRatioLow;
+  color_bar(
+      [span](double t) { return thickness_ratio_color(kThicknessRatioLow * std::pow(span, t)); });
+  // The bar's ends and its step at 1 (the middle of the log scale), each label under its place.
+  const float x0 = ImGui::GetCursorPosX();
+  ImGui::Text("%.2g L", kThicknessRatioLow);
+  ImGui::SameLine(x0 + 110.0f - ImGui::CalcTextSize("1").x * 0.5f);
+  ImGui::TextUnformatted("1");
+  char high[16];
+  std::snprintf(high, sizeof high, "%.2g L", kThicknessRatioHigh);
+  ImGui::SameLine(x0 + 220.0f - ImGui::CalcTextSize(high).x);
+  ImGui::TextUnformatted(high);
+  ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "red: thinner than L, %.1f %% of the area",
+                     100.0 * shares.thinner);
+  ImGui::TextDisabled("(the circle of radius L*sqrt(3)/2 around a gate may");
+  ImGui::TextDisabled(" reach the far side there)");
+  color_swatch(no_thickness_color());
+  ImGui::Text("no thickness: open sheet or rim (%zu of %zu vertices)", view->vertices_without,
+              vertices);
+  if (view->predicted) {
+    ImGui::Text("predicted largest L %.4g (%.2f x this L)", view->prediction.edge_length,
+                view->prediction.edge_length / length);
+  }
+}
+
 // The stream view's legend: the file playing, how much of it arrived, and its end.
 void stream_view_legend(const StreamDemo& stream, const std::string& label) {
   ImGui::TextDisabled("%s", label.c_str());
@@ -164,6 +200,12 @@ void ViewerApp::draw_view_overlay(ViewKind view, float x, float y, float width, 
     lengths_view_legend(retiled_ ? &*retiled_ : nullptr, length_min_, length_max_, length_span_);
   } else if (view == ViewKind::kStream) {
     stream_view_legend(stream_, stream_label_);
+  } else if (view == ViewKind::kThickness && model_) {
+    const char* source = "";
+    const double length = thickness_scale_length(&source);
+    const bool ready = thickness_ && thickness_of_ == model_;
+    thickness_view_legend(ready ? thickness_.get() : nullptr, length, source, thickness_shares_,
+                          model_->mesh.num_vertices());
   }
   // failure_note: the sampling failure the partition and clers views mark.
   if (retile_view && shown_failure_) failure_note(*shown_failure_);

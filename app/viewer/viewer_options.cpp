@@ -14,7 +14,9 @@ namespace sww::viewer {
 namespace {
 
 constexpr std::array<const char*, kNumViewKinds> kViewNames = {
-    "original", "partition", "clers", "error", "stream", "L_g", "simplified"};
+    "original", "partition", "clers", "error", "stream", "L_g", "simplified", "thickness"};
+constexpr const char* kViewList =
+    "original, partition, clers, error, stream, L_g, simplified or thickness";
 
 Status bad_value(const std::string& flag, const std::string& expected, const std::string& value) {
   return Status(StatusCode::kInvalidArgument,
@@ -67,7 +69,7 @@ std::optional<Status> apply_coding_flag(const std::string& flag, const std::stri
   if (flag == "--beside") {
     const auto view = parse_view_name(value);
     if (!view) {
-      return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
+      return bad_value(flag, kViewList, value);
     }
     options->beside = *view;
   } else if (flag == "--mode") {
@@ -101,7 +103,7 @@ Status apply_flag(const std::string& flag, const std::string& value, ViewerOptio
   } else if (flag == "--view") {
     const auto view = parse_view_name(value);
     if (!view) {
-      return bad_value(flag, "original, partition, clers, error, stream, L_g or simplified", value);
+      return bad_value(flag, kViewList, value);
     }
     options->view = *view;
   } else if (flag == "--size") {
@@ -218,7 +220,8 @@ std::string viewer_usage() {
          ")\n"
          "  --screenshot PATH       render one 1280x800 frame after the work is done, write a PNG, "
          "exit\n"
-         "  --view NAME             original, partition, clers, error, stream, L_g or simplified\n"
+         "  --view NAME             original, partition, clers, error, stream, L_g, simplified or "
+         "thickness\n"
          "  --beside NAME           a second view side by side with the first\n"
          "  --mode auto|retile|simplify  the delivered file's representation (auto: per part, the "
          "better of the two)\n"

@@ -1,7 +1,8 @@
 // Command line of swingwrapper-viewer: the model to open and the scripted-capture flags.
 //
 //   swingwrapper-viewer [MODEL] [--screenshot PATH]
-//                       [--view original|partition|clers|error|stream|L_g] [--size BYTES]
+//                       [--view original|partition|clers|error|stream|L_g|simplified|thickness]
+//                       [--size BYTES]
 //                       [--snap F] [--angle-bits K|auto] [--adapt S] [--adapt-signal derived|codes]
 //                       [--lift auto|off] [--sharpen auto|off]
 //                       [--error-on coded|input] [--stream-fraction F] [--steps N]
@@ -21,10 +22,21 @@ namespace sww::viewer {
 // kLengths colours M' by the adaptive edge length L_g relative to L.
 // kSimplified: the simplification of M at the same bytes, coloured by its error on the error
 // view's scale (beside the error view: the two candidates on one scale).
-enum class ViewKind { kOriginal = 0, kPartition, kClers, kError, kStream, kLengths, kSimplified };
-constexpr int kNumViewKinds = 7;
+// kThickness colours M by its local thickness over the current L (thickness_view.h).
+enum class ViewKind {
+  kOriginal = 0,
+  kPartition,
+  kClers,
+  kError,
+  kStream,
+  kLengths,
+  kSimplified,
+  kThickness
+};
+constexpr int kNumViewKinds = 8;
 
-const char* view_name(ViewKind view);  // "original", "partition", ..., "L_g", "simplified"
+// "original", "partition", ..., "L_g", "simplified", "thickness".
+const char* view_name(ViewKind view);
 // A view's name; "lg" is accepted for "L_g".
 std::optional<ViewKind> parse_view_name(const std::string& name);
 

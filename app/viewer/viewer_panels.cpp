@@ -239,7 +239,9 @@ void ViewerApp::panel_retile() {
   } else if (model_ && !length_mode_) {
     ImGui::TextDisabled("L and k: chosen by the codec for the target size");
   }
-  // panel_failure, panel_trials: the failure debugger (viewer_trials.cpp).
+  // panel_prediction (viewer_thickness.cpp), panel_failure, panel_trials: the failure
+  // debugger (viewer_trials.cpp).
+  panel_prediction();
   panel_failure();
   panel_parts();
   panel_trials();
