@@ -174,8 +174,10 @@ Status show_failure(const LoadedModel& model, const RetileOptions& options, JobP
   if (!status && status.code() != StatusCode::kRetileFailure) return status;
   RetileSnapshot snapshot = (*retiler)->snapshot();
   if (snapshot.failure) {
+    // A Retiler run alone leaves the failure's thickness unknown (retiler.h).
     out->failure = snapshot.failure;
-    out->failure_message = snapshot.failure->message();
+    measure_failure_thickness(model.mesh, &*out->failure);
+    out->failure_message = out->failure->message();
   }
   out->mesh = std::move(snapshot.mesh);
   out->labels = std::move(snapshot.labels);

@@ -207,6 +207,8 @@ class ViewerApp {
   // The retile panel's lines: the size search's largest L retiled and smallest failed, and the
   // L predicted from the thickness map, with what it means in a tooltip.
   void panel_prediction();
+  // Fills the thickness of a failure from a Retiler snapshot (measure_failure_thickness()).
+  void measure_thickness_of(RetileFailure* failure) const;
 
   ViewerOptions options_;
   Renderer renderer_;

@@ -86,7 +86,9 @@ void ViewerApp::refresh_step_display() {
   const std::optional<RetileFailure>& failure = snapshot.failure;
   if (failure && (!shown_failure_ || shown_failure_->step != failure->step)) {
     shown_failure_ = *failure;
-    add_message(true, "step-through: " + failure->message());
+    // A Retiler run alone leaves the thickness unknown: measured here, once per failure.
+    measure_thickness_of(&*shown_failure_);
+    add_message(true, "step-through: " + shown_failure_->message());
     fly_to_failure(*failure);
   } else if (!failure) {
     shown_failure_.reset();

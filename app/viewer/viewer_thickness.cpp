@@ -1,6 +1,7 @@
 // M's thickness in the viewer (see viewer_app.h): the map's job, once per model; the thickness
 // view coloured by thickness / L at the current L, recoloured as L moves (never measured
-// again); and the predicted largest L in the retile panel beside the size search's.
+// again); the predicted largest L in the retile panel beside the size search's; and the
+// thickness of a failure the step-through or a failed coding's rerun reports.
 #include <imgui.h>
 
 #include <algorithm>
@@ -166,6 +167,10 @@ void ViewerApp::panel_prediction() {
   ImGui::TextDisabled("(by %s, ?)", by_thickness ? "thickness" : "size");
   ImGui::EndGroup();
   wrapped_tooltip(prediction_tooltip(p).c_str());
+}
+
+void ViewerApp::measure_thickness_of(RetileFailure* failure) const {
+  if (model_ && failure != nullptr) measure_failure_thickness(model_->mesh, failure);
 }
 
 }  // namespace sww::viewer
