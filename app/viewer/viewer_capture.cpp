@@ -39,7 +39,7 @@ bool thickness_view_requested(const ViewerOptions& options) {
 }
 
 // "; predicted largest L 0.0429722 (panel 0.04297), by thickness; map 0.01 s; thickness view at L
-// 0.08 (at L, length mode): 61.2 % of M's area thinner than L, 0 % without a thickness".
+// 0.08 (length mode): 61.2 % of M's area thinner than L, 0 % without a thickness".
 std::string thickness_summary(const ThicknessView& view, double length, const char* source,
                               const ThicknessShares& shares, bool shown) {
   char text[320];

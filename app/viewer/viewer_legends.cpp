@@ -110,13 +110,11 @@ void thickness_view_legend(const ThicknessView* view, double length, const char*
   ImGui::TextUnformatted(high);
   ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "red: thinner than L, %.1f %% of the area",
                      100.0 * shares.thinner);
-  ImGui::TextDisabled("(the circle of radius L*sqrt(3)/2 around a gate may");
-  ImGui::TextDisabled(" reach the far side there)");
   color_swatch(no_thickness_color());
-  ImGui::Text("no thickness: open sheet or rim (%zu of %zu vertices)", view->vertices_without,
+  ImGui::Text("no thickness (open sheet, rim): %zu of %zu vertices", view->vertices_without,
               vertices);
   if (view->predicted) {
-    ImGui::Text("predicted largest L %.4g (%.2f x this L)", view->prediction.edge_length,
+    ImGui::Text("predicted largest L %.4g (%.2f L)", view->prediction.edge_length,
                 view->prediction.edge_length / length);
   }
 }

@@ -64,12 +64,12 @@ void ViewerApp::poll_thickness_job() {
     }
     // A failed map is not measured again for the same model.
     if (current && !view) thickness_of_ = model_;
+    thickness_job_model_.reset();
   }
   // A map of a previous model ends before the next starts: its job is never joined here.
   // Captures measure it on their own thread, only for the thickness view (0.75 s on the bunny).
   const bool scripted = !options_.screenshot_path.empty() || options_.benchmark_frames > 0;
   if (scripted || !model_ || thickness_of_ == model_ || thickness_job_.active()) return;
-  if (thickness_job_model_ == model_) return;  // asked already
   thickness_job_model_ = model_;
   std::shared_ptr<const LoadedModel> model = model_;
   thickness_job_.start(
@@ -81,7 +81,6 @@ void ViewerApp::measure_thickness_synchronously() {
   Result<ThicknessView> view = BackgroundJob<ThicknessView>::run_here(
       [this](JobProgress& progress) { return measure_thickness_view(model_->mesh, progress); });
   thickness_of_ = model_;
-  thickness_job_model_ = model_;
   thickness_buf_length_ = 0;
   thickness_.reset();
   if (view) {
@@ -95,7 +94,7 @@ double ViewerApp::thickness_scale_length(const char** source) const {
   const char* from = "";
   double length = 0;
   if (length_mode_ && edge_length_ > 0) {
-    from = "at L, length mode";
+    from = "length mode";
     length = edge_length_;
   } else if (retiled_ && retiled_->encoded) {
     from = "the coding's";
@@ -104,7 +103,7 @@ double ViewerApp::thickness_scale_length(const char** source) const {
     from = "the failed run's";
     length = retiled_->failure->edge_length;
   } else if (model_) {
-    from = "the paper's guess for the target";
+    from = "the paper's guess";
     length = paper_edge_length(model_->area, current_settings().target_bytes);
   }
   if (source != nullptr) *source = from;
