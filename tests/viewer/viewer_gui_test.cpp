@@ -4,8 +4,10 @@
 // Checks: exit status, a PNG of 1280x800 that is not blank (non-background pixels and distinct
 // colours in the 3D area), and for the clers view that the label colours' pixel shares rank
 // like the retiler's label counts printed by the viewer; for the error view of a flagged CAD
-// part, that the sharpen toggle switches between the sharpened and the unsharpened M'. Each
-// view's capture is kept as screenshots/view-NAME.png in the build tree.
+// part, that the sharpen toggle switches between the sharpened and the unsharpened M'; for the
+// thickness view of a thin plate, that its red follows L and the panel's predicted L is
+// predict_largest_length()'s. Each view's capture is kept as screenshots/view-NAME.png in the
+// build tree.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -365,6 +367,89 @@ TEST(ViewerGui, LengthModeShowsTheFailureReport) {
   EXPECT_GT(panel_red_pixels(*image), 100u);
   fs::copy_file(png, kept_screenshot("length-failure"), fs::copy_options::overwrite_existing);
   fs::remove(png);
+}
+
+// The thickness view's capture of thin_plate_g12 at `length` (length mode): its output and
+// image, kept as screenshots/view-thickness-L.png.
+struct ThicknessCapture {
+  RunResult run;
+  RgbImage image;
+};
+ThicknessCapture capture_thickness(const std::string& length) {
+  const fs::path model = test::assets_dir() / "cad" / "thin_plate_g12.obj";
+  const fs::path png = fs::temp_directory_path() / ("sww_view_thickness_" + length + ".png");
+  fs::remove(png);
+  ThicknessCapture capture;
+  capture.run = run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
+                           "' --view thickness --length " + length);
+  Result<RgbImage> image = read_image(png.string());
+  if (image.is_ok()) capture.image = std::move(*image);
+  if (fs::exists(png)) {
+    fs::copy_file(png, kept_screenshot("thickness-" + length),
+                  fs::copy_options::overwrite_existing);
+    fs::remove(png);
+  }
+  return capture;
+}
+
+// "thickness view at L 0.08 (length mode): 100.0 % of M's area thinner than L": the share.
+double thinner_share(const std::string& output) {
+  std::smatch m;
+  const std::regex pattern("thickness view at L [0-9.e+-]+ \\(length mode\\): ([0-9.]+) % of M's");
+  if (!std::regex_search(output, m, pattern)) return -1;
+  return std::stod(m[1].str());
+}
+
+// The thickness view of the thin plate (0.04 thick) follows L, its map measured once: at L =
+// 0.03 the plate is thicker than L (blue), at L = 0.08 thinner (red), in the summary's share of
+// the area and in the pixels of the 3D area; neither capture is blank. The L = 0.08 capture is
+// docs/view-thickness.png.
+TEST(ViewerGui, ThicknessViewScaleFollowsL) {
+  SWW_REQUIRE_DISPLAY();
+  const ThicknessCapture fine = capture_thickness("0.03");
+  const ThicknessCapture coarse = capture_thickness("0.08");
+  for (const ThicknessCapture* c : {&fine, &coarse}) {
+    ASSERT_EQ(c->run.exit_code, 0) << c->run.output;
+    ASSERT_EQ(c->image.width, 1280) << c->run.output;
+    const ImageStats stats = view_stats(c->image);
+    EXPECT_GT(stats.non_background, stats.pixels / 20) << c->run.output;
+    EXPECT_GT(stats.distinct_colors, 50u);
+  }
+  const double fine_share = thinner_share(fine.run.output);
+  const double coarse_share = thinner_share(coarse.run.output);
+  EXPECT_GE(fine_share, 0.0) << fine.run.output;
+  EXPECT_LT(fine_share, 5.0) << fine.run.output;
+  EXPECT_GT(coarse_share, 90.0) << coarse.run.output;
+  const auto [fine_blue, fine_red] = blue_and_red_shares(fine.image);
+  const auto [coarse_blue, coarse_red] = blue_and_red_shares(coarse.image);
+  std::printf("thickness view: red %.3f -> %.3f, blue %.3f -> %.3f of the 3D area\n", fine_red,
+              coarse_red, fine_blue, coarse_blue);
+  EXPECT_GT(coarse_red, fine_red + 0.1);
+  EXPECT_GT(fine_blue, coarse_blue + 0.1);
+  // The same plate's failure at 0.08, its thickness in the report.
+  EXPECT_NE(coarse.run.output.find("the part is 0.041 thick here, L = 0.08"), std::string::npos)
+      << coarse.run.output;
+}
+
+// The retile panel's predicted largest L is predict_largest_length() on the part as loaded,
+// printed in full and as the panel shows it.
+TEST(ViewerGui, PanelPredictsTheLargestLength) {
+  SWW_REQUIRE_DISPLAY();
+  const ThicknessCapture capture = capture_thickness("0.08");
+  ASSERT_EQ(capture.run.exit_code, 0) << capture.run.output;
+  std::smatch m;
+  const std::regex pattern("predicted largest L ([0-9.e+-]+) \\(panel ([0-9.e+-]+)\\), by (\\w+)");
+  ASSERT_TRUE(std::regex_search(capture.run.output, m, pattern)) << capture.run.output;
+  const fs::path model = test::assets_dir() / "cad" / "thin_plate_g12.obj";
+  Result<IndexedMesh> mesh = load_mesh(model.string(), LoadOptions{}, nullptr);  // as the viewer
+  ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
+  Result<LengthPrediction> expected = predict_largest_length(*mesh);
+  ASSERT_TRUE(expected.is_ok()) << expected.status().message();
+  EXPECT_NEAR(std::stod(m[1].str()), expected->edge_length, expected->edge_length * 1e-8);
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.4g", expected->edge_length);
+  EXPECT_EQ(m[2].str(), shown);
+  EXPECT_EQ(m[3].str(), "thickness");  // genus 12: its bars limit L
 }
 
 TEST(ViewerGui, UnreadableModelFailsWithAMessage) {
