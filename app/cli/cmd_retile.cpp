@@ -16,6 +16,7 @@ struct RetileArgs {
   std::string input, output, partition;
   double length = 0;
   size_t triangles = 0;
+  size_t max_triangles = kDefaultMaxTriangles;
   double snap = 0.5;
   int angle_bits = 8;
   int64_t seed_vertex = -1;
@@ -82,6 +83,8 @@ nlohmann::json failure_json(const RetileFailure& f) {
            {f.gate_a == kInvalidIndex ? -1 : static_cast<int64_t>(f.gate_a),
             f.gate_b == kInvalidIndex ? -1 : static_cast<int64_t>(f.gate_b)}},
           {"triangloid", f.triangloid},
+          {"triangle_ceiling", f.triangle_ceiling},
+          {"ceiling_bytes", f.ceiling_bytes},
           {"message", f.message()}};
 }
 
@@ -101,6 +104,7 @@ RetileOptions retile_options(const RetileArgs& args, const IndexedMesh& mesh) {
                                             : HoleMode::kAuto;
   options.close_corners = args.corners;
   options.adapt = args.adapt;
+  options.max_triangles = args.max_triangles;
   if (args.seed_vertex >= 0) options.seed_vertex = static_cast<uint32_t>(args.seed_vertex);
   return options;
 }
@@ -226,6 +230,9 @@ void setup_retile(CLI::App& app) {
   cmd->add_option("--path-iterations", args->path_iterations, "Path shortening passes")
       ->capture_default_str();
   cmd->add_option("--attempts", args->attempts, "Runs from other seeds when one fails")
+      ->capture_default_str();
+  cmd->add_option("--max-triangles", args->max_triangles,
+                  "Stop a retiling whose M' passes N triangles (0: no ceiling)")
       ->capture_default_str();
   cmd->add_option("--holes", args->holes,
                   "Holes of M: fans (dummy vertices), patches, or auto (fans, then patches)")

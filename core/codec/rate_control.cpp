@@ -83,12 +83,40 @@ double fitted_length(const std::vector<SwingWrapperTrial>& trials, double target
   return std::exp(mx + (std::log(target) - my) / slope);
 }
 
-// The next L to try from the trials so far (sizes fall as L grows).
+// Whether a trial's retiling passed the triangle ceiling (L too small for the budget).
+bool at_ceiling(const SwingWrapperTrial& t) {
+  return !t.ok && t.retile_failure && t.retile_failure->triangle_ceiling > 0;
+}
+
+// After a trial passed the ceiling: half way (geometrically) to the nearest larger L tried,
+// when that retiled or failed more than 10 % above; 1.5 times the L when none was tried; 0
+// (stop) when a failure lies just above, which leaves no L between.
+double above_ceiling(const std::vector<SwingWrapperTrial>& trials) {
+  const double length = trials.back().requested_length;
+  double above = 0;
+  bool above_ok = false;
+  for (const SwingWrapperTrial& t : trials) {
+    if (t.requested_length <= length || (above > 0 && t.requested_length >= above)) continue;
+    above = t.requested_length;
+    above_ok = t.ok;
+  }
+  if (above == 0) return 1.5 * length;
+  if (!above_ok && above < 1.1 * length) return 0;
+  return std::sqrt(above * length);
+}
+
+// The next L to try from the trials so far (sizes fall as L grows); 0 when none is left.
 double next_length(const std::vector<SwingWrapperTrial>& trials, double target) {
   const SwingWrapperTrial& last = trials.back();
+  if (at_ceiling(last)) return above_ceiling(trials);
   double above = 0, below = 0;  // largest L still too big a file, smallest L already too small
-  double failed = 0;            // smallest L that did not retile
+  double failed = 0;            // smallest L that did not retile (below the ceiling)
+  double ceiling = 0;           // largest L that passed the ceiling
   for (const SwingWrapperTrial& t : trials) {
+    if (at_ceiling(t)) {
+      ceiling = std::max(ceiling, t.requested_length);
+      continue;
+    }
     if (!t.ok) {
       failed = failed == 0 ? t.requested_length : std::min(failed, t.requested_length);
       continue;
@@ -132,6 +160,7 @@ double next_length(const std::vector<SwingWrapperTrial>& trials, double target) 
     const double lo = std::max(above, last.requested_length);
     length = std::sqrt(lo * failed);
   }
+  if (ceiling > 0 && length <= ceiling) length = std::sqrt(ceiling * last.requested_length);
   return length;
 }
 
@@ -397,8 +426,10 @@ Status fit_best_last_steps(const IndexedMesh& mesh, const SwingWrapperEncodeSett
 // one L at a time), and the adaptive field's reference curvature is known (the first trial
 // fixes it for the others). Empty when the guess repeats the last L (no progress left).
 std::vector<double> round_lengths(const std::vector<SwingWrapperTrial>& trials, double target,
-                                  double first_length, int trials_left, bool adapt_pending) {
+                                  double first_length, int trials_left, bool adapt_pending,
+                                  double floor_length) {
   const double guess = trials.empty() ? first_length : next_length(trials, target);
+  if (!(guess >= floor_length)) return {};  // more triangles than the budget can hold
   if (!trials.empty() && std::abs(guess / trials.back().requested_length - 1) < 1e-4) return {};
   const bool all_ok =
       std::all_of(trials.begin(), trials.end(), [](const SwingWrapperTrial& t) { return t.ok; });
@@ -439,11 +470,17 @@ Status no_retiling(const TargetSizeResult& out, const TargetSizeOptions& options
     lo = std::min(lo, t.requested_length);
     hi = std::max(hi, t.requested_length);
   }
+  const std::string floor = lo < out.floor_length * 1.5
+                                ? "; no finer L than " + format_length(out.floor_length) +
+                                      " is tried: about " + std::to_string(out.max_triangles) +
+                                      " triangles, what " + std::to_string(options.target_bytes) +
+                                      " bytes can hold at the format's smallest bits per triangle"
+                                : "";
   return Status(StatusCode::kRetileFailure,
                 "no retiling succeeded for " + std::to_string(options.target_bytes) +
                     " bytes at any L tried (" + format_length(lo) + " to " + format_length(hi) +
                     (hi <= out.first_length ? "; the size may be too small for this shape" : "") +
-                    "): " + first_failure.message());
+                    floor + "): " + first_failure.message());
 }
 
 // Why the best trial missed the tolerance: the shape's largest workable L, or the trials ran out.
@@ -473,6 +510,14 @@ Result<TargetSizeResult> encode_to_size(
   out.first_length = paper_edge_length(area, options.target_bytes);
   // k stays matched to the paper's L, as it was before the first L moved.
   SwingWrapperEncodeSettings run = trial_settings(mesh, settings, out.first_length);
+  // The triangle ceiling of every trial, and the finest L the search tries (codec/
+  // swingwrapper_codec.h: what the budget can hold at the format's fewest bits per triangle).
+  out.max_triangles = max_triangles_for_bytes(options.target_bytes);
+  if (run.retile.max_triangles == 0 || run.retile.max_triangles > out.max_triangles) {
+    run.retile.max_triangles = out.max_triangles;
+    run.retile.ceiling_bytes = options.target_bytes;
+  }
+  out.floor_length = edge_length_for_triangles(mesh, static_cast<double>(out.max_triangles));
   const bool parallel = options.threads >= 2 || (options.threads == 0 && two_cores_idle());
   SizeSearch search;
   // Rounds of trials from the first L, each round's L from the sizes so far, until one is within
@@ -482,8 +527,9 @@ Result<TargetSizeResult> encode_to_size(
     const int left = options.max_trials - static_cast<int>(out.trials.size());
     const bool adapt_pending =
         run.retile.adapt.strength > 0 && !(run.retile.adapt.reference_curvature > 0);
-    const std::vector<double> lengths = round_lengths(
-        out.trials, target, first_edge_length(area, options.target_bytes), left, adapt_pending);
+    const std::vector<double> lengths =
+        round_lengths(out.trials, target, first_edge_length(area, options.target_bytes), left,
+                      adapt_pending, out.floor_length);
     if (lengths.empty()) break;  // no progress left
     for (size_t next = 0; next < lengths.size() && !out.within_tolerance;) {
       if (cancelled && cancelled()) {

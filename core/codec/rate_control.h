@@ -112,6 +112,10 @@ struct TargetSizeResult {
   double largest_workable_length = 0;  // the largest L that retiled (0 if none tried failed)
   double smallest_failed_length = 0;   // the smallest L that failed (0 if none)
   std::string note;                    // why the target was missed, when it was
+  // The triangle ceiling of the trials (max_triangles_for_bytes() of the target) and the L at
+  // which the surface's area holds that many equilateral triangles: no finer L is tried.
+  size_t max_triangles = 0;
+  double floor_length = 0;
 };
 
 // Searches L for a file of about options.target_bytes. With an adaptive edge length

@@ -83,6 +83,23 @@ enum class SwAnglePrediction : uint8_t {
 };
 constexpr uint8_t kNumSwAnglePredictions = 3;
 
+// The fewest bits per triangle a SwingWrapper file is taken to reach: a byte budget of B bytes
+// holds at most max_triangles_for_bytes(B) = 8 B / kMinSwingWrapperBitsPerTriangle triangles,
+// the ceiling of every retiling the size search makes for it (RetileOptions::max_triangles).
+// Where it comes from: the range coder alone would allow far more, since each face's clers
+// symbol is three adaptive decisions and a BitModel's probability stops at 32705 / 32768
+// (1 - 63 / 2^15), so a face costs at least 3 x 0.00278 = 0.0083 bits (960 triangles per
+// byte, the decoder's bound on a header's counts). No retiling comes near that: each C vertex's
+// angle is quantized on the decoded gate, whose frame the previous tips' rounding tilted, so even
+// on a plane the residuals scatter by about a step around the prediction (1.6 bits per C vertex,
+// and half the triangles are C), and the clers string of a regular retiling costs about 0.3 bits
+// per triangle. The flattest retilings measured spend 1.17 bits per triangle (a 10 x 10 square at L
+// = 0.1, 43,662 triangles: 0.364 connectivity, 0.805 geometry; a unit cube at L = 0.03, 14,002
+// triangles: 1.170), the bunny about 1.6. The ceiling takes a quarter of the flattest: 0.25 bits,
+// 32 triangles per byte.
+constexpr double kMinSwingWrapperBitsPerTriangle = 0.25;
+size_t max_triangles_for_bytes(size_t bytes);
+
 struct SwingWrapperEncodeOptions {
   // Must be the RetileOptions::angle_bits the retiling was made with (RetileResult does not
   // record it); a mismatch fails the encoder's replay check.

@@ -204,6 +204,11 @@ SwingWrapperEncodeStats encode_stats(const RetileResult& result,
 
 }  // namespace
 
+size_t max_triangles_for_bytes(size_t bytes) {
+  const double triangles = 8.0 * static_cast<double>(bytes) / kMinSwingWrapperBitsPerTriangle;
+  return static_cast<size_t>(std::min(triangles, 1e15));
+}
+
 Result<std::vector<uint8_t>> encode_swingwrapper(const RetileResult& result,
                                                  const SwingWrapperEncodeOptions& options,
                                                  SwingWrapperEncodeStats* stats) {

@@ -111,6 +111,9 @@ Status Growth::step(RetileStep* info) {
     ++progress_.stats.labels[static_cast<size_t>(grown_.labels.back())];
     if (!boundary_.has_gate() && components_.next >= components_.faces.size())
       progress_.finished = true;
+    if (options_.max_triangles > 0 && progress_.steps > options_.max_triangles) {
+      status = fail_at_ceiling();
+    }
   }
   if (info != nullptr) {
     describe(work, info);
@@ -140,6 +143,26 @@ void Growth::describe(const StepWork& work, RetileStep* info) const {
   info->snapped_to = work.snapped_to;
   info->closed_corner = work.closed_corner;
   info->triangloid = work.marks_triangloid ? static_cast<int32_t>(info->face) : -1;
+}
+
+Status Growth::fail_at_ceiling() {
+  RetileFailure f;
+  f.stage = "ceiling";
+  f.triangle_ceiling = options_.max_triangles;
+  f.ceiling_bytes = options_.ceiling_bytes;
+  f.reason = "M' passed " + std::to_string(options_.max_triangles) + " triangles, ";
+  f.reason += options_.ceiling_bytes > 0
+                  ? "more than the budget of " + std::to_string(options_.ceiling_bytes) +
+                        " bytes can hold at the format's smallest bits per triangle"
+                  : "the ceiling of a retiling at a given L (--max-triangles)";
+  f.reason += "; L is too small for this surface";
+  if (boundary_.has_gate()) {
+    f.gate_a = boundary_.gate().a;
+    f.gate_b = boundary_.gate().b;
+  }
+  if (!grown_.positions.empty()) f.point = grown_.positions.back();
+  progress_.finished = false;
+  return fail(f);
 }
 
 Status Growth::fail(RetileFailure f) {

@@ -164,6 +164,8 @@ class Growth {
   // Tells observers what the step did: the one place that fills a RetileStep.
   void describe(const StepWork& work, RetileStep* info) const;
   Status fail(RetileFailure f);
+  // Stops the run where M' passed options_.max_triangles.
+  Status fail_at_ceiling();
 
   RetileOptions options_;
   size_t real_faces_;     // faces of M; the others close its holes

@@ -19,6 +19,7 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
     return Status(StatusCode::kInvalidArgument, "the starting L must be positive");
   LargestLength best;
   double ok_length = 0, bad_length = 0;
+  bool at_ceiling = false;  // the last failure passed options.max_triangles
   auto trial = [&](double length_to_try) -> Result<bool> {
     RetileOptions o = options;
     o.edge_length = length_to_try;
@@ -35,6 +36,7 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
     bad_length = length_to_try;
     best.failed_length = length_to_try;
     best.failure = why;
+    at_ceiling = why.triangle_ceiling > 0;
     if (failure != nullptr) *failure = why;
     return false;
   };
@@ -49,6 +51,7 @@ Result<LargestLength> find_largest_length(const IndexedMesh& mesh, const RetileO
       std::max(options.edge_length / 1024, edge_length_for_triangles(mesh, finest_triangles));
   while (best.runs < runs) {
     if (ok_length > 0 && bad_length > 0) break;
+    if (at_ceiling && ok_length == 0) break;  // a smaller L only makes more triangles
     const double next = ok_length > 0 ? ok_length * 2 : bad_length / 2;
     if (next < floor_length) break;
     Result<bool> t = trial(next);
@@ -148,6 +151,10 @@ std::vector<RetileOptions::Avoid> choices_around(const Retiler& retiler,
   return choices;
 }
 
+bool at_ceiling(const Retiler& retiler) {
+  return retiler.failure() != nullptr && retiler.failure()->triangle_ceiling > 0;
+}
+
 Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& options,
                                  RetileFailure* failure) {
   Status first_error;
@@ -169,12 +176,13 @@ Result<RetileResult> retile_with(const IndexedMesh& mesh, const RetileOptions& o
       return result;
     }
     if (status.code() == StatusCode::kCancelled) return status;
-    *done = false;
     if (first_error.is_ok()) {
       first_error = status;
       if (failure != nullptr && last->failure() != nullptr) *failure = *last->failure();
     }
-    return status;
+    // Past the ceiling another seed, repair or patch makes as many triangles: stop here.
+    *done = at_ceiling(*last);
+    return *done ? first_error : status;
   };
   // kAuto runs as kDummyFans first (Retiler::create); the patches only when every seed failed
   // and the mesh has holes at all.

@@ -90,7 +90,20 @@ struct RetileOptions {
     int64_t tip = kNewTip;
   };
   std::vector<Avoid> avoid;
+  // The triangle ceiling: a run whose M' passes this many triangles stops with a failure at
+  // stage "ceiling" (RetileFailure::triangle_ceiling), and retile() tries no other seed, nor
+  // patches: a finer M' is what the L asks for, whatever the seed. 0: no ceiling. The size
+  // search sets it from the byte budget (max_triangles_for_bytes() in
+  // codec/swingwrapper_codec.h), the CLI's --length and --triangles to kDefaultMaxTriangles.
+  size_t max_triangles = 0;
+  // The byte budget the ceiling stands for, named in the report (0: a ceiling of its own).
+  size_t ceiling_bytes = 0;
 };
+
+// The ceiling of a retiling made at a given L rather than for a byte budget (the CLI's
+// --length and --triangles; --max-triangles overrides it): 2^23 triangles, about 3 GB of
+// retiler state and minutes of work on this machine's cores.
+constexpr size_t kDefaultMaxTriangles = size_t{1} << 23;
 
 // Why and where retiling stopped.
 struct RetileFailure {
@@ -101,6 +114,10 @@ struct RetileFailure {
   uint32_t original_face = kInvalidIndex;  // the input face holding `point`
   uint32_t gate_a = kInvalidIndex, gate_b = kInvalidIndex;  // retiled vertices of the gate
   int32_t triangloid = -1;  // the triangloid it ran into, when there is one
+  // Stage "ceiling": the RetileOptions::max_triangles M' passed, and the byte budget it was
+  // derived from (0 when none); 0 and 0 for every other stage.
+  size_t triangle_ceiling = 0;
+  size_t ceiling_bytes = 0;
   std::string message() const;
 };
 
