@@ -21,8 +21,10 @@ struct EncodeArgs {
   std::string input, output;
   bool lossless = false;
   int qbits = kDefaultQuantizationBits;
+  bool qbits_given = false;  // --qbits on the command line: refuse rather than raise it
   size_t size = 0;
   double length = 0;
+  size_t max_triangles = kDefaultMaxTriangles;  // --length: the retiling's ceiling
   double snap = 0.5;
   int angle_bits = 0;  // 0: matched to L
   int64_t seed_vertex = -1;
@@ -116,6 +118,17 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
   const Stopwatch watch;
   LosslessEncodeOptions options;
   options.quantization_bits = args.qbits;
+  // The default bits rise where the grid would collapse a face (a part thinner than the step).
+  const int enough = bits_keeping_faces(mesh.positions, mesh.triangles, args.qbits);
+  if (!args.qbits_given && enough > args.qbits && enough <= kMaxQuantizationBits) {
+    options.quantization_bits = enough;
+    if (!args.json) {
+      std::fprintf(stderr,
+                   "swingwrapper: note: %s: %d bits, not %d: a grid of %d bits would make faces "
+                   "of no area\n",
+                   args.input.c_str(), enough, args.qbits, args.qbits);
+    }
+  }
   LosslessEncodeStats stats;
   Result<std::vector<uint8_t>> file = encode_lossless(mesh, options, &stats);
   if (!file) return fail(args.input + ": " + file.status().message());
@@ -135,7 +148,7 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
                 {"components", stats.components},
                 {"holes", stats.holes},
                 {"handles", stats.handles},
-                {"quantization_bits", args.qbits},
+                {"quantization_bits", options.quantization_bits},
                 {"quantization_step", stats.quantization_step},
                 {"bits_per_triangle", bits_json(stats.connectivity_bytes, stats.geometry_bytes,
                                                 stats.total_bytes, stats.triangles)},
@@ -147,7 +160,7 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
   }
   std::printf("%s: %zu triangles, %zu vertices -> %s: %zu bytes (lossless, %d bits)\n",
               args.input.c_str(), stats.triangles, stats.vertices, args.output.c_str(),
-              stats.total_bytes, args.qbits);
+              stats.total_bytes, options.quantization_bits);
   const double t = static_cast<double>(stats.triangles);
   std::printf("bits per triangle: connectivity %.3f, geometry %.3f, total %.3f; %.3f s\n",
               8.0 * static_cast<double>(stats.connectivity_bytes) / t,
@@ -174,6 +187,8 @@ nlohmann::json trials_json(const std::vector<SwingWrapperTrial>& trials) {
 SwingWrapperEncodeSettings swingwrapper_settings(const EncodeArgs& args) {
   SwingWrapperEncodeSettings settings;
   settings.retile.edge_length = args.length;
+  // --size sets the ceiling from the budget (encode_to_size); --length has its own.
+  if (args.length > 0) settings.retile.max_triangles = args.max_triangles;
   settings.retile.snap_threshold_rel = args.snap;
   settings.retile.close_corners = args.corners;
   settings.retile.adapt = args.adapt;
@@ -462,9 +477,11 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output .swg file")->required();
   auto* lossless = cmd->add_flag("--lossless", args->lossless,
                                  "Keep the input's connectivity, quantize its geometry");
-  cmd->add_option("--qbits", args->qbits, "Quantization bits per coordinate (--lossless)")
-      ->check(CLI::Range(1, kMaxQuantizationBits))
-      ->capture_default_str();
+  auto* qbits = cmd->add_option("--qbits", args->qbits,
+                                "Quantization bits per coordinate (--lossless; by default 12, "
+                                "more where 12 would make faces of no area)")
+                    ->check(CLI::Range(1, kMaxQuantizationBits))
+                    ->capture_default_str();
   auto* size = cmd->add_option("--size", args->size, "Target file size in bytes (sets L)")
                    ->check(CLI::PositiveNumber);
   auto* length = cmd->add_option("--length", args->length, "Edge length L in model units")
@@ -477,6 +494,9 @@ void setup_encode(CLI::App& app) {
                   "Bits per dihedral angle (default: matched to L)")
       ->check(CLI::Range(kMinAngleBits, kMaxAngleBits));
   cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
+  cmd->add_option("--max-triangles", args->max_triangles,
+                  "With --length: stop a retiling whose M' passes N triangles (0: no ceiling)")
+      ->capture_default_str();
   add_corners_option(cmd, &args->corners);
   add_adapt_options(cmd, &args->adapt);
   cmd->add_option("--lift", args->lift,
@@ -516,7 +536,8 @@ void setup_encode(CLI::App& app) {
                 "With --lossless: join vertices at the same position (the default of --size and "
                 "--length; a lossless file keeps the file's vertices otherwise)")
       ->excludes("--no-weld");
-  cmd->callback([args]() {
+  cmd->callback([args, qbits]() {
+    args->qbits_given = qbits->count() > 0;
     if (!args->lossless && args->size == 0 && args->length <= 0) {
       return fail(args->input + ": give --size BYTES, --length L or --lossless");
     }

@@ -3,6 +3,7 @@
 // vertices and the predicted positions (the layout is in lossless_codec.h; the prediction,
 // which the decoder repeats, in lossless_prediction.h).
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -193,6 +194,24 @@ LosslessEncodeStats encode_stats(const IndexedMesh& mesh, const ClosedMesh& clos
 
 }  // namespace
 
+// A grid that makes a face of positive area degenerate would decode to silent garbage (a needle
+// whose width is below the cubic grid's step comes back flat): refused, with the bits that
+// would keep every face.
+Status check_no_face_collapses(const IndexedMesh& mesh, const LosslessGrid& grid, int bits) {
+  const uint32_t face = first_collapsed_face(mesh.positions, mesh.triangles, grid);
+  if (face == UINT32_MAX) return Status::ok();
+  const int enough = bits_keeping_faces(mesh.positions, mesh.triangles, bits, grid.compact);
+  char step[32];
+  std::snprintf(step, sizeof(step), "%.6g", grid.step);
+  return Status(StatusCode::kInvalidArgument,
+                "lossless: at " + std::to_string(bits) + " bits (grid step " + step + ") face " +
+                    std::to_string(face) + " collapses to no area; " +
+                    (enough <= kMaxQuantizationBits
+                         ? std::to_string(enough) + " bits keep every face"
+                         : "no grid up to " + std::to_string(kMaxQuantizationBits) +
+                               " bits keeps every face"));
+}
+
 Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
                                              const LosslessEncodeOptions& options,
                                              LosslessEncodeStats* stats,
@@ -210,6 +229,7 @@ Result<std::vector<uint8_t>> encode_lossless(const IndexedMesh& mesh,
   // Quantize, in decode order, on the grid the header will hold.
   const LosslessGrid grid =
       fit_lossless_grid(mesh.positions, options.quantization_bits, options.compact_grid);
+  SWW_RETURN_IF_ERROR(check_no_face_collapses(mesh, grid, options.quantization_bits));
   const Quantizer quantizer = Quantizer::on(grid);
   PredictionMesh pm = quantize_in_decode_order(mesh, t, quantizer);
 

@@ -7,6 +7,7 @@
 #include <cfloat>
 #include <cmath>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <optional>
 
@@ -80,6 +81,60 @@ LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bit
   const std::optional<LosslessGrid> floats = rounded_to_floats(grid);
   if (floats && holds_within_half_step(*floats, positions)) return *floats;
   return grid;
+}
+
+namespace {
+
+// The grid index of each coordinate, as the coder rounds it.
+std::array<int64_t, 3> grid_index(const LosslessGrid& g, const glm::dvec3& p) {
+  std::array<int64_t, 3> q{};
+  for (size_t k = 0; k < 3; ++k) {
+    const auto i = static_cast<glm::length_t>(k);
+    q[k] = std::llround((p[i] - g.min[i]) / g.step);
+  }
+  return q;
+}
+
+// Whether three grid points are collinear: exact, indices below 2^24 keep the products in
+// 64 bits.
+bool collinear(const std::array<int64_t, 3>& a, const std::array<int64_t, 3>& b,
+               const std::array<int64_t, 3>& c) {
+  const int64_t u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const int64_t v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return u[1] * v[2] - u[2] * v[1] == 0 && u[2] * v[0] - u[0] * v[2] == 0 &&
+         u[0] * v[1] - u[1] * v[0] == 0;
+}
+
+bool positive_area(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  return glm::dot(n, n) > 0;
+}
+
+}  // namespace
+
+uint32_t first_collapsed_face(const std::vector<glm::dvec3>& positions,
+                              const std::vector<std::array<uint32_t, 3>>& triangles,
+                              const LosslessGrid& grid) {
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    const std::array<uint32_t, 3>& t = triangles[f];
+    if (t[0] >= positions.size() || t[1] >= positions.size() || t[2] >= positions.size()) continue;
+    const glm::dvec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
+    if (!positive_area(a, b, c)) continue;
+    if (collinear(grid_index(grid, a), grid_index(grid, b), grid_index(grid, c))) {
+      return static_cast<uint32_t>(f);
+    }
+  }
+  return UINT32_MAX;
+}
+
+int bits_keeping_faces(const std::vector<glm::dvec3>& positions,
+                       const std::vector<std::array<uint32_t, 3>>& triangles, int bits,
+                       bool compact) {
+  for (int b = std::clamp(bits, 1, kMaxQuantizationBits); b <= kMaxQuantizationBits; ++b) {
+    const LosslessGrid grid = fit_lossless_grid(positions, b, compact);
+    if (first_collapsed_face(positions, triangles, grid) == UINT32_MAX) return b;
+  }
+  return kMaxQuantizationBits + 1;
 }
 
 }  // namespace sww

@@ -4,6 +4,7 @@
 // function below.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <vector>
@@ -41,5 +42,19 @@ struct LosslessGrid {
 // double grid, compact clear.
 LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bits,
                                bool compact = false);
+
+// The grid is cubic: one step, the box's longest side over 2^bits - 1, on every axis. A part
+// much thinner than it is long (a needle 1 wide and 100,000 long: a step of 24 at 12 bits)
+// then collapses across its width. The first face with a positive area whose three corners'
+// grid points are collinear (a face the grid makes degenerate), or UINT32_MAX when none.
+uint32_t first_collapsed_face(const std::vector<glm::dvec3>& positions,
+                              const std::vector<std::array<uint32_t, 3>>& triangles,
+                              const LosslessGrid& grid);
+
+// The fewest bits from `bits` up to kMaxQuantizationBits whose grid collapses no face, or
+// kMaxQuantizationBits + 1 when even that one does.
+int bits_keeping_faces(const std::vector<glm::dvec3>& positions,
+                       const std::vector<std::array<uint32_t, 3>>& triangles, int bits,
+                       bool compact = false);
 
 }  // namespace sww
