@@ -15,6 +15,7 @@
 #include "codec/stream_decoder.h"
 #include "common/checks.h"
 #include "common/invalid_index.h"
+#include "mesh/mesh_measures.h"
 
 namespace sww {
 namespace {
@@ -184,7 +185,10 @@ Result<std::vector<Fit>> fits_per_bits(const SimplificationSequence& sequence, s
   size_t hint = 0;
   double best_screened = std::numeric_limits<double>::infinity();
   int worse_in_a_row = 0;
-  for (int q = options.min_quantization_bits; q <= options.max_quantization_bits; ++q) {
+  // Past max_quantization_bits only while nothing fits with faces of positive area: a part
+  // thinner than the cubic grid's step (a needle) needs more bits, up to the coder's maximum.
+  for (int q = options.min_quantization_bits;
+       q <= options.max_quantization_bits || (fits.empty() && q <= kMaxQuantizationBits); ++q) {
     // Past the best q the error rises with q (fewer triangles fit, and the finer grid no longer
     // pays): stop after that many screened fits in a row above the best.
     if (options.stop_after_worse > 0 && worse_in_a_row >= options.stop_after_worse) break;
@@ -204,6 +208,7 @@ Result<std::vector<Fit>> fits_per_bits(const SimplificationSequence& sequence, s
     hint = f.candidate.triangles;
     if (options.screening_samples > 0) {
       Result<SurfaceDistance> d = measure_surface_distance(sequence.input(), *decoded, screening);
+      if (!d.is_ok() && surface_area(*decoded) == 0) continue;  // the grid flattened it
       if (!d.is_ok()) return d.status();
       f.candidate.screening_l2_pct = d->symmetric.rms_pct;
       if (d->symmetric.rms_pct < best_screened) {
