@@ -7,7 +7,10 @@
 
 #include <cfloat>
 #include <cmath>
+#include <glm/geometric.hpp>
 
+#include "codec/lossless_codec.h"
+#include "codec/stream_decoder.h"
 #include "support/synthetic_meshes.h"
 
 namespace sww {
@@ -109,6 +112,34 @@ TEST(LosslessGrid, OutsideTheFloatsFallsBackToDoubles) {
   EXPECT_FALSE(fit_lossless_grid(tiny, 12, true).compact);
   EXPECT_TRUE(fit_lossless_grid({{0, 0, 0}, {1e-30, 0, 0}}, 12, true).compact);
   EXPECT_FALSE(fit_lossless_grid({}, 12, true).compact);
+}
+
+// The grid is cubic: a needle 1 wide and 100,000 long goes flat at 12 bits (a step of 24) and
+// keeps its faces from 16 (a step of 1.53); the coder refuses the bits that flatten it.
+TEST(LosslessGrid, NeedleNeedsSixteenBits) {
+  IndexedMesh needle;
+  needle.positions = {{0, 0, 0}, {1, 0, 0}, {1, 100000, 0}, {0, 100000, 0}};
+  needle.triangles = {{0, 1, 2}, {0, 2, 3}};
+  EXPECT_EQ(first_collapsed_face(needle.positions, needle.triangles,
+                                 fit_lossless_grid(needle.positions, 12)),
+            0u);
+  EXPECT_EQ(bits_keeping_faces(needle.positions, needle.triangles, 12), 16);
+  EXPECT_EQ(bits_keeping_faces(test::sphere(2).positions, test::sphere(2).triangles, 12), 12);
+  LosslessEncodeOptions options;
+  const Result<std::vector<uint8_t>> refused = encode_lossless(needle, options);
+  ASSERT_FALSE(refused.is_ok());
+  EXPECT_NE(refused.status().message().find("16 bits keep every face"), std::string::npos);
+  options.quantization_bits = 16;
+  const Result<std::vector<uint8_t>> file = encode_lossless(needle, options);
+  ASSERT_TRUE(file.is_ok()) << file.status().message();
+  const Result<IndexedMesh> decoded = decode_swg(*file);
+  ASSERT_TRUE(decoded.is_ok()) << decoded.status().message();
+  ASSERT_EQ(decoded->num_triangles(), 2u);
+  for (const Triangle& t : decoded->triangles) {
+    const glm::dvec3 n = glm::cross(decoded->positions[t[1]] - decoded->positions[t[0]],
+                                    decoded->positions[t[2]] - decoded->positions[t[0]]);
+    EXPECT_GT(glm::length(n), 100000.0);  // twice the area: 1.53 x 100,000 each
+  }
 }
 
 }  // namespace

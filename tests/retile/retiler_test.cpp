@@ -162,6 +162,30 @@ TEST(Retiler, FinerThanTheInput) {
   EXPECT_GT(t.mesh.num_triangles(), 3000u);
 }
 
+// A run whose M' passes RetileOptions::max_triangles stops there with a "ceiling" report, and
+// retile() tries no other seed (one run's worth of steps).
+TEST(Retiler, StopsAtTheTriangleCeiling) {
+  const IndexedMesh sphere = test::sphere(3);
+  RetileOptions options;
+  options.edge_length = edge_length_for_triangles(sphere, 20000);
+  options.max_triangles = 500;
+  options.ceiling_bytes = 16;
+  RetileFailure failure;
+  const Result<RetileResult> r = retile(sphere, options, &failure);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kRetileFailure);
+  EXPECT_EQ(failure.stage, "ceiling");
+  EXPECT_EQ(failure.triangle_ceiling, 500u);
+  EXPECT_EQ(failure.ceiling_bytes, 16u);
+  EXPECT_EQ(failure.step, 501u);
+  EXPECT_NE(failure.message().find("M' passed 500 triangles, more than the budget of 16 bytes"),
+            std::string::npos);
+  Result<std::unique_ptr<Retiler>> retiler = Retiler::create(sphere, options);
+  ASSERT_TRUE(retiler.is_ok());
+  EXPECT_FALSE((*retiler)->run().is_ok());
+  EXPECT_EQ((*retiler)->steps_taken(), 501u);
+}
+
 TEST(Retiler, GeneratedGenus3) {
   const std::filesystem::path path = test::assets_dir() / "torus_g3.obj";
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
