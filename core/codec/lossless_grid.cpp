@@ -105,9 +105,13 @@ bool collinear(const std::array<int64_t, 3>& a, const std::array<int64_t, 3>& b,
          u[0] * v[1] - u[1] * v[0] == 0;
 }
 
+// Whether a face has an area above rounding: points already on a grid (a simplified mesh
+// placed on it) that are collinear there differ from a line by units in the last place only.
 bool positive_area(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 n = glm::cross(b - a, c - a);
-  return glm::dot(n, n) > 0;
+  const double longest =
+      std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+  return glm::length(n) > 1e-12 * longest;
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ LosslessGrid fit_lossless_grid(const std::vector<glm::dvec3>& positions, int bit
 
 // The grid is cubic: one step, the box's longest side over 2^bits - 1, on every axis. A part
 // much thinner than it is long (a needle 1 wide and 100,000 long: a step of 24 at 12 bits)
-// then collapses across its width. The first face with a positive area whose three corners'
+// then collapses across its width. The first face with an area above rounding whose corners'
 // grid points are collinear (a face the grid makes degenerate), or UINT32_MAX when none.
 uint32_t first_collapsed_face(const std::vector<glm::dvec3>& positions,
                               const std::vector<std::array<uint32_t, 3>>& triangles,
