@@ -23,9 +23,18 @@ constexpr size_t kMaxSnaps = 6;
 // ever longer slivers.
 constexpr double kMaxEdgeLengths = 6;
 
-Surface refined(const IndexedMesh& mesh, double max_edge_length) {
+// With a triangle ceiling, M's refinement stops after this many splits per triangle of it: a
+// surface whose faces need more (slivers) would cost more time and memory to set up than a
+// retiling within the ceiling may take.
+constexpr size_t kRefineSplitsPerTriangle = 4;
+
+Surface refined(const IndexedMesh& mesh, double max_edge_length, size_t max_triangles,
+                bool* complete) {
   Surface surface(mesh);
-  surface.refine_long_edges(max_edge_length);
+  const size_t limit = max_triangles > 0 && max_triangles < SIZE_MAX / kRefineSplitsPerTriangle
+                           ? kRefineSplitsPerTriangle * max_triangles
+                           : SIZE_MAX;
+  *complete = surface.refine_long_edges(max_edge_length, limit);
   return surface;
 }
 
@@ -44,7 +53,8 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
     : options_(options),
       real_faces_(real_faces),
       real_vertices_(real_vertices),
-      surface_(refined(surface_mesh, kMaxEdgeLengths * options.edge_length)),
+      surface_(refined(surface_mesh, kMaxEdgeLengths * options.edge_length, options.max_triangles,
+                       &refined_)),
       scale_{options.edge_length, 0, 0, 0},
       sizing_params_(checked_sizing(options)),
       quantizers_(options.angle_bits, sizing_params_.matched_angles()),
@@ -67,6 +77,7 @@ Growth::Growth(const IndexedMesh& surface_mesh, size_t real_faces, size_t real_v
 Status Growth::step(RetileStep* info) {
   if (progress_.failure) return Status(StatusCode::kRetileFailure, progress_.failure->message());
   if (progress_.finished) return Status::ok();
+  if (!refined_) return fail_at_ceiling();
   const auto t0 = std::chrono::steady_clock::now();
   const size_t index = progress_.steps;
   StepWork work;
@@ -150,7 +161,12 @@ Status Growth::fail_at_ceiling() {
   f.stage = "ceiling";
   f.triangle_ceiling = options_.max_triangles;
   f.ceiling_bytes = options_.ceiling_bytes;
-  f.reason = "M' passed " + std::to_string(options_.max_triangles) + " triangles, ";
+  f.reason = refined_ ? "M' passed " + std::to_string(options_.max_triangles) + " triangles, "
+                      : "splitting M's edges longer than 6 L (slivers) passed " +
+                            std::to_string(kRefineSplitsPerTriangle * options_.max_triangles) +
+                            " splits, " + std::to_string(kRefineSplitsPerTriangle) +
+                            " per triangle of a ceiling of " +
+                            std::to_string(options_.max_triangles) + ", ";
   f.reason += options_.ceiling_bytes > 0
                   ? "more than the budget of " + std::to_string(options_.ceiling_bytes) +
                         " bytes can hold at the format's smallest bits per triangle"

@@ -168,6 +168,7 @@ class Growth {
   Status fail_at_ceiling();
 
   RetileOptions options_;
+  bool refined_ = true;   // M's long edges all split (within the ceiling's splits)
   size_t real_faces_;     // faces of M; the others close its holes
   size_t real_vertices_;  // vertices of M; the others are the patches' own
   Surface surface_;

@@ -105,8 +105,8 @@ VH Surface::split_edge_at(EH e, double t, double snap_t) {
   return v;
 }
 
-void Surface::refine_long_edges(double max_length) {
-  if (!(max_length > 0)) return;
+bool Surface::refine_long_edges(double max_length, size_t max_splits) {
+  if (!(max_length > 0)) return true;
   auto edge_length = [&](EH e) {
     const HH h = mesh_.halfedge_handle(e, 0);
     return length(point(mesh_.to_vertex_handle(h)) - point(mesh_.from_vertex_handle(h)));
@@ -118,17 +118,20 @@ void Surface::refine_long_edges(double max_length) {
     const double len = edge_length(e);
     if (len > max_length) queue.emplace(len, e.idx());
   }
+  size_t splits = 0;
   while (!queue.empty()) {
     const auto [len, ei] = queue.top();
     queue.pop();
     const EH e(ei);
     if (std::abs(edge_length(e) - len) > 1e-12 * len) continue;  // split since it was queued
+    if (splits++ >= max_splits) return false;
     const VH v = split_edge_at(e, 0.5);
     for (EH ne : mesh_.ve_range(v)) {
       const double ne_len = edge_length(ne);
       if (ne_len > max_length) queue.emplace(ne_len, ne.idx());
     }
   }
+  return true;
 }
 
 VH Surface::insert_point(const glm::dvec3& p, EH edge, FH face) {

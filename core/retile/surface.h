@@ -92,8 +92,10 @@ class Surface {
   // midpoint (the new vertices lie on M's faces: the shape does not change). Retiling much
   // finer than M's faces otherwise fills each large face with fans of long slivers, one per
   // later split, on which every search slows down. O(splits log splits); the number of splits
-  // is about area(M) / max_length^2.
-  void refine_long_edges(double max_length);
+  // is about area(M) / max_length^2 on well-shaped faces, but a sliver's splits fan out from
+  // its corners (a quad 1 wide and 100,000 long takes 520,000 at max_length 30): they stop
+  // after `max_splits` (false; the longer edges stay).
+  bool refine_long_edges(double max_length, size_t max_splits = SIZE_MAX);
 
   // Walks the intersection of M with the plane {x : dot(x - origin, normal) = 0} from point
   // `start` on edge `start_edge` into face `into`. `visit(entry, exit, face)` is called for each
