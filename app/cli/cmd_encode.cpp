@@ -395,9 +395,50 @@ void print_mixed(const EncodeArgs& args, const IndexedMesh& mesh, const MixedEnc
   if (e.simplified && e.parts.size() == 1) {
     std::printf("simplified to %zu triangles, %d-bit positions; L2 %.4g%% of the diagonal\n",
                 e.simplified->triangles, e.simplified->quantization_bits, e.simplified->l2_pct);
+    // A budget above what the model needs: the file is the input itself, on the grid.
+    if (e.simplified->triangles == mesh.num_triangles()) {
+      std::printf("the whole mesh fits losslessly at %d bits in %s of %s bytes\n",
+                  e.simplified->quantization_bits, with_thousands(e.file.size()).c_str(),
+                  with_thousands(args.size).c_str());
+    }
   }
   print_choices(e.parts);
   std::printf("%.2f s\n", encode_seconds);
+}
+
+// Whether the whole mesh fits in `bytes` losslessly at 16 bits (more where 16 would make
+// faces of no area): then no retiling can be a better file than it.
+bool whole_mesh_fits(const IndexedMesh& mesh, size_t bytes) {
+  LosslessEncodeOptions options;
+  options.quantization_bits = bits_keeping_faces(mesh.positions, mesh.triangles, 16, true);
+  options.compact_grid = true;
+  if (options.quantization_bits > kMaxQuantizationBits) return false;
+  const Result<std::vector<uint8_t>> file = encode_lossless(mesh, options);
+  return file.is_ok() && file->size() <= bytes;
+}
+
+// --mode retile where no retiling fits (a triangle, an open sheet narrower than any L the
+// budget allows): when the budget holds the whole mesh losslessly, that file is the best that
+// fits (it is the input, on the grid), and the note says why; else the retiling's error.
+Result<MixedEncoding> whole_mesh_instead(const EncodeArgs& args, const IndexedMesh& mesh,
+                                         const SwingWrapperEncodeSettings& settings,
+                                         const Status& failure, ProgressLine& line) {
+  if (failure.code() != StatusCode::kRetileFailure) return failure;
+  EncodeArgs simplify = args;
+  simplify.mode = "simplify";
+  Result<MixedEncoding> r = encode_sized(simplify, mesh, settings, line);
+  if (!r || !r->simplified || r->simplified->triangles != mesh.num_triangles()) return failure;
+  if (!args.json) {
+    std::fprintf(
+        stderr, "swingwrapper: note: %s: %s; the whole mesh fits losslessly\n", args.input.c_str(),
+        failure.message() == "not tried" ? ("no retiling is tried: " + std::to_string(args.size) +
+                                            " bytes hold the whole mesh at 16 bits")
+                                               .c_str()
+                                         : ("no retiling fits in " + std::to_string(args.size) +
+                                            " bytes (" + failure.message() + ")")
+                                               .c_str());
+  }
+  return r;
 }
 
 // --size: the chosen mode's file; a one-part retiling reports as a retiling always has.
@@ -408,7 +449,14 @@ void run_sized(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch&
   // Encode at --size in the chosen mode.
   const Stopwatch watch;
   ProgressLine line(!args.json);
-  Result<MixedEncoding> r = encode_sized(args, mesh, settings, line);
+  const bool whole = args.mode == "retile" && whole_mesh_fits(mesh, args.size);
+  Result<MixedEncoding> r =
+      whole ? whole_mesh_instead(args, mesh, settings,
+                                 Status(StatusCode::kRetileFailure, "not tried"), line)
+            : encode_sized(args, mesh, settings, line);
+  if (!r && args.mode == "retile" && !whole) {
+    r = whole_mesh_instead(args, mesh, settings, r.status(), line);
+  }
   if (!r) return fail(args.input + ": " + r.status().message());
   const double encode_seconds = watch.seconds();
   // Write the file.
