@@ -9,10 +9,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "codec/stream_decoder.h"
+#include "common/file_io.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_test_util.h"
 #include "support/test_support.h"
@@ -484,6 +487,53 @@ TEST_F(Cli, SeamedSphereIsWeldedAndRetiles) {
   EXPECT_EQ(nlohmann::json::parse(lossless_welded.out)["vertices"].get<size_t>(), 31u * 64u + 2u);
   EXPECT_NE(run("encode " + in + " -o " + tmp("x.swg") + " --weld --no-weld --lossless").exit_code,
             0);
+}
+
+// The needle (a quad 1 wide and 100,000 long) at 2,000 B: a file in every mode, the whole mesh
+// at 16 bits (fewer would flatten it), decoded with both faces of positive area; --lossless
+// raises its bits to 16 and says so, and refuses --qbits 12. One triangle and a cube: the
+// whole mesh in every mode. A retiling at a given L stops at --max-triangles with the report.
+TEST_F(Cli, NeedleAndTinyInputsAtALargeBudget) {
+  sww::IndexedMesh needle;
+  needle.positions = {{0, 0, 0}, {1, 0, 0}, {1, 100000, 0}, {0, 100000, 0}};
+  needle.triangles = {{0, 1, 2}, {0, 2, 3}};
+  sww::IndexedMesh triangle;
+  triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  triangle.triangles = {{0, 1, 2}};
+  const std::string in = tmp("needle.obj"), one = tmp("one.obj");
+  ASSERT_TRUE(sww::save_mesh(in, needle).is_ok());
+  ASSERT_TRUE(sww::save_mesh(one, triangle).is_ok());
+  for (const char* mode : {"auto", "retile", "simplify"}) {
+    SCOPED_TRACE(mode);
+    for (const std::string& input : {in, one}) {
+      CliRun r = run("encode " + input + " -o " + tmp("n.swg") + " --size 2000 --mode " + mode);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_NE(r.out.find("the whole mesh fits losslessly at "), std::string::npos) << r.out;
+    }
+    sww::Result<sww::IndexedMesh> decoded = sww::decode_swg(*sww::read_file(tmp("n.swg")));
+    ASSERT_TRUE(decoded.is_ok());
+    EXPECT_EQ(decoded->num_triangles(), 1u);
+  }
+  CliRun lossless = run("encode " + in + " -o " + tmp("l.swg") + " --lossless --json");
+  ASSERT_EQ(lossless.exit_code, 0) << lossless.err;
+  EXPECT_EQ(nlohmann::json::parse(lossless.out)["quantization_bits"].get<int>(), 16);
+  sww::Result<sww::IndexedMesh> flat = sww::decode_swg(*sww::read_file(tmp("l.swg")));
+  ASSERT_TRUE(flat.is_ok());
+  for (const sww::Triangle& t : flat->triangles) {
+    EXPECT_GT(glm::length(glm::cross(flat->positions[t[1]] - flat->positions[t[0]],
+                                     flat->positions[t[2]] - flat->positions[t[0]])),
+              1e5);
+  }
+  CliRun refused = run("encode " + in + " -o " + tmp("q.swg") + " --lossless --qbits 12");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("16 bits keep every face"), std::string::npos) << refused.err;
+  const std::string ball = tmp("ball.obj");
+  ASSERT_TRUE(sww::save_mesh(ball, sww::test::seamed_uv_sphere(8, 16)).is_ok());
+  CliRun ceiling =
+      run("retile " + ball + " -o " + tmp("c.obj") + " --length 0.02 --max-triangles 3000");
+  EXPECT_NE(ceiling.exit_code, 0);
+  EXPECT_NE(ceiling.err.find("(ceiling): M' passed 3000 triangles"), std::string::npos)
+      << ceiling.err;
 }
 
 }  // namespace
