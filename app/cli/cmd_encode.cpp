@@ -406,17 +406,6 @@ void print_mixed(const EncodeArgs& args, const IndexedMesh& mesh, const MixedEnc
   std::printf("%.2f s\n", encode_seconds);
 }
 
-// Whether the whole mesh fits in `bytes` losslessly at 16 bits (more where 16 would make
-// faces of no area): then no retiling can be a better file than it.
-bool whole_mesh_fits(const IndexedMesh& mesh, size_t bytes) {
-  LosslessEncodeOptions options;
-  options.quantization_bits = bits_keeping_faces(mesh.positions, mesh.triangles, 16, true);
-  options.compact_grid = true;
-  if (options.quantization_bits > kMaxQuantizationBits) return false;
-  const Result<std::vector<uint8_t>> file = encode_lossless(mesh, options);
-  return file.is_ok() && file->size() <= bytes;
-}
-
 // --mode retile where no retiling fits (a triangle, an open sheet narrower than any L the
 // budget allows): when the budget holds the whole mesh losslessly, that file is the best that
 // fits (it is the input, on the grid), and the note says why; else the retiling's error.
@@ -429,14 +418,10 @@ Result<MixedEncoding> whole_mesh_instead(const EncodeArgs& args, const IndexedMe
   Result<MixedEncoding> r = encode_sized(simplify, mesh, settings, line);
   if (!r || !r->simplified || r->simplified->triangles != mesh.num_triangles()) return failure;
   if (!args.json) {
-    std::fprintf(
-        stderr, "swingwrapper: note: %s: %s; the whole mesh fits losslessly\n", args.input.c_str(),
-        failure.message() == "not tried" ? ("no retiling is tried: " + std::to_string(args.size) +
-                                            " bytes hold the whole mesh at 16 bits")
-                                               .c_str()
-                                         : ("no retiling fits in " + std::to_string(args.size) +
-                                            " bytes (" + failure.message() + ")")
-                                               .c_str());
+    std::fprintf(stderr,
+                 "swingwrapper: note: %s: no retiling fits in %zu bytes (%s); the whole mesh "
+                 "fits losslessly\n",
+                 args.input.c_str(), args.size, failure.message().c_str());
   }
   return r;
 }
@@ -449,11 +434,14 @@ void run_sized(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch&
   // Encode at --size in the chosen mode.
   const Stopwatch watch;
   ProgressLine line(!args.json);
-  const bool whole = args.mode == "retile" && whole_mesh_fits(mesh, args.size);
-  Result<MixedEncoding> r =
-      whole ? whole_mesh_instead(args, mesh, settings,
-                                 Status(StatusCode::kRetileFailure, "not tried"), line)
-            : encode_sized(args, mesh, settings, line);
+  const bool whole = args.mode == "retile" && whole_mesh_fits_losslessly(mesh, args.size);
+  if (whole && !args.json) {
+    std::fprintf(stderr,
+                 "swingwrapper: note: %s: no retiling is tried: %zu bytes hold the whole mesh "
+                 "losslessly at 16 bits\n",
+                 args.input.c_str(), args.size);
+  }
+  Result<MixedEncoding> r = encode_sized(args, mesh, settings, line);
   if (!r && args.mode == "retile" && !whole) {
     r = whole_mesh_instead(args, mesh, settings, r.status(), line);
   }

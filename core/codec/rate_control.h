@@ -118,7 +118,11 @@ struct TargetSizeResult {
   double floor_length = 0;
 };
 
-// Searches L for a file of about options.target_bytes. With an adaptive edge length
+// Searches L for a file of about options.target_bytes. Every trial's retiling stops past
+// max_triangles_for_bytes(target) triangles (RetileOptions::max_triangles, stage "ceiling"), no
+// L is tried below the one at which the surface holds that many equilateral triangles
+// (TargetSizeResult::floor_length), and after a trial that passed the ceiling the next L is
+// larger. With an adaptive edge length
 // (settings.retile.adapt) the strength is fixed and L alone is searched. Fails with kRetileFailure
 // when no trial retiles at all (the size is too small for any retiling of this shape),
 // kInvalidArgument for a zero target. `progress`, when given, sees every trial kept, in order, on

@@ -9,6 +9,7 @@
 #include <thread>
 #include <utility>
 
+#include "codec/lossless_codec.h"
 #include "codec/parts_codec.h"
 #include "codec/stream_decoder.h"
 #include "mesh/mesh_measures.h"
@@ -606,11 +607,27 @@ std::vector<size_t> split_budget(const std::vector<PartModel>& parts, size_t tot
   return budgets;
 }
 
+bool whole_mesh_fits_losslessly(const IndexedMesh& mesh, size_t bytes) {
+  LosslessEncodeOptions options;
+  options.quantization_bits = bits_keeping_faces(mesh.positions, mesh.triangles, 16, true);
+  options.compact_grid = true;
+  if (options.quantization_bits > kMaxQuantizationBits) return false;
+  const Result<std::vector<uint8_t>> file = encode_lossless(mesh, options);
+  return file.is_ok() && file->size() <= bytes;
+}
+
 Result<MixedEncoding> encode_mixed(const IndexedMesh& mesh, const MixedEncodeSettings& settings,
                                    const std::function<void(const SwingWrapperTrial&)>& progress,
                                    const std::function<bool()>& cancelled) {
   if (settings.size.target_bytes == 0) {
     return Status(StatusCode::kInvalidArgument, "the target size must be positive");
+  }
+  if (settings.mode == EncodeMode::kRetile &&
+      whole_mesh_fits_losslessly(mesh, settings.size.target_bytes)) {
+    // No retiling is a better file than the input itself: the simplification's whole mesh.
+    MixedEncodeSettings whole = settings;
+    whole.mode = EncodeMode::kSimplify;
+    return encode_single(mesh, whole, progress, cancelled);
   }
   if (settings.mode != EncodeMode::kAuto) return encode_single(mesh, settings, progress, cancelled);
   std::vector<size_t> components;

@@ -96,10 +96,16 @@ struct MixedEncoding {
 // header says. Fails as those do when no candidate fits (a budget too small for the mesh);
 // kInvalidArgument for a zero target; kCancelled when `cancelled` says so. `progress` sees the
 // retiling trials of a one-part mesh as encode_to_size() reports them.
+// With kRetile, when the whole mesh fits losslessly (whole_mesh_fits_losslessly()), the file
+// is kSimplify's, which is then the whole mesh: no retiling is a better file than the input.
 Result<MixedEncoding> encode_mixed(
     const IndexedMesh& mesh, const MixedEncodeSettings& settings,
     const std::function<void(const SwingWrapperTrial&)>& progress = {},
     const std::function<bool()>& cancelled = {});
+
+// Whether the whole of `mesh` fits in `bytes` as a lossless file at 16 bits (more where 16
+// would make faces of no area; codec/lossless_grid.h), with the compact grid: one encode.
+bool whole_mesh_fits_losslessly(const IndexedMesh& mesh, size_t bytes);
 
 // The parts of `mesh` (see the header), each as its own mesh with its vertices renumbered, in
 // the order of their first face. Exposed for tests and the viewer.
