@@ -119,7 +119,10 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
   LosslessEncodeOptions options;
   options.quantization_bits = args.qbits;
   // The default bits rise where the grid would collapse a face (a part thinner than the step).
-  const int enough = bits_keeping_faces(mesh.positions, mesh.triangles, args.qbits);
+  const bool flattens =
+      grid_flattens_an_axis(mesh.positions, fit_lossless_grid(mesh.positions, args.qbits));
+  const int enough =
+      flattens ? bits_keeping_faces(mesh.positions, mesh.triangles, args.qbits) : args.qbits;
   if (!args.qbits_given && enough > args.qbits && enough <= kMaxQuantizationBits) {
     options.quantization_bits = enough;
     if (!args.json) {

@@ -194,10 +194,12 @@ LosslessEncodeStats encode_stats(const IndexedMesh& mesh, const ClosedMesh& clos
 
 }  // namespace
 
-// A grid that makes a face of positive area degenerate would decode to silent garbage (a needle
-// whose width is below the cubic grid's step comes back flat): refused, with the bits that
-// would keep every face.
+// A grid that flattens an axis of the part and with it faces of positive area would decode to
+// silent garbage (a needle whose width is below the cubic grid's step comes back flat): refused,
+// with the bits that would keep every face. Faces smaller than a step of a grid that flattens
+// no axis collapse as quantization has them do.
 Status check_no_face_collapses(const IndexedMesh& mesh, const LosslessGrid& grid, int bits) {
+  if (!grid_flattens_an_axis(mesh.positions, grid)) return Status::ok();
   const uint32_t face = first_collapsed_face(mesh.positions, mesh.triangles, grid);
   if (face == UINT32_MAX) return Status::ok();
   const int enough = bits_keeping_faces(mesh.positions, mesh.triangles, bits, grid.compact);

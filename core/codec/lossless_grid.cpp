@@ -131,6 +131,20 @@ uint32_t first_collapsed_face(const std::vector<glm::dvec3>& positions,
   return UINT32_MAX;
 }
 
+bool grid_flattens_an_axis(const std::vector<glm::dvec3>& positions, const LosslessGrid& grid) {
+  if (positions.empty()) return false;
+  glm::dvec3 lo = positions[0], hi = positions[0];
+  for (const glm::dvec3& p : positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double extent = hi[k] - lo[k];
+    if (extent > 0 && extent < grid.step) return true;
+  }
+  return false;
+}
+
 int bits_keeping_faces(const std::vector<glm::dvec3>& positions,
                        const std::vector<std::array<uint32_t, 3>>& triangles, int bits,
                        bool compact) {

@@ -51,6 +51,11 @@ uint32_t first_collapsed_face(const std::vector<glm::dvec3>& positions,
                               const std::vector<std::array<uint32_t, 3>>& triangles,
                               const LosslessGrid& grid);
 
+// Whether the grid flattens an axis of the box: one thinner than a step but not flat. Faces
+// smaller than a step collapse at any grid (the quantization's own loss); a whole part thinner
+// than one (the needle) is what the cubic grid gets wrong.
+bool grid_flattens_an_axis(const std::vector<glm::dvec3>& positions, const LosslessGrid& grid);
+
 // The fewest bits from `bits` up to kMaxQuantizationBits whose grid collapses no face, or
 // kMaxQuantizationBits + 1 when even that one does.
 int bits_keeping_faces(const std::vector<glm::dvec3>& positions,
