@@ -21,8 +21,10 @@ struct EncodeArgs {
   std::string input, output;
   bool lossless = false;
   int qbits = kDefaultQuantizationBits;
+  bool qbits_given = false;  // --qbits on the command line: refuse rather than raise it
   size_t size = 0;
   double length = 0;
+  size_t max_triangles = kDefaultMaxTriangles;  // --length: the retiling's ceiling
   double snap = 0.5;
   int angle_bits = 0;  // 0: matched to L
   int64_t seed_vertex = -1;
@@ -108,6 +110,20 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
   const Stopwatch watch;
   LosslessEncodeOptions options;
   options.quantization_bits = args.qbits;
+  // The default bits rise where the grid would collapse a face (a part thinner than the step).
+  const bool flattens =
+      grid_flattens_an_axis(mesh.positions, fit_lossless_grid(mesh.positions, args.qbits));
+  const int enough =
+      flattens ? bits_keeping_faces(mesh.positions, mesh.triangles, args.qbits) : args.qbits;
+  if (!args.qbits_given && enough > args.qbits && enough <= kMaxQuantizationBits) {
+    options.quantization_bits = enough;
+    if (!args.json) {
+      std::fprintf(stderr,
+                   "swingwrapper: note: %s: %d bits, not %d: a grid of %d bits would make faces "
+                   "of no area\n",
+                   args.input.c_str(), enough, args.qbits, args.qbits);
+    }
+  }
   LosslessEncodeStats stats;
   Result<std::vector<uint8_t>> file = encode_lossless(mesh, options, &stats);
   if (!file) return fail(args.input + ": " + file.status().message());
@@ -127,7 +143,7 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
                 {"components", stats.components},
                 {"holes", stats.holes},
                 {"handles", stats.handles},
-                {"quantization_bits", args.qbits},
+                {"quantization_bits", options.quantization_bits},
                 {"quantization_step", stats.quantization_step},
                 {"bits_per_triangle", bits_json(stats.connectivity_bytes, stats.geometry_bytes,
                                                 stats.total_bytes, stats.triangles)},
@@ -139,7 +155,7 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
   }
   std::printf("%s: %zu triangles, %zu vertices -> %s: %zu bytes (lossless, %d bits)\n",
               args.input.c_str(), stats.triangles, stats.vertices, args.output.c_str(),
-              stats.total_bytes, args.qbits);
+              stats.total_bytes, options.quantization_bits);
   const double t = static_cast<double>(stats.triangles);
   std::printf("bits per triangle: connectivity %.3f, geometry %.3f, total %.3f; %.3f s\n",
               8.0 * static_cast<double>(stats.connectivity_bytes) / t,
@@ -180,6 +196,7 @@ EncodeRequest encode_request_of(const EncodeArgs& args) {
   r.sharpen = args.sharpen;
   r.denoise = args.denoise;
   r.mode = args.mode;
+  r.max_triangles = args.max_triangles;
   return r;
 }
 
@@ -373,9 +390,35 @@ void print_mixed(const EncodeArgs& args, const IndexedMesh& mesh, const MixedEnc
   if (e.simplified && e.parts.size() == 1) {
     std::printf("simplified to %zu triangles, %d-bit positions; L2 %.4g%% of the diagonal\n",
                 e.simplified->triangles, e.simplified->quantization_bits, e.simplified->l2_pct);
+    // A budget above what the model needs: the file is the input itself, on the grid.
+    if (e.simplified->triangles == mesh.num_triangles()) {
+      std::printf("the whole mesh fits losslessly at %d bits in %s of %s bytes\n",
+                  e.simplified->quantization_bits, with_thousands(e.file.size()).c_str(),
+                  with_thousands(args.size).c_str());
+    }
   }
   print_choices(e.parts);
   std::printf("%.2f s\n", encode_seconds);
+}
+
+// --mode retile where no retiling fits (a triangle, an open sheet narrower than any L the
+// budget allows): when the budget holds the whole mesh losslessly, that file is the best that
+// fits (it is the input, on the grid), and the note says why; else the retiling's error.
+Result<MixedEncoding> whole_mesh_instead(const EncodeArgs& args, const IndexedMesh& mesh,
+                                         const SwingWrapperEncodeSettings& settings,
+                                         const Status& failure, ProgressLine& line) {
+  if (failure.code() != StatusCode::kRetileFailure) return failure;
+  EncodeArgs simplify = args;
+  simplify.mode = "simplify";
+  Result<MixedEncoding> r = encode_sized(simplify, mesh, settings, line);
+  if (!r || !r->simplified || r->simplified->triangles != mesh.num_triangles()) return failure;
+  if (!args.json) {
+    std::fprintf(stderr,
+                 "swingwrapper: note: %s: no retiling fits in %zu bytes (%s); the whole mesh "
+                 "fits losslessly\n",
+                 args.input.c_str(), args.size, failure.message().c_str());
+  }
+  return r;
 }
 
 // --size: the chosen mode's file; a one-part retiling reports as a retiling always has.
@@ -386,7 +429,17 @@ void run_sized(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwatch&
   // Encode at --size in the chosen mode.
   const Stopwatch watch;
   ProgressLine line(!args.json);
+  const bool whole = args.mode == "retile" && whole_mesh_fits_losslessly(mesh, args.size);
+  if (whole && !args.json) {
+    std::fprintf(stderr,
+                 "swingwrapper: note: %s: no retiling is tried: %zu bytes hold the whole mesh "
+                 "losslessly at 16 bits\n",
+                 args.input.c_str(), args.size);
+  }
   Result<MixedEncoding> r = encode_sized(args, mesh, settings, line);
+  if (!r && args.mode == "retile" && !whole) {
+    r = whole_mesh_instead(args, mesh, settings, r.status(), line);
+  }
   if (!r) return fail(args.input + ": " + r.status().message());
   const double encode_seconds = watch.seconds();
   // Write the file.
@@ -455,9 +508,11 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output .swg file")->required();
   auto* lossless = cmd->add_flag("--lossless", args->lossless,
                                  "Keep the input's connectivity, quantize its geometry");
-  cmd->add_option("--qbits", args->qbits, "Quantization bits per coordinate (--lossless)")
-      ->check(CLI::Range(1, kMaxQuantizationBits))
-      ->capture_default_str();
+  auto* qbits = cmd->add_option("--qbits", args->qbits,
+                                "Quantization bits per coordinate (--lossless; by default 12, "
+                                "more where 12 would make faces of no area)")
+                    ->check(CLI::Range(1, kMaxQuantizationBits))
+                    ->capture_default_str();
   auto* size = cmd->add_option("--size", args->size, "Target file size in bytes (sets L)")
                    ->check(CLI::PositiveNumber);
   auto* length = cmd->add_option("--length", args->length, "Edge length L in model units")
@@ -470,6 +525,9 @@ void setup_encode(CLI::App& app) {
                   "Bits per dihedral angle (default: matched to L)")
       ->check(CLI::Range(kMinAngleBits, kMaxAngleBits));
   cmd->add_option("--seed-vertex", args->seed_vertex, "Vertex where retiling starts");
+  cmd->add_option("--max-triangles", args->max_triangles,
+                  "With --length: stop a retiling whose M' passes N triangles (0: no ceiling)")
+      ->capture_default_str();
   add_corners_option(cmd, &args->corners);
   add_adapt_options(cmd, &args->adapt);
   cmd->add_option("--lift", args->lift,
@@ -509,7 +567,8 @@ void setup_encode(CLI::App& app) {
                 "With --lossless: join vertices at the same position (the default of --size and "
                 "--length; a lossless file keeps the file's vertices otherwise)")
       ->excludes("--no-weld");
-  cmd->callback([args]() {
+  cmd->callback([args, qbits]() {
+    args->qbits_given = qbits->count() > 0;
     if (!args->lossless && args->size == 0 && args->length <= 0) {
       return fail(args->input + ": give --size BYTES, --length L or --lossless");
     }

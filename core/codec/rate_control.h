@@ -112,9 +112,17 @@ struct TargetSizeResult {
   double largest_workable_length = 0;  // the largest L that retiled (0 if none tried failed)
   double smallest_failed_length = 0;   // the smallest L that failed (0 if none)
   std::string note;                    // why the target was missed, when it was
+  // The triangle ceiling of the trials (max_triangles_for_bytes() of the target) and the L at
+  // which the surface's area holds that many equilateral triangles: no finer L is tried.
+  size_t max_triangles = 0;
+  double floor_length = 0;
 };
 
-// Searches L for a file of about options.target_bytes. With an adaptive edge length
+// Searches L for a file of about options.target_bytes. Every trial's retiling stops past
+// max_triangles_for_bytes(target) triangles (RetileOptions::max_triangles, stage "ceiling"), no
+// L is tried below the one at which the surface holds that many equilateral triangles
+// (TargetSizeResult::floor_length), and after a trial that passed the ceiling the next L is
+// larger. With an adaptive edge length
 // (settings.retile.adapt) the strength is fixed and L alone is searched. Fails with kRetileFailure
 // when no trial retiles at all (the size is too small for any retiling of this shape),
 // kInvalidArgument for a zero target. `progress`, when given, sees every trial kept, in order, on

@@ -89,6 +89,8 @@ Status check_encode_request(const EncodeRequest& r) {
 SwingWrapperEncodeSettings swingwrapper_settings(const EncodeRequest& r) {
   SwingWrapperEncodeSettings settings;
   settings.retile.edge_length = r.length;
+  // --size sets the ceiling from the budget (encode_to_size); --length has its own.
+  if (r.length > 0) settings.retile.max_triangles = r.max_triangles;
   settings.retile.snap_threshold_rel = r.snap;
   settings.retile.close_corners = r.close_corners;
   settings.retile.adapt = r.adapt;

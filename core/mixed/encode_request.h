@@ -14,6 +14,7 @@
 #include "common/status.h"
 #include "geometry/sizing.h"
 #include "mesh/indexed_mesh.h"
+#include "retile/retiler.h"
 
 namespace sww {
 
@@ -33,6 +34,9 @@ struct EncodeRequest {
   std::string sharpen = "auto";  // auto or off
   std::string denoise = "auto";  // auto or off
   std::string mode = "auto";     // with size_bytes: auto, retile or simplify
+  // With length: the retiling's ceiling on triangles (0: none; size_bytes sets its own from the
+  // budget, codec/rate_control.h).
+  size_t max_triangles = kDefaultMaxTriangles;
 };
 
 // Checks what the command line's parser checks: exactly one of lossless, size_bytes and length;

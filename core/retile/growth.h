@@ -164,8 +164,11 @@ class Growth {
   // Tells observers what the step did: the one place that fills a RetileStep.
   void describe(const StepWork& work, RetileStep* info) const;
   Status fail(RetileFailure f);
+  // Stops the run where M' passed options_.max_triangles.
+  Status fail_at_ceiling();
 
   RetileOptions options_;
+  bool refined_ = true;   // M's long edges all split (within the ceiling's splits)
   size_t real_faces_;     // faces of M; the others close its holes
   size_t real_vertices_;  // vertices of M; the others are the patches' own
   Surface surface_;
