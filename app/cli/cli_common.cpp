@@ -1,6 +1,8 @@
 // Shared subcommand helpers (see cli_common.h).
 #include "cli_common.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <glm/geometric.hpp>
@@ -105,6 +107,13 @@ nlohmann::json adapt_json(const RetileResult& r) {
   j["ratio_max"] = l.back() / unit;
   j["ratio_median"] = median / unit;
   return j;
+}
+
+nlohmann::json memory_json() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  // Linux reports ru_maxrss in kilobytes.
+  return {{"peak_rss_bytes", static_cast<int64_t>(usage.ru_maxrss) * 1024}};
 }
 
 }  // namespace sww::cli

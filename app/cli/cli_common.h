@@ -30,6 +30,10 @@ nlohmann::json sizing_json(const SizingParams& params);
 // C vertices), in model units and as a ratio to L.
 nlohmann::json adapt_json(const RetileResult& result);
 
+// The process's peak resident set so far (getrusage's ru_maxrss), in bytes, for --json:
+// {"peak_rss_bytes": N}. Taken when called, so call it as the command's report is printed.
+nlohmann::json memory_json();
+
 class Stopwatch {
  public:
   double seconds() const {

@@ -142,7 +142,8 @@ void run_lossless(const EncodeArgs& args, const IndexedMesh& mesh, const Stopwat
                 {"timings",
                  {{"load_seconds", load_seconds},
                   {"encode_seconds", encode_seconds},
-                  {"total_seconds", total.seconds()}}}});
+                  {"total_seconds", total.seconds()}}},
+                {"memory", memory_json()}});
     return;
   }
   std::printf("%s: %zu triangles, %zu vertices -> %s: %zu bytes (lossless, %d bits)\n",
@@ -277,7 +278,8 @@ nlohmann::json swingwrapper_json(const EncodeArgs& args, const IndexedMesh& mesh
                        {{"load_seconds", load_seconds},
                         {"retile_seconds", rs.seconds},
                         {"encode_seconds", encode_seconds},
-                        {"total_seconds", total.seconds()}}}};
+                        {"total_seconds", total.seconds()}}},
+                      {"memory", memory_json()}};
   if (args.size > 0) {
     j["requested_bytes"] = args.size;
     j["within_tolerance"] = target.within_tolerance;
@@ -364,7 +366,8 @@ nlohmann::json mixed_json(const EncodeArgs& args, const IndexedMesh& mesh, const
                       {"timings",
                        {{"load_seconds", load_seconds},
                         {"encode_seconds", encode_seconds},
-                        {"total_seconds", total.seconds()}}}};
+                        {"total_seconds", total.seconds()}}},
+                      {"memory", memory_json()}};
   if (e.simplified && e.parts.size() == 1) {
     j["quantization_bits"] = e.simplified->quantization_bits;
     j["l2_pct"] = e.simplified->l2_pct;

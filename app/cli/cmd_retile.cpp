@@ -155,7 +155,8 @@ nlohmann::json retile_json(const RetileArgs& args, const IndexedMesh& mesh,
           {"timings",
            {{"load_seconds", load_seconds},
             {"retile_seconds", s.seconds},
-            {"total_seconds", total.seconds()}}}};
+            {"total_seconds", total.seconds()}}},
+          {"memory", memory_json()}};
 }
 
 // The text report: counts, L, labels and paths.
