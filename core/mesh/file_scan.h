@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -126,6 +127,12 @@ __attribute__((noinline, cold)) inline Status coordinate_error(std::string_view 
                      " is outside single-precision range (" + std::string(reader) + ")");
 }
 
+// parse_float_coordinate() for what from_chars refuses. Out of line and cold.
+__attribute__((noinline, cold)) inline float parse_float_coordinate_slowly(std::string_view token) {
+  const std::string digits(token);
+  return std::strtof(digits.c_str(), nullptr);
+}
+
 // A vertex coordinate as it will be read: a finite number within float range. `reader` says
 // who reads it in single precision, for the message.
 inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where,
@@ -133,6 +140,18 @@ inline Status check_coordinate(std::string_view token, size_t vertex, const std:
   double x = 0.0;
   if (parse_double(token, x) && std::fabs(x) <= static_cast<double>(FLT_MAX)) return Status::ok();
   return coordinate_error(token, vertex, where, reader);
+}
+
+// A coordinate token that check_coordinate() accepted, as a stream extraction into a float
+// reads it (what OpenMesh's text readers did, and so the positions every earlier load gave):
+// rounded once, straight to the nearest float. from_chars refuses what rounds below float range
+// or to its edge; strtof (which the stream extraction calls) reads those.
+inline float parse_float_coordinate(std::string_view token) {
+  if (token[0] == '+') token.remove_prefix(1);
+  float f = 0.0f;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), f);
+  if (r.ec == std::errc() && r.ptr == token.data() + token.size()) return f;
+  return parse_float_coordinate_slowly(token);
 }
 
 // A face's corner indices: in range and pairwise distinct (OpenMesh would drop repeats).

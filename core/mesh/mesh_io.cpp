@@ -1,5 +1,6 @@
-// load_mesh: extension -> pre-check -> OpenMesh's reader and count comparison (or, for the PLY
-// files it would misread, our own reader; for glTF, tinygltf) -> triangulation -> validation.
+// load_mesh: extension -> our readers, checking as they read (OBJ, STL, PLY: one pass over the
+// file in memory; OFF: the pre-check, then OpenMesh's reader and count comparison; glTF:
+// tinygltf) -> triangulation -> validation.
 // save_mesh (mesh_save.cpp): our own OBJ, PLY and OFF writers and tinygltf's, written atomically.
 #include "mesh/mesh_io.h"
 
@@ -44,7 +45,8 @@ Result<MeshFormat> load_format(const std::string& ext) {
                 "unknown extension '" + ext + "' (expected .obj, .ply, .off, .stl, .glb or .gltf)");
 }
 
-// OpenMesh must deliver what the pre-check counted; anything else is a silent partial read.
+// OpenMesh's OFF reader must deliver what the pre-check counted; anything else is a silent
+// partial read.
 Status compare_counts(const DeclaredCounts& declared, const PolygonSoup& soup) {
   if (declared.vertices_known && soup.positions.size() != declared.vertices) {
     return Status(StatusCode::kParseError, "the file declares " + str(declared.vertices) +
@@ -114,7 +116,7 @@ Result<IndexedMesh> triangulate_soup(PolygonSoup soup, bool is_stl, MeshReport& 
   return mesh;
 }
 
-// `text` with every line ending (CR LF, or a CR alone) made LF, as OpenMesh's readers split
+// `text` with every line ending (CR LF, or a CR alone) made LF, as OpenMesh's OFF reader splits
 // lines.
 std::string lf_line_ends(std::string_view text) {
   std::string out;
@@ -129,24 +131,54 @@ std::string lf_line_ends(std::string_view text) {
   return out;
 }
 
-// The file's polygons, pre-checked, then from OpenMesh's reader or, for the PLY files it would
-// misread, ours.
-Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t>& bytes,
-                              MeshFormat format) {
-  Result<DeclaredCounts> checked = precheck_mesh_file(format, bytes);
+// An OFF file's polygons: pre-checked, then from OpenMesh's reader, which must deliver what the
+// pre-check counted.
+Result<PolygonSoup> read_off_soup(const std::string& path, const std::vector<uint8_t>& bytes) {
+  Result<DeclaredCounts> checked = precheck_mesh_file(MeshFormat::kOff, bytes);
   if (!checked) return checked.status();
-  const DeclaredCounts& declared = *checked;
-  if (declared.own_ply_reader) return scan::read_ply(bytes);
   // Nothing to read: OpenMesh's OFF reader misreads some such headers and allocates without
   // bound (found by fuzz_mesh_readers), so it is not asked.
-  if (declared.faces == 0) return PolygonSoup{};
+  if (checked->faces == 0) return PolygonSoup{};
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  const bool text_format = format == MeshFormat::kObj || format == MeshFormat::kOff;
-  Result<PolygonSoup> soup = text_format && scan::has_lone_cr(text)
+  Result<PolygonSoup> soup = scan::has_lone_cr(text)
                                  ? read_text_with_openmesh(path, lf_line_ends(text))
                                  : read_with_openmesh(path);
   if (!soup) return soup.status();
-  SWW_RETURN_IF_ERROR(compare_counts(declared, *soup));
+  SWW_RETURN_IF_ERROR(compare_counts(*checked, *soup));
+  return soup;
+}
+
+// A PLY file's polygons: the header and (for the files OpenMesh's reader used to read) the
+// body's records checked with the pre-check's messages, then read by read_ply(). The binary
+// check steps over fixed-size records without reading them.
+Result<PolygonSoup> read_ply_soup(const std::vector<uint8_t>& bytes) {
+  Result<DeclaredCounts> checked = precheck_mesh_file(MeshFormat::kPly, bytes);
+  if (!checked) return checked.status();
+  if (checked->own_ply_reader) return scan::read_ply(bytes);
+  if (checked->faces == 0) return PolygonSoup{};
+  return scan::read_ply(bytes, /*check_binary_coordinates=*/false);
+}
+
+// The file's polygons in one pass of our own readers (OBJ, STL, PLY), which check as they read
+// with the pre-check's messages; OFF still goes through OpenMesh's reader.
+Result<PolygonSoup> read_soup(const std::string& path, const std::vector<uint8_t>& bytes,
+                              MeshFormat format) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  Result<PolygonSoup> soup = Status(StatusCode::kInternal, "unknown mesh format");
+  switch (format) {
+    case MeshFormat::kOff:
+      return read_off_soup(path, bytes);
+    case MeshFormat::kPly:
+      return read_ply_soup(bytes);
+    case MeshFormat::kObj:
+      soup = scan::read_obj(text);
+      break;
+    case MeshFormat::kStl:
+      soup = scan::read_stl(bytes);
+      break;
+  }
+  // No faces: the vertices are not counted either, as when the pre-check stopped the load.
+  if (soup && soup->num_polygons() == 0) return PolygonSoup{};
   return soup;
 }
 

@@ -1,14 +1,14 @@
 // Loading meshes from OBJ, PLY (ASCII and binary), OFF, STL (ASCII and binary) and glTF (.glb,
 // .gltf) into a validated IndexedMesh, and saving OBJ, PLY, OFF and glTF.
 //
-// Loading: a structural pre-check of the file (ours), OpenMesh's reader into a raw polygon soup
-// (no OpenMesh topology, so that non-manifold input reaches our validation), triangulation of
-// polygons, then validate_mesh() (mesh_validate.h). PLY files that OpenMesh's reader would refuse
-// or misread (triangle strips, per-face lists such as texture coordinates, ...) are read by our
-// own reader instead (ply_reader.h). OpenMesh's readers work in single precision, and ours
-// rounds alike: loaded coordinates are floats widened to double. glTF goes through tinygltf
-// (gltf_io.h: the scene's triangle primitives placed by their node transforms). Saving uses our own
-// writers, and tinygltf's for glTF.
+// Loading: OBJ, STL and PLY are read by our own readers (mesh_precheck.h, ply_reader.h) in one
+// pass over the file in memory, checking its structure as they go, into a raw polygon soup (no
+// OpenMesh topology, so that non-manifold input reaches our validation); OFF is pre-checked,
+// then read by OpenMesh's reader. Then triangulation of polygons and validate_mesh()
+// (mesh_validate.h). Coordinates are rounded to single precision, as OpenMesh's readers read
+// them (and so as every earlier version loaded them): floats widened to double. glTF goes
+// through tinygltf (gltf_io.h: the scene's triangle primitives placed by their node transforms).
+// Saving uses our own writers, and tinygltf's for glTF.
 #pragma once
 
 #include <array>
@@ -39,14 +39,14 @@ struct LoadOptions {
 //                  referring to a file outside its folder;
 //   kIoError       missing or unreadable file;
 //   kParseError    empty, malformed or truncated file ("header declares 34835 vertices, file ends
-//                  after 1200"), OpenMesh reading fewer elements than the file declares, a glTF
+//                  after 1200"), OpenMesh reading fewer elements than an OFF file declares, a glTF
 //                  accessor running past its buffer ("mesh 0 primitive 1: accessor 3 ...");
 //   kInvalidMesh   no faces, NaN or infinite coordinates, bad indices, and what validate_mesh()
 //                  refuses (non-manifold input without `options.repair`, non-orientable parts).
 // Face numbers in the loader's own messages count the file's polygons; those from validation
 // count triangles after triangulation. `report` may be null; it is filled as far as loading got.
-// Not reentrant with other users of OpenMesh's readers in the process (they are serialised
-// among load_mesh() calls).
+// OFF files: not reentrant with other users of OpenMesh's readers in the process (they are
+// serialised among load_mesh() calls).
 Result<IndexedMesh> load_mesh(const std::string& path, const LoadOptions& options,
                               MeshReport* report);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/status.h"
+#include "mesh/polygon_soup.h"
 
 namespace sww {
 
@@ -44,6 +45,14 @@ Result<DeclaredCounts> precheck_ply(const std::vector<uint8_t>& bytes);
 Result<DeclaredCounts> precheck_off(std::string_view text);
 // ASCII or binary, told apart as OpenMesh does.
 Result<DeclaredCounts> precheck_stl(const std::vector<uint8_t>& bytes);
+
+// The OBJ and STL readers: the pre-check's walk, which also keeps the vertices and polygons as
+// it goes (one pass), with the pre-check's errors. Coordinates are read as OpenMesh's readers
+// read them, rounded once to float. STL corners at the same position (as OpenMesh compares
+// them: within FLT_MIN, so +0 and -0 alike) become one vertex, in order of first use; a facet
+// whose corners so merge keeps its repeated indices (load_mesh() drops it).
+Result<PolygonSoup> read_obj(std::string_view text);
+Result<PolygonSoup> read_stl(const std::vector<uint8_t>& bytes);
 
 }  // namespace scan
 

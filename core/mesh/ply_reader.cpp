@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -47,11 +48,24 @@ Status round_coordinate(double x, uint64_t vertex, double& value) {
   return Status::ok();
 }
 
+// `x` rounded to float without a check, as OpenMesh's binary PLY reader stored it: NaN stays
+// NaN and what lies beyond float range becomes infinite, for validation to name.
+double round_unchecked(double x) {
+  if (std::fabs(x) > static_cast<double>(FLT_MAX)) {
+    return std::copysign(std::numeric_limits<double>::infinity(), x);
+  }
+  return static_cast<double>(static_cast<float>(x));
+}
+
 // The values of a binary body, in the file's byte order.
 class BinaryBody {
  public:
-  BinaryBody(const std::vector<uint8_t>& bytes, size_t offset, bool big_endian)
-      : p_(bytes.data() + offset), end_(bytes.data() + bytes.size()), big_endian_(big_endian) {}
+  BinaryBody(const std::vector<uint8_t>& bytes, size_t offset, bool big_endian,
+             bool check_coordinates)
+      : p_(bytes.data() + offset),
+        end_(bytes.data() + bytes.size()),
+        big_endian_(big_endian),
+        check_coordinates_(check_coordinates) {}
 
   size_t bytes_left() const { return static_cast<size_t>(end_ - p_); }
   // Where the last value was, for messages: binary records are named by number alone.
@@ -118,6 +132,10 @@ class BinaryBody {
     double x = 0.0;
     const Next next = number(type, x);
     if (next != Next::kValue) return next;
+    if (!check_coordinates_) {
+      value = round_unchecked(x);
+      return Next::kValue;
+    }
     error = round_coordinate(x, vertex, value);
     return error.is_ok() ? Next::kValue : Next::kError;
   }
@@ -129,6 +147,7 @@ class BinaryBody {
   const uint8_t* p_;
   const uint8_t* end_;
   bool big_endian_;
+  bool check_coordinates_;
   std::string text_;
 };
 
@@ -473,7 +492,7 @@ class PlyBodyReader {
 
 }  // namespace
 
-Result<PolygonSoup> read_ply(const std::vector<uint8_t>& bytes) {
+Result<PolygonSoup> read_ply(const std::vector<uint8_t>& bytes, bool check_binary_coordinates) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   Result<PlyHeader> header = parse_ply_header(text);
   if (!header) return header.status();
@@ -481,7 +500,8 @@ Result<PolygonSoup> read_ply(const std::vector<uint8_t>& bytes) {
     AsciiBody body(text, *header);
     return PlyBodyReader<AsciiBody>(*header, body).read();
   }
-  BinaryBody body(bytes, header->body_offset, header->encoding == PlyHeader::Encoding::kBigEndian);
+  BinaryBody body(bytes, header->body_offset, header->encoding == PlyHeader::Encoding::kBigEndian,
+                  check_binary_coordinates);
   return PlyBodyReader<BinaryBody>(*header, body).read();
 }
 

@@ -1,5 +1,6 @@
-// Our own PLY reader, for the files OpenMesh's PLY reader refuses or misreads (internal to mesh/:
-// callers use load_mesh() in mesh_io.h; the pre-check, mesh_precheck.h, picks the reader):
+// Our own PLY reader, for every PLY file (internal to mesh/: callers use load_mesh() in
+// mesh_io.h), including the variants OpenMesh's PLY reader, which loaded the others before,
+// refuses or misreads:
 //   - faces stored as triangle strips: a `tristrips` element whose `vertex_indices` list holds
 //     strips separated by -1, as in the scans of the Stanford 3D Scanning Repository;
 //   - list properties other than the face's vertex indices (texture coordinates per face, ...);
@@ -29,6 +30,11 @@ namespace sww::scan {
 // coordinate, an index out of range or a face that repeats a vertex; kUnsupported for a
 // coordinate beyond single-precision range. Bounded by the bytes present: nothing is allocated
 // for counts the header or a list claims.
-Result<PolygonSoup> read_ply(const std::vector<uint8_t>& bytes);
+//
+// With `check_binary_coordinates` false, a binary file's coordinates are rounded to float
+// unchecked (NaN stays NaN, beyond float range becomes infinite), as OpenMesh's reader left them
+// for validation to name: how load_mesh() reads the files that reader used to read.
+Result<PolygonSoup> read_ply(const std::vector<uint8_t>& bytes,
+                             bool check_binary_coordinates = true);
 
 }  // namespace sww::scan

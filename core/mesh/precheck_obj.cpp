@@ -1,5 +1,6 @@
-// Pre-check of OBJ files: "v x y z" and "f a b c ..." lines; other statements are OpenMesh's
-// business.
+// Pre-check and reader of OBJ files in one walk: "v x y z" and "f a b c ..." lines; every other
+// statement (vt, vn, g, usemtl, ...) is skipped. Checked alone (precheck_obj()) or checked and
+// read into a polygon soup as it goes (read_obj()), with the same messages either way.
 #include <algorithm>
 #include <string>
 #include <string_view>
@@ -32,9 +33,8 @@ Status obj_corner(std::string_view token, size_t vertices_so_far, size_t face,
   return Status::ok();
 }
 
-}  // namespace
-
-Result<DeclaredCounts> precheck_obj(std::string_view text) {
+// The walk over `text`; the vertices and faces go to `soup` when it is given.
+Result<DeclaredCounts> walk_obj(std::string_view text, PolygonSoup* soup) {
   DeclaredCounts counts;
   LineReader lines(text);
   std::string_view line;
@@ -47,6 +47,7 @@ Result<DeclaredCounts> precheck_obj(std::string_view text) {
     const std::string where = at_line(lines.number());
     const std::string_view keyword = next_token(line);
     if (keyword == "v") {
+      glm::dvec3 position(0.0);
       for (int k = 0; k < 3; ++k) {
         const std::string_view token = next_token(line);
         if (token.empty()) {
@@ -54,7 +55,9 @@ Result<DeclaredCounts> precheck_obj(std::string_view text) {
                              " has fewer than three coordinates");
         }
         SWW_RETURN_IF_ERROR(check_coordinate(token, counts.vertices, where));
+        if (soup != nullptr) position[k] = static_cast<double>(parse_float_coordinate(token));
       }
+      if (soup != nullptr) soup->positions.push_back(position);
       ++counts.vertices;
     } else if (keyword == "f") {
       face.clear();
@@ -65,6 +68,10 @@ Result<DeclaredCounts> precheck_obj(std::string_view text) {
         face.push_back(index);
       }
       SWW_RETURN_IF_ERROR(check_face_indices(face, counts.faces, SIZE_MAX, where));
+      if (soup != nullptr) {
+        soup->corners.insert(soup->corners.end(), face.begin(), face.end());
+        soup->polygon_start.push_back(soup->corners.size());
+      }
       const int64_t largest = *std::max_element(face.begin(), face.end());
       if (largest > forward_index) {
         forward_index = largest;
@@ -79,6 +86,19 @@ Result<DeclaredCounts> precheck_obj(std::string_view text) {
     if (!index.is_ok()) return invalid_mesh(forward_where + index.message());
   }
   return counts;
+}
+
+}  // namespace
+
+Result<DeclaredCounts> precheck_obj(std::string_view text) {
+  return walk_obj(text, nullptr);
+}
+
+Result<PolygonSoup> read_obj(std::string_view text) {
+  PolygonSoup soup;
+  Result<DeclaredCounts> counts = walk_obj(text, &soup);
+  if (!counts) return counts.status();
+  return soup;
 }
 
 }  // namespace sww::scan
