@@ -1,7 +1,9 @@
-// Structural checks of mesh files before OpenMesh reads them. OpenMesh's readers trust header
-// counts, loop up to them on a failed stream, read single precision, drop unparsable OBJ vertex
-// lines (shifting every later index) and merge repeated face indices, all without an error; so
-// we walk the file ourselves first and refuse what OpenMesh would misread, naming the line.
+// Structural checks of mesh files, and the OBJ and STL readers built on them. The checks were
+// written for OpenMesh's readers, which trust header counts, loop up to them on a failed stream,
+// read single precision, drop unparsable OBJ vertex lines (shifting every later index) and merge
+// repeated face indices, all without an error; they refuse what those readers would misread,
+// naming the line. OpenMesh now reads only OFF files; OBJ and STL are read by the checks' own
+// walks (read_obj(), read_stl()) and PLY by read_ply() (ply_reader.h), with the same messages.
 // Internal to mesh/: callers use load_mesh() in mesh_io.h.
 #pragma once
 
