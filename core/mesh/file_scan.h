@@ -154,9 +154,22 @@ inline float parse_float_coordinate(std::string_view token) {
   return parse_float_coordinate_slowly(token);
 }
 
+// Whether check_face_indices() accepts `face`, without allocating: the per-face fast path.
+inline bool face_indices_ok(const std::vector<int64_t>& face, size_t num_vertices) {
+  if (face.size() < 3 || face.size() > 16) return false;  // long polygons: the sorting check
+  for (size_t i = 0; i < face.size(); ++i) {
+    if (face[i] < 0 || static_cast<uint64_t>(face[i]) >= num_vertices) return false;
+    for (size_t j = 0; j < i; ++j) {
+      if (face[j] == face[i]) return false;
+    }
+  }
+  return true;
+}
+
 // A face's corner indices: in range and pairwise distinct (OpenMesh would drop repeats).
 inline Status check_face_indices(const std::vector<int64_t>& face, size_t face_number,
                                  size_t num_vertices, const std::string& where) {
+  if (face_indices_ok(face, num_vertices)) return Status::ok();
   if (face.size() < 3) {
     return invalid_mesh(where + "face " + str(face_number) + " has " + str(face.size()) +
                         " corners, at least 3 needed");

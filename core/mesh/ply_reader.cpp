@@ -70,8 +70,11 @@ class BinaryBody {
   size_t bytes_left() const { return static_cast<size_t>(end_ - p_); }
   // Where the last value was, for messages: binary records are named by number alone.
   std::string where() const { return std::string(); }
-  // The last value as text, for messages.
-  std::string text() const { return text_; }
+  // A mark of where the body is, and the where() of a mark, for messages built only on error.
+  size_t mark() const { return 0; }
+  std::string where_at(size_t /*mark*/) const { return std::string(); }
+  // The last integer as text, for messages.
+  std::string text() const { return std::to_string(last_integer_); }
   // Whether `count` values of `size` bytes remain.
   bool has(uint64_t count, size_t size) const { return size == 0 || bytes_left() / size >= count; }
   // At most how many records of `element` the bytes left can hold.
@@ -102,7 +105,7 @@ class BinaryBody {
         value = static_cast<int64_t>(bits);
         break;
     }
-    text_ = std::to_string(value);
+    last_integer_ = value;
     return Next::kValue;
   }
 
@@ -148,7 +151,7 @@ class BinaryBody {
   const uint8_t* end_;
   bool big_endian_;
   bool check_coordinates_;
-  std::string text_;
+  int64_t last_integer_ = 0;
 };
 
 // The values of an ASCII body: whitespace-separated tokens, records spread over lines as they
@@ -160,6 +163,8 @@ class AsciiBody {
 
   size_t bytes_left() const { return tokens_.bytes_left(); }
   std::string where() const { return at_line(tokens_.line()); }
+  size_t mark() const { return tokens_.line(); }
+  std::string where_at(size_t line) const { return at_line(line); }
   std::string text() const { return "'" + std::string(token_) + "'"; }
   // At most how many records of `element` the bytes left can hold: each value takes a
   // character and a separator (but the last one).
@@ -291,6 +296,7 @@ class PlyBodyReader {
     const Role r = role(element, is_vertex_element);
     if (r == Role::kSkip && skip_fixed_records(element)) return Status::ok();
     if (r == Role::kVertex) reserve_positions(element);
+    if (r == Role::kFace) reserve_triangles(element);
     for (uint64_t record = 0; record < element.count; ++record) {
       bool ended = false;
       if (r == Role::kVertex) soup_.positions.emplace_back(0.0);
@@ -319,6 +325,26 @@ class PlyBodyReader {
   void reserve_positions(const PlyElement& element) {
     soup_.positions.reserve(
         static_cast<size_t>(std::min<uint64_t>(element.count, body_.max_records(element))));
+  }
+
+  // Reserves for as many triangles as the face records the bytes left can hold (each at least
+  // three indices, as a face of fewer is refused): a triangle mesh, the common file, fills its
+  // vectors without growing them, and a header's claim reserves no more than the file holds.
+  void reserve_triangles(const PlyElement& element) {
+    uint64_t min_bytes = 0;
+    for (const PlyProperty& p : element.properties) {
+      const bool indices = p.is_list && is_index_property(p);
+      if constexpr (std::is_same_v<Body, AsciiBody>) {
+        min_bytes += indices ? 8 : 2;  // a value and its separator; a count and three indices
+      } else {
+        min_bytes += p.is_list ? ply_size(p.count_type) + (indices ? 3 * ply_size(p.type) : 0)
+                               : ply_size(p.type);
+      }
+    }
+    const auto records = static_cast<size_t>(
+        std::min<uint64_t>(element.count, body_.bytes_left() / std::max<uint64_t>(1, min_bytes)));
+    soup_.corners.reserve(soup_.corners.size() + 3 * records);
+    soup_.polygon_start.reserve(soup_.polygon_start.size() + records);
   }
 
   // Skips a binary element without lists in one step; false when it has lists or is ASCII.
@@ -392,20 +418,22 @@ class PlyBodyReader {
     uint64_t count = 0;
     SWW_RETURN_IF_ERROR(read_count(element, property, record, count, ended));
     if (ended) return Status::ok();
-    const std::string where = body_.where();
+    const size_t mark = body_.mark();  // where the list starts, for messages
     SWW_RETURN_IF_ERROR(check_list_room(element, property, record, count));
     face_.clear();
     for (uint64_t k = 0; k < count; ++k) {
       int64_t index = 0;
       const Next next = body_.integer(property.type, index);
-      if (next == Next::kEnd) return list_ended(where, element, record, count, k);
+      if (next == Next::kEnd) return list_ended(body_.where_at(mark), element, record, count, k);
       if (next == Next::kError) {
         return parse_error(body_.where() + "bad vertex index " + body_.text() + " in face " +
                            str(record));
       }
       face_.push_back(index);
     }
-    SWW_RETURN_IF_ERROR(check_face_indices(face_, record, num_vertices_, where));
+    if (!face_indices_ok(face_, num_vertices_)) {
+      SWW_RETURN_IF_ERROR(check_face_indices(face_, record, num_vertices_, body_.where_at(mark)));
+    }
     soup_.corners.insert(soup_.corners.end(), face_.begin(), face_.end());
     soup_.polygon_start.push_back(soup_.corners.size());
     return Status::ok();
