@@ -80,7 +80,9 @@ class LineReader {
   explicit LineReader(std::string_view text) : text_(text), rest_(text) {}
   bool next(std::string_view& line) {
     if (rest_.empty()) return false;
-    const size_t end = std::min(rest_.find('\n'), rest_.find('\r'));
+    // One scan to the first terminator: two find()s would each run to the end of a file whose
+    // lines have no CR, making a large file quadratic.
+    const size_t end = rest_.find_first_of("\r\n");
     line = rest_.substr(0, end);
     rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end);
     rest_.remove_prefix(line_end_length(rest_));
