@@ -104,6 +104,9 @@ TEST_F(Cli, JsonHasTheNamedFields) {
   EXPECT_TRUE(e["bits_per_triangle"].contains("connectivity"));
   EXPECT_TRUE(e["bits_per_triangle"].contains("geometry"));
   EXPECT_TRUE(e["timings"].contains("encode_seconds"));
+  EXPECT_TRUE(e["timings"].contains("load_seconds"));
+  // The process's peak resident set: at least the 1 MB any run of the program takes.
+  EXPECT_GT(e["memory"]["peak_rss_bytes"].get<int64_t>(), 1 << 20);
   EXPECT_EQ(e["bytes"].get<size_t>(), fs::file_size(tmp("t.swg")));
   CliRun info = run("info " + tmp("t.swg") + " --json");
   ASSERT_EQ(info.exit_code, 0) << info.err;
