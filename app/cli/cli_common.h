@@ -27,6 +27,10 @@ void add_adapt_options(CLI::App* cmd, SizingOptions* adapt);
 // L_g (min, max, median over the C vertices), in model units and as a ratio to L.
 nlohmann::json adapt_json(const RetileResult& result);
 
+// The process's peak resident set so far (getrusage's ru_maxrss), in bytes, for --json:
+// {"peak_rss_bytes": N}. Taken when called, so call it as the command's report is printed.
+nlohmann::json memory_json();
+
 class Stopwatch {
  public:
   double seconds() const {

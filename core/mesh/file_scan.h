@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -79,7 +80,9 @@ class LineReader {
   explicit LineReader(std::string_view text) : text_(text), rest_(text) {}
   bool next(std::string_view& line) {
     if (rest_.empty()) return false;
-    const size_t end = std::min(rest_.find('\n'), rest_.find('\r'));
+    // One scan to the first terminator: two find()s would each run to the end of a file whose
+    // lines have no CR, making a large file quadratic.
+    const size_t end = rest_.find_first_of("\r\n");
     line = rest_.substr(0, end);
     rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end);
     rest_.remove_prefix(line_end_length(rest_));
@@ -126,6 +129,12 @@ __attribute__((noinline, cold)) inline Status coordinate_error(std::string_view 
                      " is outside single-precision range (" + std::string(reader) + ")");
 }
 
+// parse_float_coordinate() for what from_chars refuses. Out of line and cold.
+__attribute__((noinline, cold)) inline float parse_float_coordinate_slowly(std::string_view token) {
+  const std::string digits(token);
+  return std::strtof(digits.c_str(), nullptr);
+}
+
 // A vertex coordinate as it will be read: a finite number within float range. `reader` says
 // who reads it in single precision, for the message.
 inline Status check_coordinate(std::string_view token, size_t vertex, const std::string& where,
@@ -135,9 +144,34 @@ inline Status check_coordinate(std::string_view token, size_t vertex, const std:
   return coordinate_error(token, vertex, where, reader);
 }
 
+// A coordinate token that check_coordinate() accepted, as a stream extraction into a float
+// reads it (what OpenMesh's text readers did, and so the positions every earlier load gave):
+// rounded once, straight to the nearest float. from_chars refuses what rounds below float range
+// or to its edge; strtof (which the stream extraction calls) reads those.
+inline float parse_float_coordinate(std::string_view token) {
+  if (token[0] == '+') token.remove_prefix(1);
+  float f = 0.0f;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), f);
+  if (r.ec == std::errc() && r.ptr == token.data() + token.size()) return f;
+  return parse_float_coordinate_slowly(token);
+}
+
+// Whether check_face_indices() accepts `face`, without allocating: the per-face fast path.
+inline bool face_indices_ok(const std::vector<int64_t>& face, size_t num_vertices) {
+  if (face.size() < 3 || face.size() > 16) return false;  // long polygons: the sorting check
+  for (size_t i = 0; i < face.size(); ++i) {
+    if (face[i] < 0 || static_cast<uint64_t>(face[i]) >= num_vertices) return false;
+    for (size_t j = 0; j < i; ++j) {
+      if (face[j] == face[i]) return false;
+    }
+  }
+  return true;
+}
+
 // A face's corner indices: in range and pairwise distinct (OpenMesh would drop repeats).
 inline Status check_face_indices(const std::vector<int64_t>& face, size_t face_number,
                                  size_t num_vertices, const std::string& where) {
+  if (face_indices_ok(face, num_vertices)) return Status::ok();
   if (face.size() < 3) {
     return invalid_mesh(where + "face " + str(face_number) + " has " + str(face.size()) +
                         " corners, at least 3 needed");

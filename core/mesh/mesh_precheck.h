@@ -1,7 +1,9 @@
-// Structural checks of mesh files before OpenMesh reads them. OpenMesh's readers trust header
-// counts, loop up to them on a failed stream, read single precision, drop unparsable OBJ vertex
-// lines (shifting every later index) and merge repeated face indices, all without an error; so
-// we walk the file ourselves first and refuse what OpenMesh would misread, naming the line.
+// Structural checks of mesh files, and the OBJ and STL readers built on them. The checks were
+// written for OpenMesh's readers, which trust header counts, loop up to them on a failed stream,
+// read single precision, drop unparsable OBJ vertex lines (shifting every later index) and merge
+// repeated face indices, all without an error; they refuse what those readers would misread,
+// naming the line. OpenMesh now reads only OFF files; OBJ and STL are read by the checks' own
+// walks (read_obj(), read_stl()) and PLY by read_ply() (ply_reader.h), with the same messages.
 // Internal to mesh/: callers use load_mesh() in mesh_io.h.
 #pragma once
 
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "common/status.h"
+#include "mesh/polygon_soup.h"
 
 namespace sww {
 
@@ -44,6 +47,14 @@ Result<DeclaredCounts> precheck_ply(const std::vector<uint8_t>& bytes);
 Result<DeclaredCounts> precheck_off(std::string_view text);
 // ASCII or binary, told apart as OpenMesh does.
 Result<DeclaredCounts> precheck_stl(const std::vector<uint8_t>& bytes);
+
+// The OBJ and STL readers: the pre-check's walk, which also keeps the vertices and polygons as
+// it goes (one pass), with the pre-check's errors. Coordinates are read as OpenMesh's readers
+// read them, rounded once to float. STL corners at the same position (as OpenMesh compares
+// them: within FLT_MIN, so +0 and -0 alike) become one vertex, in order of first use; a facet
+// whose corners so merge keeps its repeated indices (load_mesh() drops it).
+Result<PolygonSoup> read_obj(std::string_view text);
+Result<PolygonSoup> read_stl(const std::vector<uint8_t>& bytes);
 
 }  // namespace scan
 
