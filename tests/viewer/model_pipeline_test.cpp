@@ -291,7 +291,8 @@ void expect_sharpened_view(const std::string& path, uint64_t target_bytes) {
 }
 
 TEST(ModelPipeline, FlaggedCadModelIsShownSharpened) {
-  expect_sharpened_view((test::assets_dir() / "cad/fan_cylinder.obj").string(), 2000);
+  // 400 bytes: below the part's lossless file at 16 bits, which --mode retile writes where it fits.
+  expect_sharpened_view((test::assets_dir() / "cad/fan_cylinder.obj").string(), 400);
 }
 
 TEST(ModelPipeline, FlaggedFandiskIsShownSharpened) {

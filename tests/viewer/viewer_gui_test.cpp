@@ -244,8 +244,9 @@ TEST(ViewerGui, ClersColoursMatchTheRetilersCounts) {
   fs::remove(png);
 }
 
-// The error view of a flagged CAD model retiled (at 2,000 bytes auto would not retile its 256
-// triangles) with the sharpen toggle on and off: on shows the
+// The error view of a flagged CAD model retiled (auto would not retile its 256 triangles, and
+// at 400 bytes, below its lossless file at 16 bits, --mode retile does) with the sharpen toggle
+// on and off: on shows the
 // sharpened M' (more triangles, lower L2, printed in the summary), off M' as coded. Both
 // captures are kept as screenshots/view-error-sharpened.png and view-error-unsharpened.png.
 TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
@@ -260,7 +261,7 @@ TEST(ViewerGui, ErrorViewShowsTheSharpenedMeshOrNot) {
     fs::remove(png);
     const RunResult run =
         run_viewer("'" + model.string() + "' --screenshot '" + png.string() +
-                   "' --view error --size 2000 --mode retile --sharpen " + (on ? "auto" : "off"));
+                   "' --view error --size 400 --mode retile --sharpen " + (on ? "auto" : "off"));
     ASSERT_EQ(run.exit_code, 0) << run.output;
     // "retiled 1234 triangles, L ..., L2 0.05 %; sharpen flag 44, denoise code 5, sharpened
     // 1300 triangles, L2 0.03 %, shown sharpened"
