@@ -66,7 +66,7 @@ nlohmann::json cube_gltf() {
   }
   nlohmann::json j = {
       {"asset", {{"version", "2.0"}}},
-      {"buffers", {buffer_json(data)}},
+      {"buffers", nlohmann::json::array({buffer_json(data)})},
       {"bufferViews",
        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", index_offset}},
         {{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", data.size() - index_offset}}}},
@@ -217,8 +217,9 @@ TEST_F(GltfScene, DracoPrimitiveIsDecoded) {
   const uint32_t id =
       mesh->attribute(mesh->GetNamedAttributeId(draco::GeometryAttribute::POSITION))->unique_id();
   nlohmann::json j = cube_gltf();
-  j["buffers"] = {buffer_json(data)};
-  j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", data.size()}}};
+  j["buffers"] = nlohmann::json::array({buffer_json(data)});
+  j["bufferViews"] =
+      nlohmann::json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", data.size()}}});
   j["accessors"] = {{{"componentType", 5126}, {"count", mesh->num_points()}, {"type", "VEC3"}},
                     {{"componentType", 5123}, {"count", 36}, {"type", "SCALAR"}}};
   j["meshes"][0]["primitives"][0]["extensions"] = {
@@ -229,7 +230,7 @@ TEST_F(GltfScene, DracoPrimitiveIsDecoded) {
   // Damaged Draco data is refused, naming the extension.
   Bytes damaged = data;
   damaged.resize(damaged.size() / 2);
-  j["buffers"] = {buffer_json(damaged)};
+  j["buffers"] = nlohmann::json::array({buffer_json(damaged)});
   j["bufferViews"][0]["byteLength"] = damaged.size();
   const Result<IndexedMesh> bad = load(j);
   ASSERT_FALSE(bad);
